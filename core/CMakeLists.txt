@@ -1,0 +1,23 @@
+# mex_core: the planning core. No Qt here, by design (DESIGN.md section 2).
+add_library(mex_core
+  scene/Shape.cpp
+  scene/Diagnostics.cpp
+  scene/MeshLoader.cpp
+  scene/UrdfLoader.cpp
+  scene/Scene.cpp
+  scene/SceneLoader.cpp
+  kinematics/RobotModel.cpp
+  spaces/SpaceSpec.cpp
+  spaces/LevelSpace.cpp
+  bundle/Level.cpp
+  bundle/FiberBundle.cpp
+  collision/CollisionGeometry.cpp
+  collision/CollisionChecker.cpp
+)
+target_include_directories(mex_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mex_core
+  PUBLIC Eigen3::Eigen mex_ompl Threads::Threads
+  PRIVATE fcl yaml-cpp urdfdom::urdfdom_model assimp::assimp nlohmann_json::nlohmann_json)
+target_compile_definitions(mex_core PUBLIC MEX_VERSION="${PROJECT_VERSION}")
+
+add_subdirectory(cli)

@@ -1,0 +1,121 @@
+#include "collision/CollisionChecker.h"
+
+#include "collision/CollisionGeometry.h"
+
+namespace mex {
+
+/// One link's collision shapes with their poses in the link frame.
+struct CollisionChecker::Placed {
+    int link = 0;
+    std::shared_ptr<const CollisionGeometry> geometry;
+};
+
+/// One robot on the level: its shapes and the link pairs that may self-collide.
+struct CollisionChecker::Body {
+    const LevelComponent* component = nullptr;
+    const Robot* robot = nullptr;
+    std::vector<Placed> shapes;
+    std::vector<std::pair<int, int>> selfPairs;  ///< Indices into shapes.
+
+    Eigen::Isometry3d base(const double* x) const {
+        return basePose(component->space, x + component->offset, robot->base, robot->lineFrom,
+                        robot->lineTo);
+    }
+    /// World pose of every shape for level configuration x.
+    void place(const double* x, std::vector<Eigen::Isometry3d>& links,
+               std::vector<Eigen::Isometry3d>& out) const {
+        const double* q = x + component->offset + component->space.baseReals();
+        component->model->linkPoses(base(x), q, links);
+        out.resize(shapes.size());
+        for (size_t i = 0; i < shapes.size(); ++i)
+            out[i] = links[shapes[i].link] * shapes[i].geometry->shape.origin;
+    }
+};
+
+CollisionChecker::CollisionChecker(const Scene& scene, const Level& level) : scene_(scene), level_(level) {
+    for (const Obstacle& o : scene.obstacles) obstacles_.push_back(CollisionGeometry::make(o.shape));
+    for (const LevelComponent& c : level.components) {
+        auto body = std::make_unique<Body>();
+        body->component = &c;
+        body->robot = &scene.robots[c.robot];
+        const RobotModel& m = *c.model;
+        for (size_t l = 0; l < m.links().size(); ++l)
+            for (const Shape& s : m.links()[l].collisions)
+                body->shapes.push_back({static_cast<int>(l), CollisionGeometry::make(s)});
+        // Self-collision pairs: skip links that are joined, and pairs that
+        // already touch at the zero configuration (they are designed to).
+        std::vector<double> zero(static_cast<size_t>(level.reals()), 0.0);
+        for (int i = 0; i < c.space.reals(); ++i) zero[c.offset + i] = 0.0;
+        if (c.space.kind == SpaceKind::SE3 || c.space.kind == SpaceKind::SE3Rn) zero[c.offset + 6] = 1.0;
+        std::vector<Eigen::Isometry3d> links, poses;
+        body->place(zero.data(), links, poses);
+        for (size_t i = 0; i < body->shapes.size(); ++i)
+            for (size_t j = i + 1; j < body->shapes.size(); ++j) {
+                const int a = body->shapes[i].link, b = body->shapes[j].link;
+                if (a == b || m.adjacent(a, b)) continue;
+                if (shapesCollide(*body->shapes[i].geometry, poses[i], *body->shapes[j].geometry, poses[j]))
+                    continue;
+                body->selfPairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
+            }
+        bodies_.push_back(std::move(body));
+    }
+}
+
+CollisionChecker::~CollisionChecker() = default;
+
+int CollisionChecker::selfPairs(int robot) const {
+    for (const auto& b : bodies_)
+        if (b->component->robot == robot) return static_cast<int>(b->selfPairs.size());
+    return 0;
+}
+
+bool CollisionChecker::isValid(const double* x) const {
+    checks_.fetch_add(1, std::memory_order_relaxed);
+    return !collide(x, nullptr);
+}
+
+std::string CollisionChecker::firstCollision(const double* x) const {
+    std::string who;
+    collide(x, &who);
+    return who;
+}
+
+bool CollisionChecker::collide(const double* x, std::string* who) const {
+    // Per-thread scratch space: no allocation after the first call.
+    thread_local std::vector<std::vector<Eigen::Isometry3d>> poses;
+    thread_local std::vector<Eigen::Isometry3d> links;
+    if (poses.size() < bodies_.size()) poses.resize(bodies_.size());
+    auto linkName = [&](const Body& b, int shape) {
+        const auto& m = *b.component->model;
+        return b.robot->name + (m.links().size() > 1 ? "." + m.links()[b.shapes[shape].link].name : "");
+    };
+    for (size_t bi = 0; bi < bodies_.size(); ++bi) {
+        const Body& b = *bodies_[bi];
+        b.place(x, links, poses[bi]);
+        const auto& P = poses[bi];
+        for (size_t s = 0; s < b.shapes.size(); ++s)
+            for (size_t o = 0; o < obstacles_.size(); ++o)
+                if (shapesCollide(*b.shapes[s].geometry, P[s], *obstacles_[o], obstacles_[o]->shape.origin)) {
+                    if (who) *who = linkName(b, static_cast<int>(s)) + " / " + scene_.obstacles[o].name;
+                    return true;
+                }
+        for (const auto& [i, j] : b.selfPairs)
+            if (shapesCollide(*b.shapes[i].geometry, P[i], *b.shapes[j].geometry, P[j])) {
+                if (who) *who = linkName(b, i) + " / " + linkName(b, j);
+                return true;
+            }
+        for (size_t ci = 0; ci < bi; ++ci) {
+            const Body& c = *bodies_[ci];
+            const auto& Q = poses[ci];
+            for (size_t s = 0; s < b.shapes.size(); ++s)
+                for (size_t t = 0; t < c.shapes.size(); ++t)
+                    if (shapesCollide(*b.shapes[s].geometry, P[s], *c.shapes[t].geometry, Q[t])) {
+                        if (who) *who = linkName(b, static_cast<int>(s)) + " / " + linkName(c, static_cast<int>(t));
+                        return true;
+                    }
+        }
+    }
+    return false;
+}
+
+}  // namespace mex

@@ -1,0 +1,52 @@
+#pragma once
+/// \file CollisionChecker.h
+/// Collision checking of one level's configurations: every present robot
+/// against the obstacles, against each other, and against itself.
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "bundle/Level.h"
+#include "scene/Scene.h"
+
+namespace mex {
+
+struct CollisionGeometry;
+
+/// Checks configurations of one level. Only the level's robots, with the
+/// level's geometry, take part: an absent robot is never looked at.
+/// Primitive pairs (sphere, disk, box) are decided analytically; everything
+/// else goes to FCL with bounding volumes built once per mesh. isValid() is
+/// safe to call from several threads at once.
+class CollisionChecker {
+public:
+    /// Prepares geometry for \p level of \p scene (both must outlive the checker).
+    CollisionChecker(const Scene& scene, const Level& level);
+    ~CollisionChecker();
+    CollisionChecker(const CollisionChecker&) = delete;
+    CollisionChecker& operator=(const CollisionChecker&) = delete;
+
+    /// Whether configuration \p x (the level's flat layout) is collision-free.
+    bool isValid(const double* x) const;
+    /// Names of the first colliding pair at \p x ("disk1 / wall"), empty if free.
+    std::string firstCollision(const double* x) const;
+    /// Number of isValid() calls so far.
+    std::uint64_t checks() const { return checks_.load(std::memory_order_relaxed); }
+    /// Self-collision link pairs checked for the component of robot \p robot.
+    int selfPairs(int robot) const;
+
+private:
+    struct Body;
+    struct Placed;
+    bool collide(const double* x, std::string* who) const;
+
+    const Scene& scene_;
+    const Level& level_;
+    std::vector<std::unique_ptr<Body>> bodies_;
+    std::vector<std::shared_ptr<const CollisionGeometry>> obstacles_;
+    mutable std::atomic<std::uint64_t> checks_{0};
+};
+
+}  // namespace mex

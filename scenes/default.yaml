@@ -1,0 +1,23 @@
+# Crossing disks (paper Fig. 4): two disks on orthogonal segments through a
+# common point. Two local minima: disk 1 passes first, or disk 2 does.
+name: Crossing disks (default scene)
+workspace: {min: [-1, -1, -0.2], max: [1, 1, 0.2]}
+robots:
+  - name: disk1
+    shape: {type: disk, radius: 0.2, height: 0.1}
+    color: [0.95, 0.55, 0.1]
+    space: R1-line
+    start: [-0.8, 0.0]
+    goal: [0.8, 0.0]
+  - name: disk2
+    shape: {type: disk, radius: 0.2, height: 0.1}
+    color: [0.2, 0.5, 0.95]
+    space: R1-line
+    start: [0.0, -0.8]
+    goal: [0.0, 0.8]
+explorer:
+  minima: 5
+  budget: 0.1
+  samples: 300
+  seed: 1
+  resolution: 0.005
