@@ -1,0 +1,143 @@
+// Fiber bundles: every projection type of DESIGN.md's table, and
+// lift(project(x), fiber(x)) == x for each.
+#include <QtTest>
+#include <random>
+#include <set>
+
+#include "TestUtil.h"
+#include "bundle/FiberBundle.h"
+
+using namespace mex;
+
+namespace {
+
+const char* kAllSpaces = R"(
+workspace: {min: [-5, -5, -5], max: [5, 5, 5]}
+robots:
+  - {name: line, shape: {type: disk, radius: 0.1}, space: R1-line, start: [0, 0], goal: [1, 0]}
+  - {name: disk, shape: {type: disk, radius: 0.1}, space: R2, start: [0, 1], goal: [1, 1]}
+  - {name: ball, shape: {type: sphere, radius: 0.1}, space: R3, start: [0, 2, 0], goal: [1, 2, 0]}
+  - {name: car, shape: {type: box, size: [0.4, 0.2, 0.1]}, space: SE2, start: [0, 3, 0], goal: [1, 3, 0]}
+  - {name: drone, shape: {type: box, size: [0.3, 0.3, 0.1]}, space: SE3, start: [0, 4, 0, 0, 0, 0], goal: [1, 4, 0, 0, 0, 0]}
+  - {name: arm, urdf: two_link.urdf, space: R2, start: [0, 0], goal: [1, 0], base: {xyz: [3, 0, 0]}}
+  - {name: spinner, urdf: two_continuous.urdf, space: SO2^2, start: [0, 0], goal: [1, 1], base: {xyz: [3, 2, 0]}}
+  - {name: mobile, urdf: two_continuous.urdf, space: SE2xR2, start: [-3, 0, 0, 0, 0], goal: [-3, 1, 0, 1, 1]}
+  - {name: flyer, urdf: two_link.urdf, space: SE3xR2, start: [-3, -3, 0, 0, 0, 0, 0, 0], goal: [-3, -2, 0, 0, 0, 0, 1, 1]}
+bundles:
+  - name: first
+    levels:
+      - - line
+        - {robot: ball, geometry: sphere, space: R3}
+        - {robot: car, geometry: sphere, space: R2}
+        - {robot: drone, geometry: sphere, space: R3}
+        - {robot: arm, geometry: {links: 1}, space: R1}
+        - {robot: spinner, geometry: {links: 1}, space: SO2^1}
+        - {robot: mobile, geometry: {links: 0}, space: SE2}
+        - {robot: flyer, geometry: {links: 1}, space: SE3xR1}
+  - name: second
+    levels:
+      - - {robot: mobile, geometry: {links: 0}, space: R2}
+        - {robot: flyer, geometry: sphere, space: R3}
+      - - {robot: mobile, geometry: {links: 1}, space: SE2xR1}
+        - {robot: flyer, geometry: {links: 0}, space: SE3}
+  - name: third
+    levels:
+      - - {robot: mobile, geometry: {links: 0}, space: R2}
+        - {robot: flyer, geometry: sphere, space: R3}
+)";
+
+}  // namespace
+
+class TestBundle : public QObject {
+    Q_OBJECT
+private slots:
+    void everyProjectionType();
+    void roundTrip();
+    void startAndGoalProjected();
+    void robotMustStay();
+};
+
+void TestBundle::everyProjectionType() {
+    const Scene s = test::sceneFromText(kAllSpaces);
+    std::set<std::string> seen;
+    for (const char* name : {"first", "second", "third"}) {
+        Diagnostics d;
+        auto fb = FiberBundle::build(s, *s.bundle(name), d);
+        QVERIFY2(fb, d.format().c_str());
+        for (int k = 0; k + 1 < fb->size(); ++k) {
+            const Level& up = fb->levels()[k + 1];
+            for (size_t i = 0; i < up.components.size(); ++i) {
+                const auto* b = fb->levels()[k].component(up.components[i].robot);
+                seen.insert(fb->projections(k)[i].describe(up.components[i].space, b ? &b->space : nullptr));
+            }
+        }
+    }
+    for (const char* want : {"identity", "R2->{}", "SE2->R2", "SE3->R3", "R2->R1", "SO2^2->SO2^1", "SE2xR2->SE2",
+                             "SE3xR2->SE3xR1", "SE2xR1->R2", "SE2xR2->SE2xR1", "SE3xR2->SE3", "SE2xR2->R2",
+                             "SE3xR2->R3"})
+        QVERIFY2(seen.count(want), want);
+}
+
+void TestBundle::roundTrip() {
+    const Scene s = test::sceneFromText(kAllSpaces);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-2, 2);
+    for (const char* name : {"first", "second", "third"}) {
+        Diagnostics d;
+        auto fb = FiberBundle::build(s, *s.bundle(name), d);
+        for (int k = 0; k + 1 < fb->size(); ++k) {
+            const int n = fb->levels()[k + 1].reals(), m = fb->levels()[k].reals(), f = fb->fiberReals(k);
+            int dropped = 0;
+            for (const auto& p : fb->projections(k)) dropped += p.bundleReals - (p.baseOffset >= 0 ? p.keep : 0);
+            QCOMPARE(f, dropped);
+            QCOMPARE(m + f, n);
+            for (int trial = 0; trial < 20; ++trial) {
+                std::vector<double> x(n), base(m), fib(f), back(n);
+                for (double& v : x) v = u(rng);
+                fb->project(k, x.data(), base.data());
+                fb->fiber(k, x.data(), fib.data());
+                fb->lift(k, base.data(), fib.data(), back.data());
+                QCOMPARE(back, x);
+                // The base part is what the level below sees of the robot.
+                for (size_t i = 0; i < fb->levels()[k + 1].components.size(); ++i) {
+                    const auto& p = fb->projections(k)[i];
+                    for (int j = 0; p.baseOffset >= 0 && j < p.keep; ++j)
+                        QCOMPARE(base[p.baseOffset + j], x[p.bundleOffset + j]);
+                }
+            }
+        }
+    }
+}
+
+void TestBundle::startAndGoalProjected() {
+    const Scene s = test::sceneFromText(kAllSpaces);
+    Diagnostics d;
+    auto fb = FiberBundle::build(s, *s.bundle("second"), d);
+    QVERIFY(fb);
+    for (int k = 0; k + 1 < fb->size(); ++k) {
+        std::vector<double> p(fb->levels()[k].reals());
+        fb->project(k, fb->levels()[k + 1].start.data(), p.data());
+        QCOMPARE(p, fb->levels()[k].start);
+        fb->project(k, fb->levels()[k + 1].goal.data(), p.data());
+        QCOMPARE(p, fb->levels()[k].goal);
+    }
+    QCOMPARE(fb->levels()[0].dof(), 5);   // R2 + R3
+    QCOMPARE(fb->levels()[1].dof(), 10);  // SE2xR1 + SE3
+    QCOMPARE(fb->levels()[2].dof(), 1 + 2 + 3 + 3 + 6 + 2 + 2 + 5 + 8);
+}
+
+void TestBundle::robotMustStay() {
+    const std::string yaml = std::string(kAllSpaces).substr(0, std::string(kAllSpaces).find("bundles:")) +
+                             "bundles:\n  - name: bad\n    levels:\n      - [disk, line]\n      - [line]\n";
+    Diagnostics d;
+    try {
+        loadSceneFromString(yaml, "stay.yaml", MEX_TEST_DATA, d);
+        QFAIL("loaded a bundle that drops a robot");
+    } catch (const LoadError& e) {
+        QVERIFY2(std::string(e.what()).find("robot 'disk' is on level 1 but not on level 2") != std::string::npos,
+                 e.what());
+    }
+}
+
+QTEST_APPLESS_MAIN(TestBundle)
+#include "test_bundle.moc"

@@ -1,0 +1,169 @@
+// Collision checking: analytic cases against their closed forms, FCL paths,
+// self-collision of a chain, and that absent robots are never checked.
+#include <QtTest>
+
+#include "TestUtil.h"
+#include "bundle/FiberBundle.h"
+#include "collision/CollisionChecker.h"
+
+using namespace mex;
+
+namespace {
+
+const char* kTwoDisks = R"(
+workspace: {min: [-2, -2, -1], max: [2, 2, 1]}
+robots:
+  - {name: a, shape: {type: disk, radius: 0.2}, space: R2, start: [0, 0], goal: [1, 0]}
+  - {name: b, shape: {type: disk, radius: 0.3}, space: R2, start: [1, 1], goal: [0, 1]}
+obstacles:
+  - {name: wall, shape: {type: box, size: [0.2, 1.0, 0.5]}, pose: {xyz: [-1.5, 0, 0], rpy: [0, 0, 0.5]}}
+bundles:
+  - name: a-only
+    levels: [[a]]
+)";
+
+const char* kSphereBox = R"(
+workspace: {min: [-3, -3, -3], max: [3, 3, 3]}
+robots:
+  - {name: s, shape: {type: sphere, radius: 0.25}, space: R3, start: [2, 2, 2], goal: [2, 2, 2.5]}
+  - {name: c, shape: {type: capsule, radius: 0.1, length: 0.6}, space: SE3, start: [-2, -2, -2, 0, 0, 0], goal: [-2, -2, -2, 0, 0, 0]}
+obstacles:
+  - {name: box, shape: {type: box, size: [1, 2, 0.5]}, pose: {xyz: [0, 0, 0]}}
+)";
+
+}  // namespace
+
+class TestCollision : public QObject {
+    Q_OBJECT
+private slots:
+    void disksAtDistance_data();
+    void disksAtDistance();
+    void sphereAgainstBox_data();
+    void sphereAgainstBox();
+    void capsuleThroughFcl();
+    void rotatedWallIsAnalyticAndExact();
+    void absentRobotNeverChecked();
+    void chainSelfCollision();
+};
+
+void TestCollision::disksAtDistance_data() {
+    QTest::addColumn<double>("d");
+    QTest::addColumn<bool>("collide");
+    // radius sum 0.5
+    QTest::newRow("far") << 1.0 << false;
+    QTest::newRow("just apart") << 0.5001 << false;
+    QTest::newRow("just overlapping") << 0.4999 << true;
+    QTest::newRow("concentric") << 0.0 << true;
+}
+
+void TestCollision::disksAtDistance() {
+    QFETCH(double, d);
+    QFETCH(bool, collide);
+    const Scene s = test::sceneFromText(kTwoDisks);
+    Diagnostics diag;
+    auto fb = FiberBundle::build(s, s.fullBundle(), diag);
+    QVERIFY(fb);
+    CollisionChecker checker(s, fb->levels()[0]);
+    const double x[4] = {0.3, 0.1, 0.3 + d / std::sqrt(2.0), 0.1 + d / std::sqrt(2.0)};
+    QCOMPARE(!checker.isValid(x), collide);
+}
+
+void TestCollision::sphereAgainstBox_data() {
+    QTest::addColumn<double>("x");
+    QTest::addColumn<double>("y");
+    QTest::addColumn<double>("z");
+    QTest::addColumn<bool>("collide");
+    // Box half extents 0.5, 1, 0.25; sphere radius 0.25.
+    QTest::newRow("face, apart") << 0.76 << 0.0 << 0.0 << false;
+    QTest::newRow("face, touching") << 0.74 << 0.0 << 0.0 << true;
+    QTest::newRow("top, apart") << 0.0 << 0.0 << 0.51 << false;
+    QTest::newRow("top, overlapping") << 0.0 << 0.5 << 0.49 << true;
+    const double c = 0.25 / std::sqrt(3.0);
+    QTest::newRow("corner, apart") << 0.5 + c + 1e-3 << 1.0 + c + 1e-3 << 0.25 + c + 1e-3 << false;
+    QTest::newRow("corner, overlapping") << 0.5 + c - 1e-3 << 1.0 + c - 1e-3 << 0.25 + c - 1e-3 << true;
+    QTest::newRow("inside") << 0.1 << 0.2 << 0.0 << true;
+}
+
+void TestCollision::sphereAgainstBox() {
+    QFETCH(double, x);
+    QFETCH(double, y);
+    QFETCH(double, z);
+    QFETCH(bool, collide);
+    const Scene s = test::sceneFromText(kSphereBox);
+    Diagnostics d;
+    auto fb = FiberBundle::build(s, s.fullBundle(), d);
+    QVERIFY(fb);
+    CollisionChecker checker(s, fb->levels()[0]);
+    const double cfg[10] = {x, y, z, -2, -2, -2, 0, 0, 0, 1};
+    QCOMPARE(!checker.isValid(cfg), collide);
+}
+
+void TestCollision::capsuleThroughFcl() {
+    const Scene s = test::sceneFromText(kSphereBox);
+    Diagnostics d;
+    auto fb = FiberBundle::build(s, s.fullBundle(), d);
+    CollisionChecker checker(s, fb->levels()[0]);
+    // Capsule along z (length 0.6 + caps 0.1) above the box top at z = 0.25.
+    double cfg[10] = {2, 2, 2, 0, 0, 0.66, 0, 0, 0, 1};
+    QVERIFY(checker.isValid(cfg));
+    cfg[5] = 0.6;
+    QVERIFY(!checker.isValid(cfg));
+    // Tipped on its side (90 degrees about x), it lies flat: 0.1 above the top is enough.
+    const double h = std::sqrt(0.5);
+    double side[10] = {2, 2, 2, 0, 0, 0.36, h, 0, 0, h};
+    QVERIFY(checker.isValid(side));
+    side[5] = 0.34;
+    QVERIFY(!checker.isValid(side));
+    QCOMPARE(checker.firstCollision(side), std::string("c / box"));
+}
+
+void TestCollision::rotatedWallIsAnalyticAndExact() {
+    const Scene s = test::sceneFromText(kTwoDisks);
+    Diagnostics d;
+    auto fb = FiberBundle::build(s, s.fullBundle(), d);
+    CollisionChecker checker(s, fb->levels()[0]);
+    // Wall: centre (-1.5, 0), rotated by 0.5 rad, half thickness 0.1. Disk a (r 0.2)
+    // placed along the wall's normal at distance 0.1 + 0.2 +- 1e-4.
+    const Eigen::Vector2d n(std::cos(0.5), std::sin(0.5));
+    for (double eps : {1e-4, -1e-4}) {
+        const Eigen::Vector2d p = Eigen::Vector2d(-1.5, 0) + (0.3 + eps) * n;
+        const double x[4] = {p.x(), p.y(), 1.5, 1.5};
+        QCOMPARE(checker.isValid(x), eps > 0);
+    }
+}
+
+void TestCollision::absentRobotNeverChecked() {
+    const Scene s = test::sceneFromText(kTwoDisks);
+    Diagnostics d;
+    auto fb = FiberBundle::build(s, *s.bundle("a-only"), d);
+    QVERIFY2(fb, d.format().c_str());
+    QCOMPARE(fb->levels()[0].components.size(), size_t(1));
+    CollisionChecker base(s, fb->levels()[0]);
+    CollisionChecker full(s, fb->levels()[1]);
+    // Robot b stands at (1, 1); a on top of it is free on the base level only.
+    const double aOnB[2] = {1.0, 1.0};
+    QVERIFY(base.isValid(aOnB));
+    const double both[4] = {1.0, 1.0, 1.0, 1.0};
+    QVERIFY(!full.isValid(both));
+    QCOMPARE(full.firstCollision(both), std::string("b / a"));
+}
+
+void TestCollision::chainSelfCollision() {
+    const std::string yaml = "robots:\n  - name: arm\n    urdf: two_link.urdf\n    space: R2\n"
+                             "    start: [0, 0]\n    goal: [1, 0]\n";
+    const Scene s = test::sceneFromText(yaml);
+    Diagnostics d;
+    auto fb = FiberBundle::build(s, s.fullBundle(), d);
+    CollisionChecker checker(s, fb->levels()[0]);
+    // base-l2 is the only pair that is neither joined nor touching at zero.
+    QCOMPARE(checker.selfPairs(0), 1);
+    const double straight[2] = {0.0, 0.0};
+    QVERIFY(checker.isValid(straight));
+    // Folding l2 back over l1 brings it across the base box.
+    const double folded[2] = {0.0, 3.1};
+    QVERIFY(!checker.isValid(folded));
+    QCOMPARE(checker.firstCollision(folded), std::string("arm.base / arm.l2"));
+}
+
+QTEST_APPLESS_MAIN(TestCollision)
+#include "test_collision.moc"
