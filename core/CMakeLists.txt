@@ -13,6 +13,17 @@ add_library(mex_core
   bundle/FiberBundle.cpp
   collision/CollisionGeometry.cpp
   collision/CollisionChecker.cpp
+  spaces/ConfigurationSampler.cpp
+  spaces/MotionValidator.cpp
+  explorer/LevelContext.cpp
+  explorer/Explorer.cpp
+  roadmap/Roadmap.cpp
+  roadmap/KShortestPaths.cpp
+  roadmap/SparseRoadmap.cpp
+  minima/Deformation.cpp
+  minima/PathOptimizer.cpp
+  minima/LocalMinimaTree.cpp
+  io/JsonExport.cpp
 )
 target_include_directories(mex_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mex_core

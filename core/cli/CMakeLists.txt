@@ -1,2 +1,2 @@
-add_executable(motion-explorer-cli main.cpp CheckCommand.cpp)
+add_executable(motion-explorer-cli main.cpp Options.cpp CheckCommand.cpp ExploreCommand.cpp)
 target_link_libraries(motion-explorer-cli PRIVATE mex_core)

@@ -10,4 +10,7 @@ namespace mex::cli {
 /// `check SCENE`: prints robots, bundles and start/goal validity per level.
 int check(const std::vector<std::string>& args);
 
+/// `explore SCENE [...]`: expands nodes and prints / writes the tree.
+int explore(const std::vector<std::string>& args);
+
 }  // namespace mex::cli

@@ -12,6 +12,7 @@ void usage(std::ostream& out) {
            "\n"
            "commands:\n"
            "  check SCENE     load a scene, list robots and fiber bundles, check start and goal\n"
+           "  explore SCENE   expand local minima (see explore --help)\n"
            "\n"
            "options:\n"
            "  --help          show this help\n"
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (cmd == "check") return mex::cli::check(args);
+    if (cmd == "explore") return mex::cli::explore(args);
     std::cerr << "motion-explorer-cli: unknown command '" << cmd << "'\n";
     usage(std::cerr);
     return 2;

@@ -5,6 +5,8 @@
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 
+#include <cmath>
+
 namespace ob = ompl::base;
 
 namespace mex {
@@ -87,8 +89,38 @@ ob::StateSpacePtr makeComponentSpace(const Scene& scene, const LevelComponent& c
     return nullptr;
 }
 
+namespace {
+
+/// Robots combine by the Euclidean norm of their own distances. OMPL's
+/// compound space adds them (an L1 norm), under which every monotone
+/// schedule of two robots is equally short and "the" minimum is not unique.
+/// Component-wise interpolation stays the geodesic of this product metric.
+class RobotProductSpace : public ob::CompoundStateSpace {
+public:
+    double distance(const ob::State* a, const ob::State* b) const override {
+        const auto* ca = a->as<ob::CompoundState>();
+        const auto* cb = b->as<ob::CompoundState>();
+        double sum = 0.0;
+        for (unsigned i = 0; i < componentCount_; ++i) {
+            const double d = weights_[i] * components_[i]->distance(ca->components[i], cb->components[i]);
+            sum += d * d;
+        }
+        return std::sqrt(sum);
+    }
+    double getMaximumExtent() const override {
+        double sum = 0.0;
+        for (unsigned i = 0; i < componentCount_; ++i) {
+            const double e = weights_[i] * components_[i]->getMaximumExtent();
+            sum += e * e;
+        }
+        return std::sqrt(sum);
+    }
+};
+
+}  // namespace
+
 ob::StateSpacePtr makeLevelSpace(const Scene& scene, const Level& level) {
-    auto s = std::make_shared<ob::CompoundStateSpace>();
+    auto s = std::make_shared<RobotProductSpace>();
     for (const auto& c : level.components) s->addSubspace(makeComponentSpace(scene, c), 1.0);
     s->lock();
     return s;

@@ -1,0 +1,128 @@
+// `motion-explorer-cli explore SCENE [options]`
+#include <iostream>
+#include <sstream>
+
+#include "cli/Commands.h"
+#include "cli/Options.h"
+#include "explorer/Explorer.h"
+#include "io/JsonExport.h"
+#include "scene/SceneLoader.h"
+
+namespace mex::cli {
+
+namespace {
+
+const char* kUsage =
+    "usage: motion-explorer-cli explore SCENE [--bundle NAME] [--select I/J/...] [--auto]\n"
+    "                                  [--budget SECONDS] [--samples N] [--seed N] [--minima N]\n"
+    "                                  [--json FILE] [--quiet]\n"
+    "  expands the root (or the node reached by --select, child indices from the root);\n"
+    "  --auto expands the cheapest minimum level by level up to the full problem.\n";
+
+std::vector<int> parseSelection(const std::string& s, bool& ok) {
+    std::vector<int> out;
+    std::stringstream ss(s);
+    std::string part;
+    ok = true;
+    while (std::getline(ss, part, '/')) {
+        try {
+            size_t used = 0;
+            out.push_back(std::stoi(part, &used));
+            ok = ok && used == part.size() && out.back() >= 0;
+        } catch (const std::exception&) {
+            ok = false;
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+int explore(const std::vector<std::string>& args) {
+    Options opt(args, {"--auto", "--quiet"}, {"--bundle", "--select", "--budget", "--samples", "--seed", "--minima", "--json"});
+    if (!opt.ok() || opt.positional().size() != 1) {
+        std::cerr << opt.error() << kUsage;
+        return 2;
+    }
+    Diagnostics diagnostics;
+    auto scene = std::make_shared<Scene>();
+    try {
+        *scene = loadScene(opt.positional()[0], diagnostics);
+    } catch (const LoadError& e) {
+        std::cerr << e.diagnostics().format();
+        return 1;
+    }
+    std::cerr << diagnostics.format();
+    const BundleSpec* spec = scene->bundle(opt.value("--bundle"));
+    if (!spec) {
+        std::cerr << scene->path << ": error: no bundle named '" << opt.value("--bundle") << "'\n";
+        return 1;
+    }
+    Diagnostics bd;
+    auto bundle = FiberBundle::build(*scene, *spec, bd);
+    if (!bundle) {
+        std::cerr << bd.format();
+        return 1;
+    }
+    ExplorerParams params = scene->params;
+    if (!opt.number("--budget", params.budgetSeconds, 0.0) || !opt.integer("--samples", params.budgetSamples, 0) ||
+        !opt.unsignedInteger("--seed", params.seed) || !opt.integer("--minima", params.minimaPerExpansion, 1)) {
+        std::cerr << opt.error() << kUsage;
+        return 2;
+    }
+    if (opt.has("--budget") && !opt.has("--samples")) params.budgetSamples = 0;  // seconds asked for
+    Explorer explorer(scene, bundle, params);
+    const bool quiet = opt.has("--quiet");
+    auto run = [&](int node) {
+        const auto r = explorer.expand(node);
+        if (!quiet)
+            std::cout << "expand node " << node << " (level " << explorer.tree().node(node).level + 2 << "): "
+                      << statusName(r.status) << ", " << r.message << ", " << r.samples << " samples, " << r.seconds
+                      << " s\n";
+        return r;
+    };
+    int exitCode = 0;
+    if (opt.has("--select")) {
+        bool ok = false;
+        const auto path = parseSelection(opt.value("--select"), ok);
+        int node = ok ? 0 : -1;
+        // Expand along the selection so the nodes it names exist.
+        for (size_t i = 0; ok && i < path.size(); ++i) {
+            if (explorer.tree().node(node).children.empty()) run(node);
+            const auto& ch = explorer.tree().node(node).children;
+            if (path[i] >= static_cast<int>(ch.size())) {
+                ok = false;
+                break;
+            }
+            node = ch[path[i]];
+        }
+        if (!ok) {
+            std::cerr << "motion-explorer-cli: --select " << opt.value("--select") << " names no node of the tree\n";
+            return 1;
+        }
+        const auto r = run(node);
+        if (r.status == ExpansionResult::Status::Invalid) exitCode = 1;
+    } else if (opt.has("--auto")) {
+        int node = 0;
+        for (;;) {
+            const auto r = run(node);
+            if (r.status == ExpansionResult::Status::Invalid) exitCode = 1;
+            const int next = explorer.tree().cheapestChild(node);
+            if (next < 0 || explorer.tree().node(next).level + 1 >= explorer.bundle().size()) break;
+            node = next;
+        }
+    } else {
+        if (run(0).status == ExpansionResult::Status::Invalid) exitCode = 1;
+    }
+    std::cout << explorer.tree().format();
+    if (opt.has("--json")) {
+        std::string error;
+        if (!writeTreeJson(explorer, opt.value("--json"), &error)) {
+            std::cerr << "motion-explorer-cli: " << error << "\n";
+            return 1;
+        }
+    }
+    return exitCode;
+}
+
+}  // namespace mex::cli

@@ -1,0 +1,286 @@
+#include "explorer/Explorer.h"
+
+#include <future>
+#include <random>
+
+#include "minima/Deformation.h"
+#include "minima/PathOptimizer.h"
+#include "roadmap/KShortestPaths.h"
+#include "roadmap/SparseRoadmap.h"
+
+namespace ob = ompl::base;
+
+namespace mex {
+
+const char* statusName(ExpansionResult::Status s) {
+    switch (s) {
+        case ExpansionResult::Status::Found: return "found";
+        case ExpansionResult::Status::NoneNew: return "no new minima";
+        case ExpansionResult::Status::Infeasible: return "infeasible so far";
+        case ExpansionResult::Status::Cancelled: return "cancelled";
+        case ExpansionResult::Status::TopLevel: return "top level";
+        case ExpansionResult::Status::Invalid: return "invalid";
+    }
+    return "?";
+}
+
+/// The roadmaps grown on level (node level + 1) for one node, kept across
+/// re-expansions so that expanding again only adds.
+struct Explorer::Expansion {
+    Expansion(const LevelContext& c, double delta, unsigned long seed) : sparse(c, delta), dense(c), rng(seed) {}
+    SparseRoadmap sparse;
+    DenseRoadmap dense;
+    Rng rng;
+    long samples = 0;
+    int candidatesTried = 0;
+};
+
+Explorer::Explorer(std::shared_ptr<const Scene> scene, std::shared_ptr<const FiberBundle> bundle,
+                   ExplorerParams params)
+    : scene_(std::move(scene)), bundle_(std::move(bundle)), params_(params), started_(std::chrono::steady_clock::now()) {
+    for (const Level& l : bundle_->levels())
+        contexts_.push_back(std::make_unique<LevelContext>(*scene_, l, params_.resolution));
+}
+
+Explorer::~Explorer() = default;
+
+std::uint64_t Explorer::collisionChecks() const {
+    std::uint64_t n = 0;
+    for (const auto& c : contexts_) n += c->checker().checks();
+    return n;
+}
+
+const SparseRoadmap* Explorer::sparseRoadmap(int id) const {
+    auto it = expansions_.find(id);
+    return it == expansions_.end() ? nullptr : &it->second->sparse;
+}
+
+const DenseRoadmap* Explorer::denseRoadmap(int id) const {
+    auto it = expansions_.find(id);
+    return it == expansions_.end() ? nullptr : &it->second->dense;
+}
+
+Explorer::Expansion& Explorer::expansionOf(int id) {
+    auto& slot = expansions_[id];
+    if (!slot) {
+        const int level = tree_.node(id).level + 1;
+        const LevelContext& c = *contexts_[level];
+        // One generator per node, seeded from the scene seed and the node id:
+        // the same expansions in the same order give the same tree.
+        const unsigned long seed = (static_cast<unsigned long>(params_.seed) << 20) ^ (0x5bd1e995ul * (id + 1));
+        slot = std::make_unique<Expansion>(c, params_.visibilityFactor * c.measure(), seed);
+        slot->sparse.setStartGoal(c.level().start, c.level().goal);
+        slot->dense.add(c.level().start);
+        slot->dense.add(c.level().goal);
+    }
+    return *slot;
+}
+
+bool Explorer::sampleBundle(Expansion& e, int id, std::vector<double>& x) {
+    const MinimumNode& node = tree_.node(id);
+    const int k = node.level + 1;
+    const LevelContext& top = *contexts_[k];
+    x.resize(top.level().reals());
+    if (node.parent < 0 && k == 0) {  // the root: uniform on level 1
+        top.sampler().sample(e.rng, x.data());
+        return top.isValid(x);
+    }
+    // Component restriction sampling (paper Alg. 3): a base sample near the
+    // selected minimum, a uniform fiber, lifted component by component.
+    const LevelContext& base = *contexts_[k - 1];
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<double> b;
+    const DenseRoadmap* baseGraph = denseRoadmap(node.parent);
+    const double graphShare = 0.2;
+    if (baseGraph && baseGraph->graph().vertexCount() > 2 && u(e.rng) < graphShare) {
+        // Graph sampling: any known free base configuration.
+        std::uniform_int_distribution<int> pick(0, baseGraph->graph().capacity() - 1);
+        b = baseGraph->graph().config(pick(e.rng));
+    } else {
+        // Towards the minimum: a point along it, spread by rho.
+        const Path& p = node.path;
+        const Path one = resample(base, p, 65);
+        const double s = u(e.rng) * 64.0;
+        const int i = std::min(63, static_cast<int>(s));
+        b = base.interpolate(one[i], one[i + 1], s - i);
+        std::normal_distribution<double> n(0.0, params_.biasFactor * base.measure() / std::sqrt(double(b.size())));
+        for (double& v : b) v += n(e.rng);
+    }
+    // The epsilon-neighbourhood perturbation helps through narrow passages.
+    const double eps = params_.perturbationFactor * base.measure();
+    for (double& v : b) v += (2.0 * u(e.rng) - 1.0) * eps;
+    base.sampler().normalize(b.data());
+    if (!base.isValid(b)) return false;  // admissible: its lifts would all collide
+    std::vector<double> any(x.size()), fiber(bundle_->fiberReals(k - 1));
+    top.sampler().sample(e.rng, any.data());
+    bundle_->fiber(k - 1, any.data(), fiber.data());
+    bundle_->lift(k - 1, b.data(), fiber.data(), x.data());
+    return top.isValid(x);
+}
+
+ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& cancel,
+                                 const ProgressCallback& progress, const MinimumCallback& onMinimum) {
+    ExpansionResult result;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    if (id < 0 || id >= tree_.size()) {
+        result.status = ExpansionResult::Status::Invalid;
+        result.message = "no node " + std::to_string(id);
+        return result;
+    }
+    const int k = tree_.node(id).level + 1;
+    if (k >= bundle_->size()) {
+        result.status = ExpansionResult::Status::TopLevel;
+        result.message = "the node is a minimum of the full problem; there is no level above it";
+        return result;
+    }
+    const LevelContext& c = *contexts_[k];
+    for (const auto* what : {"start", "goal"}) {
+        const auto& x = std::string(what) == "start" ? c.level().start : c.level().goal;
+        const std::string hit = c.checker().firstCollision(x.data());
+        if (!hit.empty() || !c.isValid(x)) {
+            result.status = ExpansionResult::Status::Invalid;
+            result.message = std::string(what) + " is in collision on level " + std::to_string(k + 1) +
+                             (hit.empty() ? " (outside the bounds)" : " (" + hit + ")");
+            return result;
+        }
+    }
+    Expansion& e = expansionOf(id);
+    tree_.node(id).expansions++;
+
+    ExplorerProgress pr;
+    pr.node = id;
+    pr.level = k;
+    pr.budget = params_.budgetSamples > 0 ? 0.0 : params_.budgetSeconds;
+    pr.sampleBudget = params_.budgetSamples;
+    auto report = [&](const char* phase) {
+        if (!progress) return;
+        pr.samples = result.samples;
+        pr.totalSamples = e.samples;
+        pr.denseVertices = e.dense.graph().vertexCount();
+        pr.sparseVertices = e.sparse.graph().vertexCount();
+        pr.sparseEdges = e.sparse.graph().edgeCount();
+        pr.minima = static_cast<int>(tree_.node(id).children.size());
+        pr.elapsed = elapsed();
+        pr.phase = phase;
+        progress(pr);
+    };
+
+    // 1. Grow the roadmaps (Alg. 1 lines 4-5) until the budget is spent.
+    const bool bySamples = params_.budgetSamples > 0;
+    std::vector<double> x;
+    for (;;) {
+        if (cancel) break;
+        if (bySamples ? result.samples >= params_.budgetSamples : elapsed() >= params_.budgetSeconds) break;
+        ++result.samples;
+        ++e.samples;
+        if (sampleBundle(e, id, x)) {
+            e.dense.add(x);
+            e.sparse.add(x);
+        }
+        if (result.samples % 64 == 0) report("sampling");
+    }
+    if (cancel) {
+        result.status = ExpansionResult::Status::Cancelled;
+        result.seconds = elapsed();
+        result.message = "cancelled after " + std::to_string(result.samples) + " samples";
+        return result;
+    }
+    report("simplifying");
+    // 2. Remove reducible faces (line 6).
+    e.sparse.removeReducibleFaces(cancel);
+    if (!e.sparse.solved()) {
+        result.status = ExpansionResult::Status::Infeasible;
+        result.seconds = elapsed();
+        result.message = "no path from start to goal on level " + std::to_string(k + 1) + " after " +
+                         std::to_string(e.samples) + " samples (infeasible so far)";
+        return result;
+    }
+    // 3. Update the tree (line 7).
+    report("minima");
+    findMinima(e, id, cancel, result, onMinimum);
+    result.seconds = elapsed();
+    if (cancel && result.added.empty()) {
+        result.status = ExpansionResult::Status::Cancelled;
+        result.message = "cancelled while optimizing paths";
+    } else {
+        result.status = result.added.empty() ? ExpansionResult::Status::NoneNew : ExpansionResult::Status::Found;
+        result.message = std::to_string(result.added.size()) + " new minima on level " + std::to_string(k + 1);
+    }
+    report("done");
+    return result;
+}
+
+void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCondition& cancel,
+                          ExpansionResult& result, const MinimumCallback& onMinimum) {
+    const int k = tree_.node(id).level + 1;
+    const LevelContext& c = *contexts_[k];
+    const PathOptimizer optimizer(c);
+    KShortestPaths paths(e.sparse.graph(), e.sparse.start(), e.sparse.goal());
+    const int wanted = params_.minimaPerExpansion;
+    const int maxCandidates = 4 * wanted;
+    // Known minima of this parent: new ones must not deform into them.
+    std::vector<Path> known;
+    for (int child : tree_.node(id).children) known.push_back(tree_.node(child).path);
+    auto isKnown = [&](const Path& p) {
+        for (const Path& q : known)
+            if (deformable(c, p, q)) return true;
+        return false;
+    };
+    // Projection test: the minimum, projected, must deform into the parent.
+    auto projectsOntoParent = [&](const Path& p) {
+        if (k == 0) return true;
+        const LevelContext& base = *contexts_[k - 1];
+        Path proj;
+        for (const auto& x : p) {
+            std::vector<double> y(base.level().reals());
+            bundle_->project(k - 1, x.data(), y.data());
+            proj.push_back(std::move(y));
+        }
+        return deformable(base, proj, tree_.node(id).path);
+    };
+    // Optimizes one candidate; empty when it is rejected.
+    auto process = [&](const Path& raw, unsigned long seed) -> Path {
+        if (isKnown(raw)) return {};
+        Path opt = optimizer.optimize(raw, seed, cancel);
+        if (opt.empty() || !projectsOntoParent(opt)) return {};
+        return opt;
+    };
+    int added = 0;
+    bool exhausted = false;
+    while (added < wanted && result.candidates < maxCandidates && !exhausted && !cancel) {
+        // Two candidates at a time, one per core; results are used in order,
+        // so the tree does not depend on which thread finished first.
+        std::vector<Path> raws;
+        while (raws.size() < 2) {
+            const auto v = paths.next();
+            if (v.empty()) {
+                exhausted = true;
+                break;
+            }
+            raws.push_back(e.sparse.graph().toPath(v));
+        }
+        if (raws.empty()) break;
+        std::vector<std::future<Path>> jobs;
+        for (size_t i = 0; i < raws.size(); ++i) {
+            const unsigned long seed = 1000003ul * static_cast<unsigned long>(e.candidatesTried + 1) + id;
+            ++e.candidatesTried;
+            ++result.candidates;
+            jobs.push_back(std::async(i == 0 ? std::launch::deferred : std::launch::async, process, raws[i], seed));
+        }
+        std::vector<Path> done;
+        for (auto& job : jobs) done.push_back(job.get());  // all finished before `known` changes
+        for (const Path& opt : done) {
+            if (opt.empty() || added >= wanted || isKnown(opt)) continue;
+            const double cost = c.length(opt);
+            const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+            const int nid = tree_.add(id, k, opt, cost, t, e.samples);
+            known.push_back(opt);
+            result.added.push_back(nid);
+            ++added;
+            if (onMinimum) onMinimum(nid);
+        }
+    }
+}
+
+}  // namespace mex

@@ -1,0 +1,115 @@
+#pragma once
+/// \file Explorer.h
+/// The multi-robot motion explorer (paper Alg. 1-3): expands a selected
+/// minimum by growing the next level's roadmaps with component restriction
+/// sampling, then adds the next level's minima that project onto it.
+
+#include <ompl/base/PlannerTerminationCondition.h>
+
+#include <chrono>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bundle/FiberBundle.h"
+#include "explorer/LevelContext.h"
+#include "minima/LocalMinimaTree.h"
+#include "scene/Scene.h"
+
+namespace mex {
+
+/// Live numbers of a running expansion.
+struct ExplorerProgress {
+    int node = 0;            ///< The node being expanded.
+    int level = 0;           ///< Level being grown (0-based).
+    long samples = 0;        ///< Samples drawn in this expansion.
+    long totalSamples = 0;   ///< Samples drawn on this node's roadmap so far.
+    int denseVertices = 0;   ///< |G|.
+    int sparseVertices = 0;  ///< |S| vertices.
+    int sparseEdges = 0;     ///< |S| edges.
+    int minima = 0;          ///< Children of the node so far.
+    double elapsed = 0.0;    ///< Seconds in this expansion.
+    double budget = 0.0;     ///< Time budget (0 when the budget is in samples).
+    long sampleBudget = 0;   ///< Sample budget (0 when the budget is in seconds).
+    std::string phase;       ///< "sampling", "simplifying", "minima".
+};
+
+/// What one expansion ended with.
+struct ExpansionResult {
+    enum class Status {
+        Found,       ///< New minima were added.
+        NoneNew,     ///< A path exists but every minimum found was already known or rejected.
+        Infeasible,  ///< No start-goal path on the level within the budget ("infeasible so far").
+        Cancelled,   ///< Stopped by the caller; the roadmap keeps what it had.
+        TopLevel,    ///< The node lies on the last level: nothing to expand.
+        Invalid,     ///< Start or goal is in collision on the level, or a bad node id.
+    };
+    Status status = Status::NoneNew;
+    std::vector<int> added;      ///< Ids of the new minima.
+    long samples = 0;            ///< Samples drawn.
+    int candidates = 0;          ///< Paths optimized.
+    double seconds = 0.0;        ///< Wall time.
+    std::string message;         ///< For the user.
+};
+
+/// Name of a status ("found", "infeasible so far", ...).
+const char* statusName(ExpansionResult::Status status);
+
+/// The explorer: one tree over one fiber bundle.
+class Explorer {
+public:
+    /// Called from the expanding thread with progress; keep it short.
+    using ProgressCallback = std::function<void(const ExplorerProgress&)>;
+    /// Called from the expanding thread after each new minimum (its id).
+    using MinimumCallback = std::function<void(int)>;
+
+    /// Explorer over \p bundle of \p scene with \p params (both kept alive by it).
+    Explorer(std::shared_ptr<const Scene> scene, std::shared_ptr<const FiberBundle> bundle, ExplorerParams params);
+    ~Explorer();
+
+    /// Expands node \p id: grows level (its level + 1) for the budget in the
+    /// parameters (samples if set, else seconds), then adds up to N new
+    /// minima. \p cancel stops it within a few milliseconds.
+    ExpansionResult expand(int id,
+                           const ompl::base::PlannerTerminationCondition& cancel =
+                               ompl::base::plannerNonTerminatingCondition(),
+                           const ProgressCallback& progress = {}, const MinimumCallback& onMinimum = {});
+
+    /// The tree. Only the thread calling expand() may read it during an expansion.
+    const LocalMinimaTree& tree() const { return tree_; }
+    /// Parameters in use.
+    const ExplorerParams& params() const { return params_; }
+    /// Changes the parameters for later expansions.
+    void setParams(const ExplorerParams& p) { params_ = p; }
+    /// The bundle.
+    const FiberBundle& bundle() const { return *bundle_; }
+    /// The scene.
+    const Scene& scene() const { return *scene_; }
+    /// The planning context of level \p k.
+    const LevelContext& level(int k) const { return *contexts_[k]; }
+    /// Collision checks done on all levels so far.
+    std::uint64_t collisionChecks() const;
+    /// The sparse roadmap grown under node \p id (nullptr if never expanded).
+    const class SparseRoadmap* sparseRoadmap(int id) const;
+    /// The dense roadmap grown under node \p id (nullptr if never expanded).
+    const class DenseRoadmap* denseRoadmap(int id) const;
+
+private:
+    struct Expansion;
+    Expansion& expansionOf(int id);
+    bool sampleBundle(Expansion& e, int id, std::vector<double>& out);
+    void findMinima(Expansion& e, int id, const ompl::base::PlannerTerminationCondition& cancel,
+                    ExpansionResult& result, const MinimumCallback& onMinimum);
+
+    std::shared_ptr<const Scene> scene_;
+    std::shared_ptr<const FiberBundle> bundle_;
+    ExplorerParams params_;
+    std::vector<std::unique_ptr<LevelContext>> contexts_;
+    LocalMinimaTree tree_;
+    std::map<int, std::unique_ptr<Expansion>> expansions_;
+    std::chrono::steady_clock::time_point started_;
+};
+
+}  // namespace mex

@@ -1,0 +1,75 @@
+#pragma once
+/// \file LevelContext.h
+/// Everything the explorer's algorithms need to plan on one level: its OMPL
+/// space information, collision checker, sampler and the paper's length
+/// scale mu.
+
+#include <ompl/base/SpaceInformation.h>
+
+#include <memory>
+#include <vector>
+
+#include "bundle/Level.h"
+#include "collision/CollisionChecker.h"
+#include "scene/Scene.h"
+#include "spaces/ConfigurationSampler.h"
+
+namespace mex {
+
+/// A path on one level: configurations in the level's flat layout.
+using Path = std::vector<std::vector<double>>;
+
+/// Planning context of one level. Thread-safe for queries.
+class LevelContext {
+public:
+    /// Sets up \p level of \p scene with motion checks at \p resolution
+    /// (a fraction of the space's extent).
+    LevelContext(const Scene& scene, const Level& level, double resolution);
+
+    /// The level.
+    const Level& level() const { return level_; }
+    /// The scene.
+    const Scene& scene() const { return scene_; }
+    /// OMPL space information (validity and motion checks at the resolution).
+    const ompl::base::SpaceInformationPtr& si() const { return si_; }
+    /// The same space checked ten times finer, to certify minima.
+    const ompl::base::SpaceInformationPtr& fineSi() const { return fineSi_; }
+    /// The collision checker.
+    const CollisionChecker& checker() const { return *checker_; }
+    /// Uniform sampler.
+    const ConfigurationSampler& sampler() const { return sampler_; }
+    /// The paper's measure mu, taken as the space's maximum extent so that
+    /// delta_S, rho and epsilon (fractions of mu) are distances.
+    double measure() const { return measure_; }
+
+    /// Whether configuration \p x is valid (in bounds and collision-free).
+    bool isValid(const std::vector<double>& x) const;
+    /// Distance between two configurations (OMPL's metric for the space).
+    double distance(const std::vector<double>& a, const std::vector<double>& b) const;
+    /// Whether the straight motion a -> b is valid at the resolution.
+    bool checkMotion(const std::vector<double>& a, const std::vector<double>& b) const;
+    /// Whether a -> b is valid in \p si (si() or fineSi()).
+    bool checkMotion(const std::vector<double>& a, const std::vector<double>& b,
+                     const ompl::base::SpaceInformationPtr& si) const;
+    /// Interpolates a -> b at t in [0, 1] (geodesic for rotations).
+    std::vector<double> interpolate(const std::vector<double>& a, const std::vector<double>& b, double t) const;
+    /// Length of \p path under distance().
+    double length(const Path& path) const;
+    /// Whether every motion of \p path is valid in \p si (si() or fineSi()).
+    bool pathValid(const Path& path, const ompl::base::SpaceInformationPtr& si) const;
+
+    /// Allocates an OMPL state holding \p x (free it with si()->freeState()).
+    ompl::base::State* state(const std::vector<double>& x) const;
+    /// The flat form of \p s.
+    std::vector<double> reals(const ompl::base::State* s) const;
+
+private:
+    const Scene& scene_;
+    const Level& level_;
+    std::shared_ptr<CollisionChecker> checker_;
+    ompl::base::SpaceInformationPtr si_, fineSi_;
+    ConfigurationSampler sampler_;
+    double measure_ = 1.0;
+};
+
+}  // namespace mex

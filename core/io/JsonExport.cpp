@@ -1,0 +1,71 @@
+#include "io/JsonExport.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace mex {
+
+std::string treeToJson(const Explorer& explorer) {
+    using nlohmann::json;
+    const Scene& scene = explorer.scene();
+    const ExplorerParams& p = explorer.params();
+    json j;
+    j["format"] = "motion-explorer-tree";
+    j["version"] = 1;
+    j["scene"] = {{"name", scene.name}, {"path", scene.path}};
+    json levels = json::array();
+    for (const Level& l : explorer.bundle().levels())
+        levels.push_back({{"index", l.index}, {"dof", l.dof()}, {"reals", l.reals()}, {"components", l.describe(scene)}});
+    j["bundle"] = {{"name", explorer.bundle().name()}, {"levels", levels}};
+    j["parameters"] = {{"minima_per_expansion", p.minimaPerExpansion},
+                       {"budget_seconds", p.budgetSeconds},
+                       {"budget_samples", p.budgetSamples},
+                       {"visibility", p.visibilityFactor},
+                       {"bias", p.biasFactor},
+                       {"perturbation", p.perturbationFactor},
+                       {"seed", p.seed},
+                       {"resolution", p.resolution}};
+    json nodes = json::array();
+    for (const MinimumNode& n : explorer.tree().nodes()) {
+        json node = {{"id", n.id},          {"parent", n.parent},          {"level", n.level},
+                     {"cost", n.cost},      {"time_found", n.timeFound},   {"samples_when_found", n.samplesWhenFound},
+                     {"children", n.children}, {"expansions", n.expansions}};
+        node["waypoints"] = n.path;
+        nodes.push_back(std::move(node));
+    }
+    j["nodes"] = nodes;
+    return j.dump(1);
+}
+
+bool writeFileAtomically(const std::string& path, const std::string& text, std::string* error) {
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) {
+            if (error) *error = "cannot write " + tmp;
+            return false;
+        }
+        out << text;
+        out.flush();
+        if (!out) {
+            if (error) *error = "write failed: " + tmp;
+            return false;
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) {
+        if (error) *error = "cannot rename " + tmp + " to " + path + ": " + ec.message();
+        std::remove(tmp.c_str());
+        return false;
+    }
+    return true;
+}
+
+bool writeTreeJson(const Explorer& explorer, const std::string& path, std::string* error) {
+    return writeFileAtomically(path, treeToJson(explorer) + "\n", error);
+}
+
+}  // namespace mex

@@ -1,0 +1,81 @@
+#include "minima/Deformation.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mex {
+
+Path resample(const LevelContext& context, const Path& path, int count) {
+    Path out;
+    if (path.empty()) return out;
+    std::vector<double> cum{0.0};
+    for (size_t i = 1; i < path.size(); ++i) cum.push_back(cum.back() + context.distance(path[i - 1], path[i]));
+    const double total = cum.back();
+    size_t seg = 1;
+    for (int k = 0; k < count; ++k) {
+        const double s = count == 1 ? 0.0 : total * k / (count - 1);
+        while (seg + 1 < cum.size() && cum[seg] < s) ++seg;
+        if (path.size() == 1 || total <= 0.0) {
+            out.push_back(path.front());
+            continue;
+        }
+        const double len = cum[seg] - cum[seg - 1];
+        const double t = len > 0.0 ? std::clamp((s - cum[seg - 1]) / len, 0.0, 1.0) : 0.0;
+        out.push_back(context.interpolate(path[seg - 1], path[seg], t));
+    }
+    return out;
+}
+
+int deformationRungs(const LevelContext& context, const Path& a, const Path& b) {
+    const double step = context.si()->getStateSpace()->getLongestValidSegmentLength();
+    const double len = std::max(context.length(a), context.length(b));
+    return std::clamp(static_cast<int>(std::ceil(len / step)) + 1, 8, 512);
+}
+
+bool deformable(const LevelContext& context, const Path& a, const Path& b) {
+    // Canonical order: the lexicographically smaller path goes first, so the
+    // answer is exactly symmetric.
+    const bool swap = b < a;
+    const Path& p = swap ? b : a;
+    const Path& q = swap ? a : b;
+    const int n = std::min(deformationRungs(context, p, q), 96);
+    const Path rp = resample(context, p, n);
+    const Path rq = resample(context, q, n);
+    // Search a monotone matching i <-> j of the two resampled paths whose
+    // rungs rp[i] -> rq[j] are all free (a discrete free-space diagram): the
+    // paths deform into each other by straight lines under some re-timing of
+    // one against the other. Strict same-time rungs would call two paths of
+    // one class different just because robots move in another rhythm.
+    // Depth first, diagonal first: similar paths cost about n rung checks.
+    const int band = std::max(2, n / 3);
+    std::vector<signed char> cell(static_cast<size_t>(n) * n, -1);  // -1 unknown, 0 blocked, 1 free
+    auto freeRung = [&](int i, int j) {
+        signed char& c = cell[static_cast<size_t>(i) * n + j];
+        if (c < 0) c = context.checkMotion(rp[i], rq[j]) ? 1 : 0;
+        return c == 1;
+    };
+    std::vector<bool> seen(static_cast<size_t>(n) * n, false);
+    std::vector<std::pair<int, int>> stack{{0, 0}};
+    seen[0] = true;
+    while (!stack.empty()) {
+        const auto [i, j] = stack.back();
+        stack.pop_back();
+        if (i == n - 1 && j == n - 1) return true;
+        // Pushed in reverse preference: the diagonal is explored first.
+        const std::pair<int, int> moves[3] = {{i + 1, j}, {i, j + 1}, {i + 1, j + 1}};
+        for (const auto& [u, v] : moves) {
+            if (u >= n || v >= n || std::abs(u - v) > band) continue;
+            const size_t k = static_cast<size_t>(u) * n + v;
+            if (seen[k]) continue;
+            if (!freeRung(u, v)) {
+                seen[k] = true;
+                continue;
+            }
+            seen[k] = true;
+            stack.emplace_back(u, v);
+        }
+    }
+    return false;
+}
+
+}  // namespace mex

@@ -1,0 +1,27 @@
+#pragma once
+/// \file Deformation.h
+/// Straight-line (visibility) deformation of paths, after Jaillet & Simeon:
+/// path a deforms into path b if the two can be matched point to point
+/// (monotonically, allowing one to be re-timed against the other) so that
+/// every straight segment a(s) -> b(s') between matched points is free.
+/// Decided on a fixed discretization (both paths resampled at the same
+/// number of points, at most 96), never with a timed sub-planner, so the
+/// answer depends on the inputs only.
+
+#include "explorer/LevelContext.h"
+
+namespace mex {
+
+/// Resamples \p path at \p count points equally spaced in arc length.
+Path resample(const LevelContext& context, const Path& path, int count);
+
+/// Number of rungs used for paths \p a and \p b: one per checker resolution
+/// step along the longer path, between 8 and 512.
+int deformationRungs(const LevelContext& context, const Path& a, const Path& b);
+
+/// Whether \p a deforms into \p b by straight lines. Both must share start
+/// and goal. Symmetric: the pair is put in a canonical order first, so
+/// deformable(a, b) == deformable(b, a) exactly, also under rounding.
+bool deformable(const LevelContext& context, const Path& a, const Path& b);
+
+}  // namespace mex

@@ -1,0 +1,76 @@
+#pragma once
+/// \file Roadmap.h
+/// An undirected graph of configurations on one level, edges weighted by
+/// distance. The storage under both the dense and the sparse roadmap.
+
+#include <ompl/base/State.h>
+
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "explorer/LevelContext.h"
+
+namespace mex {
+
+/// Undirected weighted graph of configurations. Vertex ids stay valid after
+/// removals (removed vertices are only marked).
+class Roadmap {
+public:
+    /// A graph on \p context's level (which must outlive it).
+    explicit Roadmap(const LevelContext& context);
+    ~Roadmap();
+    Roadmap(const Roadmap&) = delete;
+    Roadmap& operator=(const Roadmap&) = delete;
+
+    /// Adds configuration \p x; returns its id.
+    int addVertex(const std::vector<double>& x);
+    /// Connects \p a and \p b (no-op if already connected).
+    void addEdge(int a, int b);
+    /// Disconnects \p a and \p b.
+    void removeEdge(int a, int b);
+    /// Removes \p v and its edges.
+    void removeVertex(int v);
+    /// Whether edge a-b exists.
+    bool hasEdge(int a, int b) const;
+
+    /// Whether \p v exists (was added and not removed).
+    bool alive(int v) const { return v >= 0 && v < static_cast<int>(alive_.size()) && alive_[v]; }
+    /// Configuration of \p v.
+    const std::vector<double>& config(int v) const { return configs_[v]; }
+    /// OMPL state of \p v.
+    const ompl::base::State* state(int v) const { return states_[v]; }
+    /// Neighbours of \p v with edge lengths.
+    const std::vector<std::pair<int, double>>& neighbours(int v) const { return adjacency_[v]; }
+    /// Ids ever handed out (alive or not).
+    int capacity() const { return static_cast<int>(configs_.size()); }
+    /// Number of alive vertices.
+    int vertexCount() const { return vertices_; }
+    /// Number of edges.
+    int edgeCount() const { return edges_; }
+    /// Distance between vertices.
+    double distance(int a, int b) const;
+    /// Distance from \p v to an outside state.
+    double distance(int v, const ompl::base::State* s) const;
+
+    /// Shortest path s -> t avoiding \p bannedVertices and \p bannedEdges
+    /// (pairs with first < second); empty if none. Ties are broken by vertex
+    /// id, so the result is deterministic.
+    std::vector<int> shortestPath(int s, int t, const std::set<int>& bannedVertices = {},
+                                  const std::set<std::pair<int, int>>& bannedEdges = {}) const;
+    /// The configurations along a vertex path.
+    Path toPath(const std::vector<int>& vertices) const;
+    /// The level context.
+    const LevelContext& context() const { return context_; }
+
+private:
+    const LevelContext& context_;
+    std::vector<std::vector<double>> configs_;
+    std::vector<ompl::base::State*> states_;
+    std::vector<std::vector<std::pair<int, double>>> adjacency_;
+    std::vector<bool> alive_;
+    int vertices_ = 0;
+    int edges_ = 0;
+};
+
+}  // namespace mex

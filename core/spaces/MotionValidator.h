@@ -1,0 +1,22 @@
+#pragma once
+/// \file MotionValidator.h
+/// Straight-line motion validation at a fixed resolution. Unlike OMPL's
+/// DiscreteMotionValidator it keeps no counters, so one instance can serve
+/// several threads, and it visits the segment coarse-to-fine (midpoint first)
+/// so that a collision is usually found after a few checks.
+
+#include <ompl/base/MotionValidator.h>
+
+namespace mex {
+
+/// Checks segments at the space's longest valid segment length.
+class MotionValidator : public ompl::base::MotionValidator {
+public:
+    /// Validates motions of \p si's space with \p si's validity checker.
+    explicit MotionValidator(ompl::base::SpaceInformation* si);
+    bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
+    bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
+                     std::pair<ompl::base::State*, double>& lastValid) const override;
+};
+
+}  // namespace mex
