@@ -24,9 +24,14 @@ struct CollisionChecker::Body {
     /// World pose of every shape for level configuration x.
     void place(const double* x, std::vector<Eigen::Isometry3d>& links,
                std::vector<Eigen::Isometry3d>& out) const {
+        out.resize(shapes.size());
+        if (component->model->links().size() == 1) {  // rigid body: no kinematics to run
+            const Eigen::Isometry3d b = base(x);
+            for (size_t i = 0; i < shapes.size(); ++i) out[i] = b * shapes[i].geometry->shape.origin;
+            return;
+        }
         const double* q = x + component->offset + component->space.baseReals();
         component->model->linkPoses(base(x), q, links);
-        out.resize(shapes.size());
         for (size_t i = 0; i < shapes.size(); ++i)
             out[i] = links[shapes[i].link] * shapes[i].geometry->shape.origin;
     }

@@ -32,13 +32,13 @@ int deformationRungs(const LevelContext& context, const Path& a, const Path& b) 
     return std::clamp(static_cast<int>(std::ceil(len / step)) + 1, 8, 512);
 }
 
-bool deformable(const LevelContext& context, const Path& a, const Path& b) {
+bool deformable(const LevelContext& context, const Path& a, const Path& b, int maxPoints) {
     // Canonical order: the lexicographically smaller path goes first, so the
     // answer is exactly symmetric.
     const bool swap = b < a;
     const Path& p = swap ? b : a;
     const Path& q = swap ? a : b;
-    const int n = std::min(deformationRungs(context, p, q), 96);
+    const int n = std::min(deformationRungs(context, p, q), std::max(maxPoints, 4));
     const Path rp = resample(context, p, n);
     const Path rq = resample(context, q, n);
     // Search a monotone matching i <-> j of the two resampled paths whose

@@ -22,6 +22,7 @@ int deformationRungs(const LevelContext& context, const Path& a, const Path& b);
 /// Whether \p a deforms into \p b by straight lines. Both must share start
 /// and goal. Symmetric: the pair is put in a canonical order first, so
 /// deformable(a, b) == deformable(b, a) exactly, also under rounding.
-bool deformable(const LevelContext& context, const Path& a, const Path& b);
+/// \p maxPoints caps the resampling (the roadmap's cheap local tests use few).
+bool deformable(const LevelContext& context, const Path& a, const Path& b, int maxPoints = 96);
 
 }  // namespace mex

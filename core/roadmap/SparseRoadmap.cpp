@@ -84,7 +84,9 @@ SparseRoadmap::Added SparseRoadmap::add(const std::vector<double>& x) {
             if (route.empty()) continue;
             const Path existing = graph_.toPath(route);
             const Path detour{graph_.config(a), x, graph_.config(b)};
-            if (!deformable(c, existing, detour)) {
+            // A coarse test suffices here: a cycle kept in doubt costs one more
+            // candidate path later, which the careful test then sorts out.
+            if (!deformable(c, existing, detour, 16)) {
                 insert({a, b});
                 return Added::Cycle;
             }
@@ -105,7 +107,7 @@ int SparseRoadmap::removeReducibleFaces(const ompl::base::PlannerTerminationCond
                 if (n == t || n <= 1 || !graph_.hasEdge(n, t)) continue;
                 const Path face{graph_.config(s), graph_.config(n), graph_.config(t)};
                 const Path direct{graph_.config(s), graph_.config(t)};
-                if (!deformable(c, face, direct)) continue;
+                if (!deformable(c, face, direct, 16)) continue;
                 if (graph_.neighbours(n).size() == 2)
                     graph_.removeVertex(n);
                 else if (graph_.distance(s, n) > graph_.distance(n, t))

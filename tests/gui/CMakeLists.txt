@@ -1,0 +1,10 @@
+# Tests of the widgets and the application. Those that render need a GL
+# context and run under xvfb-run (Mesa llvmpipe).
+mex_add_test(test_scene_graph SOURCES test_scene_graph.cpp LIBS mex_widgets)
+mex_add_test(test_scene_view SOURCES test_scene_view.cpp LIBS mex_widgets XVFB)
+mex_add_test(test_main_window SOURCES test_main_window.cpp LIBS mex_gui XVFB)
+
+# Runs the real executable, as a user or a script would.
+mex_add_test(test_screenshot SOURCES test_screenshot.cpp LIBS mex_core Qt5::Gui XVFB)
+target_compile_definitions(test_screenshot PRIVATE MEX_GUI_EXE="$<TARGET_FILE:motion-explorer>")
+add_dependencies(test_screenshot motion-explorer)

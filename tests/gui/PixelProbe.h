@@ -1,0 +1,55 @@
+#pragma once
+// Pixel classification for the rendering tests. The rendered colours depend
+// on lighting and blending, so they are matched by hue, not by value.
+
+#include <QImage>
+#include <QPointF>
+#include <functional>
+
+namespace mex::test {
+
+using ColorClass = std::function<bool(QRgb)>;
+
+/// Translucent start ghost: green clearly above red and blue.
+inline bool isGhostGreen(QRgb c) {
+    return qGreen(c) > qRed(c) + 30 && qGreen(c) > qBlue(c) + 20;
+}
+/// Translucent goal ghost: red clearly above green and blue, which stay
+/// close to each other (this keeps orange out).
+inline bool isGhostRed(QRgb c) {
+    return qRed(c) > qGreen(c) + 40 && qRed(c) > qBlue(c) + 40 &&
+           std::abs(qGreen(c) - qBlue(c)) < 40;
+}
+/// disk1's orange (0.95, 0.55, 0.1), lit: red high, green in between, blue low.
+inline bool isOrange(QRgb c) {
+    return qRed(c) > 120 && qGreen(c) > qRed(c) * 0.35 && qGreen(c) < qRed(c) * 0.8 &&
+           qBlue(c) < qGreen(c) * 0.6;
+}
+/// The default ribbon purple (0.55, 0.1, 0.75), unlit.
+inline bool isPurple(QRgb c) {
+    return qBlue(c) > qGreen(c) + 60 && qRed(c) > qGreen(c) + 40;
+}
+
+/// Number of pixels of class \p cls within \p radius pixels of \p centre.
+inline int countNear(const QImage& image, QPointF centre, int radius, const ColorClass& cls) {
+    int n = 0;
+    const int cx = static_cast<int>(centre.x()), cy = static_cast<int>(centre.y());
+    for (int y = cy - radius; y <= cy + radius; ++y)
+        for (int x = cx - radius; x <= cx + radius; ++x)
+            if (image.valid(x, y) && (x - cx) * (x - cx) + (y - cy) * (y - cy) <= radius * radius &&
+                cls(image.pixel(x, y)))
+                ++n;
+    return n;
+}
+
+/// Number of pixels of class \p cls in the whole image.
+inline int countAll(const QImage& image, const ColorClass& cls) {
+    int n = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x)
+            if (cls(image.pixel(x, y)))
+                ++n;
+    return n;
+}
+
+}  // namespace mex::test

@@ -1,0 +1,126 @@
+// MainWindow: opening, reloading, and a bad scene that must leave the open
+// one in place and show every message.
+#include <QtTest>
+
+#include <QLabel>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QStatusBar>
+#include <QTemporaryDir>
+
+#include "MainWindow.h"
+#include "SceneView.h"
+
+using namespace mex;
+
+class TestMainWindow : public QObject {
+    Q_OBJECT
+  private:
+    QTemporaryDir dir_;
+
+    QString statusText(MainWindow& w) {
+        QString s;
+        for (QLabel* l : w.statusBar()->findChildren<QLabel*>())
+            s += l->text() + "|";
+        return s;
+    }
+
+  private slots:
+    void initTestCase() {
+        QVERIFY(dir_.isValid());
+        // Keep the user's own settings out of it.
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_.path());
+        QCoreApplication::setOrganizationName("mex-tests");
+        QCoreApplication::setApplicationName("test_main_window");
+    }
+
+    void opensASceneAndShowsItsName() {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.scenePath().isEmpty());
+        QVERIFY(w.openScene(MEX_SOURCE_DIR "/scenes/crossing_disks.yaml"));
+        QVERIFY(w.windowTitle().contains("Crossing disks"));
+        QVERIFY2(statusText(w).contains("2 robots, 2 dof"), qPrintable(statusText(w)));
+        QVERIFY(w.sceneView()->builder().robotNode(1) != nullptr);
+        QVERIFY(w.logView()->toPlainText().contains("Opened 'Crossing disks'"));
+        QTRY_VERIFY(w.sceneView()->framesDrawn() > 0);
+    }
+
+    void badSceneKeepsTheOpenOneAndReportsEveryMessage() {
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openScene(MEX_SOURCE_DIR "/scenes/crossing_disks.yaml"));
+        const QString good = w.scenePath();
+
+        const QString bad = dir_.filePath("bad.yaml");
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(
+            "name: Bad\nrobots:\n  - name: r\n    shape: {type: blob, radius: 0.1}\n    space: R2\n"
+            "    start: [0, 0]\n    goal: [0.5, 0]\n  - name: s\n    shape: {type: sphere, radius: "
+            "0.1}\n"
+            "    space: R9-line\n    start: [0, 0]\n    goal: [0, 0]\n");
+        f.close();
+        QVERIFY(!w.openScene(bad));
+        QCOMPARE(w.scenePath(), good);
+        QVERIFY(w.windowTitle().contains("Crossing disks"));
+        QVERIFY(w.sceneView()->builder().robotNode(0) != nullptr);
+        QCOMPARE(w.scene().robots.size(), size_t(2));
+
+        const QString log = w.logView()->toPlainText();
+        const QRegularExpression line4("bad\\.yaml:4:\\d+: error: "),
+            line10("bad\\.yaml:10:\\d+: error: ");
+        QVERIFY2(line4.match(log).hasMatch() && line10.match(log).hasMatch(), qPrintable(log));
+
+        auto* box = w.findChild<QMessageBox*>("loadErrorBox");
+        QVERIFY(box);
+        QTRY_VERIFY(box->isVisible());
+        QVERIFY(line4.match(box->informativeText()).hasMatch());
+        QVERIFY(line10.match(box->informativeText()).hasMatch());
+        box->accept();
+    }
+
+    void reloadPicksUpChanges() {
+        const QString path = dir_.filePath("edit.yaml");
+        QFile src(MEX_SOURCE_DIR "/scenes/crossing_disks.yaml");
+        QVERIFY(src.open(QIODevice::ReadOnly));
+        const QByteArray text = src.readAll();
+        auto write = [&](const QByteArray& t) {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+            f.write(t);
+        };
+        write(text);
+        MainWindow w;
+        w.setErrorDialogsEnabled(false);
+        QVERIFY(!w.reload());  // nothing open yet
+        QVERIFY(w.openScene(path));
+        QByteArray renamed = text;
+        renamed.replace("name: Crossing disks", "name: Edited disks");
+        write(renamed);
+        QVERIFY(w.reload());
+        QVERIFY(w.windowTitle().contains("Edited disks"));
+        write("name: [unterminated\n");
+        QVERIFY(!w.reload());
+        QVERIFY(w.windowTitle().contains("Edited disks"));
+        QVERIFY(w.findChild<QMessageBox*>("loadErrorBox") == nullptr);
+    }
+
+    void layoutIsPersisted() {
+        {
+            MainWindow w;
+            w.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&w));
+            w.close();
+        }
+        QSettings settings;
+        QVERIFY(settings.contains("mainWindow/geometry"));
+        QVERIFY(settings.contains("mainWindow/state"));
+        MainWindow again;
+        QVERIFY(again.restoreState(settings.value("mainWindow/state").toByteArray()));
+    }
+};
+
+QTEST_MAIN(TestMainWindow)
+#include "test_main_window.moc"

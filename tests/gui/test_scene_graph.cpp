@@ -1,0 +1,174 @@
+// SceneGraphBuilder without a window: the graph's structure, its transforms
+// against the core's kinematics, and path ribbons.
+#include <QtTest>
+
+#include <osg/Geode>
+#include <osg/Geometry>
+
+#include "SceneGraphBuilder.h"
+#include "bundle/FiberBundle.h"
+#include "scene/SceneLoader.h"
+
+using namespace mex;
+
+namespace {
+
+Scene load(const QString& relative) {
+    Diagnostics d;
+    return loadScene(QStringLiteral(MEX_SOURCE_DIR "/%1").arg(relative).toStdString(), d);
+}
+
+osg::Group* child(osg::Group* g, const std::string& name) {
+    for (unsigned i = 0; i < g->getNumChildren(); ++i)
+        if (g->getChild(i)->getName() == name)
+            return g->getChild(i)->asGroup();
+    return nullptr;
+}
+
+bool near(const osg::Vec3d& a, const osg::Vec3d& b, double tol = 1e-9) {
+    return (a - b).length() < tol;
+}
+
+osg::Vec3d translation(const osg::MatrixTransform* t) {
+    return t->getMatrix().getTrans();
+}
+
+}  // namespace
+
+class TestSceneGraph : public QObject {
+    Q_OBJECT
+  private slots:
+    void buildsObstaclesRobotsGhostsAndGrid() {
+        const Scene scene = load("scenes/crossing_disks.yaml");
+        SceneGraphBuilder b;
+        QVERIFY(!b.hasScene());
+        std::string error;
+        QVERIFY2(b.build(scene, &error), error.c_str());
+        QVERIFY(b.hasScene());
+        osg::Group* robots = child(b.root(), "robots");
+        osg::Group* ghosts = child(b.root(), "ghosts");
+        QVERIFY(robots && ghosts && child(b.root(), "grid") && child(b.root(), "obstacles"));
+        QCOMPARE(robots->getNumChildren(), 2u);
+        QCOMPARE(child(ghosts, "start")->getNumChildren(), 2u);
+        QCOMPARE(child(ghosts, "goal")->getNumChildren(), 2u);
+        // Robots start at their start; ghosts sit at start and goal.
+        QVERIFY(near(translation(b.robotNode(0)), osg::Vec3d(-0.8, 0, 0)));
+        QVERIFY(near(translation(b.robotNode(1)), osg::Vec3d(0, -0.8, 0)));
+        auto ghostLink = [&](const char* which, int robot) {
+            return static_cast<osg::MatrixTransform*>(
+                child(child(ghosts, which), scene.robots[robot].name)->getChild(0));
+        };
+        QVERIFY(near(translation(ghostLink("goal", 0)), osg::Vec3d(0.8, 0, 0)));
+        QVERIFY(near(translation(ghostLink("start", 1)), osg::Vec3d(0, -0.8, 0)));
+        // Disks are 0.1 high and centred on z = 0: they stand on the ground.
+        QVERIFY(std::abs(b.groundHeight() + 0.05) < 1e-6);
+        QVERIFY(b.robotNode(2) == nullptr);
+    }
+
+    void setConfigurationMovesTransformsOnly() {
+        SceneGraphBuilder b;
+        QVERIFY(b.build(load("scenes/crossing_disks.yaml")));
+        osg::Node* before = b.robotNode(0)->getChild(0);
+        QVERIFY(b.setConfiguration({0.5, 0.25}));
+        QVERIFY(near(translation(b.robotNode(0)), osg::Vec3d(0, 0, 0)));
+        QVERIFY(near(translation(b.robotNode(1)), osg::Vec3d(0, -0.4, 0)));
+        QCOMPARE(b.robotNode(0)->getChild(0), before);  // not rebuilt
+        QVERIFY(!b.setConfiguration({0.1}));            // wrong size: refused
+        QVERIFY(near(translation(b.robotNode(1)), osg::Vec3d(0, -0.4, 0)));
+        QCOMPARE(b.configuration(), (std::vector<double>{0.5, 0.25}));
+    }
+
+    void chainLinksFollowKinematics() {
+        const Scene scene = load("tests/data/shared_kuka.yaml");
+        SceneGraphBuilder b;
+        QVERIFY(b.build(scene));
+        const Level& full = b.fullLevel();
+        const std::vector<double> q{0.3, -0.4, 0.2, -1.2, 0.5, 0.6, -0.7};
+        QVERIFY(b.setConfiguration(q));
+        std::vector<Eigen::Isometry3d> poses;
+        full.components[0].model->linkPoses(scene.robots[0].base, q.data(), poses);
+        const osg::Matrixd base = b.robotNode(0)->getMatrix();
+        QCOMPARE(static_cast<size_t>(b.robotNode(0)->getNumChildren()), poses.size());
+        for (size_t l = 0; l < poses.size(); ++l) {
+            const osg::Vec3d world =
+                (b.linkNode(0, static_cast<int>(l))->getMatrix() * base).getTrans();
+            QVERIFY2(near(world, toOsg(Eigen::Vector3d(poses[l].translation())), 1e-9),
+                     qPrintable(QStringLiteral("link %1").arg(l)));
+        }
+        QVERIFY(b.linkNode(0, static_cast<int>(poses.size())) == nullptr);
+
+        // A level that keeps only the first three joints draws fewer links.
+        Diagnostics d;
+        auto bundle = FiberBundle::build(scene, *scene.bundle("first-three"), d);
+        QVERIFY(bundle);
+        const Level& low = bundle->levels().front();
+        QVERIFY(b.setLevel(low, low.start));
+        QVERIFY(b.robotNode(0)->getNumChildren() < poses.size());
+        QCOMPARE(static_cast<int>(b.robotNode(0)->getNumChildren()),
+                 static_cast<int>(low.components[0].model->links().size()));
+        QVERIFY(!b.setLevel(low, q));  // a full-level configuration does not fit
+    }
+
+    void ribbonTracesLineRobots() {
+        SceneGraphBuilder b;
+        QVERIFY(b.build(load("scenes/crossing_disks.yaml")));
+        const Level& full = b.fullLevel();
+        QVERIFY(b.addRibbon(full, {{0.0}}) == nullptr);  // wrong size
+        QVERIFY(b.addRibbon(full, {}) == nullptr);
+        QCOMPARE(b.ribbonCount(), 0);
+        osg::Node* node = b.addRibbon(full, {{0.0, 0.0}, {0.5, 1.0}, {1.0, 1.0}});
+        QVERIFY(node);
+        QCOMPARE(b.ribbonCount(), 1);
+        osg::Geode* geode = node->asGeode();
+        QVERIFY(geode);
+        QCOMPARE(geode->getNumDrawables(), 2u);
+        auto* strip = geode->getDrawable(0)->asGeometry();
+        auto* v = static_cast<osg::Vec3Array*>(strip->getVertexArray());
+        QVERIFY(v->size() > 3);  // segments subdivided
+        QVERIFY(near(osg::Vec3d(v->front()), osg::Vec3d(-0.8, 0, 0), 1e-6));
+        QVERIFY(near(osg::Vec3d(v->back()), osg::Vec3d(0.8, 0, 0), 1e-6));
+        for (size_t i = 1; i < v->size(); ++i) {
+            QCOMPARE((*v)[i].y(), 0.0f);
+            QVERIFY((*v)[i].x() >= (*v)[i - 1].x());
+        }
+        // disk2 reached its goal in the first segment and stayed there.
+        auto* v2 =
+            static_cast<osg::Vec3Array*>(geode->getDrawable(1)->asGeometry()->getVertexArray());
+        QVERIFY(near(osg::Vec3d(v2->back()), osg::Vec3d(0, 0.8, 0), 1e-6));
+        b.clearRibbons();
+        QCOMPARE(b.ribbonCount(), 0);
+    }
+
+    void ribbonTracesChainTipAlongItsArc() {
+        const Scene scene = load("tests/data/shared_kuka.yaml");
+        SceneGraphBuilder b;
+        QVERIFY(b.build(scene));
+        const Level& full = b.fullLevel();
+        const LevelComponent& c = full.components[0];
+        std::vector<double> a = full.start, g = full.start;
+        g[0] += 1.2;  // only the base joint turns
+        const std::vector<osg::Vec3d> pts = SceneGraphBuilder::trace(scene, full, c, {a, g});
+        QVERIFY(pts.size() > 10);
+        std::vector<Eigen::Isometry3d> poses;
+        c.model->linkPoses(scene.robots[0].base, a.data(), poses);
+        const osg::Vec3d tip = toOsg(Eigen::Vector3d(poses[c.model->tipLink()].translation()));
+        QVERIFY(near(pts.front(), tip, 1e-9));
+        // Turning about the vertical base axis keeps the tip at one height and
+        // one distance from the axis; a chord between the ends would not.
+        const osg::Vec3d axis = toOsg(Eigen::Vector3d(scene.robots[0].base.translation()));
+        auto radius = [&](const osg::Vec3d& p) {
+            return std::hypot(p.x() - axis.x(), p.y() - axis.y());
+        };
+        const double r = radius(tip);
+        QVERIFY(r > 0.05);
+        for (const osg::Vec3d& p : pts) {
+            QVERIFY(std::abs(p.z() - tip.z()) < 1e-6);
+            QVERIFY(std::abs(radius(p) - r) < 1e-6);
+        }
+        QVERIFY(std::abs(std::atan2(pts.back().y(), pts.back().x()) - std::atan2(tip.y(), tip.x()) -
+                         1.2) < 1e-6);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestSceneGraph)
+#include "test_scene_graph.moc"

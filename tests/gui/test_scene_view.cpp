@@ -1,0 +1,156 @@
+// SceneView renders what the builder makes where the camera says it is:
+// pixels of the grabbed framebuffer are checked at the screen positions of
+// world points, projected with the OSG camera's own matrices.
+#include <QtTest>
+
+#include <QOpenGLContext>
+
+#include <osg/Viewport>
+
+#include "PixelProbe.h"
+#include "SceneView.h"
+#include "scene/SceneLoader.h"
+
+using namespace mex;
+using namespace mex::test;
+
+namespace {
+
+/// Framebuffer position of world point \p p, from the camera of the last frame.
+QPointF project(const SceneView& view, const osg::Vec3d& p) {
+    osg::Camera* cam = view.camera();
+    const osg::Matrixd vpw = cam->getViewMatrix() * cam->getProjectionMatrix() *
+                             cam->getViewport()->computeWindowMatrix();
+    const osg::Vec3d w = p * vpw;
+    return QPointF(w.x(), cam->getViewport()->height() - w.y());
+}
+
+QString describe(const QImage& img, QPointF p) {
+    const QRgb c = img.pixel(p.toPoint());
+    return QStringLiteral("at (%1, %2) rgb(%3, %4, %5)")
+        .arg(p.x(), 0, 'f', 1)
+        .arg(p.y(), 0, 'f', 1)
+        .arg(qRed(c))
+        .arg(qGreen(c))
+        .arg(qBlue(c));
+}
+
+}  // namespace
+
+class TestSceneView : public QObject {
+    Q_OBJECT
+  private:
+    Scene scene_;
+    std::unique_ptr<SceneView> view_;
+
+    QImage render() {
+        const int before = view_->framesDrawn();
+        view_->update();
+        if (!QTest::qWaitFor([&] { return view_->framesDrawn() > before; }, 5000))
+            return QImage();
+        return view_->screenshot();
+    }
+
+  private slots:
+    void initTestCase() {
+        Diagnostics d;
+        scene_ = loadScene(MEX_SOURCE_DIR "/scenes/crossing_disks.yaml", d);
+        view_ = std::make_unique<SceneView>();
+        view_->setFixedSize(480, 360);
+        std::string error;
+        QVERIFY2(view_->setScene(scene_, &error), error.c_str());
+        view_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(view_.get()));
+        QTRY_VERIFY_WITH_TIMEOUT(view_->framesDrawn() > 0, 5000);
+        QVERIFY(view_->context() && view_->context()->isValid());
+    }
+
+    void cleanupTestCase() { view_.reset(); }
+
+    void framebufferHasWidgetSize() {
+        const QImage img = render();
+        QVERIFY(!img.isNull());
+        QCOMPARE(img.size(), view_->size() * view_->devicePixelRatioF());
+        const osg::Viewport* vp = view_->camera()->getViewport();
+        QCOMPARE(static_cast<int>(vp->width()), img.width());
+        QCOMPARE(static_cast<int>(vp->height()), img.height());
+    }
+
+    void ghostsAndRobotAppearWhereProjected() {
+        // Move the robots off their start so that the ghosts are not covered.
+        QVERIFY(view_->builder().setConfiguration({0.3, 0.7}));
+        const QImage img = render();
+        QVERIFY(!img.isNull());
+        const Robot& disk1 = scene_.robots[0];
+        const osg::Vec3d start = toOsg(disk1.lineFrom), goal = toOsg(disk1.lineTo);
+        const osg::Vec3d now =
+            toOsg(Eigen::Vector3d(disk1.lineFrom + 0.3 * (disk1.lineTo - disk1.lineFrom)));
+
+        const QPointF ps = project(*view_, start), pg = project(*view_, goal),
+                      pn = project(*view_, now);
+        // Our own projection helper agrees with the camera's matrices.
+        QVERIFY((view_->projectToFramebuffer(start) - ps).manhattanLength() < 0.5);
+        for (QPointF p : {ps, pg, pn})
+            QVERIFY(img.rect().contains(p.toPoint()));
+
+        QVERIFY2(countNear(img, ps, 6, isGhostGreen) > 60, qPrintable(describe(img, ps)));
+        QVERIFY2(countNear(img, pg, 6, isGhostRed) > 60, qPrintable(describe(img, pg)));
+        QVERIFY2(countNear(img, pn, 6, isOrange) > 60, qPrintable(describe(img, pn)));
+        // And not the other way round: the colours mean what they should.
+        QCOMPARE(countNear(img, ps, 6, isGhostRed), 0);
+        QCOMPARE(countNear(img, pg, 6, isGhostGreen), 0);
+        QCOMPARE(countNear(img, ps, 6, isOrange), 0);
+        // The top left corner is beyond the workspace: plain background.
+        QCOMPARE(countNear(img, QPointF(4, 4), 3, [](QRgb c) { return qGray(c) < 200; }), 0);
+    }
+
+    void movingARobotMovesItsPixels() {
+        QVERIFY(view_->builder().setConfiguration({0.3, 0.7}));
+        const Robot& disk1 = scene_.robots[0];
+        auto at = [&](double t) {
+            return project(*view_, toOsg(Eigen::Vector3d(disk1.lineFrom +
+                                                         t * (disk1.lineTo - disk1.lineFrom))));
+        };
+        QImage img = render();
+        QVERIFY(countNear(img, at(0.3), 6, isOrange) > 60);
+        QCOMPARE(countNear(img, at(0.65), 6, isOrange), 0);
+        QVERIFY(view_->builder().setConfiguration({0.65, 0.7}));
+        img = render();
+        QCOMPARE(countNear(img, at(0.3), 6, isOrange), 0);
+        QVERIFY2(countNear(img, at(0.65), 6, isOrange) > 60, qPrintable(describe(img, at(0.65))));
+    }
+
+    void ribbonIsDrawn() {
+        QVERIFY(view_->builder().setConfiguration({0.3, 0.7}));
+        // Between disk2's start ghost and disk2 nothing else is drawn.
+        const QPointF p = project(*view_, osg::Vec3d(0, -0.4, 0));
+        QImage img = render();
+        QCOMPARE(countNear(img, p, 4, isPurple), 0);
+        const Level& full = view_->builder().fullLevel();
+        QVERIFY(view_->builder().addRibbon(full, {{0.0, 0.0}, {1.0, 1.0}}));
+        img = render();
+        QVERIFY2(countNear(img, p, 4, isPurple) > 5, qPrintable(describe(img, p)));
+        view_->builder().clearRibbons();
+        img = render();
+        QCOMPARE(countNear(img, p, 4, isPurple), 0);
+    }
+
+    void orbitingChangesTheView() {
+        const osg::Vec3d eye0 = view_->camera()->getInverseViewMatrix().getTrans();
+        QTest::mousePress(view_.get(), Qt::LeftButton, {}, QPoint(240, 180));
+        QMouseEvent move(QEvent::MouseMove, QPointF(320, 180), Qt::NoButton, Qt::LeftButton, {});
+        QApplication::sendEvent(view_.get(), &move);
+        QTest::mouseRelease(view_.get(), Qt::LeftButton, {}, QPoint(320, 180));
+        QVERIFY(!render().isNull());
+        const osg::Vec3d eye1 = view_->camera()->getInverseViewMatrix().getTrans();
+        QVERIFY((eye1 - eye0).length() > 0.1);
+        // The vertical axis stays fixed: orbiting keeps the eye's height.
+        QVERIFY(std::abs(eye1.z() - eye0.z()) < 1e-6);
+        QTest::keyClick(view_.get(), Qt::Key_Space);  // back to the fitted view
+        QVERIFY(!render().isNull());
+        QVERIFY((view_->camera()->getInverseViewMatrix().getTrans() - eye0).length() < 1e-6);
+    }
+};
+
+QTEST_MAIN(TestSceneView)
+#include "test_scene_view.moc"
