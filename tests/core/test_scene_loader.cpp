@@ -4,6 +4,7 @@
 
 #include "TestUtil.h"
 #include "bundle/FiberBundle.h"
+#include "io/SceneWriter.h"
 
 using namespace mex;
 
@@ -12,6 +13,8 @@ class TestSceneLoader : public QObject {
 private slots:
     void crossingDisksLoads();
     void fullSceneFields();
+    void roundTrip_data();
+    void roundTrip();
     void malformed_data();
     void malformed();
     void missingFileNamesIt();
@@ -84,6 +87,68 @@ void TestSceneLoader::fullSceneFields() {
     QCOMPARE(fb->levels()[1].dof(), 6);
     QCOMPARE(fb->levels()[2].dof(), 9);
     QCOMPARE(fb->projections(1)[1].type, ComponentProjection::Type::Prefix);  // drone SE3 -> R3
+}
+
+void TestSceneLoader::roundTrip_data() {
+    QTest::addColumn<QString>("file");
+    const QDir scenes(QString(MEX_SOURCE_DIR) + "/scenes");
+    for (const QString& f : scenes.entryList({"*.yaml"}, QDir::Files)) QTest::newRow(qPrintable(f)) << scenes.filePath(f);
+    QTest::newRow("inline: every field") << QString();
+}
+
+static bool near(const std::vector<double>& a, const std::vector<double>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+        if (std::abs(a[i] - b[i]) > 1e-9) return false;
+    return true;
+}
+
+void TestSceneLoader::roundTrip() {
+    QFETCH(QString, file);
+    Diagnostics d;
+    const Scene a = file.isEmpty() ? test::sceneFromText(kFull) : loadScene(file.toStdString(), d);
+    const std::string text = sceneToYaml(a);
+    const Scene b = loadSceneFromString(text, "written.yaml", MEX_TEST_DATA, d);
+    QCOMPARE(b.name, a.name);
+    QVERIFY(b.workspace.isApprox(a.workspace));
+    QCOMPARE(b.robots.size(), a.robots.size());
+    for (size_t i = 0; i < a.robots.size(); ++i) {
+        const Robot &ra = a.robots[i], &rb = b.robots[i];
+        QCOMPARE(rb.name, ra.name);
+        QVERIFY(rb.space == ra.space);
+        QVERIFY2(near(rb.start, ra.start), ra.name.c_str());
+        QVERIFY(near(rb.goal, ra.goal));
+        QVERIFY(rb.base.isApprox(ra.base, 1e-9));
+        QCOMPARE(rb.model->dof(), ra.model->dof());
+        QCOMPARE(rb.model->links().size(), ra.model->links().size());
+        QVERIFY((rb.lineFrom - ra.lineFrom).norm() < 1e-12 && (rb.lineTo - ra.lineTo).norm() < 1e-12);
+    }
+    QCOMPARE(b.obstacles.size(), a.obstacles.size());
+    for (size_t i = 0; i < a.obstacles.size(); ++i) {
+        QCOMPARE(b.obstacles[i].name, a.obstacles[i].name);
+        QVERIFY(b.obstacles[i].shape.origin.isApprox(a.obstacles[i].shape.origin, 1e-9));
+        QCOMPARE(b.obstacles[i].shape.type, a.obstacles[i].shape.type);
+        QCOMPARE(b.obstacles[i].shape.color.g, a.obstacles[i].shape.color.g);
+    }
+    QCOMPARE(b.bundles.size(), a.bundles.size());
+    for (size_t i = 0; i < a.bundles.size(); ++i) {
+        QCOMPARE(b.bundles[i].name, a.bundles[i].name);
+        QCOMPARE(b.bundles[i].levels.size(), a.bundles[i].levels.size());
+        for (size_t l = 0; l < a.bundles[i].levels.size(); ++l) {
+            const auto &ca = a.bundles[i].levels[l].components, &cb = b.bundles[i].levels[l].components;
+            QCOMPARE(cb.size(), ca.size());
+            for (size_t c = 0; c < ca.size(); ++c) {
+                QCOMPARE(cb[c].robot, ca[c].robot);
+                QCOMPARE(cb[c].geometry.kind, ca[c].geometry.kind);
+                QVERIFY(cb[c].space == ca[c].space);
+            }
+        }
+    }
+    QCOMPARE(b.params.seed, a.params.seed);
+    QCOMPARE(b.params.budgetSamples, a.params.budgetSamples);
+    QCOMPARE(b.params.resolution, a.params.resolution);
+    QCOMPARE(b.params.visibilityFactor, a.params.visibilityFactor);
+    QCOMPARE(sceneToYaml(b), text);  // writing is a fixed point
 }
 
 void TestSceneLoader::malformed_data() {

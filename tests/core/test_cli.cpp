@@ -1,0 +1,151 @@
+// motion-explorer-cli as a user runs it: check and explore on every shipped
+// scene and on scenes using the shared third-party robots; bad input gives
+// file:line:column messages and a non-zero exit.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+class TestCli : public QObject {
+    Q_OBJECT
+private slots:
+    void checkEveryScene_data();
+    void checkEveryScene();
+    void checkSharedRobots_data();
+    void checkSharedRobots();
+    void checkReportsErrors();
+    void exploreAutoEveryScene_data();
+    void exploreAutoEveryScene();
+    void exploreSelect();
+    void badOptions();
+
+private:
+    struct Result {
+        int code = -1;
+        QString out, err;
+    };
+    static Result run(const QStringList& args, int timeoutMs = 300000) {
+        QProcess p;
+        p.start(MEX_CLI, args);
+        Result r;
+        if (!p.waitForFinished(timeoutMs)) {
+            p.kill();
+            r.err = "timed out";
+            return r;
+        }
+        r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+        r.out = QString::fromUtf8(p.readAllStandardOutput());
+        r.err = QString::fromUtf8(p.readAllStandardError());
+        return r;
+    }
+    static void scenes() {
+        QTest::addColumn<QString>("file");
+        const QDir dir(QString(MEX_SOURCE_DIR) + "/scenes");
+        for (const QString& f : dir.entryList({"*.yaml"}, QDir::Files)) QTest::newRow(qPrintable(f)) << dir.filePath(f);
+    }
+};
+
+void TestCli::checkEveryScene_data() { scenes(); }
+
+void TestCli::checkEveryScene() {
+    QFETCH(QString, file);
+    const Result r = run({"check", file});
+    QVERIFY2(r.code == 0, qPrintable(r.out + r.err));
+    QVERIFY(r.out.contains("robots:"));
+    QVERIFY(r.out.contains("level 1: dof"));
+    QVERIFY(r.out.trimmed().endsWith("ok"));
+    QVERIFY(!r.out.contains("IN COLLISION"));
+}
+
+void TestCli::checkSharedRobots_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<QString>("expect");
+    QTest::newRow("kuka iiwa") << "shared_kuka.yaml" << "iiwa           R7         dof 7";
+    QTest::newRow("baxter") << "shared_baxter.yaml" << "baxter         R14        dof 14";
+}
+
+void TestCli::checkSharedRobots() {
+    if (!QFileInfo::exists(QString(MEX_SHARED_DIR) + "/robots")) QSKIP("../shared is absent: no third-party robots");
+    QFETCH(QString, file);
+    QFETCH(QString, expect);
+    const Result r = run({"check", QString(MEX_TEST_DATA) + "/" + file});
+    QVERIFY2(r.code == 0, qPrintable(r.out + r.err));
+    QVERIFY2(r.out.contains(expect), qPrintable(r.out));
+    if (file.contains("baxter")) {
+        QVERIFY(r.err.contains("meshes/base/PEDESTAL.DAE"));
+        QVERIFY(r.err.contains("meshes/torso/base_link.DAE"));
+    }
+}
+
+void TestCli::checkReportsErrors() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("bad.yaml");
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n    space: R2\n    start: [0, 0]\n"
+            "    goal: [0.5, 0]\n    colour: [1, 0, 0]\n");
+    f.close();
+    const Result r = run({"check", path});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains(path + ":7:5: error: unknown key 'colour'"), qPrintable(r.err));
+    // Start in collision with an obstacle: loads, but check fails naming the pair.
+    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    f.write("robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n    space: R2\n    start: [0, 0]\n"
+            "    goal: [0.5, 0]\nobstacles:\n  - {name: rock, shape: {type: sphere, radius: 0.2}}\n");
+    f.close();
+    const Result c = run({"check", path});
+    QCOMPARE(c.code, 1);
+    QVERIFY2(c.err.contains("start in collision: a / rock"), qPrintable(c.err));
+}
+
+void TestCli::exploreAutoEveryScene_data() { scenes(); }
+
+void TestCli::exploreAutoEveryScene() {
+    QFETCH(QString, file);
+    QTemporaryDir dir;
+    const QString json = dir.filePath("tree.json");
+    const Result r = run({"explore", file, "--auto", "--json", json});
+    QVERIFY2(r.code == 0, qPrintable(r.out + r.err));
+    QVERIFY(r.out.contains("root ("));
+    QFile f(json);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QJsonObject doc = QJsonDocument::fromJson(f.readAll()).object();
+    QCOMPARE(doc["format"].toString(), QString("motion-explorer-tree"));
+    const QJsonArray nodes = doc["nodes"].toArray();
+    QVERIFY2(nodes.size() >= 2, "no minimum found");
+    const int levels = doc["bundle"].toObject()["levels"].toArray().size();
+    int top = 0;
+    for (const auto& v : nodes) {
+        const QJsonObject n = v.toObject();
+        if (n["parent"].toInt() < 0) continue;
+        QVERIFY(n["waypoints"].toArray().size() >= 2);
+        QVERIFY(n["cost"].toDouble() > 0);
+        if (n["level"].toInt() == levels - 1) ++top;
+    }
+    QVERIFY2(top >= 1, "--auto reached no minimum of the full problem");
+}
+
+void TestCli::exploreSelect() {
+    const QString file = QString(MEX_SOURCE_DIR) + "/scenes/three_spheres.yaml";
+    const Result r = run({"explore", file, "--select", "1", "--samples", "600"});
+    QVERIFY2(r.code == 0, qPrintable(r.out + r.err));
+    QVERIFY2(r.out.contains("p1.0  level 2"), qPrintable(r.out));
+    const Result bad = run({"explore", file, "--select", "7"});
+    QCOMPARE(bad.code, 1);
+    QVERIFY(bad.err.contains("names no node"));
+}
+
+void TestCli::badOptions() {
+    const QString file = QString(MEX_SOURCE_DIR) + "/scenes/crossing_disks.yaml";
+    QCOMPARE(run({"explore", file, "--budget", "soon"}).code, 2);
+    QCOMPARE(run({"explore", file, "--frobnicate"}).code, 2);
+    QCOMPARE(run({"nonsense"}).code, 2);
+    const Result v = run({"--version"});
+    QCOMPARE(v.code, 0);
+    QVERIFY(v.out.startsWith("motion-explorer-cli "));
+}
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "test_cli.moc"
