@@ -20,4 +20,4 @@ explorer:
   budget: 0.1
   samples: 300
   seed: 1
-  resolution: 0.005
+  resolution: 0.01

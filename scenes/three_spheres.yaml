@@ -30,6 +30,6 @@ bundles:
 explorer:
   minima: 5
   budget: 0.2
-  samples: 400
+  samples: 1000
   seed: 1
   resolution: 0.005

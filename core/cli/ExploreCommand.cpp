@@ -77,8 +77,9 @@ int explore(const std::vector<std::string>& args) {
         const auto r = explorer.expand(node);
         if (!quiet)
             std::cout << "expand node " << node << " (level " << explorer.tree().node(node).level + 2 << "): "
-                      << statusName(r.status) << ", " << r.message << ", " << r.samples << " samples, " << r.seconds
-                      << " s\n";
+                      << statusName(r.status) << ", " << r.message << ", " << r.samples << " samples, "
+                      << r.candidates << " paths optimized, " << r.collisionChecks << " collision checks, " << r.seconds
+                      << " s (sampling " << r.samplingSeconds << " s)\n";
         return r;
     };
     int exitCode = 0;

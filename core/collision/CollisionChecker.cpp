@@ -8,6 +8,7 @@ namespace mex {
 struct CollisionChecker::Placed {
     int link = 0;
     std::shared_ptr<const CollisionGeometry> geometry;
+    bool atLinkOrigin = false;  ///< Origin is the identity: no product needed.
 };
 
 /// One robot on the level: its shapes and the link pairs that may self-collide.
@@ -27,7 +28,8 @@ struct CollisionChecker::Body {
         out.resize(shapes.size());
         if (component->model->links().size() == 1) {  // rigid body: no kinematics to run
             const Eigen::Isometry3d b = base(x);
-            for (size_t i = 0; i < shapes.size(); ++i) out[i] = b * shapes[i].geometry->shape.origin;
+            for (size_t i = 0; i < shapes.size(); ++i)
+                out[i] = shapes[i].atLinkOrigin ? b : b * shapes[i].geometry->shape.origin;
             return;
         }
         const double* q = x + component->offset + component->space.baseReals();
@@ -46,7 +48,8 @@ CollisionChecker::CollisionChecker(const Scene& scene, const Level& level) : sce
         const RobotModel& m = *c.model;
         for (size_t l = 0; l < m.links().size(); ++l)
             for (const Shape& s : m.links()[l].collisions)
-                body->shapes.push_back({static_cast<int>(l), CollisionGeometry::make(s)});
+                body->shapes.push_back({static_cast<int>(l), CollisionGeometry::make(s),
+                                        s.origin.matrix().isIdentity(0.0)});
         // Self-collision pairs: skip links that are joined, and pairs that
         // already touch at the zero configuration (they are designed to).
         std::vector<double> zero(static_cast<size_t>(level.reals()), 0.0);

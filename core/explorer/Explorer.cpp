@@ -147,6 +147,13 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
     }
     Expansion& e = expansionOf(id);
     tree_.node(id).expansions++;
+    const std::uint64_t checks0 = collisionChecks();
+    struct CountChecks {
+        ExpansionResult& r;
+        const Explorer& ex;
+        std::uint64_t from;
+        ~CountChecks() { r.collisionChecks = ex.collisionChecks() - from; }
+    } countChecks{result, *this, checks0};
 
     ExplorerProgress pr;
     pr.node = id;
@@ -186,6 +193,7 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
         result.message = "cancelled after " + std::to_string(result.samples) + " samples";
         return result;
     }
+    result.samplingSeconds = elapsed();
     report("simplifying");
     // 2. Remove reducible faces (line 6).
     e.sparse.removeReducibleFaces(cancel);

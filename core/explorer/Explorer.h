@@ -51,6 +51,8 @@ struct ExpansionResult {
     long samples = 0;            ///< Samples drawn.
     int candidates = 0;          ///< Paths optimized.
     double seconds = 0.0;        ///< Wall time.
+    double samplingSeconds = 0.0;  ///< Of which growing the roadmaps.
+    std::uint64_t collisionChecks = 0;  ///< Collision checks made.
     std::string message;         ///< For the user.
 };
 

@@ -47,7 +47,7 @@ bool deformable(const LevelContext& context, const Path& a, const Path& b, int m
     // one against the other. Strict same-time rungs would call two paths of
     // one class different just because robots move in another rhythm.
     // Depth first, diagonal first: similar paths cost about n rung checks.
-    const int band = std::max(2, n / 3);
+    const int band = std::max(2, n / 4);
     std::vector<signed char> cell(static_cast<size_t>(n) * n, -1);  // -1 unknown, 0 blocked, 1 free
     auto freeRung = [&](int i, int j) {
         signed char& c = cell[static_cast<size_t>(i) * n + j];

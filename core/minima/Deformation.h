@@ -5,7 +5,7 @@
 /// (monotonically, allowing one to be re-timed against the other) so that
 /// every straight segment a(s) -> b(s') between matched points is free.
 /// Decided on a fixed discretization (both paths resampled at the same
-/// number of points, at most 96), never with a timed sub-planner, so the
+/// number of points, at most 48), never with a timed sub-planner, so the
 /// answer depends on the inputs only.
 
 #include "explorer/LevelContext.h"
@@ -23,6 +23,6 @@ int deformationRungs(const LevelContext& context, const Path& a, const Path& b);
 /// and goal. Symmetric: the pair is put in a canonical order first, so
 /// deformable(a, b) == deformable(b, a) exactly, also under rounding.
 /// \p maxPoints caps the resampling (the roadmap's cheap local tests use few).
-bool deformable(const LevelContext& context, const Path& a, const Path& b, int maxPoints = 96);
+bool deformable(const LevelContext& context, const Path& a, const Path& b, int maxPoints = 48);
 
 }  // namespace mex

@@ -74,7 +74,7 @@ bool PathOptimizer::partialShortcut(Path& path, std::mt19937_64& rng) const {
 }
 
 void PathOptimizer::tighten(Path& path, const ob::SpaceInformationPtr& si,
-                            const ob::PlannerTerminationCondition& ptc) const {
+                            const ob::PlannerTerminationCondition& ptc, int maxPasses) const {
     const double length = context_.length(path);
     if (path.size() < 2 || length <= 0.0) return;
     const double step = std::max(length / 48.0, 2.0 * context_.si()->getStateSpace()->getLongestValidSegmentLength());
@@ -84,7 +84,7 @@ void PathOptimizer::tighten(Path& path, const ob::SpaceInformationPtr& si,
         for (int k = 1; k <= n; ++k)
             fine.push_back(k == n ? path[i] : context_.interpolate(path[i - 1], path[i], double(k) / n));
     }
-    for (int pass = 0; pass < 25 && !ptc; ++pass) {
+    for (int pass = 0; pass < maxPasses && !ptc; ++pass) {
         bool moved = false;
         for (size_t i = 1; i + 1 < fine.size(); ++i) {
             const auto mid = context_.interpolate(fine[i - 1], fine[i + 1], 0.5);
@@ -95,7 +95,9 @@ void PathOptimizer::tighten(Path& path, const ob::SpaceInformationPtr& si,
                 if (after >= before - 1e-9 * length) break;
                 if (context_.checkMotion(fine[i - 1], cand, si) && context_.checkMotion(cand, fine[i + 1], si)) {
                     fine[i] = std::move(cand);
-                    moved = true;
+                    // Only a real gain earns another pass: creeping moves cost
+                    // checks and change nothing that matters.
+                    moved = moved || before - after > 1e-5 * length;
                     break;
                 }
             }
@@ -116,9 +118,7 @@ Path PathOptimizer::optimize(const Path& input, unsigned long seed, const ob::Pl
         simplifier.shortcutPath(path, 0, 0, 0.33, 0.005);
         Path flat = fromOmpl(context_, path);
         for (int k = 0; k < 40 && !ptc; ++k) partialShortcut(flat, rng);
-        // Tightening presses the path against obstacles: check it at the
-        // certification resolution so the result needs no backing off.
-        tighten(flat, context_.fineSi(), ptc);
+        tighten(flat, context_.si(), ptc);
         path = toOmpl(context_, flat);
         simplifier.collapseCloseVertices(path);
         const double now = path.length();
@@ -139,11 +139,11 @@ Path PathOptimizer::certify(const Path& input, Path path, const ob::PlannerTermi
     const int n = std::max<int>(static_cast<int>(path.size()), 32);
     const Path a = resample(context_, path, n);
     const Path b = resample(context_, input, n);
-    for (double lambda : {0.02, 0.05, 0.1, 0.2, 0.4, 0.7, 1.0}) {
+    for (double lambda : {0.01, 0.02, 0.04, 0.08, 0.16, 0.32, 0.64, 1.0}) {
         Path blend;
         for (int i = 0; i < n; ++i) blend.push_back(context_.interpolate(a[i], b[i], lambda));
         if (!context_.pathValid(blend, fine)) continue;
-        tighten(blend, fine, ptc);
+        tighten(blend, fine, ptc, 8);
         return blend;
     }
     return {};

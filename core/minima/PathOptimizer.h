@@ -37,7 +37,7 @@ private:
     /// shortens the path. Deterministic; converges to a locally shortest path
     /// where random shortcuts stall near the optimum.
     void tighten(Path& path, const ompl::base::SpaceInformationPtr& si,
-                 const ompl::base::PlannerTerminationCondition& ptc) const;
+                 const ompl::base::PlannerTerminationCondition& ptc, int maxPasses = 25) const;
     /// Makes \p path valid at ten times the checker's resolution (backing off
     /// toward \p input where it grazes an obstacle); empty if that fails.
     Path certify(const Path& input, Path path, const ompl::base::PlannerTerminationCondition& ptc) const;
