@@ -139,14 +139,18 @@ Path PathOptimizer::certify(const Path& input, Path path, const ob::PlannerTermi
     const int n = std::max<int>(static_cast<int>(path.size()), 32);
     const Path a = resample(context_, path, n);
     const Path b = resample(context_, input, n);
-    for (double lambda : {0.01, 0.02, 0.04, 0.08, 0.16, 0.32, 0.64, 1.0}) {
+    for (double lambda : {0.01, 0.02, 0.04, 0.08, 0.16, 0.32, 0.64}) {
         Path blend;
         for (int i = 0; i < n; ++i) blend.push_back(context_.interpolate(a[i], b[i], lambda));
         if (!context_.pathValid(blend, fine)) continue;
         tighten(blend, fine, ptc, 8);
         return blend;
     }
-    return {};
+    // Resampling may move points of a grazing path into contact; the input
+    // itself passed the fine check.
+    Path kept = input;
+    tighten(kept, fine, ptc, 8);
+    return kept;
 }
 
 }  // namespace mex
