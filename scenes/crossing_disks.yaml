@@ -15,6 +15,10 @@ robots:
     space: R1-line
     start: [0.0, -0.8]
     goal: [0.0, 0.8]
+bundles:
+  - name: full
+    levels: []
+    expected: [2]       # the paper's count: disk 1 first, disk 2 first
 explorer:
   minima: 5
   budget: 0.1

@@ -13,4 +13,7 @@ int check(const std::vector<std::string>& args);
 /// `explore SCENE [...]`: expands nodes and prints / writes the tree.
 int explore(const std::vector<std::string>& args);
 
+/// `bench [SCENE...] [...]`: explorer against the baselines, and collision throughput.
+int bench(const std::vector<std::string>& args);
+
 }  // namespace mex::cli

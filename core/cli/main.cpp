@@ -1,4 +1,6 @@
 // motion-explorer-cli: the headless front end of the explorer core.
+#include <ompl/util/Console.h>
+
 #include <iostream>
 #include <string>
 #include <vector>
@@ -13,6 +15,7 @@ void usage(std::ostream& out) {
            "commands:\n"
            "  check SCENE     load a scene, list robots and fiber bundles, check start and goal\n"
            "  explore SCENE   expand local minima (see explore --help)\n"
+           "  bench [SCENE]   compare the explorer with OMPL restarts; --collision SCENE for checks/s\n"
            "\n"
            "options:\n"
            "  --help          show this help\n"
@@ -27,6 +30,8 @@ int main(int argc, char** argv) {
         usage(std::cerr);
         return 2;
     }
+    // OMPL's planners narrate every run; keep warnings and errors only.
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const std::string cmd = args.front();
     args.erase(args.begin());
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
@@ -39,6 +44,7 @@ int main(int argc, char** argv) {
     }
     if (cmd == "check") return mex::cli::check(args);
     if (cmd == "explore") return mex::cli::explore(args);
+    if (cmd == "bench") return mex::cli::bench(args);
     std::cerr << "motion-explorer-cli: unknown command '" << cmd << "'\n";
     usage(std::cerr);
     return 2;

@@ -145,7 +145,13 @@ std::string sceneToYaml(const Scene& s) {
             }
             e << YAML::EndSeq;
         }
-        e << YAML::EndSeq << YAML::EndMap;
+        e << YAML::EndSeq;
+        if (!b.expected.empty()) {
+            e << YAML::Key << "expected" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+            for (int v : b.expected) e << v;
+            e << YAML::EndSeq;
+        }
+        e << YAML::EndMap;
     }
     e << YAML::EndSeq;
     const ExplorerParams& p = s.params;

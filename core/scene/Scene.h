@@ -67,6 +67,8 @@ struct LevelSpec {
 struct BundleSpec {
     std::string name;
     std::vector<LevelSpec> levels;
+    /// Minima the paper reports per level (for benchmarks), empty if not given.
+    std::vector<int> expected;
     SourceLocation where;
 };
 

@@ -479,7 +479,7 @@ private:
     }
 
     void bundle(const YAML::Node& n) {
-        if (!r_.checkMap(n, "bundle", {"name", "levels"})) return;
+        if (!r_.checkMap(n, "bundle", {"name", "levels", "expected"})) return;
         BundleSpec b;
         b.where = r_.at(n);
         if (!n["name"] || !r_.string(n["name"], "name", b.name)) {
@@ -512,6 +512,17 @@ private:
         // The full problem closes every sequence; users list only the simplifications.
         const BundleSpec full = s_.fullBundle();
         if (b.levels.empty() || !sameAsFull(b.levels.back())) b.levels.push_back(full.levels.front());
+        if (n["expected"]) {
+            std::vector<double> counts;
+            if (!r_.vector(n["expected"], "expected", counts, {b.levels.size()})) return;
+            for (double v : counts) {
+                if (v < 0 || v != std::floor(v)) {
+                    r_.error(n["expected"], "'expected' holds whole numbers of minima per level");
+                    return;
+                }
+                b.expected.push_back(static_cast<int>(v));
+            }
+        }
         validateBundle(s_, b, r_.diagnostics());
         s_.bundles.push_back(std::move(b));
     }

@@ -20,6 +20,7 @@ private slots:
     void exploreAutoEveryScene();
     void exploreSelect();
     void badOptions();
+    void benchBookkeeping();
 
 private:
     struct Result {
@@ -145,6 +146,37 @@ void TestCli::badOptions() {
     const Result v = run({"--version"});
     QCOMPARE(v.code, 0);
     QVERIFY(v.out.startsWith("motion-explorer-cli "));
+}
+
+void TestCli::benchBookkeeping() {
+    QTemporaryDir dir;
+    const QString json = dir.filePath("bench.json"), md = dir.filePath("bench.md");
+    const Result r = run({"bench", QString(MEX_SOURCE_DIR) + "/scenes/crossing_disks.yaml", "--seeds", "2", "--json",
+                          json, "--markdown", md, "--csv", dir.filePath("csv")});
+    QVERIFY2(r.code == 0, qPrintable(r.out + r.err));
+    QVERIFY(r.out.startsWith("CPU: "));
+    QFile f(json);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QJsonObject doc = QJsonDocument::fromJson(f.readAll()).object();
+    QCOMPARE(doc["seeds"].toInt(), 2);
+    const QJsonObject scene = doc["scenes"].toArray().at(0).toObject();
+    QCOMPARE(scene["scene"].toString(), QString("Crossing disks"));
+    const QJsonObject level = scene["levels"].toArray().at(0).toObject();
+    QCOMPARE(level["expected"].toInt(), 2);
+    // The sample budget makes the explorer's counts exact on any machine.
+    QCOMPARE(level["minima"].toArray(), QJsonArray({2, 2}));
+    QCOMPARE(level["samples"].toArray(), QJsonArray({300, 300}));
+    for (const auto& t : level["time_to_expected"].toArray()) QVERIFY(t.toDouble() > 0);
+    QCOMPARE(scene["baseline_a"].toArray().size(), 2);
+    QCOMPARE(scene["baseline_b"].toArray().size(), 2);
+    QFile m(md);
+    QVERIFY(m.open(QIODevice::ReadOnly));
+    QVERIFY(m.readAll().contains("| Crossing disks | full | 1 (2) | 2.0 | 2 |"));
+    QVERIFY(QFileInfo::exists(dir.filePath("csv/crossing_disks.csv")));
+    const Result c = run({"bench", "--collision", QString(MEX_SOURCE_DIR) + "/scenes/crossing_disks.yaml",
+                          "--configs", "20000"});
+    QVERIFY2(c.code == 0, qPrintable(c.out + c.err));
+    QVERIFY(c.out.contains("ratio ours/FCL"));
 }
 
 QTEST_GUILESS_MAIN(TestCli)

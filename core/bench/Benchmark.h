@@ -1,0 +1,78 @@
+#pragma once
+/// \file Benchmark.h
+/// Runs of the explorer and of the baselines it is compared against, with
+/// the numbers `motion-explorer-cli bench` reports.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bundle/FiberBundle.h"
+#include "scene/Scene.h"
+
+namespace mex {
+
+/// What one level contributed to an automatic exploration.
+struct LevelStats {
+    int level = 0;                 ///< 0-based level index.
+    int dof = 0;                   ///< Its degrees of freedom.
+    int minima = 0;                ///< Minima found under the expanded node.
+    int expected = -1;             ///< Count the scene declares; -1 if none.
+    double timeToFirst = -1.0;     ///< Seconds from the expansion's start; -1 if none found.
+    double timeToExpected = -1.0;  ///< Seconds until `expected` minima; -1 if not reached.
+    double seconds = 0.0;          ///< Duration of the expansion.
+    long samples = 0;              ///< Samples drawn.
+    int denseVertices = 0, sparseVertices = 0, sparseEdges = 0;
+    std::uint64_t collisionChecks = 0;
+    double bestCost = 0.0;                           ///< Cheapest minimum found.
+    std::vector<std::pair<double, int>> minimaOverTime;  ///< (seconds, minima so far).
+    std::vector<std::pair<double, double>> costOverTime; ///< (seconds, best cost so far).
+    std::string status;  ///< The expansion's status name.
+};
+
+/// One automatic exploration (root, then the cheapest minimum level by level).
+struct ExplorerRun {
+    unsigned seed = 0;
+    double seconds = 0.0;  ///< All levels together.
+    std::vector<LevelStats> levels;
+};
+
+/// One baseline run on the full problem.
+struct BaselineRun {
+    unsigned seed = 0;
+    int distinctMinima = 0;        ///< Distinct minima kept.
+    int solutions = 0;             ///< Solutions found before de-duplication.
+    double timeToExpected = -1.0;  ///< Seconds until the expected count; -1 if not reached.
+    double seconds = 0.0;          ///< Time spent.
+    std::vector<std::pair<double, int>> minimaOverTime;
+};
+
+/// Automatic exploration of \p bundle with \p params and \p seed.
+ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& bundle, ExplorerParams params,
+                        unsigned seed);
+
+/// Baseline A: OMPL's RRTConnect restarted for \p seconds on the full problem;
+/// each solution optimized by our optimizer and kept unless it deforms into
+/// one already kept. \p expected is the full level's count (or -1).
+BaselineRun runRrtRestarts(std::shared_ptr<const Scene> scene, const ExplorerParams& params, unsigned seed,
+                           double seconds, int expected);
+
+/// Baseline B: the explorer on the trivial bundle (the full problem only),
+/// the root expanded again and again for \p seconds.
+BaselineRun runSingleLevel(std::shared_ptr<const Scene> scene, ExplorerParams params, unsigned seed, double seconds,
+                           int expected);
+
+/// Validity checks per second through our checker, against the same
+/// configurations checked as raw FCL calls, for the full level of \p scene.
+struct CollisionThroughput {
+    double checkerPerSecond = 0.0;  ///< Our CollisionChecker::isValid().
+    double fclPerSecond = 0.0;      ///< fcl::collide() on every pair, no fast paths.
+    long checks = 0;                ///< Configurations checked by each.
+    bool agree = true;              ///< Both gave the same answers.
+    int pairs = 0;                  ///< Shape pairs per configuration.
+};
+
+/// Measures CollisionThroughput on \p configs uniform configurations.
+CollisionThroughput measureCollision(const Scene& scene, long configs, unsigned seed);
+
+}  // namespace mex
