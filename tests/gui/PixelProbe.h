@@ -4,6 +4,7 @@
 
 #include <QImage>
 #include <QPointF>
+#include <cstdlib>
 #include <functional>
 
 namespace mex::test {

@@ -4,6 +4,7 @@
 #include <QtTest>
 
 #include <QOpenGLContext>
+#include <QVBoxLayout>
 
 #include <osg/Viewport>
 
@@ -133,6 +134,33 @@ class TestSceneView : public QObject {
         view_->builder().clearRibbons();
         img = render();
         QCOMPARE(countNear(img, p, 4, isPurple), 0);
+    }
+
+    void survivesMovingToAnotherWindow() {
+        // Reparenting into another window makes Qt replace the GL context;
+        // the view must rebuild its OSG state and draw the same picture.
+        QVERIFY(view_->builder().setConfiguration({0.3, 0.7}));
+        const QPointF goal = project(*view_, toOsg(scene_.robots[0].lineTo));
+        QVERIFY(countNear(render(), goal, 6, isGhostRed) > 60);
+        int contextsLost = 0;
+        connect(view_->context(), &QOpenGLContext::aboutToBeDestroyed, this,
+                [&] { ++contextsLost; });
+        QWidget other;
+        QVBoxLayout* layout = new QVBoxLayout(&other);
+        layout->setContentsMargins(0, 0, 0, 0);
+        layout->addWidget(view_.get());
+        other.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&other));
+        QImage img = render();
+        QVERIFY(!img.isNull());
+        QCOMPARE(contextsLost, 1);
+        QVERIFY2(countNear(img, goal, 6, isGhostRed) > 60, qPrintable(describe(img, goal)));
+        // Back to a window of its own for the remaining tests.
+        view_->setParent(nullptr);
+        view_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(view_.get()));
+        img = render();
+        QVERIFY(countNear(img, goal, 6, isGhostRed) > 60);
     }
 
     void orbitingChangesTheView() {

@@ -1,0 +1,80 @@
+#include "Screenshot.h"
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QImage>
+#include <QRegularExpression>
+
+#include <iostream>
+
+#include "SceneView.h"
+#include "scene/SceneLoader.h"
+
+namespace mex {
+
+QSize parseSize(const QString& text) {
+    static const QRegularExpression re(QStringLiteral("^(\\d{1,5})x(\\d{1,5})$"));
+    const QRegularExpressionMatch m = re.match(text.trimmed());
+    if (!m.hasMatch())
+        return QSize();
+    const int w = m.captured(1).toInt(), h = m.captured(2).toInt();
+    if (w < 16 || h < 16 || w > 16384 || h > 16384)
+        return QSize();
+    return QSize(w, h);
+}
+
+int renderScreenshot(const QString& scenePath, const QString& outPath, const QSize& size) {
+    Diagnostics diagnostics;
+    Scene scene;
+    try {
+        scene = loadScene(QFile::encodeName(scenePath).toStdString(), diagnostics);
+    } catch (const LoadError& e) {
+        std::cerr << e.diagnostics().format();
+        return 1;
+    } catch (const std::exception& e) {
+        std::cerr << scenePath.toStdString() << ": error: " << e.what() << "\n";
+        return 1;
+    }
+    std::cerr << diagnostics.format();  // warnings only
+
+    SceneView view;
+    std::string error;
+    if (!view.setScene(scene, &error)) {
+        std::cerr << scenePath.toStdString() << ": error: cannot draw the scene\n" << error;
+        return 1;
+    }
+    // The view is sized in logical pixels; the PNG should have the size asked for.
+    const qreal dpr = view.devicePixelRatioF();
+    view.setWindowTitle(QStringLiteral("motion-explorer screenshot"));
+    view.setFixedSize(QSize(qRound(size.width() / dpr), qRound(size.height() / dpr)));
+    view.show();
+    view.fitCamera();
+
+    // grabFramebuffer() would render even without a window; waiting for a
+    // real frame makes sure the context, the viewport and the window system
+    // all agree first.
+    QElapsedTimer clock;
+    clock.start();
+    while (view.framesDrawn() == 0 && clock.elapsed() < 10000)
+        QApplication::processEvents(QEventLoop::AllEvents, 50);
+    if (view.framesDrawn() == 0) {
+        std::cerr << "motion-explorer: error: the 3D view drew no frame within 10 s "
+                     "(is there an OpenGL-capable display?)\n";
+        return 1;
+    }
+    QImage image = view.screenshot();
+    if (image.isNull()) {
+        std::cerr << "motion-explorer: error: could not read back the rendered frame\n";
+        return 1;
+    }
+    if (image.size() != size)
+        image = image.scaled(size, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
+    if (!image.save(outPath, "PNG")) {
+        std::cerr << "motion-explorer: error: cannot write " << outPath.toStdString() << "\n";
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace mex

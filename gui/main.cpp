@@ -1,0 +1,95 @@
+// motion-explorer: the desktop application (DESIGN.md section 5).
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QFileInfo>
+#include <QSurfaceFormat>
+
+#include <iostream>
+
+#include "MainWindow.h"
+#include "ScenePaths.h"
+#include "Screenshot.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: motion-explorer [OPTIONS] [SCENE]\n"
+    "       motion-explorer --screenshot OUT.png [--size WxH] [SCENE]\n"
+    "\n"
+    "Opens SCENE (a scene file, YAML), or the bundled default scene.\n"
+    "\n"
+    "options:\n"
+    "  --screenshot OUT.png  render SCENE once, write the picture to OUT.png and exit\n"
+    "  --size WxH            size of the screenshot in pixels (default 1280x800)\n"
+    "  --help                show this help\n"
+    "  --version             show the version\n"
+    "\n"
+    "Qt options such as -platform and -style are accepted as well.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    QStringList args;
+    for (int i = 0; i < argc; ++i)
+        args << QString::fromLocal8Bit(argv[i]);
+    QCommandLineParser parser;
+    const QCommandLineOption help(QStringList{"h", "help"});
+    const QCommandLineOption version(QStringList{"v", "version"});
+    const QCommandLineOption screenshot("screenshot", "", "OUT.png");
+    const QCommandLineOption size("size", "", "WxH", "1280x800");
+    parser.addOptions({help, version, screenshot, size});
+    // Qt's own options (-platform, -style, ...) are for QApplication below.
+    for (const char* qt : {"platform", "style", "display", "qwindowgeometry", "stylesheet"})
+        parser.addOption(QCommandLineOption(qt, "", "value"));
+    parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
+
+    // Help and version must work without a display, so they are answered
+    // before QApplication tries to connect to one.
+    if (!parser.parse(args)) {
+        std::cerr << "motion-explorer: " << parser.errorText().toStdString() << "\n" << kUsage;
+        return 2;
+    }
+    if (parser.isSet(help)) {
+        std::cout << kUsage;
+        return 0;
+    }
+    if (parser.isSet(version)) {
+        std::cout << "motion-explorer " << MEX_VERSION << "\n";
+        return 0;
+    }
+    const QStringList positional = parser.positionalArguments();
+    if (positional.size() > 1) {
+        std::cerr << "motion-explorer: more than one scene given\n" << kUsage;
+        return 2;
+    }
+    const QSize shotSize = mex::parseSize(parser.value(size));
+    if (parser.isSet(screenshot) && !shotSize.isValid()) {
+        std::cerr << "motion-explorer: --size wants WxH, e.g. 1280x800 (16 to 16384 pixels), not '"
+                  << parser.value(size).toStdString() << "'\n";
+        return 2;
+    }
+
+    QApplication::setAttribute(Qt::AA_EnableHighDpiScaling);
+    QApplication::setAttribute(Qt::AA_UseHighDpiPixmaps);
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("MotionExplorer"));
+    QApplication::setApplicationName(QStringLiteral("motion-explorer"));
+    QApplication::setApplicationVersion(QStringLiteral(MEX_VERSION));
+
+    const QString scene = positional.isEmpty() ? mex::defaultScenePath() : positional.front();
+    if (parser.isSet(screenshot)) {
+        if (scene.isEmpty()) {
+            std::cerr << "motion-explorer: no scene given and no default scene found\n";
+            return 2;
+        }
+        return mex::renderScreenshot(scene, parser.value(screenshot), shotSize);
+    }
+
+    mex::MainWindow window;
+    window.show();
+    if (scene.isEmpty())
+        window.appendLog(QStringLiteral("No default scene found; use File > Open."));
+    else
+        window.openScene(scene);
+    return app.exec();
+}

@@ -1,0 +1,93 @@
+#pragma once
+/// \file SceneView.h
+/// The 3D view: an OpenSceneGraph viewer drawn into a QOpenGLWidget, with
+/// orbit, pan and zoom, showing the graph a SceneGraphBuilder makes.
+
+#include <QImage>
+#include <QOpenGLWidget>
+#include <QPointF>
+
+#include <osg/Camera>
+#include <osg/ref_ptr>
+#include <osgGA/TrackballManipulator>
+#include <osgViewer/GraphicsWindow>
+#include <osgViewer/Viewer>
+
+#include "SceneGraphBuilder.h"
+#include "scene/Scene.h"
+
+namespace mex {
+
+/// OSG in a QOpenGLWidget. The viewer is single-threaded and draws through an
+/// embedded graphics window into the widget's framebuffer object, in the
+/// compatibility context Qt creates by default. Left drag orbits about the
+/// z axis, middle drag (or Shift+left) pans, right drag and the wheel zoom,
+/// Space returns to the fitted view.
+class SceneView : public QOpenGLWidget {
+    Q_OBJECT
+  public:
+    /// An empty view.
+    explicit SceneView(QWidget* parent = nullptr);
+    ~SceneView() override;
+
+    /// Shows \p scene (robots of its full problem at their start) and fits
+    /// the camera to its workspace. False if the scene cannot be drawn;
+    /// \p error then says why and the view is empty.
+    bool setScene(const Scene& scene, std::string* error = nullptr);
+    /// The builder of the shown graph: move robots, change level, add ribbons
+    /// through it, then call update() to redraw.
+    SceneGraphBuilder& builder() { return builder_; }
+    /// The builder of the shown graph.
+    const SceneGraphBuilder& builder() const { return builder_; }
+
+    /// Puts the camera back to the view fitted to the workspace.
+    void fitCamera();
+    /// The OSG camera (view, projection and viewport of the last frame).
+    osg::Camera* camera() const { return viewer_->getCamera(); }
+    /// The camera manipulator.
+    osgGA::TrackballManipulator* manipulator() const { return manipulator_.get(); }
+    /// Number of frames drawn so far.
+    int framesDrawn() const { return frames_; }
+
+    /// Where world point \p p appears in the framebuffer, in physical pixels
+    /// with the origin at the top left (the coordinates of screenshot()).
+    QPointF projectToFramebuffer(const osg::Vec3d& p) const;
+    /// Renders a frame and returns it, in physical pixels (width() times
+    /// devicePixelRatioF() wide).
+    QImage screenshot();
+
+    /// A reasonable default size for a central view.
+    QSize sizeHint() const override { return QSize(800, 600); }
+
+  signals:
+    /// Emitted after each frame the viewer drew.
+    void frameDrawn();
+
+  protected:
+    void initializeGL() override;
+    void resizeGL(int w, int h) override;
+    void paintGL() override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void keyReleaseEvent(QKeyEvent* event) override;
+
+  private:
+    void createViewer();
+    void releaseGL();
+    void resizeViewport();
+    void setMouseModifiers(Qt::KeyboardModifiers modifiers);
+    osgGA::EventQueue* events() const;
+
+    SceneGraphBuilder builder_;
+    osg::ref_ptr<osgViewer::Viewer> viewer_;
+    osg::ref_ptr<osgViewer::GraphicsWindowEmbedded> window_;
+    osg::ref_ptr<osgGA::TrackballManipulator> manipulator_;
+    int frames_ = 0;
+    int leftAs_ = 1;  ///< OSG button the left button was pressed as.
+};
+
+}  // namespace mex
