@@ -30,6 +30,11 @@ std::shared_ptr<fcl::CollisionGeometryd> meshGeometry(const std::shared_ptr<cons
 
 bool vertical(const Eigen::Isometry3d& t) { return std::abs(t.linear()(2, 2)) > 1.0 - 1e-9; }
 
+/// \p p in the frame of \p t (cheaper than forming t.inverse()).
+Eigen::Vector3d toLocal(const Eigen::Isometry3d& t, const Eigen::Vector3d& p) {
+    return t.linear().transpose() * (p - t.translation());
+}
+
 /// Disk or box footprint against a disk: both extruded along world z.
 bool planarOverlapZ(double az, double ah, double bz, double bh) {
     return std::abs(az - bz) <= 0.5 * (ah + bh);
@@ -44,7 +49,7 @@ int analytic(const CollisionGeometry& a, const Eigen::Isometry3d& ta, const Coll
         return (ta.translation() - tb.translation()).squaredNorm() < r * r;
     }
     if (A == ShapeType::Sphere && B == ShapeType::Box) {
-        const Eigen::Vector3d p = tb.inverse() * ta.translation();
+        const Eigen::Vector3d p = toLocal(tb, ta.translation());
         const Eigen::Vector3d h = 0.5 * b.shape.size;
         const Eigen::Vector3d c = p.cwiseMax(-h).cwiseMin(h);
         return (p - c).squaredNorm() < a.shape.radius * a.shape.radius;
@@ -57,7 +62,7 @@ int analytic(const CollisionGeometry& a, const Eigen::Isometry3d& ta, const Coll
         return (ta.translation().head<2>() - tb.translation().head<2>()).squaredNorm() < r * r;
     }
     if (A == ShapeType::Disk && B == ShapeType::Box && vertical(ta) && vertical(tb)) {
-        const Eigen::Vector3d p = tb.inverse() * ta.translation();
+        const Eigen::Vector3d p = toLocal(tb, ta.translation());
         const Eigen::Vector3d h = 0.5 * b.shape.size;
         if (std::abs(p.z()) > h.z() + 0.5 * a.shape.length) return 0;
         const Eigen::Vector2d q = p.head<2>();

@@ -6,7 +6,32 @@
 
 namespace mex {
 
-Roadmap::Roadmap(const LevelContext& context) : context_(context) {}
+Roadmap::Roadmap(const LevelContext& context)
+    : context_(context), index_(std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<int>>()) {
+    index_->setDistanceFunction([this](int a, int b) {
+        const ompl::base::State* sa = a < 0 ? query_ : states_[a];
+        const ompl::base::State* sb = b < 0 ? query_ : states_[b];
+        return context_.si()->distance(sa, sb);
+    });
+}
+
+std::vector<int> Roadmap::nearestK(const ompl::base::State* s, size_t k) const {
+    std::vector<int> out;
+    if (vertices_ == 0) return out;
+    query_ = s;
+    index_->nearestK(-1, k, out);
+    query_ = nullptr;
+    return out;
+}
+
+std::vector<int> Roadmap::nearestR(const ompl::base::State* s, double r) const {
+    std::vector<int> out;
+    if (vertices_ == 0) return out;
+    query_ = s;
+    index_->nearestR(-1, r, out);
+    query_ = nullptr;
+    return out;
+}
 
 Roadmap::~Roadmap() {
     for (auto* s : states_) context_.si()->freeState(s);
@@ -18,7 +43,9 @@ int Roadmap::addVertex(const std::vector<double>& x) {
     adjacency_.emplace_back();
     alive_.push_back(true);
     ++vertices_;
-    return static_cast<int>(configs_.size()) - 1;
+    const int id = static_cast<int>(configs_.size()) - 1;
+    index_->add(id);
+    return id;
 }
 
 bool Roadmap::hasEdge(int a, int b) const {
@@ -51,6 +78,7 @@ void Roadmap::removeVertex(int v) {
     for (const auto& [n, w] : neighbours) removeEdge(v, n);
     alive_[v] = false;
     --vertices_;
+    index_->remove(v);
 }
 
 double Roadmap::distance(int a, int b) const { return context_.si()->distance(states_[a], states_[b]); }

@@ -4,6 +4,11 @@
 /// distance. The storage under both the dense and the sparse roadmap.
 
 #include <ompl/base/State.h>
+// OMPL 1.5 uses std::cout in this header without including <iostream>.
+#include <iostream>
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+
+#include <memory>
 
 #include <set>
 #include <utility>
@@ -53,6 +58,12 @@ public:
     /// Distance from \p v to an outside state.
     double distance(int v, const ompl::base::State* s) const;
 
+    /// Alive vertices nearest to \p s, closest first (exact; the index is a
+    /// GNAT, whose internal randomness does not change the answer).
+    std::vector<int> nearestK(const ompl::base::State* s, size_t k) const;
+    /// Alive vertices within distance \p r of \p s, closest first.
+    std::vector<int> nearestR(const ompl::base::State* s, double r) const;
+
     /// Shortest path s -> t avoiding \p bannedVertices and \p bannedEdges
     /// (pairs with first < second); empty if none. Ties are broken by vertex
     /// id, so the result is deterministic.
@@ -71,6 +82,9 @@ private:
     std::vector<bool> alive_;
     int vertices_ = 0;
     int edges_ = 0;
+    /// Nearest-neighbour index over vertex ids; id -1 stands for query_.
+    std::unique_ptr<ompl::NearestNeighborsGNATNoThreadSafety<int>> index_;
+    mutable const ompl::base::State* query_ = nullptr;
 };
 
 }  // namespace mex

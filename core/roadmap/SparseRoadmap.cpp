@@ -32,16 +32,10 @@ SparseRoadmap::Added SparseRoadmap::add(const std::vector<double>& x) {
     const LevelContext& c = graph_.context();
     ompl::base::State* s = c.state(x);
     // Alive vertices within delta, nearest first.
-    std::vector<std::pair<double, int>> near;
-    for (int v = 0; v < graph_.capacity(); ++v) {
-        if (!graph_.alive(v)) continue;
-        const double d = graph_.distance(v, s);
-        if (d < delta_) near.emplace_back(d, v);
-    }
+    const std::vector<int> near = graph_.nearestR(s, delta_);
     c.si()->freeState(s);
-    std::sort(near.begin(), near.end());
     std::vector<int> visible;
-    for (const auto& [d, v] : near)
+    for (int v : near)
         if (c.checkMotion(graph_.config(v), x)) visible.push_back(v);
 
     auto insert = [&](const std::vector<int>& to) {
@@ -125,13 +119,15 @@ int SparseRoadmap::removeReducibleFaces(const ompl::base::PlannerTerminationCond
 DenseRoadmap::DenseRoadmap(const LevelContext& context, int k) : graph_(context), k_(k) {}
 
 int DenseRoadmap::add(const std::vector<double>& x) {
+    std::vector<int> near;
+    if (k_ > 0) {
+        ompl::base::State* s = graph_.context().state(x);
+        near = graph_.nearestK(s, static_cast<size_t>(k_));
+        graph_.context().si()->freeState(s);
+    }
     const int id = graph_.addVertex(x);
-    std::vector<std::pair<double, int>> near;
-    for (int v = 0; v < id; ++v) near.emplace_back(graph_.distance(v, id), v);
-    const size_t k = std::min<size_t>(k_, near.size());
-    std::partial_sort(near.begin(), near.begin() + static_cast<long>(k), near.end());
-    for (size_t i = 0; i < k; ++i)
-        if (graph_.context().checkMotion(graph_.config(near[i].second), x)) graph_.addEdge(id, near[i].second);
+    for (int v : near)
+        if (graph_.context().checkMotion(graph_.config(v), x)) graph_.addEdge(id, v);
     return id;
 }
 
