@@ -1,6 +1,5 @@
 #include "explorer/Explorer.h"
 
-#include <array>
 #include <future>
 #include <random>
 
@@ -104,13 +103,9 @@ bool Explorer::sampleBundle(Expansion& e, int id, std::vector<double>& x) {
         const double s = u(e.rng) * 64.0;
         const int i = std::min(63, static_cast<int>(s));
         b = base.interpolate(one[i], one[i + 1], s - i);
-        // Spread by rho, and now and then by 3 rho or 9 rho: the next level's
-        // minima may need the base robots to yield further than their own
-        // minimum does (Solovey's tee), and the projection test keeps only
-        // those that still deform into the selected minimum.
-        const double scale = std::array<double, 3>{1.0, 3.0, 9.0}[std::uniform_int_distribution<int>(0, 2)(e.rng)];
-        std::normal_distribution<double> n(
-            0.0, scale * params_.biasFactor * base.measure() / std::sqrt(double(b.size())));
+        // Spread by rho: wider spreads reach classes whose projections still
+        // deform into the minimum but that loop around the other robots.
+        std::normal_distribution<double> n(0.0, params_.biasFactor * base.measure() / std::sqrt(double(b.size())));
         for (double& v : b) v += n(e.rng);
     }
     // The epsilon-neighbourhood perturbation helps through narrow passages.
