@@ -25,6 +25,7 @@ add_library(mex_core
   minima/LocalMinimaTree.cpp
   io/JsonExport.cpp
   io/SceneWriter.cpp
+  io/SceneFileEdit.cpp
   bench/Benchmark.cpp
 )
 target_include_directories(mex_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
