@@ -13,6 +13,7 @@ packages=(
   liburdfdom-dev liburdfdom-headers-dev
   libassimp-dev libyaml-cpp-dev nlohmann-json3-dev
   xvfb xauth libgl1-mesa-dri
+  file dpkg-dev desktop-file-utils appstream
 )
 
 missing=()

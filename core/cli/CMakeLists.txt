@@ -1,3 +1,4 @@
+include(GNUInstallDirs)
 add_executable(motion-explorer-cli main.cpp Options.cpp CheckCommand.cpp ExploreCommand.cpp BenchCommand.cpp)
 target_link_libraries(motion-explorer-cli PRIVATE mex_core nlohmann_json::nlohmann_json)
 execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" rev-parse --short HEAD
@@ -9,3 +10,4 @@ target_compile_definitions(motion-explorer-cli PRIVATE
   MEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MEX_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   MEX_GIT_REVISION="${MEX_GIT_REVISION}")
+install(TARGETS motion-explorer-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
