@@ -25,6 +25,7 @@ add_library(mex_core
   minima/LocalMinimaTree.cpp
   io/JsonExport.cpp
   io/SceneWriter.cpp
+  io/Session.cpp
   io/SceneFileEdit.cpp
   bench/Benchmark.cpp
 )

@@ -1,11 +1,14 @@
 // `motion-explorer-cli explore SCENE [options]`
+#include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "cli/Commands.h"
 #include "cli/Options.h"
 #include "explorer/Explorer.h"
 #include "io/JsonExport.h"
+#include "io/Session.h"
 #include "scene/SceneLoader.h"
 
 namespace mex::cli {
@@ -15,9 +18,11 @@ namespace {
 const char* kUsage =
     "usage: motion-explorer-cli explore SCENE [--bundle NAME] [--select I/J/...] [--auto]\n"
     "                                  [--budget SECONDS] [--samples N] [--seed N] [--minima N]\n"
-    "                                  [--json FILE] [--quiet]\n"
+    "                                  [--json FILE] [--session FILE] [--quiet]\n"
     "  expands the root (or the node reached by --select, child indices from the root);\n"
-    "  --auto expands the cheapest minimum level by level up to the full problem.\n";
+    "  --auto expands the cheapest minimum level by level up to the full problem.\n"
+    "  --session FILE continues the session in FILE (SCENE may then be left out) and saves\n"
+    "  it back after every new minimum; a missing FILE starts a new session.\n";
 
 std::vector<int> parseSelection(const std::string& s, bool& ok) {
     std::vector<int> out;
@@ -39,23 +44,39 @@ std::vector<int> parseSelection(const std::string& s, bool& ok) {
 }  // namespace
 
 int explore(const std::vector<std::string>& args) {
-    Options opt(args, {"--auto", "--quiet"}, {"--bundle", "--select", "--budget", "--samples", "--seed", "--minima", "--json"});
-    if (!opt.ok() || opt.positional().size() != 1) {
+    Options opt(args, {"--auto", "--quiet"},
+                {"--bundle", "--select", "--budget", "--samples", "--seed", "--minima", "--json", "--session"});
+    const std::string sessionFile = opt.value("--session");
+    std::optional<Session> session;
+    if (!sessionFile.empty() && std::filesystem::exists(sessionFile)) {
+        try {
+            session = loadSession(sessionFile);
+        } catch (const LoadError& e) {
+            std::cerr << e.diagnostics().format();
+            return 1;
+        }
+    }
+    if (!opt.ok() || opt.positional().size() > 1 || (opt.positional().empty() && !session)) {
         std::cerr << opt.error() << kUsage;
         return 2;
     }
+    const std::string scenePath = opt.positional().empty() ? session->scenePath : opt.positional()[0];
     Diagnostics diagnostics;
     auto scene = std::make_shared<Scene>();
     try {
-        *scene = loadScene(opt.positional()[0], diagnostics);
+        *scene = loadScene(scenePath, diagnostics);
     } catch (const LoadError& e) {
         std::cerr << e.diagnostics().format();
         return 1;
     }
     std::cerr << diagnostics.format();
-    const BundleSpec* spec = scene->bundle(opt.value("--bundle"));
+    if (session && !session->sceneHash.empty() && session->sceneHash != fileHash(scenePath))
+        std::cerr << scenePath << ": warning: the scene file changed since the session " << sessionFile
+                  << " was saved; its minima are checked against the scene as it is now\n";
+    const std::string bundleName = opt.has("--bundle") ? opt.value("--bundle") : session ? session->bundle : "";
+    const BundleSpec* spec = scene->bundle(bundleName);
     if (!spec) {
-        std::cerr << scene->path << ": error: no bundle named '" << opt.value("--bundle") << "'\n";
+        std::cerr << scene->path << ": error: no bundle named '" << bundleName << "'\n";
         return 1;
     }
     Diagnostics bd;
@@ -64,7 +85,7 @@ int explore(const std::vector<std::string>& args) {
         std::cerr << bd.format();
         return 1;
     }
-    ExplorerParams params = scene->params;
+    ExplorerParams params = session ? session->params : scene->params;
     if (!opt.number("--budget", params.budgetSeconds, 0.0) || !opt.integer("--samples", params.budgetSamples, 0) ||
         !opt.unsignedInteger("--seed", params.seed) || !opt.integer("--minima", params.minimaPerExpansion, 1)) {
         std::cerr << opt.error() << kUsage;
@@ -72,9 +93,31 @@ int explore(const std::vector<std::string>& args) {
     }
     if (opt.has("--budget") && !opt.has("--samples")) params.budgetSamples = 0;  // seconds asked for
     Explorer explorer(scene, bundle, params);
+    if (session) {
+        std::string error;
+        int invalid = 0;
+        if (!explorer.restoreTree(session->nodes, &error, &invalid)) {
+            std::cerr << sessionFile << ": error: " << error << "\n";
+            return 1;
+        }
+        if (invalid > 0)
+            std::cerr << sessionFile << ": warning: " << invalid << " minima collide in the current scene (marked invalid)\n";
+    }
+    auto save = [&] {
+        if (sessionFile.empty()) return true;
+        std::string error;
+        if (saveSession(sessionOf(explorer, session ? session->selected : -1, session ? session->camera
+                                                                                        : std::vector<double>{}),
+                        sessionFile, &error))
+            return true;
+        std::cerr << "motion-explorer-cli: " << error << "\n";
+        return false;
+    };
+    if (!save()) return 1;
     const bool quiet = opt.has("--quiet");
     auto run = [&](int node) {
-        const auto r = explorer.expand(node);
+        // Saved after every new minimum: a crash loses at most the expansion in flight.
+        const auto r = explorer.expand(node, ompl::base::plannerNonTerminatingCondition(), {}, [&](int) { save(); });
         if (!quiet)
             std::cout << "expand node " << node << " (level " << explorer.tree().node(node).level + 2 << "): "
                       << statusName(r.status) << ", " << r.message << ", " << r.samples << " samples, "
@@ -116,6 +159,7 @@ int explore(const std::vector<std::string>& args) {
         if (run(0).status == ExpansionResult::Status::Invalid) exitCode = 1;
     }
     std::cout << explorer.tree().format();
+    if (!save()) return 1;
     if (opt.has("--json")) {
         std::string error;
         if (!writeTreeJson(explorer, opt.value("--json"), &error)) {

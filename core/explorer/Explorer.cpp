@@ -44,6 +44,34 @@ Explorer::Explorer(std::shared_ptr<const Scene> scene, std::shared_ptr<const Fib
 
 Explorer::~Explorer() = default;
 
+bool Explorer::restoreTree(std::vector<MinimumNode> nodes, std::string* error, int* invalid) {
+    int bad = 0;
+    for (size_t i = 1; i < nodes.size(); ++i) {
+        MinimumNode& n = nodes[i];
+        const std::string where = "node " + std::to_string(i) + ": ";
+        if (n.level < 0 || n.level >= bundle_->size()) {
+            if (error) *error = where + "level " + std::to_string(n.level + 1) + " does not exist in bundle '" +
+                                bundle_->name() + "'";
+            return false;
+        }
+        const LevelContext& c = *contexts_[n.level];
+        if (n.path.empty() || static_cast<int>(n.path.front().size()) != c.level().reals()) {
+            if (error) *error = where + "its configurations do not fit level " + std::to_string(n.level + 1);
+            return false;
+        }
+        if (c.distance(n.path.front(), c.level().start) > 1e-6 || c.distance(n.path.back(), c.level().goal) > 1e-6) {
+            if (error) *error = where + "its path does not run from the level's start to its goal";
+            return false;
+        }
+        n.invalid = !c.pathValid(n.path, c.si());
+        bad += n.invalid ? 1 : 0;
+    }
+    tree_ = LocalMinimaTree(std::move(nodes));
+    expansions_.clear();
+    if (invalid) *invalid = bad;
+    return true;
+}
+
 std::uint64_t Explorer::collisionChecks() const {
     std::uint64_t n = 0;
     for (const auto& c : contexts_) n += c->checker().checks();

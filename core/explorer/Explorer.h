@@ -79,6 +79,13 @@ public:
                                ompl::base::plannerNonTerminatingCondition(),
                            const ProgressCallback& progress = {}, const MinimumCallback& onMinimum = {});
 
+    /// Replaces the tree by \p nodes (a saved session), checking every node
+    /// against the bundle (levels, path sizes, start and goal) and marking
+    /// minima that collide in the current scene as invalid. Roadmaps are
+    /// grown afresh on the next expansion; known minima stay known. Returns
+    /// false with \p error (naming the node) if the nodes do not fit.
+    bool restoreTree(std::vector<MinimumNode> nodes, std::string* error, int* invalid = nullptr);
+
     /// The tree. Only the thread calling expand() may read it during an expansion.
     const LocalMinimaTree& tree() const { return tree_; }
     /// Parameters in use.

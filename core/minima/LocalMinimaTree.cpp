@@ -7,6 +7,10 @@ namespace mex {
 
 LocalMinimaTree::LocalMinimaTree() { nodes_.push_back(MinimumNode{}); }
 
+LocalMinimaTree::LocalMinimaTree(std::vector<MinimumNode> nodes) : nodes_(std::move(nodes)) {
+    if (nodes_.empty()) nodes_.push_back(MinimumNode{});
+}
+
 int LocalMinimaTree::add(int parent, int level, Path path, double cost, double timeFound, long samples) {
     MinimumNode n;
     n.id = size();

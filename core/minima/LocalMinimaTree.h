@@ -22,12 +22,15 @@ struct MinimumNode {
     Path path;                  ///< The minimum, start to goal, on its level.
     std::vector<int> children;  ///< Child ids in the order found.
     int expansions = 0;         ///< How often this node was expanded.
+    bool invalid = false;       ///< Collides in the current scene (restored after a scene change).
 };
 
 /// The tree; node ids are indices and never change.
 class LocalMinimaTree {
 public:
     LocalMinimaTree();
+    /// A tree made of \p nodes (root first, ids = indices, children filled in).
+    explicit LocalMinimaTree(std::vector<MinimumNode> nodes);
     /// Adds a minimum under \p parent; returns its id.
     int add(int parent, int level, Path path, double cost, double timeFound, long samples);
     /// The node with id \p id.

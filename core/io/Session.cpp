@@ -1,0 +1,181 @@
+#include "io/Session.h"
+
+#include <cinttypes>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "io/JsonExport.h"
+
+namespace mex {
+
+using nlohmann::json;
+
+std::string fileHash(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return {};
+    std::uint64_t h = 1469598103934665603ull;
+    char buf[4096];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+        for (std::streamsize i = 0; i < in.gcount(); ++i) {
+            h ^= static_cast<unsigned char>(buf[i]);
+            h *= 1099511628211ull;
+        }
+        if (!in) break;
+    }
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016" PRIx64, h);
+    return hex;
+}
+
+Session sessionOf(const Explorer& ex, int selected, std::vector<double> camera) {
+    Session s;
+    s.scenePath = ex.scene().path;
+    s.sceneHash = fileHash(ex.scene().path);
+    s.bundle = ex.bundle().name();
+    s.params = ex.params();
+    s.nodes = ex.tree().nodes();
+    s.selected = selected;
+    s.camera = std::move(camera);
+    return s;
+}
+
+std::string sessionToJson(const Session& s) {
+    json j;
+    j["format"] = "motion-explorer-session";
+    j["version"] = s.version;
+    j["scene"] = {{"path", s.scenePath}, {"hash", s.sceneHash}};
+    j["bundle"] = s.bundle;
+    const ExplorerParams& p = s.params;
+    j["parameters"] = {{"minima_per_expansion", p.minimaPerExpansion}, {"budget_seconds", p.budgetSeconds},
+                       {"budget_samples", p.budgetSamples},        {"visibility", p.visibilityFactor},
+                       {"bias", p.biasFactor},                     {"perturbation", p.perturbationFactor},
+                       {"seed", p.seed},                           {"resolution", p.resolution}};
+    json nodes = json::array();
+    for (const MinimumNode& n : s.nodes)
+        nodes.push_back({{"id", n.id},
+                         {"parent", n.parent},
+                         {"level", n.level},
+                         {"cost", n.cost},
+                         {"time_found", n.timeFound},
+                         {"samples_when_found", n.samplesWhenFound},
+                         {"expansions", n.expansions},
+                         {"waypoints", n.path}});
+    j["nodes"] = nodes;
+    j["selected"] = s.selected;
+    j["camera"] = s.camera;
+    return j.dump(1) + "\n";
+}
+
+namespace {
+
+/// Line and column of byte offset \p pos in \p text (1-based).
+SourceLocation locate(const std::string& name, const std::string& text, size_t pos) {
+    SourceLocation at{name, 1, 1};
+    for (size_t i = 0; i < pos && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++at.line;
+            at.column = 1;
+        } else {
+            ++at.column;
+        }
+    }
+    return at;
+}
+
+[[noreturn]] void fail(const SourceLocation& where, const std::string& message) {
+    Diagnostics d;
+    d.error(where, message);
+    throw LoadError(d);
+}
+
+}  // namespace
+
+Session sessionFromJson(const std::string& text, const std::string& name) {
+    const SourceLocation file{name, 0, 0};
+    json j;
+    try {
+        j = json::parse(text);
+    } catch (const json::parse_error& e) {
+        fail(locate(name, text, e.byte > 0 ? e.byte - 1 : 0),
+             std::string("not a valid session file (JSON syntax error; truncated?): ") + e.what());
+    }
+    try {
+        if (!j.is_object() || j.value("format", "") != "motion-explorer-session")
+            fail(file, "not a Motion Explorer session (field 'format' is not \"motion-explorer-session\")");
+        Session s;
+        s.version = j.at("version").get<int>();
+        if (s.version > Session::kVersion)
+            fail(file, "session format version " + std::to_string(s.version) + " is newer than this program reads (" +
+                           std::to_string(Session::kVersion) + "); update Motion Explorer");
+        if (s.version < 1) fail(file, "field 'version' must be at least 1");
+        s.scenePath = j.at("scene").at("path").get<std::string>();
+        s.sceneHash = j.at("scene").value("hash", "");
+        s.bundle = j.at("bundle").get<std::string>();
+        const json& p = j.at("parameters");
+        s.params.minimaPerExpansion = p.at("minima_per_expansion").get<int>();
+        s.params.budgetSeconds = p.at("budget_seconds").get<double>();
+        s.params.budgetSamples = p.at("budget_samples").get<int>();
+        s.params.visibilityFactor = p.at("visibility").get<double>();
+        s.params.biasFactor = p.at("bias").get<double>();
+        s.params.perturbationFactor = p.at("perturbation").get<double>();
+        s.params.seed = p.at("seed").get<unsigned>();
+        s.params.resolution = p.at("resolution").get<double>();
+        if (s.params.minimaPerExpansion < 1 || s.params.budgetSeconds < 0 || s.params.budgetSamples < 0 ||
+            !(s.params.visibilityFactor > 0) || !(s.params.biasFactor > 0) || !(s.params.perturbationFactor > 0) ||
+            !(s.params.resolution > 0) || s.params.resolution > 0.5)
+            fail(file, "field 'parameters' holds a value out of range");
+        const json& nodes = j.at("nodes");
+        if (!nodes.is_array() || nodes.empty()) fail(file, "field 'nodes' must list the tree, root first");
+        for (size_t i = 0; i < nodes.size(); ++i) {
+            const json& jn = nodes[i];
+            MinimumNode n;
+            n.id = jn.at("id").get<int>();
+            n.parent = jn.at("parent").get<int>();
+            n.level = jn.at("level").get<int>();
+            n.cost = jn.at("cost").get<double>();
+            n.timeFound = jn.value("time_found", 0.0);
+            n.samplesWhenFound = jn.value("samples_when_found", 0L);
+            n.expansions = jn.value("expansions", 0);
+            n.path = jn.at("waypoints").get<Path>();
+            const std::string where = "node " + std::to_string(i) + ": ";
+            if (n.id != static_cast<int>(i)) fail(file, where + "field 'id' must equal its position in 'nodes'");
+            if (i == 0 && (n.parent != -1 || n.level != -1)) fail(file, where + "the first node must be the root");
+            if (i > 0) {
+                if (n.parent < 0 || n.parent >= n.id) fail(file, where + "field 'parent' must name an earlier node");
+                if (n.level != s.nodes[n.parent].level + 1)
+                    fail(file, where + "field 'level' must be one more than its parent's");
+                if (n.path.size() < 2) fail(file, where + "field 'waypoints' needs at least start and goal");
+                for (const auto& w : n.path)
+                    if (w.size() != n.path.front().size() || w.empty())
+                        fail(file, where + "field 'waypoints' mixes configurations of different sizes");
+                if (!(n.cost >= 0)) fail(file, where + "field 'cost' must not be negative");
+                s.nodes[n.parent].children.push_back(n.id);
+            }
+            s.nodes.push_back(std::move(n));
+        }
+        s.selected = j.value("selected", -1);
+        if (s.selected < -1 || s.selected >= static_cast<int>(s.nodes.size()))
+            fail(file, "field 'selected' names no node");
+        s.camera = j.value("camera", std::vector<double>{});
+        if (!s.camera.empty() && s.camera.size() != 9) fail(file, "field 'camera' must hold 9 numbers");
+        return s;
+    } catch (const json::exception& e) {
+        fail(file, std::string("session field missing or of the wrong type: ") + e.what());
+    }
+}
+
+Session loadSession(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) fail({path, 0, 0}, "cannot open session file");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return sessionFromJson(ss.str(), path);
+}
+
+bool saveSession(const Session& session, const std::string& path, std::string* error) {
+    return writeFileAtomically(path, sessionToJson(session), error);
+}
+
+}  // namespace mex

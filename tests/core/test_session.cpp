@@ -1,0 +1,189 @@
+// Sessions: a saved exploration comes back whole; broken, truncated, newer
+// or nonsensical session files give a clear message and never a crash; a
+// session survives kill -9 of the process writing it.
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <random>
+
+#include "TestUtil.h"
+#include "explorer/Explorer.h"
+#include "io/Session.h"
+
+using namespace mex;
+
+namespace {
+
+std::unique_ptr<Explorer> makeExplorer(const std::string& sceneFile, const std::string& extraYaml = "") {
+    Diagnostics d;
+    auto scene = std::make_shared<Scene>();
+    if (extraYaml.empty()) {
+        *scene = loadScene(sceneFile, d);
+    } else {
+        QFile f(QString::fromStdString(sceneFile));
+        f.open(QIODevice::ReadOnly);
+        *scene = loadSceneFromString(f.readAll().toStdString() + extraYaml, sceneFile, MEX_SOURCE_DIR "/scenes", d);
+    }
+    auto fb = FiberBundle::build(*scene, *scene->bundle(""), d);
+    return std::make_unique<Explorer>(scene, fb, scene->params);
+}
+
+std::string errorOf(const std::string& text) {
+    try {
+        sessionFromJson(text, "s.json");
+    } catch (const LoadError& e) {
+        return e.what();
+    }
+    return {};
+}
+
+}  // namespace
+
+class TestSession : public QObject {
+    Q_OBJECT
+private slots:
+    void roundTrip();
+    void restoredTreeKnowsItsMinima();
+    void brokenFiles_data();
+    void brokenFiles();
+    void randomBytesNeverCrash();
+    void sceneChangedMarksInvalid();
+    void survivesKill9();
+};
+
+void TestSession::roundTrip() {
+    auto ex = makeExplorer(test::sourcePath("scenes/three_spheres.yaml"));
+    ex->expand(0);
+    ex->expand(1);
+    const Session s = sessionOf(*ex, 2, {1, 2, 3, 0, 0, 0, 0, 0, 1});
+    const Session back = sessionFromJson(sessionToJson(s), "s.json");
+    QCOMPARE(back.version, Session::kVersion);
+    QCOMPARE(back.scenePath, ex->scene().path);
+    QCOMPARE(back.sceneHash, fileHash(ex->scene().path));
+    QCOMPARE(back.sceneHash.size(), size_t(16));
+    QCOMPARE(back.bundle, std::string("remove-sphere3"));
+    QCOMPARE(back.params.seed, ex->params().seed);
+    QCOMPARE(back.params.budgetSamples, ex->params().budgetSamples);
+    QCOMPARE(back.nodes.size(), ex->tree().nodes().size());
+    for (size_t i = 0; i < back.nodes.size(); ++i) {
+        const auto &a = ex->tree().nodes()[i], &b = back.nodes[i];
+        QCOMPARE(b.parent, a.parent);
+        QCOMPARE(b.level, a.level);
+        QCOMPARE(b.children, a.children);
+        QCOMPARE(b.path, a.path);  // every waypoint, bit for bit
+        QCOMPARE(b.cost, a.cost);
+    }
+    QCOMPARE(back.selected, 2);
+    QCOMPARE(back.camera.size(), size_t(9));
+    QCOMPARE(sessionToJson(back), sessionToJson(s));
+}
+
+void TestSession::restoredTreeKnowsItsMinima() {
+    auto ex = makeExplorer(test::sourcePath("scenes/crossing_disks.yaml"));
+    ex->expand(0);
+    const Session s = sessionOf(*ex);
+    auto fresh = makeExplorer(test::sourcePath("scenes/crossing_disks.yaml"));
+    std::string error;
+    int invalid = -1;
+    QVERIFY2(fresh->restoreTree(s.nodes, &error, &invalid), error.c_str());
+    QCOMPARE(invalid, 0);
+    QCOMPARE(fresh->tree().node(0).children.size(), size_t(2));
+    // Both minima are known: expanding again finds nothing new.
+    QCOMPARE(fresh->expand(0).status, ExpansionResult::Status::NoneNew);
+    // A tree from another scene does not fit.
+    auto other = makeExplorer(test::sourcePath("scenes/three_spheres.yaml"));
+    other->expand(0);
+    other->expand(1);
+    QVERIFY(!fresh->restoreTree(sessionOf(*other).nodes, &error));
+    QVERIFY2(QString::fromStdString(error).contains("node 3"), error.c_str());
+}
+
+void TestSession::brokenFiles_data() {
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<QString>("message");
+    auto ex = makeExplorer(test::sourcePath("scenes/crossing_disks.yaml"));
+    ex->expand(0);
+    const QString good = QString::fromStdString(sessionToJson(sessionOf(*ex)));
+    QTest::newRow("empty") << "" << "JSON syntax error";
+    QTest::newRow("truncated") << good.left(good.size() / 2) << "truncated";
+    QTest::newRow("not a session") << R"({"format": "something else"})" << "not a Motion Explorer session";
+    QTest::newRow("newer version") << QString(good).replace("\"version\": 1", "\"version\": 7") << "version 7 is newer";
+    QTest::newRow("wrong type") << QString(good).replace("\"bundle\": \"full\"", "\"bundle\": 5") << "wrong type";
+    QTest::newRow("missing field") << QString(good).replace("\"parameters\"", "\"parametres\"") << "parameters";
+    QTest::newRow("bad parent") << QString(good).replace("\"parent\": 0", "\"parent\": 9") << "must name an earlier node";
+    QTest::newRow("bad selection") << QString(good).replace("\"selected\": -1", "\"selected\": 99") << "'selected'";
+    QTest::newRow("bad camera") << QString(good).replace("\"camera\": []", "\"camera\": [1, 2]") << "'camera'";
+    QTest::newRow("bad resolution") << QString(good).replace(QRegularExpression("\"resolution\": [0-9.e-]+"),
+                                                             "\"resolution\": 3")
+                                    << "out of range";
+    QTest::newRow("array") << "[1, 2, 3]" << "not a Motion Explorer session";
+}
+
+void TestSession::brokenFiles() {
+    QFETCH(QString, text);
+    QFETCH(QString, message);
+    const QString error = QString::fromStdString(errorOf(text.toStdString()));
+    QVERIFY2(!error.isEmpty(), "a broken session loaded");
+    QVERIFY2(error.contains("s.json"), qPrintable(error));
+    QVERIFY2(error.contains(message), qPrintable(error));
+}
+
+void TestSession::randomBytesNeverCrash() {
+    auto ex = makeExplorer(test::sourcePath("scenes/crossing_disks.yaml"));
+    ex->expand(0);
+    const std::string good = sessionToJson(sessionOf(*ex));
+    std::mt19937 rng(1);
+    for (int trial = 0; trial < 300; ++trial) {
+        std::string t = good;
+        const int edits = 1 + trial % 8;
+        for (int e = 0; e < edits; ++e) t[rng() % t.size()] = static_cast<char>(rng() % 256);
+        const std::string err = errorOf(t);  // must return (loaded or a message), never crash
+        if (!err.empty()) QVERIFY(err.find("s.json") != std::string::npos);
+    }
+}
+
+void TestSession::sceneChangedMarksInvalid() {
+    auto ex = makeExplorer(test::sourcePath("scenes/crossing_disks.yaml"));
+    ex->expand(0);
+    const Session s = sessionOf(*ex);
+    // The same scene with a pillar where disk 1 crosses after disk 2's side.
+    auto changed = makeExplorer(test::sourcePath("scenes/crossing_disks.yaml"),
+                                "obstacles:\n  - {name: pillar, shape: {type: box, size: [0.05, 0.05, 0.5]}, "
+                                "pose: {xyz: [0.45, 0.0, 0.0]}}\n");
+    std::string error;
+    int invalid = 0;
+    QVERIFY2(changed->restoreTree(s.nodes, &error, &invalid), error.c_str());
+    QCOMPARE(invalid, 2);  // disk 1 drives through the pillar on both minima
+    QVERIFY(changed->tree().node(1).invalid && changed->tree().node(2).invalid);
+}
+
+void TestSession::survivesKill9() {
+    QTemporaryDir dir;
+    const QString session = dir.filePath("s.json");
+    const QString scene = QString(MEX_SOURCE_DIR) + "/scenes/three_spheres.yaml";
+    QProcess first;
+    first.start(MEX_CLI, {"explore", scene, "--session", session, "--quiet"});
+    QVERIFY(first.waitForFinished(120000));
+    QCOMPARE(first.exitCode(), 0);
+    const Session before = loadSession(session.toStdString());
+    QCOMPARE(before.nodes.size(), size_t(3));
+    // Expand node 1 with a budget that would take minutes, and kill -9 it.
+    QProcess child;
+    child.start(MEX_CLI, {"explore", "--session", session, "--select", "1", "--samples", "50000000", "--quiet"});
+    QVERIFY(child.waitForStarted());
+    QTest::qWait(1500);
+    QCOMPARE(child.state(), QProcess::Running);
+    child.kill();  // SIGKILL
+    QVERIFY(child.waitForFinished(10000));
+    const Session after = loadSession(session.toStdString());  // loads: never a broken file
+    QVERIFY(after.nodes.size() >= before.nodes.size());
+    // And the exploration continues from it.
+    QProcess resume;
+    resume.start(MEX_CLI, {"explore", "--session", session, "--select", "1", "--samples", "1000"});
+    QVERIFY(resume.waitForFinished(120000));
+    QVERIFY2(resume.exitCode() == 0, resume.readAllStandardError().constData());
+    QVERIFY(loadSession(session.toStdString()).nodes.size() > before.nodes.size());
+}
+
+QTEST_GUILESS_MAIN(TestSession)
+#include "test_session.moc"
