@@ -5,6 +5,8 @@ add_library(mex_widgets
   ShapeNode.cpp
   SceneGraphBuilder.cpp
   SceneView.cpp
+  BundleCommands.cpp
+  FiberBundleEditor.cpp
 )
 target_include_directories(mex_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mex_widgets PUBLIC mex_core Qt5::Widgets mex_osg)
