@@ -2,6 +2,7 @@
 # context and run under xvfb-run (Mesa llvmpipe).
 mex_add_test(test_scene_graph SOURCES test_scene_graph.cpp LIBS mex_widgets)
 mex_add_test(test_scene_view SOURCES test_scene_view.cpp LIBS mex_widgets XVFB)
+mex_add_test(test_bundle_editor SOURCES test_bundle_editor.cpp LIBS mex_widgets)
 mex_add_test(test_main_window SOURCES test_main_window.cpp LIBS mex_gui XVFB)
 
 # Runs the real executable, as a user or a script would.
