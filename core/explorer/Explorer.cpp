@@ -260,9 +260,10 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     // Known minima of this parent: new ones must not deform into them.
     std::vector<Path> known;
     for (int child : tree_.node(id).children) known.push_back(tree_.node(child).path);
+    const double tube = params_.biasFactor * c.measure();
     auto isKnown = [&](const Path& p) {
         for (const Path& q : known)
-            if (deformable(c, p, q)) return true;
+            if (deformable(c, p, q, 48, tube)) return true;
         return false;
     };
     // Projection test: the minimum, projected, must deform into the parent.
@@ -275,7 +276,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
             bundle_->project(k - 1, x.data(), y.data());
             proj.push_back(std::move(y));
         }
-        return deformable(base, proj, tree_.node(id).path);
+        return deformable(base, proj, tree_.node(id).path, 48, params_.biasFactor * base.measure());
     };
     // Optimizes one candidate; empty when it is rejected.
     auto process = [&](const Path& raw, unsigned long seed) -> Path {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mex {
 
@@ -32,7 +33,30 @@ int deformationRungs(const LevelContext& context, const Path& a, const Path& b) 
     return std::clamp(static_cast<int>(std::ceil(len / step)) + 1, 8, 512);
 }
 
-bool deformable(const LevelContext& context, const Path& a, const Path& b, int maxPoints) {
+double frechetDistance(const LevelContext& context, const Path& a, const Path& b) {
+    const size_t n = a.size(), m = b.size();
+    if (n == 0 || m == 0) return std::numeric_limits<double>::infinity();
+    std::vector<double> prev(m), cur(m);
+    for (size_t i = 0; i < n; ++i) {
+        for (size_t j = 0; j < m; ++j) {
+            const double d = context.distance(a[i], b[j]);
+            double best;
+            if (i == 0 && j == 0)
+                best = d;
+            else if (i == 0)
+                best = std::max(cur[j - 1], d);
+            else if (j == 0)
+                best = std::max(prev[j], d);
+            else
+                best = std::max(std::min({prev[j], prev[j - 1], cur[j - 1]}), d);
+            cur[j] = best;
+        }
+        std::swap(prev, cur);
+    }
+    return prev[m - 1];
+}
+
+bool deformable(const LevelContext& context, const Path& a, const Path& b, int maxPoints, double tube) {
     // Canonical order: the lexicographically smaller path goes first, so the
     // answer is exactly symmetric.
     const bool swap = b < a;
@@ -75,7 +99,7 @@ bool deformable(const LevelContext& context, const Path& a, const Path& b, int m
             stack.emplace_back(u, v);
         }
     }
-    return false;
+    return tube > 0.0 && frechetDistance(context, rp, rq) < tube;
 }
 
 }  // namespace mex

@@ -23,6 +23,13 @@ int deformationRungs(const LevelContext& context, const Path& a, const Path& b);
 /// and goal. Symmetric: the pair is put in a canonical order first, so
 /// deformable(a, b) == deformable(b, a) exactly, also under rounding.
 /// \p maxPoints caps the resampling (the roadmap's cheap local tests use few).
-bool deformable(const LevelContext& context, const Path& a, const Path& b, int maxPoints = 48);
+/// Paths within \p tube of each other (discrete Frechet distance) count as
+/// deformable too: two minima pressed against the same convex obstacle have
+/// chords between them that cut into it, so straight rungs alone would call
+/// one class two. 0 disables this.
+bool deformable(const LevelContext& context, const Path& a, const Path& b, int maxPoints = 48, double tube = 0.0);
+
+/// Discrete Frechet distance between two paths of equal point counts.
+double frechetDistance(const LevelContext& context, const Path& a, const Path& b);
 
 }  // namespace mex
