@@ -39,7 +39,7 @@ struct CollisionChecker::Body {
     }
 };
 
-CollisionChecker::CollisionChecker(const Scene& scene, const Level& level) : scene_(scene), level_(level) {
+CollisionChecker::CollisionChecker(const Scene& scene, const Level& level) : scene_(scene) {
     for (const Obstacle& o : scene.obstacles) obstacles_.push_back(CollisionGeometry::make(o.shape));
     for (const LevelComponent& c : level.components) {
         auto body = std::make_unique<Body>();

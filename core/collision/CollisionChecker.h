@@ -43,7 +43,6 @@ private:
     bool collide(const double* x, std::string* who) const;
 
     const Scene& scene_;
-    const Level& level_;
     std::vector<std::unique_ptr<Body>> bodies_;
     std::vector<std::shared_ptr<const CollisionGeometry>> obstacles_;
     mutable std::atomic<std::uint64_t> checks_{0};

@@ -275,7 +275,10 @@ private:
             r_.error(n, "workspace needs 'min' and 'max'");
             return;
         }
-        if (!r_.vector(n["min"], "min", lo, {3}) | !r_.vector(n["max"], "max", hi, {3})) return;
+        // Both are read (not short-circuited) so that both errors are reported.
+        const bool minOk = r_.vector(n["min"], "min", lo, {3});
+        const bool maxOk = r_.vector(n["max"], "max", hi, {3});
+        if (!minOk || !maxOk) return;
         for (int i = 0; i < 3; ++i)
             if (!(lo[i] < hi[i])) {
                 r_.error(n["max"], "workspace 'max' must exceed 'min' in every coordinate");
@@ -391,8 +394,9 @@ private:
             r_.error(n, what + " needs 'start' and 'goal'");
             return;
         }
-        if (!configuration(n["start"], "start", rb, rb.start) | !configuration(n["goal"], "goal", rb, rb.goal))
-            return;
+        const bool startOk = configuration(n["start"], "start", rb, rb.start);
+        const bool goalOk = configuration(n["goal"], "goal", rb, rb.goal);
+        if (!startOk || !goalOk) return;
         s_.robots.push_back(std::move(rb));
     }
 

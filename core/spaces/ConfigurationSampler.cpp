@@ -5,7 +5,7 @@
 
 namespace mex {
 
-ConfigurationSampler::ConfigurationSampler(const Scene& scene, const Level& level) : level_(level) {
+ConfigurationSampler::ConfigurationSampler(const Scene& scene, const Level& level) {
     for (const LevelComponent& c : level.components) {
         const auto& ws = scene.workspace;
         auto add = [&](double lo, double hi) {

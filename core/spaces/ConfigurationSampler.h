@@ -31,7 +31,6 @@ public:
     const std::vector<double>& upper() const { return upper_; }
 
 private:
-    const Level& level_;
     std::vector<double> lower_, upper_;
     std::vector<int> quaternionAt_;  ///< Offsets of SE3 rotations (sampled as a whole).
     std::vector<bool> angle_;        ///< Whether a real is an angle that wraps.
