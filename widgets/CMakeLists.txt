@@ -7,6 +7,12 @@ add_library(mex_widgets
   SceneView.cpp
   BundleCommands.cpp
   FiberBundleEditor.cpp
+  MinimaTreeModel.cpp
+  MinimaTreeView.cpp
+  PathInterpolator.cpp
+  PlaybackBar.cpp
+  ParameterPanel.cpp
+  ExplorationOverlay.cpp
 )
 target_include_directories(mex_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mex_widgets PUBLIC mex_core Qt5::Widgets mex_osg)

@@ -1,0 +1,111 @@
+#include "ExplorationOverlay.h"
+
+#include <osg/Geode>
+#include <osg/Geometry>
+#include <osg/LineWidth>
+#include <osg/Point>
+
+namespace mex {
+
+const osg::Vec4f ExplorationOverlay::kSiblingColor(0.1f, 0.65f, 0.6f, 1.0f);
+const osg::Vec4f ExplorationOverlay::kRoadmapColor(0.35f, 0.4f, 0.5f, 0.55f);
+
+ExplorationOverlay::ExplorationOverlay(SceneGraphBuilder& builder)
+    : builder_(builder), roadmap_(new osg::Group) {
+    roadmap_->setName("roadmap");
+    roadmap_->setNodeMask(0u);
+    builder_.root()->addChild(roadmap_);
+}
+
+ExplorationOverlay::~ExplorationOverlay() {
+    builder_.root()->removeChild(roadmap_);
+}
+
+bool ExplorationOverlay::showMinimum(const Level& level, const Path& path,
+                                     const std::vector<Path>& siblings) {
+    if (!builder_.hasScene() || path.empty() || !builder_.setLevel(level, path.front()))
+        return false;
+    level_ = level;
+    path_ = path;
+    siblings_ = siblings;
+    redrawRibbons();
+    return true;
+}
+
+void ExplorationOverlay::clear() {
+    path_.clear();
+    siblings_.clear();
+    builder_.clearRibbons();
+    roadmap_->removeChildren(0, roadmap_->getNumChildren());
+    if (builder_.hasScene())
+        builder_.setLevel(builder_.fullLevel(), builder_.fullLevel().start);
+}
+
+void ExplorationOverlay::redrawRibbons() {
+    builder_.clearRibbons();
+    if (path_.empty())
+        return;
+    // Siblings first, so the selected ribbon is drawn over them.
+    if (siblingsVisible_)
+        for (const Path& s : siblings_)
+            builder_.addRibbon(level_, s, kSiblingColor, kSiblingWidth);
+    if (ribbonVisible_)
+        builder_.addRibbon(level_, path_, SceneGraphBuilder::kRibbonColor, kRibbonWidth);
+}
+
+void ExplorationOverlay::setRoadmap(const Level& level, const RoadmapSnapshot& roadmap) {
+    roadmap_->removeChildren(0, roadmap_->getNumChildren());
+    if (!builder_.hasScene() || roadmap.vertices.empty())
+        return;
+    for (const auto& x : roadmap.vertices)
+        if (static_cast<int>(x.size()) != level.reals())
+            return;
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    for (const LevelComponent& c : level.components) {
+        osg::ref_ptr<osg::Vec3Array> points = new osg::Vec3Array;
+        for (const auto& x : roadmap.vertices)
+            points->push_back(SceneGraphBuilder::tracePoint(builder_.scene(), c, x.data()));
+        osg::ref_ptr<osg::DrawElementsUInt> lines = new osg::DrawElementsUInt(GL_LINES);
+        for (const auto& [a, b] : roadmap.edges) {
+            lines->push_back(static_cast<unsigned>(a));
+            lines->push_back(static_cast<unsigned>(b));
+        }
+        osg::ref_ptr<osg::Geometry> geom = new osg::Geometry;
+        geom->setVertexArray(points);
+        osg::ref_ptr<osg::Vec4Array> colors = new osg::Vec4Array;
+        colors->push_back(kRoadmapColor);
+        geom->setColorArray(colors, osg::Array::BIND_OVERALL);
+        geom->addPrimitiveSet(lines);
+        geom->addPrimitiveSet(
+            new osg::DrawArrays(GL_POINTS, 0, static_cast<GLsizei>(points->size())));
+        geode->addDrawable(geom);
+    }
+    osg::StateSet* state = geode->getOrCreateStateSet();
+    state->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+    state->setMode(GL_BLEND, osg::StateAttribute::ON);
+    state->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
+    state->setAttributeAndModes(new osg::LineWidth(1.0f));
+    state->setAttributeAndModes(new osg::Point(4.0f));
+    roadmap_->addChild(geode);
+}
+
+void ExplorationOverlay::setRibbonVisible(bool visible) {
+    ribbonVisible_ = visible;
+    redrawRibbons();
+}
+
+void ExplorationOverlay::setSiblingsVisible(bool visible) {
+    siblingsVisible_ = visible;
+    redrawRibbons();
+}
+
+void ExplorationOverlay::setRoadmapVisible(bool visible) {
+    roadmapVisible_ = visible;
+    roadmap_->setNodeMask(visible ? ~0u : 0u);
+}
+
+bool ExplorationOverlay::roadmapShown() const {
+    return roadmapVisible_ && roadmap_->getNumChildren() > 0;
+}
+
+}  // namespace mex

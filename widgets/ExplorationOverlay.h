@@ -1,0 +1,72 @@
+#pragma once
+/// \file ExplorationOverlay.h
+/// What the explorer adds to the 3D picture: the selected minimum's robots
+/// and ribbon, its siblings as thinner ribbons in another colour, and the
+/// sparse roadmap of its level projected to each robot's trace point. No Qt.
+
+#include <osg/Group>
+#include <osg/Vec4f>
+
+#include <utility>
+#include <vector>
+
+#include "SceneGraphBuilder.h"
+#include "explorer/LevelContext.h"
+
+namespace mex {
+
+/// A copy of a sparse roadmap for drawing.
+struct RoadmapSnapshot {
+    int node = -1;                              ///< Node whose expansion grew it.
+    int level = -1;                             ///< Level it lies on.
+    std::vector<std::vector<double>> vertices;  ///< Configurations (level layout).
+    std::vector<std::pair<int, int>> edges;     ///< Pairs of indices into vertices.
+};
+
+/// Draws exploration results into a SceneGraphBuilder's graph.
+class ExplorationOverlay {
+  public:
+    /// Sibling ribbon colour (a muted teal).
+    static const osg::Vec4f kSiblingColor;
+    /// Roadmap edge colour.
+    static const osg::Vec4f kRoadmapColor;
+    /// Selected ribbon width in pixels.
+    static constexpr float kRibbonWidth = 5.0f;
+    /// Sibling ribbon width in pixels.
+    static constexpr float kSiblingWidth = 2.0f;
+
+    /// Overlay on \p builder's graph (which must outlive it).
+    explicit ExplorationOverlay(SceneGraphBuilder& builder);
+    ~ExplorationOverlay();
+
+    /// Shows \p path on \p level as the selected minimum, \p siblings thinner;
+    /// the robots of \p level stand at the path's start. False if the level
+    /// or path does not fit the scene.
+    bool showMinimum(const Level& level, const Path& path, const std::vector<Path>& siblings);
+    /// Removes ribbons and roadmap and puts the full problem's robots at their start.
+    void clear();
+    /// Draws \p roadmap (on \p level) as points and lines; an empty one removes it.
+    void setRoadmap(const Level& level, const RoadmapSnapshot& roadmap);
+    /// Shows or hides the selected ribbon.
+    void setRibbonVisible(bool visible);
+    /// Shows or hides the sibling ribbons.
+    void setSiblingsVisible(bool visible);
+    /// Shows or hides the roadmap.
+    void setRoadmapVisible(bool visible);
+    /// Whether the roadmap is drawn and visible.
+    bool roadmapShown() const;
+    /// The roadmap node (for tests; empty group when none).
+    osg::Group* roadmapNode() const { return roadmap_.get(); }
+
+  private:
+    void redrawRibbons();
+
+    SceneGraphBuilder& builder_;
+    osg::ref_ptr<osg::Group> roadmap_;
+    Level level_;
+    Path path_;
+    std::vector<Path> siblings_;
+    bool ribbonVisible_ = true, siblingsVisible_ = true, roadmapVisible_ = false;
+};
+
+}  // namespace mex

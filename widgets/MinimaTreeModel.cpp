@@ -1,0 +1,144 @@
+#include "MinimaTreeModel.h"
+
+namespace mex {
+
+MinimaTreeModel::MinimaTreeModel(QObject* parent) : QAbstractItemModel(parent) {}
+
+void MinimaTreeModel::reset(const QString& rootLabel) {
+    beginResetModel();
+    nodes_.clear();
+    Node root;
+    root.name = rootLabel;
+    nodes_.push_back(std::move(root));
+    endResetModel();
+}
+
+void MinimaTreeModel::clear() {
+    beginResetModel();
+    nodes_.clear();
+    endResetModel();
+}
+
+bool MinimaTreeModel::addMinimum(const MinimumRecord& record) {
+    if (record.id != nodeCount() || !hasNode(record.parent))
+        return false;
+    Node& parent = nodes_[record.parent];
+    const int row = static_cast<int>(parent.children.size());
+    Node node;
+    node.record = record;
+    node.row = row;
+    node.name = record.parent == 0 ? QStringLiteral("p%1").arg(row)
+                                   : QStringLiteral("%1.%2").arg(parent.name).arg(row);
+    beginInsertRows(indexOf(record.parent), row, row);
+    // `parent` may dangle once nodes_ grows; index it again.
+    nodes_.push_back(std::move(node));
+    nodes_[record.parent].children.push_back(record.id);
+    endInsertRows();
+    return true;
+}
+
+QString MinimaTreeModel::name(int id) const {
+    return hasNode(id) ? nodes_[id].name : QString();
+}
+
+QModelIndex MinimaTreeModel::indexOf(int id, int column) const {
+    if (!hasNode(id) || column < 0 || column >= ColumnCount)
+        return {};
+    return createIndex(nodes_[id].row, column, static_cast<quintptr>(id));
+}
+
+int MinimaTreeModel::idOf(const QModelIndex& index) const {
+    if (!index.isValid() || index.model() != this)
+        return -1;
+    return static_cast<int>(index.internalId());
+}
+
+QModelIndex MinimaTreeModel::index(int row, int column, const QModelIndex& parent) const {
+    if (column < 0 || column >= ColumnCount || row < 0)
+        return {};
+    if (!parent.isValid())
+        return row == 0 && !nodes_.empty() ? createIndex(0, column, quintptr(0)) : QModelIndex();
+    if (parent.column() != 0)
+        return {};
+    const int p = idOf(parent);
+    if (!hasNode(p) || row >= static_cast<int>(nodes_[p].children.size()))
+        return {};
+    return createIndex(row, column, static_cast<quintptr>(nodes_[p].children[row]));
+}
+
+QModelIndex MinimaTreeModel::parent(const QModelIndex& child) const {
+    const int id = idOf(child);
+    if (!hasNode(id) || nodes_[id].record.parent < 0)
+        return {};
+    return indexOf(nodes_[id].record.parent);
+}
+
+int MinimaTreeModel::rowCount(const QModelIndex& parent) const {
+    if (!parent.isValid())
+        return nodes_.empty() ? 0 : 1;
+    if (parent.column() != 0)
+        return 0;
+    const int id = idOf(parent);
+    return hasNode(id) ? static_cast<int>(nodes_[id].children.size()) : 0;
+}
+
+int MinimaTreeModel::columnCount(const QModelIndex&) const {
+    return ColumnCount;
+}
+
+QVariant MinimaTreeModel::data(const QModelIndex& index, int role) const {
+    const int id = idOf(index);
+    if (!hasNode(id))
+        return {};
+    const MinimumRecord& r = nodes_[id].record;
+    if (role == NodeIdRole)
+        return id;
+    const bool root = r.parent < 0;
+    if (role == Qt::TextAlignmentRole && index.column() >= CostColumn)
+        return int(Qt::AlignRight | Qt::AlignVCenter);
+    if (role == Qt::ToolTipRole) {
+        if (root)
+            return tr("The root: expand it to find the minima of level 1");
+        return tr("%1: level %2 (%3 dof), cost %4, found after %5 s, %6 waypoints, %7 children")
+            .arg(nodes_[id].name)
+            .arg(r.level + 1)
+            .arg(r.dof)
+            .arg(r.cost, 0, 'f', 4)
+            .arg(r.timeFound, 0, 'f', 3)
+            .arg(r.path.size())
+            .arg(nodes_[id].children.size());
+    }
+    if (role != Qt::DisplayRole)
+        return {};
+    switch (index.column()) {
+        case NameColumn:
+            return nodes_[id].name;
+        case LevelColumn:
+            return root ? QString() : tr("%1 (%2 dof)").arg(r.level + 1).arg(r.dof);
+        case CostColumn:
+            return root ? QString() : QString::number(r.cost, 'f', 3);
+        case FoundColumn:
+            return root ? QString() : tr("%1 s").arg(r.timeFound, 0, 'f', 2);
+        default:
+            return {};
+    }
+}
+
+QVariant MinimaTreeModel::headerData(int section, Qt::Orientation orientation, int role) const {
+    if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
+        return {};
+    switch (section) {
+        case NameColumn:
+            return tr("Minimum");
+        case LevelColumn:
+            return tr("Level");
+        case CostColumn:
+            return tr("Cost");
+        case FoundColumn:
+            return tr("Found at");
+        default:
+            return {};
+    }
+}
+
+}  // namespace mex

@@ -1,0 +1,84 @@
+#pragma once
+/// \file MinimaTreeModel.h
+/// The local-minima tree as a Qt item model: a snapshot of mex::LocalMinimaTree
+/// that the GUI owns and grows one minimum at a time as the explorer reports
+/// them. One top-level row (the root), below it the minima, per parent in the
+/// order found.
+
+#include <QAbstractItemModel>
+#include <QMetaType>
+
+#include <vector>
+
+#include "explorer/LevelContext.h"
+
+namespace mex {
+
+/// What the GUI knows of one node of the tree (a copy, safe to pass between threads).
+struct MinimumRecord {
+    int id = 0;              ///< Node id in the explorer's tree.
+    int parent = -1;         ///< Parent id; -1 for the root.
+    int level = -1;          ///< Level index (0 = base); -1 for the root.
+    int dof = 0;             ///< Degrees of freedom of the level.
+    double cost = 0.0;       ///< Path length on its level.
+    double timeFound = 0.0;  ///< Seconds of exploration when it was found.
+    Path path;               ///< The minimum, start to goal.
+};
+
+/// Item model over a snapshot of the local-minima tree. Columns: name
+/// ("p0.1"), level (1-based, with its dof), cost, found at.
+class MinimaTreeModel : public QAbstractItemModel {
+    Q_OBJECT
+  public:
+    /// The columns.
+    enum Column { NameColumn, LevelColumn, CostColumn, FoundColumn, ColumnCount };
+    /// Role giving a row's node id (int).
+    static constexpr int NodeIdRole = Qt::UserRole + 1;
+
+    /// An empty model (no root row).
+    explicit MinimaTreeModel(QObject* parent = nullptr);
+
+    /// Starts over with only the root row, labelled \p rootLabel.
+    void reset(const QString& rootLabel);
+    /// Drops every row, root included.
+    void clear();
+    /// Inserts \p record under its parent. Ignored (false) if its parent is
+    /// unknown or its id is not the next one.
+    bool addMinimum(const MinimumRecord& record);
+
+    /// Number of nodes, root included.
+    int nodeCount() const { return static_cast<int>(nodes_.size()); }
+    /// Whether node \p id exists.
+    bool hasNode(int id) const { return id >= 0 && id < nodeCount(); }
+    /// The record of node \p id (requires hasNode()).
+    const MinimumRecord& record(int id) const { return nodes_[id].record; }
+    /// Child ids of node \p id in the order found.
+    const std::vector<int>& children(int id) const { return nodes_[id].children; }
+    /// The name shown for node \p id ("root", "p0", "p0.1").
+    QString name(int id) const;
+    /// The index of node \p id in column \p column (invalid if unknown).
+    QModelIndex indexOf(int id, int column = 0) const;
+    /// The node id of \p index, or -1 if invalid.
+    int idOf(const QModelIndex& index) const;
+
+    QModelIndex index(int row, int column, const QModelIndex& parent = {}) const override;
+    QModelIndex parent(const QModelIndex& child) const override;
+    int rowCount(const QModelIndex& parent = {}) const override;
+    int columnCount(const QModelIndex& parent = {}) const override;
+    QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+    QVariant headerData(int section, Qt::Orientation orientation,
+                        int role = Qt::DisplayRole) const override;
+
+  private:
+    struct Node {
+        MinimumRecord record;
+        int row = 0;  ///< Row under its parent.
+        std::vector<int> children;
+        QString name;
+    };
+    std::vector<Node> nodes_;
+};
+
+}  // namespace mex
+
+Q_DECLARE_METATYPE(mex::MinimumRecord)

@@ -1,0 +1,47 @@
+#pragma once
+/// \file MinimaTreeView.h
+/// The view of the local-minima tree: selecting a row selects the minimum,
+/// double-click or Enter asks for its expansion, arrows move as in a file
+/// browser, and a context menu offers expand, expand again, collapse and
+/// export path.
+
+#include <QTreeView>
+
+namespace mex {
+
+class MinimaTreeModel;
+
+/// Tree view over a MinimaTreeModel. It only asks; whoever owns the explorer
+/// decides.
+class MinimaTreeView : public QTreeView {
+    Q_OBJECT
+  public:
+    /// An empty view; call setMinimaModel().
+    explicit MinimaTreeView(QWidget* parent = nullptr);
+
+    /// Shows \p model (not owned).
+    void setMinimaModel(MinimaTreeModel* model);
+    /// The model shown.
+    MinimaTreeModel* minimaModel() const { return model_; }
+    /// Id of the selected node, or -1.
+    int selectedId() const;
+    /// Selects node \p id and scrolls to it.
+    void selectId(int id);
+
+  signals:
+    /// The selection moved to node \p id (-1: nothing selected).
+    void selectedChanged(int id);
+    /// The user asked to expand node \p id (double-click, Enter, context menu).
+    void expandRequested(int id);
+    /// The user asked to export node \p id's path.
+    void exportPathRequested(int id);
+
+  protected:
+    void keyPressEvent(QKeyEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
+
+  private:
+    MinimaTreeModel* model_ = nullptr;
+};
+
+}  // namespace mex

@@ -1,0 +1,53 @@
+#pragma once
+/// \file ParameterPanel.h
+/// The explorer's parameters as a form: N minima, time and sample budgets,
+/// seed, the paper's visibility, bias and perturbation factors, the motion
+/// check resolution, and which fiber bundle of the scene to explore.
+
+#include <QWidget>
+
+#include "scene/Scene.h"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QSpinBox;
+
+namespace mex {
+
+/// Parameter form. Edits are reported at once; the owner decides when they
+/// apply (the next expansion, or a new tree for the bundle and resolution).
+class ParameterPanel : public QWidget {
+    Q_OBJECT
+  public:
+    /// A form showing the defaults.
+    explicit ParameterPanel(QWidget* parent = nullptr);
+
+    /// Fills the form with \p scene's parameters and bundles (first bundle selected).
+    void setScene(const Scene& scene);
+    /// The parameters shown.
+    ExplorerParams params() const;
+    /// Shows \p params without emitting signals.
+    void setParams(const ExplorerParams& params);
+    /// Index of the selected bundle in the scene's list (-1 if none).
+    int bundleIndex() const;
+    /// Selects bundle \p index without emitting signals.
+    void setBundleIndex(int index);
+    /// Hides the bundle selector (when a bundle editor takes its place).
+    void setBundleSelectorVisible(bool visible);
+
+  signals:
+    /// A parameter that applies to the next expansion changed.
+    void paramsChanged(const mex::ExplorerParams& params);
+    /// The resolution changed (the explorer must be rebuilt).
+    void resolutionChanged(double resolution);
+    /// Another bundle was chosen.
+    void bundleChanged(int index);
+
+  private:
+    QSpinBox *minima_, *samples_, *seed_;
+    QDoubleSpinBox *budget_, *visibility_, *bias_, *perturbation_, *resolution_;
+    QComboBox* bundle_;
+    QWidget* bundleLabel_ = nullptr;
+};
+
+}  // namespace mex
