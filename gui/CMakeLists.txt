@@ -3,8 +3,11 @@
 set(CMAKE_AUTOMOC ON)
 add_library(mex_gui STATIC
   MainWindow.cpp
+  MainWindowExplorer.cpp
   ScenePaths.cpp
   Screenshot.cpp
+  ExplorerRunner.cpp
+  ExplorerWorker.cpp
 )
 target_include_directories(mex_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mex_gui PUBLIC mex_widgets)

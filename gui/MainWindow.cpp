@@ -5,6 +5,8 @@
 #include <QCloseEvent>
 #include <QDateTime>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -12,21 +14,59 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QPlainTextEdit>
+#include <QProgressBar>
 #include <QSettings>
 #include <QStatusBar>
+#include <QToolBar>
+#include <QToolButton>
+#include <QUndoStack>
 
+#include "ExplorerWorker.h"
+#include "FiberBundleEditor.h"
+#include "MinimaTreeModel.h"
+#include "MinimaTreeView.h"
+#include "ParameterPanel.h"
+#include "PlaybackBar.h"
 #include "ScenePaths.h"
 #include "SceneView.h"
 #include "scene/SceneLoader.h"
 
 namespace mex {
 
+namespace {
+constexpr int kMaxRecent = 8;
+const char* kRecentKey = "files/recent";
+}  // namespace
+
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     view_ = new SceneView(this);
     view_->setObjectName(QStringLiteral("sceneView"));
     setCentralWidget(view_);
+    overlay_ = std::make_unique<ExplorationOverlay>(view_->builder());
+    worker_ = new ExplorerWorker(this);
+    setAcceptDrops(true);
+    setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
+    createDocks();
+    createStatusBar();
+    createActions();
+    connectWorker();
+    resize(1280, 820);
+    QSettings settings;
+    restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
+    restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray());
+    updateTitleAndStatus();
+}
+
+MainWindow::~MainWindow() {
+    // The worker (a child) joins its thread when deleted; cancel first so
+    // that it does not finish its expansion.
+    worker_->cancel();
+}
+
+void MainWindow::createDocks() {
     log_ = new QPlainTextEdit;
     log_->setObjectName(QStringLiteral("log"));
     log_->setReadOnly(true);
@@ -39,34 +79,113 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     logDock_->setWidget(log_);
     addDockWidget(Qt::BottomDockWidgetArea, logDock_);
 
-    sceneInfo_ = new QLabel;
-    statusBar()->addPermanentWidget(sceneInfo_);
+    model_ = new MinimaTreeModel(this);
+    treeView_ = new MinimaTreeView;
+    treeView_->setObjectName(QStringLiteral("minimaTree"));
+    treeView_->setMinimaModel(model_);
+    treeView_->setToolTip(
+        tr("Click a minimum to show it; double-click or Enter expands it "
+           "on the next level"));
+    treeDock_ = new QDockWidget(tr("Local Minima"), this);
+    treeDock_->setObjectName(QStringLiteral("minimaDock"));
+    treeDock_->setWidget(treeView_);
+    addDockWidget(Qt::LeftDockWidgetArea, treeDock_);
 
-    createActions();
-    resize(1200, 800);
-    QSettings settings;
-    restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
-    restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray());
-    updateTitleAndStatus();
+    params_ = new ParameterPanel;
+    params_->setObjectName(QStringLiteral("parameters"));
+    paramsDock_ = new QDockWidget(tr("Parameters"), this);
+    paramsDock_->setObjectName(QStringLiteral("parametersDock"));
+    paramsDock_->setWidget(params_);
+    addDockWidget(Qt::LeftDockWidgetArea, paramsDock_);
+    editor_ = new FiberBundleEditor;
+    editor_->setObjectName(QStringLiteral("bundleEditor"));
+    editorDock_ = new QDockWidget(tr("Fiber Bundles"), this);
+    editorDock_->setObjectName(QStringLiteral("bundleEditorDock"));
+    editorDock_->setWidget(editor_);
+    addDockWidget(Qt::RightDockWidgetArea, editorDock_);
+    // The editor chooses and applies bundles; the form keeps the numbers.
+    params_->setBundleSelectorVisible(false);
+    resizeDocks({treeDock_, paramsDock_}, {420, 300}, Qt::Vertical);
+    resizeDocks({treeDock_}, {340}, Qt::Horizontal);
+
+    playback_ = new PlaybackBar;
+    playback_->setObjectName(QStringLiteral("playbackBar"));
+    auto* bar = new QToolBar(tr("Playback"), this);
+    bar->setObjectName(QStringLiteral("playbackToolBar"));
+    bar->setMovable(false);
+    bar->addWidget(playback_);
+    addToolBar(Qt::BottomToolBarArea, bar);
 }
 
-MainWindow::~MainWindow() = default;
+void MainWindow::createStatusBar() {
+    progressLabel_ = new QLabel;
+    progressLabel_->setObjectName(QStringLiteral("progressLabel"));
+    progressBar_ = new QProgressBar;
+    progressBar_->setObjectName(QStringLiteral("progressBar"));
+    progressBar_->setRange(0, 1000);
+    progressBar_->setTextVisible(false);
+    progressBar_->setMaximumWidth(160);
+    progressBar_->setMaximumHeight(14);
+    cancelButton_ = new QToolButton;
+    cancelButton_->setObjectName(QStringLiteral("cancelButton"));
+    cancelButton_->setText(tr("Cancel"));
+    cancelButton_->setToolTip(tr("Stop the running expansion (Esc)"));
+    connect(cancelButton_, &QToolButton::clicked, this, &MainWindow::cancelExpansion);
+    sceneInfo_ = new QLabel;
+    statusBar()->addWidget(progressLabel_, 1);
+    statusBar()->addPermanentWidget(progressBar_);
+    statusBar()->addPermanentWidget(cancelButton_);
+    statusBar()->addPermanentWidget(sceneInfo_);
+    progressBar_->hide();
+    cancelButton_->hide();
+}
 
 void MainWindow::createActions() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
-    QAction* open = file->addAction(tr("&Open..."), this, &MainWindow::openDialog);
+    QAction* open = file->addAction(tr("&Open Scene..."), this, &MainWindow::openDialog);
     open->setShortcut(QKeySequence::Open);
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
     reloadAction_ = file->addAction(tr("&Reload"), this, [this] { reload(); });
     reloadAction_->setShortcuts({QKeySequence(Qt::Key_F5), QKeySequence::Refresh});
+    file->addSeparator();
+    exportMinimaAction_ =
+        file->addAction(tr("Export &Minima (JSON)..."), this, &MainWindow::exportMinimaDialog);
+    exportMinimaAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    exportPathAction_ = file->addAction(tr("Export Selected &Path (CSV)..."), this,
+                                        [this] { exportPathDialog(selected_); });
+    exportPathAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
+    QAction* shot =
+        file->addAction(tr("Save &Screenshot (PNG)..."), this, &MainWindow::screenshotDialog);
+    shot->setShortcut(QKeySequence(Qt::Key_F12));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
 
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = editor_->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = editor_->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+
+    QMenu* explore = menuBar()->addMenu(tr("&Explore"));
+    expandAction_ =
+        explore->addAction(tr("&Expand Selected"), this, [this] { expandNode(selected_); });
+    expandAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Return));
+    cancelAction_ = explore->addAction(tr("&Cancel Expansion"), this, &MainWindow::cancelExpansion);
+    cancelAction_->setShortcut(QKeySequence(Qt::Key_Escape));
+    explore->addSeparator();
+    restartAction_ = explore->addAction(tr("&New Tree"), this,
+                                        [this] { confirmRebuild(spec_, tr("Start a new tree?")); });
+    restartAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_N));
+
     QMenu* view = menuBar()->addMenu(tr("&View"));
-    QAction* fit = view->addAction(tr("&Fit to Workspace"), view_, &SceneView::fitCamera);
-    fit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
+    createViewActions(view);
     view->addSeparator();
-    view->addAction(logDock_->toggleViewAction());
+    for (QDockWidget* d : {treeDock_, paramsDock_, editorDock_, logDock_})
+        view->addAction(d->toggleViewAction());
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About"), this, [this] {
@@ -76,6 +195,40 @@ void MainWindow::createActions() {
                               "sequences.</p>")
                                .arg(QStringLiteral(MEX_VERSION)));
     });
+}
+
+void MainWindow::createViewActions(QMenu* menu) {
+    QAction* fit = menu->addAction(tr("&Fit to Workspace"), view_, &SceneView::fitCamera);
+    fit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
+    playAction_ = menu->addAction(tr("&Play / Pause"), playback_, &PlaybackBar::togglePlay);
+    playAction_->setShortcut(QKeySequence(Qt::Key_Space));
+    menu->addSeparator();
+    QSettings settings;
+    auto toggle = [&](const QString& text, const QString& key, bool on, const QKeySequence& keys,
+                      auto apply) {
+        QAction* a = menu->addAction(text);
+        a->setObjectName(key + QStringLiteral("Action"));
+        a->setCheckable(true);
+        a->setShortcut(keys);
+        const bool value = settings.value("view/" + key, on).toBool();
+        a->setChecked(value);
+        apply(value);
+        connect(a, &QAction::toggled, this, [this, key, apply](bool v) {
+            apply(v);
+            QSettings().setValue("view/" + key, v);
+            view_->update();
+        });
+    };
+    toggle(tr("Selected &Ribbon"), "ribbon", true, QKeySequence(Qt::CTRL | Qt::Key_1),
+           [this](bool v) { overlay_->setRibbonVisible(v); });
+    toggle(tr("&Sibling Ribbons"), "siblings", true, QKeySequence(Qt::CTRL | Qt::Key_2),
+           [this](bool v) { overlay_->setSiblingsVisible(v); });
+    toggle(tr("Road&map"), "roadmap", false, QKeySequence(Qt::CTRL | Qt::Key_3),
+           [this](bool v) { overlay_->setRoadmapVisible(v); });
+    toggle(tr("Start and &Goal"), "ghosts", true, QKeySequence(Qt::CTRL | Qt::Key_4),
+           [this](bool v) { view_->builder().setGhostsVisible(v); });
+    toggle(tr("Ground &Grid"), "grid", true, QKeySequence(Qt::CTRL | Qt::Key_5),
+           [this](bool v) { view_->builder().setGridVisible(v); });
 }
 
 void MainWindow::appendLog(const QString& line) {
@@ -106,11 +259,16 @@ bool MainWindow::openScene(const QString& path) {
         return false;
     }
     scene_ = std::move(scene);
+    shared_ = std::make_shared<const Scene>(scene_);
     path_ = absolute;
     const QString warnings = QString::fromStdString(diagnostics.format());
     if (!warnings.isEmpty())
         appendLog(warnings);
     appendLog(tr("Opened '%1' (%2)").arg(QString::fromStdString(scene_.name), path_));
+    addRecent(path_);
+    params_->setScene(scene_);
+    editor_->setScene(scene_, path_);
+    rebuildExplorer(scene_.bundles.front());
     updateTitleAndStatus();
     return true;
 }
@@ -133,6 +291,51 @@ void MainWindow::openDialog() {
         return;
     settings.setValue(QStringLiteral("files/lastDir"), QFileInfo(file).absolutePath());
     openScene(file);
+}
+
+void MainWindow::addRecent(const QString& path) {
+    QSettings settings;
+    QStringList recent = settings.value(kRecentKey).toStringList();
+    recent.removeAll(path);
+    recent.prepend(path);
+    while (recent.size() > kMaxRecent)
+        recent.removeLast();
+    settings.setValue(kRecentKey, recent);
+}
+
+void MainWindow::rebuildRecentMenu() {
+    recentMenu_->clear();
+    const QStringList recent = QSettings().value(kRecentKey).toStringList();
+    for (int i = 0; i < recent.size(); ++i) {
+        const QString path = recent[i];
+        QAction* a = recentMenu_->addAction(
+            QStringLiteral("&%1  %2").arg(i + 1).arg(QFileInfo(path).fileName()), this,
+            [this, path] { openScene(path); });
+        a->setToolTip(path);
+        a->setEnabled(QFileInfo::exists(path));
+    }
+    if (recent.isEmpty())
+        recentMenu_->addAction(tr("No recent scenes"))->setEnabled(false);
+    recentMenu_->addSeparator();
+    recentMenu_->addAction(tr("&Clear List"), this,
+                           [] { QSettings().remove(QLatin1String(kRecentKey)); });
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    for (const QUrl& url : event->mimeData()->urls())
+        if (url.isLocalFile() && QFileInfo(url.toLocalFile()).isFile()) {
+            event->acceptProposedAction();
+            return;
+        }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    for (const QUrl& url : event->mimeData()->urls())
+        if (url.isLocalFile()) {
+            event->acceptProposedAction();
+            openScene(url.toLocalFile());
+            return;
+        }
 }
 
 void MainWindow::showLoadError(const QString& path, const QString& messages) {
@@ -159,7 +362,7 @@ void MainWindow::showLoadError(const QString& path, const QString& messages) {
 }
 
 void MainWindow::updateTitleAndStatus() {
-    reloadAction_->setEnabled(!path_.isEmpty());
+    updateActions();
     if (path_.isEmpty()) {
         setWindowTitle(tr("Motion Explorer"));
         sceneInfo_->setText(tr("no scene"));
@@ -177,6 +380,18 @@ void MainWindow::updateTitleAndStatus() {
                         count(static_cast<int>(scene_.obstacles.size()), "obstacle", "obstacles"));
 }
 
+void MainWindow::updateActions() {
+    const bool busy = worker_->isBusy();
+    reloadAction_->setEnabled(!path_.isEmpty());
+    expandAction_->setEnabled(!busy && selected_ >= 0);
+    cancelAction_->setEnabled(busy);
+    restartAction_->setEnabled(bundle_ != nullptr);
+    exportMinimaAction_->setEnabled(!busy && bundle_ != nullptr);
+    exportPathAction_->setEnabled(selected_ > 0);
+    cancelButton_->setVisible(busy);
+    progressBar_->setVisible(busy);
+}
+
 void MainWindow::saveSettings() const {
     QSettings settings;
     settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
@@ -185,6 +400,7 @@ void MainWindow::saveSettings() const {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
     saveSettings();
+    worker_->cancel();
     QMainWindow::closeEvent(event);
 }
 

@@ -1,45 +1,100 @@
 #pragma once
 /// \file MainWindow.h
-/// The application window: the 3D view in the centre, a log dock, and the
-/// File menu that opens and reloads scene files.
+/// The application window: the 3D view in the centre with the playback bar
+/// below it, docks for the local-minima tree, the explorer's parameters and
+/// the fiber-bundle editor and the log, a status bar with the live progress of an expansion and a
+/// Cancel button, and the File, Explore and View menus.
 
 #include <QMainWindow>
 #include <QString>
 
+#include <map>
+#include <memory>
+
+#include "ExplorationOverlay.h"
+#include "PathInterpolator.h"
+#include "bundle/FiberBundle.h"
+#include "explorer/Explorer.h"
 #include "scene/Scene.h"
 
 class QAction;
 class QLabel;
+class QMenu;
 class QPlainTextEdit;
 class QDockWidget;
+class QProgressBar;
+class QToolButton;
 
 namespace mex {
 
+class ExplorerWorker;
+class FiberBundleEditor;
+class MinimaTreeModel;
+class MinimaTreeView;
+class ParameterPanel;
+class PlaybackBar;
 class SceneView;
+struct MinimumRecord;
 
 /// Main window. A scene that fails to load leaves the open one as it was and
 /// reports every message (file:line:column) in a message box and in the log.
 class MainWindow : public QMainWindow {
     Q_OBJECT
   public:
-    /// An empty window; geometry and dock layout come from QSettings.
+    /// An empty window; geometry, dock layout and view toggles come from QSettings.
     explicit MainWindow(QWidget* parent = nullptr);
+    /// Cancels a running expansion and joins the explorer thread.
     ~MainWindow() override;
 
-    /// Loads and shows the scene file \p path. On failure the messages are
-    /// shown, the previous scene stays open, and false is returned.
+    /// Loads and shows the scene file \p path and starts a new tree over its
+    /// first bundle. On failure the messages are shown, the previous scene
+    /// stays open, and false is returned.
     bool openScene(const QString& path);
     /// Loads the open scene file again (after it was edited); false on failure.
     bool reload();
+
+    /// Asks the explorer to expand node \p id (refused while one runs).
+    bool expandNode(int id);
+    /// Stops the running expansion.
+    void cancelExpansion();
+    /// Selects node \p id of the tree: the 3D view and the playback follow.
+    void selectMinimum(int id);
+    /// The selected node, or -1.
+    int selectedMinimum() const { return selected_; }
+    /// Writes the tree as JSON to \p path; false with \p error on failure.
+    bool exportMinima(const QString& path, QString* error = nullptr);
+    /// Writes node \p id's path as CSV (t, then every real of its level, one
+    /// row per waypoint; t is the arc-length fraction); false with \p error.
+    bool exportPath(int id, const QString& path, QString* error = nullptr);
+    /// Renders the 3D view and writes it as PNG; false on failure.
+    bool saveScreenshot(const QString& path);
 
     /// The file of the scene shown; empty if none.
     const QString& scenePath() const { return path_; }
     /// The scene shown (empty if none).
     const Scene& scene() const { return scene_; }
+    /// The bundle explored (null without a scene).
+    const std::shared_ptr<const FiberBundle>& bundle() const { return bundle_; }
     /// The 3D view.
     SceneView* sceneView() const { return view_; }
     /// The log panel.
     QPlainTextEdit* logView() const { return log_; }
+    /// The explorer thread.
+    ExplorerWorker* worker() const { return worker_; }
+    /// The local-minima tree.
+    MinimaTreeModel* minimaModel() const { return model_; }
+    /// The view of the tree.
+    MinimaTreeView* minimaView() const { return treeView_; }
+    /// The parameter form.
+    ParameterPanel* parameterPanel() const { return params_; }
+    /// The fiber-bundle editor.
+    FiberBundleEditor* bundleEditor() const { return editor_; }
+    /// The playback bar.
+    PlaybackBar* playbackBar() const { return playback_; }
+    /// What the explorer adds to the 3D view.
+    ExplorationOverlay& overlay() { return *overlay_; }
+    /// The path being played (empty when the root or nothing is selected).
+    const PathInterpolator& playedPath() const { return played_; }
     /// Whether a failed load pops up a message box (on by default; the log
     /// gets the messages either way).
     void setErrorDialogsEnabled(bool enabled) { errorDialogs_ = enabled; }
@@ -49,20 +104,64 @@ class MainWindow : public QMainWindow {
 
   protected:
     void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
 
   private:
+    void createDocks();
+    void createStatusBar();
     void createActions();
+    void createViewActions(QMenu* menu);
     void openDialog();
+    void rebuildRecentMenu();
+    void addRecent(const QString& path);
     void showLoadError(const QString& path, const QString& messages);
     void updateTitleAndStatus();
+    void updateActions();
     void saveSettings() const;
+    void exportMinimaDialog();
+    void exportPathDialog(int id);
+    void screenshotDialog();
+
+    // Exploration (MainWindowExplorer.cpp).
+    void connectWorker();
+    bool rebuildExplorer(const BundleSpec& spec);
+    void onStarted(int id);
+    void onProgress(const ExplorerProgress& p);
+    void onMinimum(const MinimumRecord& record);
+    void onRoadmap(const RoadmapSnapshot& roadmap);
+    void onFinished(int id, const ExpansionResult& result);
+    void onPlayback(double fraction);
+    void showRoadmapOf(int id);
+    void confirmRebuild(const BundleSpec& spec, const QString& why);
 
     SceneView* view_ = nullptr;
     QPlainTextEdit* log_ = nullptr;
-    QDockWidget* logDock_ = nullptr;
+    QDockWidget *logDock_ = nullptr, *treeDock_ = nullptr, *paramsDock_ = nullptr;
     QLabel* sceneInfo_ = nullptr;
-    QAction* reloadAction_ = nullptr;
+    QLabel* progressLabel_ = nullptr;
+    QProgressBar* progressBar_ = nullptr;
+    QToolButton* cancelButton_ = nullptr;
+    QAction *reloadAction_ = nullptr, *expandAction_ = nullptr, *cancelAction_ = nullptr;
+    QAction *restartAction_ = nullptr, *exportMinimaAction_ = nullptr;
+    QAction *exportPathAction_ = nullptr, *playAction_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
+    ExplorerWorker* worker_ = nullptr;
+    MinimaTreeModel* model_ = nullptr;
+    MinimaTreeView* treeView_ = nullptr;
+    ParameterPanel* params_ = nullptr;
+    PlaybackBar* playback_ = nullptr;
+    std::unique_ptr<ExplorationOverlay> overlay_;
+    PathInterpolator played_;
+    std::map<int, RoadmapSnapshot> roadmaps_;
     Scene scene_;
+    std::shared_ptr<const Scene> shared_;
+    std::shared_ptr<const FiberBundle> bundle_;
+    BundleSpec spec_;          ///< The bundle explored, as specified.
+    double resolution_ = 0.0;  ///< Resolution the explorer was built with.
+    FiberBundleEditor* editor_ = nullptr;
+    QDockWidget* editorDock_ = nullptr;
+    int selected_ = -1;
     QString path_;
     bool errorDialogs_ = true;
 };

@@ -1,0 +1,107 @@
+#include "ExplorerRunner.h"
+
+#include <map>
+
+#include "io/JsonExport.h"
+#include "roadmap/SparseRoadmap.h"
+
+namespace mex {
+
+namespace {
+/// Seconds between two progress signals.
+constexpr std::chrono::milliseconds kProgressInterval(50);
+}  // namespace
+
+ExplorerRunner::ExplorerRunner(std::shared_ptr<std::atomic<bool>> cancel)
+    : cancel_(std::move(cancel)) {}
+
+ExplorerRunner::~ExplorerRunner() = default;
+
+void ExplorerRunner::reset(int generation, std::shared_ptr<const Scene> scene,
+                           std::shared_ptr<const FiberBundle> bundle,
+                           const ExplorerParams& params) {
+    generation_ = generation;
+    explorer_.reset();
+    if (scene && bundle)
+        explorer_ = std::make_unique<Explorer>(std::move(scene), std::move(bundle), params);
+}
+
+void ExplorerRunner::setParams(const ExplorerParams& params) {
+    if (explorer_)
+        explorer_->setParams(params);
+}
+
+MinimumRecord ExplorerRunner::recordOf(int id) const {
+    const MinimumNode& n = explorer_->tree().node(id);
+    MinimumRecord r;
+    r.id = n.id;
+    r.parent = n.parent;
+    r.level = n.level;
+    r.dof = n.level >= 0 ? explorer_->bundle().levels()[n.level].dof() : 0;
+    r.cost = n.cost;
+    r.timeFound = n.timeFound;
+    r.path = n.path;
+    return r;
+}
+
+void ExplorerRunner::expand(int id) {
+    const int generation = generation_;
+    emit started(generation, id);
+    ExpansionResult result;
+    if (!explorer_) {
+        result.status = ExpansionResult::Status::Invalid;
+        result.message = "no scene is open";
+        emit finished(generation, id, result);
+        return;
+    }
+    const std::shared_ptr<std::atomic<bool>> cancel = cancel_;
+    const ompl::base::PlannerTerminationCondition ptc([cancel] { return cancel->load(); });
+    auto last = std::chrono::steady_clock::now() - kProgressInterval;
+    ExplorerProgress latest;
+    bool any = false;
+    auto onProgress = [&](const ExplorerProgress& p) {
+        latest = p;
+        any = true;
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last < kProgressInterval)
+            return;
+        last = now;
+        emit progress(generation, p);
+    };
+    auto onMinimum = [&](int added) { emit minimumFound(generation, recordOf(added)); };
+    try {
+        result = explorer_->expand(id, ptc, onProgress, onMinimum);
+    } catch (const std::exception& e) {
+        result.status = ExpansionResult::Status::Invalid;
+        result.message = std::string("the explorer failed: ") + e.what();
+    }
+    if (any)
+        emit progress(generation, latest);
+
+    if (const SparseRoadmap* sparse = explorer_->sparseRoadmap(id)) {
+        RoadmapSnapshot snapshot;
+        snapshot.node = id;
+        snapshot.level = explorer_->tree().node(id).level + 1;
+        const Roadmap& g = sparse->graph();
+        std::map<int, int> index;
+        for (int v = 0; v < g.capacity(); ++v)
+            if (g.alive(v)) {
+                index[v] = static_cast<int>(snapshot.vertices.size());
+                snapshot.vertices.push_back(g.config(v));
+            }
+        for (const auto& [v, i] : index)
+            for (const auto& [w, length] : g.neighbours(v)) {
+                (void)length;
+                if (v < w && index.count(w))
+                    snapshot.edges.emplace_back(i, index[w]);
+            }
+        emit roadmapGrown(generation, snapshot);
+    }
+    emit finished(generation, id, result);
+}
+
+void ExplorerRunner::json(std::string* out) {
+    *out = explorer_ ? treeToJson(*explorer_) : std::string();
+}
+
+}  // namespace mex

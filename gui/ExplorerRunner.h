@@ -1,0 +1,58 @@
+#pragma once
+/// \file ExplorerRunner.h
+/// The half of ExplorerWorker that lives on the worker thread: it owns the
+/// mex::Explorer and runs what the GUI queued, one call at a time.
+
+#include <QObject>
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "ExplorationOverlay.h"
+#include "MinimaTreeModel.h"
+#include "explorer/Explorer.h"
+
+namespace mex {
+
+/// Worker-thread object of ExplorerWorker. Its slots run on the worker thread.
+class ExplorerRunner : public QObject {
+    Q_OBJECT
+  public:
+    /// A runner stopping expansions when \p cancel is set.
+    explicit ExplorerRunner(std::shared_ptr<std::atomic<bool>> cancel);
+    ~ExplorerRunner() override;
+
+  public slots:
+    /// Makes a new explorer; later signals carry \p generation.
+    void reset(int generation, std::shared_ptr<const mex::Scene> scene,
+               std::shared_ptr<const mex::FiberBundle> bundle, const mex::ExplorerParams& params);
+    /// Sets the parameters of later expansions.
+    void setParams(const mex::ExplorerParams& params);
+    /// Expands node \p id.
+    void expand(int id);
+    /// Writes the tree's JSON into \p out.
+    void json(std::string* out);
+
+  signals:
+    /// See ExplorerWorker::started.
+    void started(int generation, int id);
+    /// See ExplorerWorker::progress.
+    void progress(int generation, const mex::ExplorerProgress& progress);
+    /// See ExplorerWorker::minimumFound.
+    void minimumFound(int generation, const mex::MinimumRecord& record);
+    /// See ExplorerWorker::roadmapGrown.
+    void roadmapGrown(int generation, const mex::RoadmapSnapshot& roadmap);
+    /// See ExplorerWorker::finished.
+    void finished(int generation, int id, const mex::ExpansionResult& result);
+
+  private:
+    MinimumRecord recordOf(int id) const;
+
+    std::shared_ptr<std::atomic<bool>> cancel_;
+    std::unique_ptr<Explorer> explorer_;
+    int generation_ = 0;
+};
+
+}  // namespace mex

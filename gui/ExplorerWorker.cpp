@@ -1,0 +1,118 @@
+#include "ExplorerWorker.h"
+
+#include "ExplorerRunner.h"
+
+namespace mex {
+
+ExplorerWorker::ExplorerWorker(QObject* parent)
+    : QObject(parent),
+      thread_(new QThread(this)),
+      cancel_(std::make_shared<std::atomic<bool>>(false)) {
+    qRegisterMetaType<mex::ExplorerProgress>();
+    qRegisterMetaType<mex::ExpansionResult>();
+    qRegisterMetaType<mex::MinimumRecord>();
+    qRegisterMetaType<mex::RoadmapSnapshot>();
+    thread_->setObjectName(QStringLiteral("explorer"));
+    runner_ = new ExplorerRunner(cancel_);
+    runner_->moveToThread(thread_);
+    connect(runner_, &ExplorerRunner::started, this, &ExplorerWorker::onStarted);
+    connect(runner_, &ExplorerRunner::progress, this, &ExplorerWorker::onProgress);
+    connect(runner_, &ExplorerRunner::minimumFound, this, &ExplorerWorker::onMinimum);
+    connect(runner_, &ExplorerRunner::roadmapGrown, this, &ExplorerWorker::onRoadmap);
+    connect(runner_, &ExplorerRunner::finished, this, &ExplorerWorker::onFinished);
+    thread_->start();
+}
+
+ExplorerWorker::~ExplorerWorker() {
+    cancel_->store(true);
+    thread_->quit();
+    thread_->wait();
+    // The thread has ended: nothing runs on the runner any more.
+    delete runner_;
+}
+
+void ExplorerWorker::setExplorer(std::shared_ptr<const Scene> scene,
+                                 std::shared_ptr<const FiberBundle> bundle,
+                                 const ExplorerParams& params) {
+    if (busy_)
+        cancel_->store(true);
+    scene_ = scene;
+    bundle_ = bundle;
+    const int generation = ++generation_;
+    QMetaObject::invokeMethod(
+        runner_,
+        [runner = runner_, generation, scene, bundle, params] {
+            runner->reset(generation, scene, bundle, params);
+        },
+        Qt::QueuedConnection);
+}
+
+void ExplorerWorker::setParams(const ExplorerParams& params) {
+    QMetaObject::invokeMethod(
+        runner_, [runner = runner_, params] { runner->setParams(params); }, Qt::QueuedConnection);
+}
+
+bool ExplorerWorker::expand(int id) {
+    if (!hasExplorer()) {
+        emit refused(tr("Open a scene first."));
+        return false;
+    }
+    if (busy_) {
+        emit refused(tr("An expansion is already running; wait for it or cancel it (Esc)."));
+        return false;
+    }
+    busy_ = true;
+    cancel_->store(false);
+    QMetaObject::invokeMethod(
+        runner_, [runner = runner_, id] { runner->expand(id); }, Qt::QueuedConnection);
+    return true;
+}
+
+void ExplorerWorker::cancel() {
+    if (busy_)
+        cancel_->store(true);
+}
+
+std::string ExplorerWorker::treeJson(QString* error) {
+    if (busy_) {
+        if (error)
+            *error = tr("an expansion is running");
+        return {};
+    }
+    std::string out;
+    QMetaObject::invokeMethod(
+        runner_, [runner = runner_, &out] { runner->json(&out); }, Qt::BlockingQueuedConnection);
+    if (out.empty() && error)
+        *error = tr("there is no tree");
+    return out;
+}
+
+void ExplorerWorker::onStarted(int generation, int id) {
+    if (generation == generation_)
+        emit started(id);
+}
+
+void ExplorerWorker::onProgress(int generation, const ExplorerProgress& progress) {
+    if (generation == generation_)
+        emit this->progress(progress);
+}
+
+void ExplorerWorker::onMinimum(int generation, const MinimumRecord& record) {
+    if (generation == generation_)
+        emit minimumFound(record);
+}
+
+void ExplorerWorker::onRoadmap(int generation, const RoadmapSnapshot& roadmap) {
+    if (generation == generation_)
+        emit roadmapGrown(roadmap);
+}
+
+void ExplorerWorker::onFinished(int generation, int id, const ExpansionResult& result) {
+    // One expansion runs at a time, so this is the one that made us busy,
+    // whichever explorer it belonged to.
+    busy_ = false;
+    if (generation == generation_)
+        emit finished(id, result);
+}
+
+}  // namespace mex

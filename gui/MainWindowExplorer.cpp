@@ -1,0 +1,355 @@
+// MainWindow, part two: the exploration — the worker's signals, selection,
+// playback and the exports.
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QSettings>
+#include <QStatusBar>
+
+#include <sstream>
+
+#include "ExplorerWorker.h"
+#include "FiberBundleEditor.h"
+#include "MainWindow.h"
+#include "MinimaTreeModel.h"
+#include "MinimaTreeView.h"
+#include "ParameterPanel.h"
+#include "PlaybackBar.h"
+#include "SceneView.h"
+#include "io/JsonExport.h"
+
+namespace mex {
+
+namespace {
+QString phaseText(const std::string& phase) {
+    return phase.empty() ? QStringLiteral("working") : QString::fromStdString(phase);
+}
+}  // namespace
+
+void MainWindow::connectWorker() {
+    connect(worker_, &ExplorerWorker::started, this, &MainWindow::onStarted);
+    connect(worker_, &ExplorerWorker::progress, this, &MainWindow::onProgress);
+    connect(worker_, &ExplorerWorker::minimumFound, this, &MainWindow::onMinimum);
+    connect(worker_, &ExplorerWorker::roadmapGrown, this, &MainWindow::onRoadmap);
+    connect(worker_, &ExplorerWorker::finished, this, &MainWindow::onFinished);
+    connect(worker_, &ExplorerWorker::refused, this, [this](const QString& why) {
+        statusBar()->showMessage(why, 5000);
+        appendLog(why);
+    });
+    connect(treeView_, &MinimaTreeView::selectedChanged, this, &MainWindow::selectMinimum);
+    connect(treeView_, &MinimaTreeView::expandRequested, this, &MainWindow::expandNode);
+    connect(treeView_, &MinimaTreeView::exportPathRequested, this, &MainWindow::exportPathDialog);
+    connect(playback_, &PlaybackBar::positionChanged, this, &MainWindow::onPlayback);
+    connect(params_, &ParameterPanel::paramsChanged, worker_, &ExplorerWorker::setParams);
+    connect(params_, &ParameterPanel::bundleChanged, this, [this](int index) {
+        if (shared_ && index >= 0 && index < static_cast<int>(shared_->bundles.size()))
+            confirmRebuild(shared_->bundles[index], tr("Explore another bundle?"));
+    });
+    connect(params_, &ParameterPanel::resolutionChanged, this,
+            [this] { confirmRebuild(spec_, tr("Change the motion check resolution?")); });
+    connect(editor_, &FiberBundleEditor::applyRequested, this, [this](const BundleSpec& spec) {
+        confirmRebuild(
+            spec, tr("Explore the edited bundle '%1'?").arg(QString::fromStdString(spec.name)));
+    });
+}
+
+void MainWindow::confirmRebuild(const BundleSpec& spec, const QString& why) {
+    if (!shared_)
+        return;
+    if (model_->nodeCount() > 1 || worker_->isBusy()) {
+        const auto answer = QMessageBox::question(
+            this, tr("Clear the Tree?"),
+            why + "\n" +
+                tr("The %1 minima found so far will be cleared.").arg(model_->nodeCount() - 1),
+            QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Yes);
+        if (answer != QMessageBox::Yes) {
+            // Show what is still explored.
+            ExplorerParams p = params_->params();
+            p.resolution = resolution_;
+            params_->setParams(p);
+            for (size_t i = 0; i < shared_->bundles.size(); ++i)
+                if (shared_->bundles[i].name == spec_.name)
+                    params_->setBundleIndex(static_cast<int>(i));
+            return;
+        }
+    }
+    rebuildExplorer(spec);
+}
+
+bool MainWindow::rebuildExplorer(const BundleSpec& spec) {
+    if (!shared_)
+        return false;
+    Diagnostics diagnostics;
+    std::shared_ptr<const FiberBundle> bundle = FiberBundle::build(*shared_, spec, diagnostics);
+    if (!bundle) {
+        appendLog(tr("The bundle cannot be explored; using the full problem instead:"));
+        appendLog(QString::fromStdString(diagnostics.format()));
+        Diagnostics full;
+        bundle = FiberBundle::build(*shared_, shared_->fullBundle(), full);
+        if (!bundle) {
+            appendLog(QString::fromStdString(full.format()));
+            return false;
+        }
+    }
+    bundle_ = bundle;
+    spec_ = spec;
+    resolution_ = params_->params().resolution;
+    worker_->setExplorer(shared_, bundle_, params_->params());
+    roadmaps_.clear();
+    played_ = PathInterpolator();
+    playback_->setTrack(0.0);
+    overlay_->clear();
+    model_->reset(tr("root"));
+    treeView_->selectId(0);
+    QStringList levels;
+    for (const Level& l : bundle_->levels())
+        levels << QString::fromStdString(l.describe(*shared_));
+    appendLog(
+        tr("Bundle '%1': %2").arg(QString::fromStdString(bundle_->name()), levels.join(" → ")));
+    view_->update();
+    updateActions();
+    return true;
+}
+
+bool MainWindow::expandNode(int id) {
+    if (!model_->hasNode(id)) {
+        statusBar()->showMessage(tr("Select a node to expand."), 5000);
+        return false;
+    }
+    if (!worker_->expand(id))
+        return false;
+    updateActions();
+    return true;
+}
+
+void MainWindow::cancelExpansion() {
+    if (!worker_->isBusy())
+        return;
+    worker_->cancel();
+    progressLabel_->setText(tr("Cancelling..."));
+}
+
+void MainWindow::onStarted(int id) {
+    const int level = model_->record(id).level + 1;
+    QString what = tr("Expanding %1").arg(model_->name(id));
+    if (bundle_ && level < bundle_->size())
+        what += tr(" on level %1 (%2)")
+                    .arg(level + 1)
+                    .arg(QString::fromStdString(bundle_->levels()[level].describe(*shared_)));
+    appendLog(what);
+    progressLabel_->setText(what + "...");
+    progressBar_->setValue(0);
+    updateActions();
+}
+
+void MainWindow::onProgress(const ExplorerProgress& p) {
+    QString budget;
+    double fraction = 0.0;
+    if (p.sampleBudget > 0) {
+        budget = tr("%1 / %2 samples").arg(p.samples).arg(p.sampleBudget);
+        fraction = static_cast<double>(p.samples) / p.sampleBudget;
+    } else {
+        budget = tr("%1 samples").arg(p.samples);
+        fraction = p.budget > 0 ? p.elapsed / p.budget : 0.0;
+    }
+    const QString time = p.budget > 0
+                             ? tr("%1 / %2 s").arg(p.elapsed, 0, 'f', 2).arg(p.budget, 0, 'f', 2)
+                             : tr("%1 s").arg(p.elapsed, 0, 'f', 2);
+    progressLabel_->setText(tr("%1 %2 · %3 · sparse graph %4 v / %5 e · %6 minima · %7")
+                                .arg(model_->name(p.node), phaseText(p.phase), budget)
+                                .arg(p.sparseVertices)
+                                .arg(p.sparseEdges)
+                                .arg(p.minima)
+                                .arg(time));
+    progressBar_->setValue(static_cast<int>(std::min(1.0, fraction) * 1000));
+}
+
+void MainWindow::onMinimum(const MinimumRecord& record) {
+    if (!model_->addMinimum(record))
+        return;
+    appendLog(tr("  found %1: level %2, cost %3 at %4 s")
+                  .arg(model_->name(record.id))
+                  .arg(record.level + 1)
+                  .arg(record.cost, 0, 'f', 4)
+                  .arg(record.timeFound, 0, 'f', 3));
+    // Siblings are drawn with the selection: refresh when one joins it.
+    if (selected_ > 0 && model_->record(selected_).parent == record.parent)
+        selectMinimum(selected_);
+}
+
+void MainWindow::onRoadmap(const RoadmapSnapshot& roadmap) {
+    roadmaps_[roadmap.node] = roadmap;
+    showRoadmapOf(selected_);
+}
+
+void MainWindow::onFinished(int id, const ExpansionResult& result) {
+    const QString line =
+        tr("%1: %2 — %3 new, %4 samples, %5 candidates, %6 s%7")
+            .arg(model_->name(id), QString::fromLatin1(statusName(result.status)))
+            .arg(result.added.size())
+            .arg(result.samples)
+            .arg(result.candidates)
+            .arg(result.seconds, 0, 'f', 2)
+            .arg(result.message.empty() ? QString()
+                                        : " (" + QString::fromStdString(result.message) + ")");
+    appendLog(line);
+    progressLabel_->clear();
+    statusBar()->showMessage(line, 8000);
+    updateActions();
+    // Show the first new minimum when the expanded node is still the one shown.
+    if (!result.added.empty() && selected_ == id)
+        treeView_->selectId(result.added.front());
+}
+
+void MainWindow::selectMinimum(int id) {
+    if (id >= 0 && treeView_->selectedId() != id) {
+        treeView_->selectId(id);  // comes back here through selectedChanged
+        return;
+    }
+    selected_ = model_->hasNode(id) ? id : -1;
+    const bool playing = playback_->isPlaying();
+    const double at = playback_->position();
+    if (selected_ <= 0 || !bundle_) {
+        played_ = PathInterpolator();
+        playback_->setTrack(0.0);
+        overlay_->clear();
+    } else {
+        const MinimumRecord& r = model_->record(selected_);
+        const Level& level = bundle_->levels()[r.level];
+        std::vector<Path> siblings;
+        for (int s : model_->children(r.parent))
+            if (s != selected_)
+                siblings.push_back(model_->record(s).path);
+        overlay_->showMinimum(level, r.path, siblings);
+        played_ = PathInterpolator(*shared_, level, r.path);
+        playback_->setTrack(played_.durationHint(), played_.waypointFractions());
+        // Same place along the path, so flipping between siblings compares them.
+        playback_->setPosition(at);
+        if (playing)
+            playback_->play();
+    }
+    showRoadmapOf(selected_);
+    updateActions();
+    view_->update();
+}
+
+void MainWindow::showRoadmapOf(int id) {
+    // The roadmap a minimum was found in: the one its parent's expansion grew.
+    const int owner = id > 0 ? model_->record(id).parent : 0;
+    const auto it = roadmaps_.find(owner);
+    if (!bundle_ || it == roadmaps_.end() || it->second.level >= bundle_->size()) {
+        overlay_->setRoadmap(Level(), RoadmapSnapshot());
+    } else {
+        overlay_->setRoadmap(bundle_->levels()[it->second.level], it->second);
+    }
+    view_->update();
+}
+
+void MainWindow::onPlayback(double fraction) {
+    if (played_.empty())
+        return;
+    view_->builder().setConfiguration(played_.at(fraction));
+    view_->update();
+}
+
+bool MainWindow::exportMinima(const QString& path, QString* error) {
+    QString why;
+    const std::string json = worker_->treeJson(&why);
+    std::string writeError;
+    if (json.empty() ||
+        !writeFileAtomically(QFile::encodeName(path).toStdString(), json, &writeError)) {
+        if (error)
+            *error = json.empty() ? why : QString::fromStdString(writeError);
+        return false;
+    }
+    appendLog(tr("Exported %1 minima to %2").arg(model_->nodeCount() - 1).arg(path));
+    return true;
+}
+
+bool MainWindow::exportPath(int id, const QString& path, QString* error) {
+    if (id <= 0 || !model_->hasNode(id) || !bundle_) {
+        if (error)
+            *error = tr("select a minimum first");
+        return false;
+    }
+    const MinimumRecord& r = model_->record(id);
+    const Level& level = bundle_->levels()[r.level];
+    std::ostringstream csv;
+    csv.precision(10);
+    csv << "t";
+    for (const LevelComponent& c : level.components)
+        for (int k = 0; k < c.space.reals(); ++k)
+            csv << "," << shared_->robots[c.robot].name << "." << k;
+    csv << "\n";
+    const std::vector<double> t = PathInterpolator(*shared_, level, r.path).waypointFractions();
+    for (size_t i = 0; i < r.path.size(); ++i) {
+        csv << (i < t.size() ? t[i] : 0.0);
+        for (double v : r.path[i])
+            csv << "," << v;
+        csv << "\n";
+    }
+    std::string writeError;
+    if (!writeFileAtomically(QFile::encodeName(path).toStdString(), csv.str(), &writeError)) {
+        if (error)
+            *error = QString::fromStdString(writeError);
+        return false;
+    }
+    appendLog(tr("Exported path %1 (%2 waypoints) to %3")
+                  .arg(model_->name(id))
+                  .arg(r.path.size())
+                  .arg(path));
+    return true;
+}
+
+bool MainWindow::saveScreenshot(const QString& path) {
+    const QImage image = view_->screenshot();
+    if (image.isNull() || !image.save(path, "PNG"))
+        return false;
+    appendLog(tr("Saved screenshot %1").arg(path));
+    return true;
+}
+
+namespace {
+QString saveName(QWidget* parent, const QString& title, const QString& name,
+                 const QString& filter) {
+    QSettings settings;
+    const QString dir = settings.value(QStringLiteral("files/exportDir")).toString();
+    const QString file = QFileDialog::getSaveFileName(
+        parent, title, dir.isEmpty() ? name : dir + "/" + name, filter);
+    if (!file.isEmpty())
+        settings.setValue(QStringLiteral("files/exportDir"), QFileInfo(file).absolutePath());
+    return file;
+}
+}  // namespace
+
+void MainWindow::exportMinimaDialog() {
+    const QString file =
+        saveName(this, tr("Export Minima"), QFileInfo(path_).baseName() + "_minima.json",
+                 tr("JSON (*.json)"));
+    QString error;
+    if (!file.isEmpty() && !exportMinima(file, &error))
+        QMessageBox::warning(this, tr("Export Failed"),
+                             tr("Cannot export the minima: %1").arg(error));
+}
+
+void MainWindow::exportPathDialog(int id) {
+    if (!model_->hasNode(id) || id == 0)
+        return;
+    const QString file =
+        saveName(this, tr("Export Path"), model_->name(id) + ".csv", tr("CSV (*.csv)"));
+    QString error;
+    if (!file.isEmpty() && !exportPath(id, file, &error))
+        QMessageBox::warning(this, tr("Export Failed"),
+                             tr("Cannot export the path: %1").arg(error));
+}
+
+void MainWindow::screenshotDialog() {
+    const QString file = saveName(this, tr("Save Screenshot"), QFileInfo(path_).baseName() + ".png",
+                                  tr("PNG images (*.png)"));
+    if (!file.isEmpty() && !saveScreenshot(file))
+        QMessageBox::warning(this, tr("Screenshot Failed"), tr("Cannot write %1").arg(file));
+}
+
+}  // namespace mex

@@ -1,0 +1,131 @@
+// The local-minima tree: the model passes QAbstractItemModelTester while the
+// worker thread adds minima, and the view selects by mouse and keys and
+// asks for an expansion on Enter and double-click.
+#include <QtTest>
+
+#include <QAbstractItemModelTester>
+#include <QSignalSpy>
+
+#include "ExplorerWorker.h"
+#include "MinimaTreeModel.h"
+#include "MinimaTreeView.h"
+#include "TestUtil.h"
+#include "bundle/FiberBundle.h"
+
+using namespace mex;
+
+namespace {
+MinimumRecord record(int id, int parent, int level, double cost) {
+    MinimumRecord r;
+    r.id = id;
+    r.parent = parent;
+    r.level = level;
+    r.dof = level + 1;
+    r.cost = cost;
+    r.timeFound = 0.1 * id;
+    r.path = {{0.0}, {1.0}};
+    return r;
+}
+}  // namespace
+
+class TestMinimaTree : public QObject {
+    Q_OBJECT
+  private slots:
+    void namesRowsAndColumns() {
+        MinimaTreeModel model;
+        QAbstractItemModelTester tester(&model,
+                                        QAbstractItemModelTester::FailureReportingMode::QtTest);
+        QCOMPARE(model.rowCount(), 0);
+        model.reset("root");
+        QCOMPARE(model.rowCount(), 1);
+        QVERIFY(model.addMinimum(record(1, 0, 0, 2.5)));
+        QVERIFY(model.addMinimum(record(2, 0, 0, 3.0)));
+        QVERIFY(model.addMinimum(record(3, 2, 1, 4.0)));
+        QVERIFY(!model.addMinimum(record(5, 0, 0, 1.0)));  // not the next id
+        QVERIFY(!model.addMinimum(record(4, 9, 0, 1.0)));  // unknown parent
+        const QModelIndex root = model.index(0, 0);
+        QCOMPARE(model.rowCount(root), 2);
+        QCOMPARE(model.data(model.index(1, 0, root)).toString(), QString("p1"));
+        const QModelIndex p1 = model.index(1, 0, root);
+        QCOMPARE(model.data(model.index(0, 0, p1)).toString(), QString("p1.0"));
+        QCOMPARE(model.data(model.index(0, MinimaTreeModel::LevelColumn, p1)).toString(),
+                 QString("2 (2 dof)"));
+        QCOMPARE(model.data(model.index(0, MinimaTreeModel::CostColumn, root)).toString(),
+                 QString("2.500"));
+        QCOMPARE(model.idOf(model.index(0, 0, p1)), 3);
+        QCOMPARE(model.parent(model.indexOf(3)), p1);
+    }
+
+    void testerHoldsWhileTheWorkerAddsMinima() {
+        Diagnostics d;
+        auto scene = std::make_shared<const Scene>(
+            loadScene(test::sourcePath("scenes/crossing_disks.yaml"), d));
+        auto bundle = FiberBundle::build(*scene, scene->bundles.front(), d);
+        QVERIFY(bundle);
+        MinimaTreeModel model;
+        QAbstractItemModelTester tester(&model,
+                                        QAbstractItemModelTester::FailureReportingMode::QtTest);
+        model.reset("root");
+        ExplorerWorker worker;
+        connect(&worker, &ExplorerWorker::minimumFound, &model, &MinimaTreeModel::addMinimum);
+        QSignalSpy inserted(&model, &QAbstractItemModel::rowsInserted);
+        QSignalSpy finished(&worker, &ExplorerWorker::finished);
+        worker.setExplorer(scene, bundle, scene->params);
+        QVERIFY(worker.expand(0));
+        QVERIFY(finished.wait(60000));
+        QVERIFY2(model.rowCount(model.index(0, 0)) >= 2,
+                 qPrintable(QString::number(model.rowCount(model.index(0, 0)))));
+        QCOMPARE(inserted.count(), model.nodeCount() - 1);
+        // Every row the model shows came from the worker's thread with a real path.
+        for (int id = 1; id < model.nodeCount(); ++id) {
+            QCOMPARE(model.record(id).level, 0);
+            QVERIFY(model.record(id).path.size() >= 2);
+        }
+    }
+
+    void mouseAndKeysSelectAndEnterExpands() {
+        MinimaTreeModel model;
+        model.reset("root");
+        model.addMinimum(record(1, 0, 0, 1.0));
+        model.addMinimum(record(2, 0, 0, 2.0));
+        model.addMinimum(record(3, 1, 1, 3.0));
+        MinimaTreeView view;
+        view.setMinimaModel(&model);
+        view.resize(400, 300);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        view.expandAll();
+        QSignalSpy selected(&view, &MinimaTreeView::selectedChanged);
+        QSignalSpy expand(&view, &MinimaTreeView::expandRequested);
+
+        const QRect p1 = view.visualRect(model.indexOf(2));
+        QVERIFY(p1.isValid());
+        QTest::mouseClick(view.viewport(), Qt::LeftButton, {}, p1.center());
+        QCOMPARE(view.selectedId(), 2);
+        QCOMPARE(selected.last().at(0).toInt(), 2);
+
+        view.setFocus();
+        QTest::keyClick(&view, Qt::Key_Up);  // p0.0 is shown above p1
+        QCOMPARE(view.selectedId(), 3);
+        QTest::keyClick(&view, Qt::Key_Left);  // to the parent, as in a file browser
+        QCOMPARE(view.selectedId(), 1);
+        QTest::keyClick(&view, Qt::Key_Left);  // collapses p0
+        QVERIFY(!view.isExpanded(model.indexOf(1)));
+        QTest::keyClick(&view, Qt::Key_Down);
+        QCOMPARE(view.selectedId(), 2);
+        QCOMPARE(expand.count(), 0);
+        QTest::keyClick(&view, Qt::Key_Return);
+        QCOMPARE(expand.count(), 1);
+        QCOMPARE(expand.last().at(0).toInt(), 2);
+        // A real double-click starts with a press: the view only reports a
+        // double-click on the item the press was on.
+        const QPoint rootAt = view.visualRect(model.indexOf(0)).center();
+        QTest::mouseClick(view.viewport(), Qt::LeftButton, {}, rootAt);
+        QTest::mouseDClick(view.viewport(), Qt::LeftButton, {}, rootAt);
+        QCOMPARE(expand.count(), 2);
+        QCOMPARE(expand.last().at(0).toInt(), 0);
+    }
+};
+
+QTEST_MAIN(TestMinimaTree)
+#include "test_minima_tree.moc"
