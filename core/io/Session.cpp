@@ -100,6 +100,8 @@ Session sessionFromJson(const std::string& text, const std::string& name) {
     } catch (const json::parse_error& e) {
         fail(locate(name, text, e.byte > 0 ? e.byte - 1 : 0),
              std::string("not a valid session file (JSON syntax error; truncated?): ") + e.what());
+    } catch (const json::exception& e) {  // e.g. a number too large for a double (found by fuzzing)
+        fail(file, std::string("not a valid session file: ") + e.what());
     }
     try {
         if (!j.is_object() || j.value("format", "") != "motion-explorer-session")

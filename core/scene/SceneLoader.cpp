@@ -644,6 +644,9 @@ Scene loadSceneFromString(const std::string& text, const std::string& name, cons
         local.error({name, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
     } catch (const YAML::Exception& e) {
         local.error({name, e.mark.line + 1, e.mark.column + 1}, std::string("YAML error: ") + e.msg);
+    } catch (const std::exception& e) {
+        // Whatever a library throws on strange input becomes a message, not a crash.
+        local.error({name, 0, 0}, std::string("cannot read the scene: ") + e.what());
     }
     for (const auto& d : local.all()) {
         if (d.severity == Diagnostic::Severity::Error)
