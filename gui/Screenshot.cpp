@@ -8,7 +8,10 @@
 
 #include <iostream>
 
+#include "ExplorationOverlay.h"
+#include "PathInterpolator.h"
 #include "SceneView.h"
+#include "explorer/Explorer.h"
 #include "scene/SceneLoader.h"
 
 namespace mex {
@@ -24,7 +27,61 @@ QSize parseSize(const QString& text) {
     return QSize(w, h);
 }
 
-int renderScreenshot(const QString& scenePath, const QString& outPath, const QSize& size) {
+namespace {
+
+/// Explores \p scene along \p expandPath and draws the node reached; false
+/// with a message on standard error if the path leads nowhere.
+bool exploreAndShow(const Scene& scene, const QString& expandPath, SceneView& view,
+                    ExplorationOverlay& overlay) {
+    std::vector<int> indices;
+    for (const QString& part : expandPath.split('/', Qt::SkipEmptyParts)) {
+        bool ok = false;
+        const int i = part.toInt(&ok);
+        if (!ok || i < 0) {
+            std::cerr << "motion-explorer: --expand wants child indices like 0/1, not '"
+                      << expandPath.toStdString() << "'\n";
+            return false;
+        }
+        indices.push_back(i);
+    }
+    auto shared = std::make_shared<const Scene>(scene);
+    Diagnostics diagnostics;
+    auto bundle = FiberBundle::build(*shared, shared->bundles.front(), diagnostics);
+    if (!bundle) {
+        std::cerr << diagnostics.format();
+        return false;
+    }
+    Explorer explorer(shared, bundle, shared->params);
+    int node = 0;
+    for (size_t step = 0; step < indices.size(); ++step) {
+        const ExpansionResult r = explorer.expand(node);
+        const MinimumNode& n = explorer.tree().node(node);
+        std::cerr << "expanded node " << node << ": " << statusName(r.status) << ", "
+                  << n.children.size() << " children\n";
+        if (indices[step] >= static_cast<int>(n.children.size())) {
+            std::cerr << "motion-explorer: --expand " << expandPath.toStdString() << ": node "
+                      << node << " has no child " << indices[step] << "\n";
+            return false;
+        }
+        node = n.children[indices[step]];
+    }
+    if (node == 0)
+        return true;
+    const MinimumNode& n = explorer.tree().node(node);
+    const Level& level = bundle->levels()[n.level];
+    std::vector<Path> siblings;
+    for (int s : explorer.tree().node(n.parent).children)
+        if (s != node)
+            siblings.push_back(explorer.tree().node(s).path);
+    overlay.showMinimum(level, n.path, siblings);
+    view.builder().setConfiguration(PathInterpolator(*shared, level, n.path).at(0.5));
+    return true;
+}
+
+}  // namespace
+
+int renderScreenshot(const QString& scenePath, const QString& outPath, const QSize& size,
+                     const QString& expandPath) {
     Diagnostics diagnostics;
     Scene scene;
     try {
@@ -44,6 +101,9 @@ int renderScreenshot(const QString& scenePath, const QString& outPath, const QSi
         std::cerr << scenePath.toStdString() << ": error: cannot draw the scene\n" << error;
         return 1;
     }
+    ExplorationOverlay overlay(view.builder());
+    if (!expandPath.isEmpty() && !exploreAndShow(scene, expandPath, view, overlay))
+        return 1;
     // The view is sized in logical pixels; the PNG should have the size asked for.
     const qreal dpr = view.devicePixelRatioF();
     view.setWindowTitle(QStringLiteral("motion-explorer screenshot"));

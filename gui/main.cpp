@@ -14,13 +14,15 @@ namespace {
 
 const char* kUsage =
     "usage: motion-explorer [OPTIONS] [SCENE]\n"
-    "       motion-explorer --screenshot OUT.png [--size WxH] [SCENE]\n"
+    "       motion-explorer --screenshot OUT.png [--size WxH] [--expand I/J/...] [SCENE]\n"
     "\n"
     "Opens SCENE (a scene file, YAML), or the bundled default scene.\n"
     "\n"
     "options:\n"
     "  --screenshot OUT.png  render SCENE once, write the picture to OUT.png and exit\n"
     "  --size WxH            size of the screenshot in pixels (default 1280x800)\n"
+    "  --expand I/J/...      before the screenshot, expand the root and take its child I,\n"
+    "                        expand that and take its child J, ...; draw the last one\n"
     "  --help                show this help\n"
     "  --version             show the version\n"
     "\n"
@@ -37,7 +39,8 @@ int main(int argc, char** argv) {
     const QCommandLineOption version(QStringList{"v", "version"});
     const QCommandLineOption screenshot("screenshot", "", "OUT.png");
     const QCommandLineOption size("size", "", "WxH", "1280x800");
-    parser.addOptions({help, version, screenshot, size});
+    const QCommandLineOption expand("expand", "", "I/J/...");
+    parser.addOptions({help, version, screenshot, size, expand});
     // Qt's own options (-platform, -style, ...) are for QApplication below.
     for (const char* qt : {"platform", "style", "display", "qwindowgeometry", "stylesheet"})
         parser.addOption(QCommandLineOption(qt, "", "value"));
@@ -82,7 +85,8 @@ int main(int argc, char** argv) {
             std::cerr << "motion-explorer: no scene given and no default scene found\n";
             return 2;
         }
-        return mex::renderScreenshot(scene, parser.value(screenshot), shotSize);
+        return mex::renderScreenshot(scene, parser.value(screenshot), shotSize,
+                                     parser.value(expand));
     }
 
     mex::MainWindow window;

@@ -12,3 +12,7 @@ mex_add_test(test_playback SOURCES test_playback.cpp LIBS mex_gui XVFB)
 mex_add_test(test_screenshot SOURCES test_screenshot.cpp LIBS mex_core Qt5::Gui XVFB)
 target_compile_definitions(test_screenshot PRIVATE MEX_GUI_EXE="$<TARGET_FILE:motion-explorer>")
 add_dependencies(test_screenshot motion-explorer)
+
+# The whole application as a user drives it; keeps its picture as an artifact.
+mex_add_test(test_end_to_end SOURCES test_end_to_end.cpp LIBS mex_gui XVFB)
+target_compile_definitions(test_end_to_end PRIVATE MEX_ARTIFACTS_DIR="${CMAKE_BINARY_DIR}/artifacts")

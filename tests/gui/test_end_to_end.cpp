@@ -1,0 +1,155 @@
+// End to end, as a user would: open crossing disks, expand the root with
+// Enter, wait for both minima, click one, see its ribbon, play it, export,
+// cancel with Esc, and close the window during an expansion. The window's
+// picture is kept as an artifact (build/artifacts/end_to_end.png).
+#include <QtTest>
+
+#include <QAction>
+#include <QDir>
+#include <QPlainTextEdit>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QTemporaryDir>
+#include <QToolButton>
+
+#include "ExplorerWorker.h"
+#include "MainWindow.h"
+#include "MinimaTreeModel.h"
+#include "MinimaTreeView.h"
+#include "PixelProbe.h"
+#include "PlaybackBar.h"
+#include "SceneView.h"
+
+using namespace mex;
+
+class TestEndToEnd : public QObject {
+    Q_OBJECT
+  private:
+    QTemporaryDir dir_;
+
+    static QPoint rowCentre(MainWindow& w, int id) {
+        return w.minimaView()->visualRect(w.minimaModel()->indexOf(id)).center();
+    }
+    static void clickRow(MainWindow& w, int id) {
+        QTest::mouseClick(w.minimaView()->viewport(), Qt::LeftButton, {}, rowCentre(w, id));
+    }
+
+  private slots:
+    void initTestCase() {
+        QVERIFY(dir_.isValid());
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_.path());
+        QCoreApplication::setOrganizationName("mex-tests");
+        QCoreApplication::setApplicationName("test_end_to_end");
+    }
+
+    void exploreSelectPlayAndExport() {
+        MainWindow w;
+        w.setErrorDialogsEnabled(false);
+        w.resize(1280, 800);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openScene(MEX_SOURCE_DIR "/scenes/crossing_disks.yaml"));
+
+        // Enter on the root expands it in the worker.
+        clickRow(w, 0);
+        QCOMPARE(w.selectedMinimum(), 0);
+        w.minimaView()->setFocus();
+        QSignalSpy finished(w.worker(), &ExplorerWorker::finished);
+        QTest::keyClick(w.minimaView(), Qt::Key_Return);
+        QVERIFY(w.worker()->isBusy());
+        QTest::keyClick(w.minimaView(), Qt::Key_Return);  // refused, not queued
+        QVERIFY(w.logView()->toPlainText().contains("already running"));
+        QTRY_VERIFY_WITH_TIMEOUT(w.minimaModel()->children(0).size() >= 2, 60000);
+        QTRY_VERIFY(!w.worker()->isBusy());
+        QCOMPARE(finished.count(), 1);
+        QCOMPARE(w.minimaModel()->children(0).size(), size_t(2));
+
+        // Click the second minimum: ribbon, sibling and playback follow.
+        clickRow(w, 2);
+        QCOMPARE(w.selectedMinimum(), 2);
+        QCOMPARE(w.sceneView()->builder().ribbonCount(), 2);
+        QVERIFY(w.playbackBar()->isEnabled());
+        SceneView* view = w.sceneView();
+        QImage image = view->screenshot();
+        const int purple = test::countAll(image, test::isPurple);
+        QVERIFY2(purple > 100, qPrintable(QString::number(purple)));
+        // Hide the ribbon (View > Selected Ribbon): its colour is gone.
+        QAction* ribbon = w.findChild<QAction*>("ribbonAction");
+        QVERIFY(ribbon);
+        ribbon->trigger();
+        QVERIFY(test::countAll(view->screenshot(), test::isPurple) < purple / 10);
+        ribbon->trigger();
+        QVERIFY(test::countAll(view->screenshot(), test::isPurple) > 100);
+
+        // Play: the robots move along the path.
+        const osg::Vec3d before = view->builder().robotNode(0)->getMatrix().getTrans();
+        QTest::mouseClick(w.playbackBar()->findChild<QToolButton*>("playButton"), Qt::LeftButton);
+        QVERIFY(w.playbackBar()->isPlaying());
+        QTRY_VERIFY(w.playbackBar()->position() > 0.3);
+        w.playbackBar()->pause();
+        const osg::Vec3d after = view->builder().robotNode(0)->getMatrix().getTrans();
+        QVERIFY((after - before).length() > 0.1);
+
+        // Exports.
+        const QString json = dir_.filePath("minima.json"), csv = dir_.filePath("p1.csv");
+        QString error;
+        QVERIFY2(w.exportMinima(json, &error), qPrintable(error));
+        QFile jf(json);
+        QVERIFY(jf.open(QIODevice::ReadOnly));
+        QVERIFY(jf.readAll().contains("\"waypoints\""));
+        QVERIFY2(w.exportPath(2, csv, &error), qPrintable(error));
+        QFile cf(csv);
+        QVERIFY(cf.open(QIODevice::ReadOnly));
+        const QStringList rows = QString::fromUtf8(cf.readAll()).trimmed().split('\n');
+        QCOMPARE(rows.front(), QString("t,disk1.0,disk2.0"));
+        QCOMPARE(rows.size(), static_cast<int>(w.minimaModel()->record(2).path.size()) + 1);
+        QVERIFY(rows.last().startsWith("1,"));
+
+        // The artifact: the whole window, mid-playback.
+        w.playbackBar()->setPosition(0.5);
+        QTest::qWait(100);
+        QDir().mkpath(MEX_ARTIFACTS_DIR);
+        const QString artifact = QStringLiteral(MEX_ARTIFACTS_DIR "/end_to_end.png");
+        QVERIFY(w.grab().save(artifact, "PNG"));
+        QVERIFY(w.saveScreenshot(QStringLiteral(MEX_ARTIFACTS_DIR "/end_to_end_view.png")));
+        QVERIFY(!QImage(artifact).isNull());
+    }
+
+    void escapeCancelsAndClosingDuringAnExpansionIsClean() {
+        auto* w = new MainWindow;
+        w->setErrorDialogsEnabled(false);
+        w->show();
+        QVERIFY(QTest::qWaitForWindowExposed(w));
+        QVERIFY(w->openScene(MEX_SOURCE_DIR "/scenes/crossing_disks.yaml"));
+        // A budget no test waits for.
+        auto* samples = w->findChild<QSpinBox*>("budgetSamplesBox");
+        QVERIFY(samples);
+        samples->setValue(1000000000);
+        QSignalSpy finished(w->worker(), &ExplorerWorker::finished);
+        QVERIFY(w->expandNode(0));
+        QTest::qWait(300);
+        QVERIFY(w->worker()->isBusy());
+        // Esc is a window shortcut: it needs the window to be the active one
+        // (Xvfb has no window manager to make it so).
+        QApplication::setActiveWindow(w);
+        QCOMPARE(QApplication::activeWindow(), w);
+        QTest::keyClick(w, Qt::Key_Escape);
+        QVERIFY(finished.wait(2000));
+        QCOMPARE(finished.last().at(1).value<ExpansionResult>().status,
+                 ExpansionResult::Status::Cancelled);
+        QVERIFY(w->logView()->toPlainText().contains("cancelled"));
+
+        QVERIFY(w->expandNode(0));
+        QTest::qWait(200);
+        QThread* thread = w->worker()->thread();
+        QVERIFY(thread->isRunning());
+        QElapsedTimer clock;
+        clock.start();
+        w->close();
+        delete w;
+        QVERIFY2(clock.elapsed() < 2000, qPrintable(QString::number(clock.elapsed())));
+    }
+};
+
+QTEST_MAIN(TestEndToEnd)
+#include "test_end_to_end.moc"
