@@ -102,7 +102,10 @@ void MainWindow::createDocks() {
     editorDock_ = new QDockWidget(tr("Fiber Bundles"), this);
     editorDock_->setObjectName(QStringLiteral("bundleEditorDock"));
     editorDock_->setWidget(editor_);
-    addDockWidget(Qt::RightDockWidgetArea, editorDock_);
+    addDockWidget(Qt::LeftDockWidgetArea, editorDock_);
+    // Parameters and bundles share a place: both are set up before exploring.
+    tabifyDockWidget(paramsDock_, editorDock_);
+    paramsDock_->raise();
     // The editor chooses and applies bundles; the form keeps the numbers.
     params_->setBundleSelectorVisible(false);
     resizeDocks({treeDock_, paramsDock_}, {420, 300}, Qt::Vertical);

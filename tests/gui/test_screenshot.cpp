@@ -56,6 +56,33 @@ class TestScreenshot : public QObject {
         QVERIFY(largest < img.width() * img.height() * 9 / 10);
     }
 
+    void expandDrawsTheMinimumReached() {
+        const QString plain = dir_.filePath("plain.png"), expanded = dir_.filePath("expanded.png");
+        const QString scene = MEX_SOURCE_DIR "/scenes/crossing_disks.yaml";
+        Result r = run({"--screenshot", plain, "--size", "480x320", scene});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        r = run({"--screenshot", expanded, "--size", "480x320", "--expand", "1", scene});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains("2 children"), qPrintable(r.err));
+        auto purple = [](const QImage& img) {
+            int n = 0;
+            for (int y = 0; y < img.height(); ++y)
+                for (int x = 0; x < img.width(); ++x) {
+                    const QRgb c = img.pixel(x, y);
+                    n += qBlue(c) > qGreen(c) + 60 && qRed(c) > qGreen(c) + 40;
+                }
+            return n;
+        };
+        QCOMPARE(purple(QImage(plain)), 0);
+        QVERIFY(purple(QImage(expanded)) > 50);
+
+        r = run({"--screenshot", expanded, "--expand", "0/7", scene});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("has no child"), qPrintable(r.err));
+        r = run({"--screenshot", expanded, "--expand", "x", scene});
+        QCOMPARE(r.code, 1);
+    }
+
     void defaultSceneWhenNoneGiven() {
         const QString out = dir_.filePath("implicit.png");
         const Result r = run({"--screenshot", out, "--size", "64x48"});
