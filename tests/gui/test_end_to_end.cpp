@@ -81,6 +81,17 @@ class TestEndToEnd : public QObject {
         ribbon->trigger();
         QVERIFY(test::countAll(view->screenshot(), test::isPurple) > 100);
 
+        // The roadmap the minima were found in, shown on request.
+        QVERIFY(!w.overlay().roadmapShown());
+        QAction* roadmap = w.findChild<QAction*>("roadmapAction");
+        QVERIFY(roadmap);
+        roadmap->trigger();
+        QVERIFY(w.overlay().roadmapShown());
+        roadmap->trigger();
+        QVERIFY(!w.overlay().roadmapShown());
+        // The scene went to the recent files.
+        QVERIFY(QSettings().value("files/recent").toStringList().contains(w.scenePath()));
+
         // Play: the robots move along the path.
         const osg::Vec3d before = view->builder().robotNode(0)->getMatrix().getTrans();
         QTest::mouseClick(w.playbackBar()->findChild<QToolButton*>("playButton"), Qt::LeftButton);
