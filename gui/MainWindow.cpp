@@ -391,6 +391,8 @@ void MainWindow::updateActions() {
     restartAction_->setEnabled(bundle_ != nullptr);
     exportMinimaAction_->setEnabled(!busy && bundle_ != nullptr);
     exportPathAction_->setEnabled(selected_ > 0);
+    // Space is only taken from the focused widget while there is something to play.
+    playAction_->setEnabled(playback_->isEnabled());
     cancelButton_->setVisible(busy);
     progressBar_->setVisible(busy);
 }

@@ -8,7 +8,7 @@
 namespace mex {
 
 const osg::Vec4f ExplorationOverlay::kSiblingColor(0.1f, 0.65f, 0.6f, 1.0f);
-const osg::Vec4f ExplorationOverlay::kRoadmapColor(0.35f, 0.4f, 0.5f, 0.55f);
+const osg::Vec4f ExplorationOverlay::kRoadmapColor(0.2f, 0.3f, 0.55f, 0.75f);
 
 ExplorationOverlay::ExplorationOverlay(SceneGraphBuilder& builder)
     : builder_(builder), roadmap_(new osg::Group) {

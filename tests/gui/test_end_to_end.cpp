@@ -87,6 +87,8 @@ class TestEndToEnd : public QObject {
         QVERIFY(roadmap);
         roadmap->trigger();
         QVERIFY(w.overlay().roadmapShown());
+        QDir().mkpath(MEX_ARTIFACTS_DIR);
+        QVERIFY(w.saveScreenshot(QStringLiteral(MEX_ARTIFACTS_DIR "/end_to_end_roadmap.png")));
         roadmap->trigger();
         QVERIFY(!w.overlay().roadmapShown());
         // The scene went to the recent files.
@@ -140,6 +142,8 @@ class TestEndToEnd : public QObject {
         QVERIFY(w->expandNode(0));
         QTest::qWait(300);
         QVERIFY(w->worker()->isBusy());
+        QDir().mkpath(MEX_ARTIFACTS_DIR);
+        QVERIFY(w->grab().save(QStringLiteral(MEX_ARTIFACTS_DIR "/end_to_end_expanding.png")));
         // Esc is a window shortcut: it needs the window to be the active one
         // (Xvfb has no window manager to make it so).
         QApplication::setActiveWindow(w);

@@ -4,6 +4,7 @@
 
 #include <QLabel>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QPlainTextEdit>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -105,6 +106,24 @@ class TestMainWindow : public QObject {
         QVERIFY(!w.reload());
         QVERIFY(w.windowTitle().contains("Edited disks"));
         QVERIFY(w.findChild<QMessageBox*>("loadErrorBox") == nullptr);
+    }
+
+    void droppedSceneFileIsOpened() {
+        MainWindow w;
+        w.setErrorDialogsEnabled(false);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.acceptDrops());
+        QMimeData data;
+        data.setUrls({QUrl::fromLocalFile(MEX_SOURCE_DIR "/scenes/crossing_disks.yaml")});
+        const QPoint at = w.rect().center();
+        QDragEnterEvent enter(at, Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(&w, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(at, Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(&w, &drop);
+        QVERIFY(w.scenePath().endsWith("crossing_disks.yaml"));
+        QVERIFY(w.windowTitle().contains("Crossing disks"));
     }
 
     void layoutIsPersisted() {
