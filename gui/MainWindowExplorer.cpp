@@ -101,7 +101,9 @@ bool MainWindow::rebuildExplorer(const BundleSpec& spec) {
     played_ = PathInterpolator();
     playback_->setTrack(0.0);
     overlay_->clear();
-    model_->reset(tr("root"));
+    const int levelCount = bundle_->size();
+    const QString levelsText = levelCount == 1 ? tr("1 level") : tr("%1 levels").arg(levelCount);
+    model_->reset(tr("root — %1, %2").arg(QString::fromStdString(bundle_->name()), levelsText));
     treeView_->selectId(0);
     QStringList levels;
     for (const Level& l : bundle_->levels())
