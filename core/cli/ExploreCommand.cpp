@@ -92,6 +92,10 @@ int explore(const std::vector<std::string>& args) {
         return 2;
     }
     if (opt.has("--budget") && !opt.has("--samples")) params.budgetSamples = 0;  // seconds asked for
+    if (params.budgetSamples == 0 && params.budgetSeconds <= 0.0) {
+        std::cerr << "motion-explorer-cli: a headless run needs a budget: --budget SECONDS > 0 or --samples N > 0\n";
+        return 2;
+    }
     Explorer explorer(scene, bundle, params);
     if (session) {
         std::string error;

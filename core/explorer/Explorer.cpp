@@ -208,7 +208,10 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
     std::vector<double> x;
     for (;;) {
         if (cancel) break;
-        if (bySamples ? result.samples >= params_.budgetSamples : elapsed() >= params_.budgetSeconds) break;
+        // With neither budget set the expansion runs until cancelled (the GUI's "until I stop it").
+        if (bySamples ? result.samples >= params_.budgetSamples
+                      : params_.budgetSeconds > 0.0 && elapsed() >= params_.budgetSeconds)
+            break;
         ++result.samples;
         ++e.samples;
         if (sampleBundle(e, id, x)) {

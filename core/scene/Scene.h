@@ -76,7 +76,7 @@ struct BundleSpec {
 /// of the level's space, as the paper defines them.
 struct ExplorerParams {
     int minimaPerExpansion = 5;      ///< N.
-    double budgetSeconds = 1.0;      ///< t_b; 0 = no time limit.
+    double budgetSeconds = 1.0;      ///< t_b; 0 (with no sample budget) = until cancelled.
     int budgetSamples = 0;           ///< Sample budget per expansion; 0 = none.
     double visibilityFactor = 0.15;  ///< delta_S = factor * mu.
     double biasFactor = 0.05;        ///< rho = factor * mu.
