@@ -46,6 +46,7 @@ bundles:
   - name: disks12
     levels:
       - [disk1, disk2]
+    expected: [2, 4]   # paper: 1 first / 2 first; disk 3 before/after 1 and 2
 explorer:
   minima: 5
   budget: 0.3

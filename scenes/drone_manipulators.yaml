@@ -44,6 +44,7 @@ bundles:
     levels:
       - [arm1, arm2]
       - [arm1, arm2, {robot: drone, geometry: sphere, space: R3}]
+    expected: [5, 2, 4]   # paper: 5 arm minima, drone above/below, 4 rotations
 # Level 1 samples 14 joint values uniformly: with the paper's visibility radius
 # (0.15 of the extent) its sparse roadmap stays disconnected for thousands of
 # samples, so this scene widens it to 0.25; 700 samples per expansion then

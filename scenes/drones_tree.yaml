@@ -80,6 +80,7 @@ bundles:
     levels:
       - [{robot: drone1, geometry: sphere, space: R3}]
       - [{robot: drone1, geometry: sphere, space: R3}, {robot: drone2, geometry: sphere, space: R3}]
+    expected: [5, 3, 1]   # paper: 5 around the tree, 3 for drone 2, 1 full
 explorer:
   minima: 5
   budget: 0.1

@@ -63,6 +63,7 @@ bundles:
   - name: bases
     levels:
       - [{robot: m1, geometry: {links: 0}, space: R2}, {robot: m2, geometry: {links: 0}, space: R2}]
+    expected: [2, 3]   # paper: who goes first; 3 arm rotations
 # The full level samples the arms uniformly in a 14-dimensional fiber; the
 # paper's visibility radius (0.15 of the extent) leaves the sparse roadmap
 # disconnected there, so this scene widens it to 0.25.

@@ -66,10 +66,12 @@ bundles:
     levels:
       - [disk3]
       - [disk2, disk3]
+    expected: [1, 1, 1]   # paper: one minimum per level
   - name: '321'
     levels:
       - [disk1]
       - [disk1, disk2]
+    expected: [1, 1, 2]   # paper: two on the full problem
 explorer:
   minima: 5
   budget: 0.2

@@ -27,6 +27,7 @@ bundles:
   - name: remove-sphere3
     levels:
       - [sphere1, sphere2]
+    expected: [2, 2]   # Fig. 3: p2, p3 project onto one base minimum
 explorer:
   minima: 5
   budget: 0.2

@@ -27,6 +27,7 @@ bundles:
   - name: full
     levels:
       - [torso]
+    expected: [2]   # paper: left arm backward-down / forward-down
   - name: left-first
     levels:
       - [{robot: torso, geometry: {links: 7}, space: R7}]
