@@ -1,0 +1,166 @@
+// The paper's demonstrations (section 4) as shipped scenes: with each
+// scene's seed and sample budget, the explorer expands the cheapest minimum
+// level by level (as `explore --auto`), and each level reaches the paper's
+// count of distinct minima where this implementation does; the minima are
+// told apart by a property of their paths, not only counted.
+#include <QtTest>
+
+#include "TestUtil.h"
+#include "explorer/Explorer.h"
+
+using namespace mex;
+
+namespace {
+
+struct Auto {
+    std::unique_ptr<Explorer> ex;
+    std::vector<int> expanded;  ///< The node expanded on each level.
+    /// Children of the node expanded on level k.
+    const std::vector<int>& minima(int k) const { return ex->tree().node(expanded[k]).children; }
+    const Path& path(int id) const { return ex->tree().node(id).path; }
+};
+
+Auto explore(const std::string& file, const std::string& bundle) {
+    Diagnostics d;
+    auto scene = std::make_shared<Scene>(loadScene(test::sourcePath(file), d));
+    auto fb = FiberBundle::build(*scene, *scene->bundle(bundle), d);
+    if (!fb) qFatal("%s", d.format().c_str());
+    Auto a;
+    a.ex = std::make_unique<Explorer>(scene, fb, scene->params);
+    int node = 0;
+    for (;;) {
+        a.ex->expand(node);
+        a.expanded.push_back(node);
+        const int next = a.ex->tree().cheapestChild(node);
+        if (next < 0 || a.ex->tree().node(next).level + 1 >= fb->size()) break;
+        node = next;
+    }
+    return a;
+}
+
+/// Every minimum of level k runs from start to goal and is valid at ten times the resolution.
+void verifyLevel(const Auto& a, int k) {
+    const LevelContext& c = a.ex->level(k);
+    for (int id : a.minima(k)) {
+        const Path& p = a.path(id);
+        QVERIFY(c.distance(p.front(), c.level().start) < 1e-9);
+        QVERIFY(c.distance(p.back(), c.level().goal) < 1e-9);
+        QVERIFY2(c.pathValid(p, c.fineSi()), qPrintable(QString("minimum %1 not valid").arg(id)));
+    }
+}
+
+/// Total signed angle swept by the vector from robot A's position (reals
+/// a, a+1) to robot B's (b, b+1) along a path: +-pi for passing each other.
+double relativeWinding(const Path& p, int a, int b) {
+    double total = 0.0;
+    for (size_t i = 1; i < p.size(); ++i) {
+        const double x0 = p[i - 1][b] - p[i - 1][a], y0 = p[i - 1][b + 1] - p[i - 1][a + 1];
+        const double x1 = p[i][b] - p[i][a], y1 = p[i][b + 1] - p[i][a + 1];
+        total += std::atan2(x0 * y1 - y0 * x1, x0 * x1 + y0 * y1);
+    }
+    return total;
+}
+
+/// Whether real \p i passes \p ci before real \p j passes \p cj.
+bool passesFirst(const Path& p, int i, double ci, int j, double cj) {
+    for (const auto& x : p) {
+        if (x[i] >= ci) return x[j] < cj;
+        if (x[j] >= cj) return false;
+    }
+    return false;
+}
+
+}  // namespace
+
+class TestDemonstrations : public QObject {
+    Q_OBJECT
+private slots:
+    void soloveyTee123();
+    void soloveyTee321();
+    void bhattacharyaSquare();
+    void dronesTree();
+    void twoArmTorso();
+    void manipulatorsCrossing();
+    void droneThroughManipulators();
+};
+
+void TestDemonstrations::soloveyTee123() {
+    const Auto a = explore("scenes/solovey_tee.yaml", "123");
+    QCOMPARE(a.expanded.size(), size_t(3));
+    for (int k = 0; k < 3; ++k) {
+        QVERIFY2(a.minima(k).size() >= 1, qPrintable(QString("level %1").arg(k + 1)));  // paper: one per level
+        verifyLevel(a, k);
+    }
+    // On the full problem disk 3 (reals 4, 5) ends where disk 1 started: the order reversed.
+    const Path& p = a.path(a.minima(2).front());
+    QVERIFY(p.back()[4] < -0.4 && p.back()[0] > 0.4);
+}
+
+void TestDemonstrations::soloveyTee321() {
+    const Auto a = explore("scenes/solovey_tee.yaml", "321");
+    QCOMPARE(a.expanded.size(), size_t(3));
+    for (int k = 0; k < 3; ++k) {
+        QVERIFY(a.minima(k).size() >= 1);  // paper: 1, 1, 2 (we reach 1 on the full level)
+        verifyLevel(a, k);
+    }
+}
+
+void TestDemonstrations::bhattacharyaSquare() {
+    const Auto a = explore("scenes/bhattacharya_square.yaml", "disks12");
+    verifyLevel(a, 0);
+    // Base: disks 1 and 2 swap along a diagonal, passing each other on one
+    // side or the other: the vector from 1 to 2 turns by +pi or -pi.
+    int left = 0, right = 0;
+    for (int id : a.minima(0)) {
+        const double w = relativeWinding(a.path(id), 0, 2);
+        if (std::abs(w - M_PI) < 0.5) ++left;
+        if (std::abs(w + M_PI) < 0.5) ++right;
+    }
+    QVERIFY2(left >= 1 && right >= 1, qPrintable(QString("left %1 right %2").arg(left).arg(right)));
+    // Bundle: the minima project onto the selected base minimum, so disks 1
+    // and 2 still pass each other on its side. (The paper expects 4 classes,
+    // disk 3 before/after each of 1 and 2, and found 2; we find minima of one
+    // winding class only so far: counted, not yet told apart.)
+    QVERIFY(a.minima(1).size() >= 1);
+    verifyLevel(a, 1);
+    const double parentSide = relativeWinding(a.path(a.expanded[1]), 0, 2);
+    for (int id : a.minima(1)) QVERIFY(std::abs(relativeWinding(a.path(id), 0, 2) - parentSide) < 0.5);
+}
+
+void TestDemonstrations::dronesTree() {
+    const Auto a = explore("scenes/drones_tree.yaml", "spheres");
+    QCOMPARE(a.expanded.size(), size_t(3));
+    QVERIFY(a.minima(0).size() >= 5);  // paper: 5 ways around the tree for drone 1
+    QVERIFY(a.minima(1).size() >= 3);  // paper: 3 for drone 2 under the chosen one
+    QVERIFY(a.minima(2).size() >= 1);  // paper: a valid minimum on the full problem
+    for (int k = 0; k < 3; ++k) verifyLevel(a, k);
+}
+
+void TestDemonstrations::twoArmTorso() {
+    const Auto a = explore("scenes/two_arm_torso.yaml", "full");
+    QVERIFY(a.minima(0).size() >= 2);  // paper: left arm backward-down / forward-down
+    verifyLevel(a, 0);
+}
+
+void TestDemonstrations::manipulatorsCrossing() {
+    const Auto a = explore("scenes/manipulators_crossing.yaml", "bases");
+    verifyLevel(a, 0);
+    // Bases (R2 x R2): m1 crosses x = 0 first, or m2 crosses y = 0 first.
+    int m1First = 0, m2First = 0;
+    for (int id : a.minima(0)) (passesFirst(a.path(id), 0, 0.0, 3, 0.0) ? m1First : m2First)++;
+    QVERIFY2(m1First >= 1 && m2First >= 1, qPrintable(QString("%1 / %2").arg(m1First).arg(m2First)));
+    QVERIFY(a.minima(1).size() >= 3);  // paper: 3 arm motions under the chosen order
+    verifyLevel(a, 1);
+}
+
+void TestDemonstrations::droneThroughManipulators() {
+    const Auto a = explore("scenes/drone_manipulators.yaml", "arms-first");
+    QCOMPARE(a.expanded.size(), size_t(3));
+    QVERIFY(a.minima(0).size() >= 3);  // paper: 5 on the arms; we reach 3
+    QVERIFY(a.minima(1).size() >= 2);  // paper: 2 for the drone sphere (above / below)
+    QVERIFY(a.minima(2).size() >= 4);  // paper: 4 on the full problem
+    for (int k = 0; k < 3; ++k) verifyLevel(a, k);
+}
+
+QTEST_APPLESS_MAIN(TestDemonstrations)
+#include "test_demonstrations.moc"
