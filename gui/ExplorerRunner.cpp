@@ -41,6 +41,7 @@ MinimumRecord ExplorerRunner::recordOf(int id) const {
     r.cost = n.cost;
     r.timeFound = n.timeFound;
     r.path = n.path;
+    r.invalid = n.invalid;
     return r;
 }
 
@@ -102,6 +103,37 @@ void ExplorerRunner::expand(int id) {
 
 void ExplorerRunner::json(std::string* out) {
     *out = explorer_ ? treeToJson(*explorer_) : std::string();
+}
+
+bool ExplorerRunner::session(Session* out) const {
+    if (!explorer_)
+        return false;
+    *out = sessionOf(*explorer_);
+    return true;
+}
+
+bool ExplorerRunner::restore(int generation, std::shared_ptr<const Scene> scene,
+                             std::shared_ptr<const FiberBundle> bundle,
+                             const ExplorerParams& params, std::vector<MinimumNode> nodes,
+                             std::vector<MinimumRecord>* records, int* invalid,
+                             std::string* error) {
+    std::unique_ptr<Explorer> explorer;
+    int bad = 0;
+    try {
+        explorer = std::make_unique<Explorer>(std::move(scene), std::move(bundle), params);
+        if (!explorer->restoreTree(std::move(nodes), error, &bad))
+            return false;
+    } catch (const std::exception& e) {
+        *error = std::string("the explorer failed: ") + e.what();
+        return false;
+    }
+    explorer_ = std::move(explorer);
+    generation_ = generation;
+    records->clear();
+    for (int id = 0; id < explorer_->tree().size(); ++id)
+        records->push_back(recordOf(id));
+    *invalid = bad;
+    return true;
 }
 
 }  // namespace mex

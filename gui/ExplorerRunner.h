@@ -13,6 +13,7 @@
 #include "ExplorationOverlay.h"
 #include "MinimaTreeModel.h"
 #include "explorer/Explorer.h"
+#include "io/Session.h"
 
 namespace mex {
 
@@ -34,6 +35,18 @@ class ExplorerRunner : public QObject {
     void expand(int id);
     /// Writes the tree's JSON into \p out.
     void json(std::string* out);
+    /// Writes the session of the explorer (mex::sessionOf) into \p out;
+    /// false if there is no explorer.
+    bool session(Session* out) const;
+    /// Replaces the explorer by one over \p bundle of \p scene whose tree is
+    /// \p nodes (Explorer::restoreTree). On success later signals carry
+    /// \p generation, \p records holds every node and \p invalid the count
+    /// of minima that collide now; on failure the old explorer stays and
+    /// \p error says why.
+    bool restore(int generation, std::shared_ptr<const mex::Scene> scene,
+                 std::shared_ptr<const mex::FiberBundle> bundle, const mex::ExplorerParams& params,
+                 std::vector<MinimumNode> nodes, std::vector<MinimumRecord>* records, int* invalid,
+                 std::string* error);
 
   signals:
     /// See ExplorerWorker::started.

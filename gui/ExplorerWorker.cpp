@@ -87,6 +87,53 @@ std::string ExplorerWorker::treeJson(QString* error) {
     return out;
 }
 
+bool ExplorerWorker::session(Session* out, QString* error) {
+    if (busy_ || !hasExplorer()) {
+        if (error)
+            *error = busy_ ? tr("an expansion is running") : tr("no scene is open");
+        return false;
+    }
+    bool ok = false;
+    QMetaObject::invokeMethod(
+        runner_, [runner = runner_, out, &ok] { ok = runner->session(out); },
+        Qt::BlockingQueuedConnection);
+    if (!ok && error)
+        *error = tr("there is no tree");
+    return ok;
+}
+
+bool ExplorerWorker::restore(std::shared_ptr<const Scene> scene,
+                             std::shared_ptr<const FiberBundle> bundle,
+                             const ExplorerParams& params, std::vector<MinimumNode> nodes,
+                             std::vector<MinimumRecord>* records, int* invalid, QString* error) {
+    if (busy_) {
+        if (error)
+            *error = tr("an expansion is running; cancel it first");
+        return false;
+    }
+    const int generation = generation_ + 1;
+    bool ok = false;
+    std::string why;
+    // Idle, so the runner only has resets and parameters queued before this;
+    // the blocking call runs after them.
+    QMetaObject::invokeMethod(
+        runner_,
+        [&] {
+            ok = runner_->restore(generation, scene, bundle, params, std::move(nodes), records,
+                                  invalid, &why);
+        },
+        Qt::BlockingQueuedConnection);
+    if (!ok) {
+        if (error)
+            *error = QString::fromStdString(why);
+        return false;
+    }
+    generation_ = generation;
+    scene_ = std::move(scene);
+    bundle_ = std::move(bundle);
+    return true;
+}
+
 void ExplorerWorker::onStarted(int generation, int id) {
     if (generation == generation_)
         emit started(id);

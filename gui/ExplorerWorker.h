@@ -16,6 +16,7 @@
 #include "ExplorationOverlay.h"
 #include "MinimaTreeModel.h"
 #include "explorer/Explorer.h"
+#include "io/Session.h"
 
 namespace mex {
 
@@ -54,6 +55,19 @@ class ExplorerWorker : public QObject {
     /// JSON of the current tree (mex::treeToJson); empty with \p error set
     /// while an expansion runs. Waits for the worker thread.
     std::string treeJson(QString* error = nullptr);
+    /// The session of the explorer (tree, bundle, parameters; scene path and
+    /// hash as read now) into \p out. Waits for the worker thread; false with
+    /// \p error while an expansion runs or without an explorer.
+    bool session(Session* out, QString* error = nullptr);
+    /// Replaces the explorer by one over \p bundle of \p scene with the tree
+    /// \p nodes (a saved session; Explorer::restoreTree re-validates its
+    /// minima). On success \p records holds every node, root first, and
+    /// \p invalid the minima that collide in \p scene. Refused while an
+    /// expansion runs; on failure the old explorer stays and \p error says
+    /// why. Waits for the worker thread.
+    bool restore(std::shared_ptr<const Scene> scene, std::shared_ptr<const FiberBundle> bundle,
+                 const ExplorerParams& params, std::vector<MinimumNode> nodes,
+                 std::vector<MinimumRecord>* records, int* invalid, QString* error);
     /// The worker thread (for tests).
     QThread* thread() const { return thread_; }
 

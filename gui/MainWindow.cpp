@@ -19,6 +19,7 @@
 #include <QProgressBar>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoStack>
@@ -31,6 +32,7 @@
 #include "PlaybackBar.h"
 #include "ScenePaths.h"
 #include "SceneView.h"
+#include "io/Session.h"
 #include "scene/SceneLoader.h"
 
 namespace mex {
@@ -53,6 +55,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     createStatusBar();
     createActions();
     connectWorker();
+    autosaveTimer_ = new QTimer(this);
+    autosaveTimer_->setInterval(30000);
+    connect(autosaveTimer_, &QTimer::timeout, this, &MainWindow::autosave);
     resize(1280, 820);
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
@@ -64,6 +69,7 @@ MainWindow::~MainWindow() {
     // The worker (a child) joins its thread when deleted; cancel first so
     // that it does not finish its expansion.
     worker_->cancel();
+    discardRecovery();
 }
 
 void MainWindow::createDocks() {
@@ -151,6 +157,12 @@ void MainWindow::createActions() {
     connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
     reloadAction_ = file->addAction(tr("&Reload"), this, [this] { reload(); });
     reloadAction_->setShortcuts({QKeySequence(Qt::Key_F5), QKeySequence::Refresh});
+    file->addSeparator();
+    file->addAction(tr("Open Sess&ion..."), this, &MainWindow::openSessionDialog)
+        ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+    saveSessionAction_ =
+        file->addAction(tr("Sa&ve Session..."), this, &MainWindow::saveSessionDialog);
+    saveSessionAction_->setShortcut(QKeySequence::Save);
     file->addSeparator();
     exportMinimaAction_ =
         file->addAction(tr("Export &Minima (JSON)..."), this, &MainWindow::exportMinimaDialog);
@@ -264,6 +276,7 @@ bool MainWindow::openScene(const QString& path) {
     scene_ = std::move(scene);
     shared_ = std::make_shared<const Scene>(scene_);
     path_ = absolute;
+    sceneHash_ = QString::fromStdString(fileHash(QFile::encodeName(absolute).toStdString()));
     const QString warnings = QString::fromStdString(diagnostics.format());
     if (!warnings.isEmpty())
         appendLog(warnings);
@@ -345,13 +358,17 @@ void MainWindow::showLoadError(const QString& path, const QString& messages) {
     appendLog(tr("Could not open %1:").arg(path));
     appendLog(messages);
     statusBar()->showMessage(tr("Could not open %1").arg(QFileInfo(path).fileName()), 10000);
+    showError(tr("Cannot Open Scene"), QStringLiteral("loadErrorBox"),
+              tr("%1 could not be opened.").arg(QFileInfo(path).fileName()), messages);
+}
+
+void MainWindow::showError(const QString& title, const QString& objectName, const QString& text,
+                           const QString& messages) {
     if (!errorDialogs_)
         return;
     // Not exec(): a modal loop here would stall whoever called openScene().
-    auto* box = new QMessageBox(QMessageBox::Critical, tr("Cannot Open Scene"),
-                                tr("%1 could not be opened.").arg(QFileInfo(path).fileName()),
-                                QMessageBox::Ok, this);
-    box->setObjectName(QStringLiteral("loadErrorBox"));
+    auto* box = new QMessageBox(QMessageBox::Critical, title, text, QMessageBox::Ok, this);
+    box->setObjectName(objectName);
     box->setAttribute(Qt::WA_DeleteOnClose);
     // Long file:line:column lines read badly when the box wraps them narrow.
     box->setStyleSheet(QStringLiteral("QLabel#qt_msgbox_informativelabel { min-width: 36em; }"));
@@ -390,6 +407,7 @@ void MainWindow::updateActions() {
     cancelAction_->setEnabled(busy);
     restartAction_->setEnabled(bundle_ != nullptr);
     exportMinimaAction_->setEnabled(!busy && bundle_ != nullptr);
+    saveSessionAction_->setEnabled(bundle_ != nullptr);
     exportPathAction_->setEnabled(selected_ > 0);
     // Space is only taken from the focused widget while there is something to play.
     playAction_->setEnabled(playback_->isEnabled());
@@ -407,6 +425,9 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     saveSettings();
     worker_->cancel();
     QMainWindow::closeEvent(event);
+    // A clean quit leaves nothing to recover.
+    if (event->isAccepted())
+        discardRecovery();
 }
 
 }  // namespace mex

@@ -10,6 +10,7 @@
 
 #include <map>
 #include <memory>
+#include <vector>
 
 #include "ExplorationOverlay.h"
 #include "PathInterpolator.h"
@@ -23,6 +24,7 @@ class QMenu;
 class QPlainTextEdit;
 class QDockWidget;
 class QProgressBar;
+class QTimer;
 class QToolButton;
 
 namespace mex {
@@ -35,6 +37,7 @@ class ParameterPanel;
 class PlaybackBar;
 class SceneView;
 struct MinimumRecord;
+struct Session;
 
 /// Main window. A scene that fails to load leaves the open one as it was and
 /// reports every message (file:line:column) in a message box and in the log.
@@ -68,6 +71,40 @@ class MainWindow : public QMainWindow {
     bool exportPath(int id, const QString& path, QString* error = nullptr);
     /// Renders the 3D view and writes it as PNG; false on failure.
     bool saveScreenshot(const QString& path);
+
+    /// What to do when a session's scene file changed since it was saved.
+    enum class SceneChangedChoice {
+        Ask,    ///< Ask the user (a warning naming the file).
+        Keep,   ///< Keep the old minima, re-validated (colliding ones marked invalid).
+        Fresh,  ///< Start a fresh tree over the session's bundle and parameters.
+        Cancel  ///< Do not open the session.
+    };
+    /// Writes the exploration (scene path and hash, bundle, parameters, the
+    /// whole tree, selection, camera) to \p path atomically; false with
+    /// \p error. Safe while an expansion runs (uses the window's snapshot).
+    bool writeSession(const QString& path, QString* error = nullptr);
+    /// Opens the session file \p path: its scene, bundle, parameters, tree,
+    /// selection and camera. A file that cannot be read (truncated, corrupt,
+    /// newer version) or whose tree does not fit the scene is reported in a
+    /// message box and the log; the open scene and tree then stay.
+    bool openSession(const QString& path);
+    /// How openSession() treats a changed scene file (Ask by default).
+    void setSceneChangedChoice(SceneChangedChoice choice) { sceneChangedChoice_ = choice; }
+    /// The recovery file: recovery.session.json in $MEX_RECOVERY_DIR, or in
+    /// the application's data folder (QStandardPaths::AppDataLocation).
+    static QString recoveryPath();
+    /// Writes the exploration to the recovery file now (done after every new
+    /// minimum, every 30 s while an expansion runs and after it); false if
+    /// there is nothing to save or it cannot be written.
+    bool autosave();
+    /// If a recovery file exists (the last run did not quit cleanly), asks
+    /// whether to restore it — $MEX_RECOVERY_ANSWER=yes|no answers instead —
+    /// and opens it; a declined one is deleted. True if it was restored.
+    bool offerRecovery();
+    /// The camera: eye, centre and up, 9 numbers.
+    std::vector<double> camera() const;
+    /// Places the camera at \p eyeCentreUp (9 numbers; others are ignored).
+    void setCamera(const std::vector<double>& eyeCentreUp);
 
     /// The file of the scene shown; empty if none.
     const QString& scenePath() const { return path_; }
@@ -116,6 +153,8 @@ class MainWindow : public QMainWindow {
     void rebuildRecentMenu();
     void addRecent(const QString& path);
     void showLoadError(const QString& path, const QString& messages);
+    void showError(const QString& title, const QString& objectName, const QString& text,
+                   const QString& messages);
     void updateTitleAndStatus();
     void updateActions();
     void saveSettings() const;
@@ -134,6 +173,15 @@ class MainWindow : public QMainWindow {
     void onPlayback(double fraction);
     void showRoadmapOf(int id);
     void confirmRebuild(const BundleSpec& spec, const QString& why);
+    QString rootLabel() const;
+
+    // Sessions and recovery (MainWindowSession.cpp).
+    bool currentSession(Session* out, QString* error);
+    bool restoreSession(Session session, const QString& source);
+    void showSessionError(const QString& path, const QString& messages);
+    void saveSessionDialog();
+    void openSessionDialog();
+    void discardRecovery();
 
     SceneView* view_ = nullptr;
     QPlainTextEdit* log_ = nullptr;
@@ -145,6 +193,11 @@ class MainWindow : public QMainWindow {
     QAction *reloadAction_ = nullptr, *expandAction_ = nullptr, *cancelAction_ = nullptr;
     QAction *restartAction_ = nullptr, *exportMinimaAction_ = nullptr;
     QAction *exportPathAction_ = nullptr, *playAction_ = nullptr;
+    QAction* saveSessionAction_ = nullptr;
+    QTimer* autosaveTimer_ = nullptr;
+    bool autosaveFailed_ = false;
+    SceneChangedChoice sceneChangedChoice_ = SceneChangedChoice::Ask;
+    QString sceneHash_;  ///< Content hash of the scene file when it was opened.
     QMenu* recentMenu_ = nullptr;
     ExplorerWorker* worker_ = nullptr;
     MinimaTreeModel* model_ = nullptr;

@@ -101,9 +101,7 @@ bool MainWindow::rebuildExplorer(const BundleSpec& spec) {
     played_ = PathInterpolator();
     playback_->setTrack(0.0);
     overlay_->clear();
-    const int levelCount = bundle_->size();
-    const QString levelsText = levelCount == 1 ? tr("1 level") : tr("%1 levels").arg(levelCount);
-    model_->reset(tr("root — %1, %2").arg(QString::fromStdString(bundle_->name()), levelsText));
+    model_->reset(rootLabel());
     treeView_->selectId(0);
     QStringList levels;
     for (const Level& l : bundle_->levels())
@@ -113,6 +111,12 @@ bool MainWindow::rebuildExplorer(const BundleSpec& spec) {
     view_->update();
     updateActions();
     return true;
+}
+
+QString MainWindow::rootLabel() const {
+    const int levelCount = bundle_->size();
+    const QString levelsText = levelCount == 1 ? tr("1 level") : tr("%1 levels").arg(levelCount);
+    return tr("root — %1, %2").arg(QString::fromStdString(bundle_->name()), levelsText);
 }
 
 bool MainWindow::expandNode(int id) {
@@ -143,6 +147,7 @@ void MainWindow::onStarted(int id) {
     appendLog(what);
     progressLabel_->setText(what + "...");
     progressBar_->setValue(0);
+    autosaveTimer_->start();
     updateActions();
 }
 
@@ -179,6 +184,7 @@ void MainWindow::onMinimum(const MinimumRecord& record) {
     // Siblings are drawn with the selection: refresh when one joins it.
     if (selected_ > 0 && model_->record(selected_).parent == record.parent)
         selectMinimum(selected_);
+    autosave();
 }
 
 void MainWindow::onRoadmap(const RoadmapSnapshot& roadmap) {
@@ -197,12 +203,16 @@ void MainWindow::onFinished(int id, const ExpansionResult& result) {
             .arg(result.message.empty() ? QString()
                                         : " (" + QString::fromStdString(result.message) + ")");
     appendLog(line);
+    autosaveTimer_->stop();
     progressLabel_->clear();
     statusBar()->showMessage(line, 8000);
     updateActions();
     // Show the first new minimum when the expanded node is still the one shown.
     if (!result.added.empty() && selected_ == id)
         treeView_->selectId(result.added.front());
+    // Idle now: the recovery file gets the explorer's own tree.
+    if (model_->nodeCount() > 1)
+        autosave();
 }
 
 void MainWindow::selectMinimum(int id) {

@@ -14,11 +14,19 @@ namespace {
 
 const char* kUsage =
     "usage: motion-explorer [OPTIONS] [SCENE]\n"
+    "       motion-explorer [OPTIONS] --session FILE\n"
     "       motion-explorer --screenshot OUT.png [--size WxH] [--expand I/J/...] [SCENE]\n"
     "\n"
-    "Opens SCENE (a scene file, YAML), or the bundled default scene.\n"
+    "Opens SCENE (a scene file, YAML), the session FILE, or the bundled default scene.\n"
+    "If the last run did not quit cleanly, offers to restore the exploration it saved\n"
+    "in its recovery file (recovery.session.json in $MEX_RECOVERY_DIR, else in the\n"
+    "application's data folder; MEX_RECOVERY_ANSWER=yes|no answers the question).\n"
     "\n"
     "options:\n"
+    "  --session FILE        open the saved session FILE (scene, bundle, parameters,\n"
+    "                        tree, selection, camera)\n"
+    "  --expand-root         once the scene is open, expand the root (as Enter on it\n"
+    "                        would); for scripts and tests\n"
     "  --screenshot OUT.png  render SCENE once, write the picture to OUT.png and exit\n"
     "  --size WxH            size of the screenshot in pixels (default 1280x800)\n"
     "  --expand I/J/...      before the screenshot, expand the root and take its child I,\n"
@@ -40,7 +48,9 @@ int main(int argc, char** argv) {
     const QCommandLineOption screenshot("screenshot", "", "OUT.png");
     const QCommandLineOption size("size", "", "WxH", "1280x800");
     const QCommandLineOption expand("expand", "", "I/J/...");
-    parser.addOptions({help, version, screenshot, size, expand});
+    const QCommandLineOption session("session", "", "FILE");
+    const QCommandLineOption expandRoot("expand-root");
+    parser.addOptions({help, version, screenshot, size, expand, session, expandRoot});
     // Qt's own options (-platform, -style, ...) are for QApplication below.
     for (const char* qt : {"platform", "style", "display", "qwindowgeometry", "stylesheet"})
         parser.addOption(QCommandLineOption(qt, "", "value"));
@@ -63,6 +73,11 @@ int main(int argc, char** argv) {
     const QStringList positional = parser.positionalArguments();
     if (positional.size() > 1) {
         std::cerr << "motion-explorer: more than one scene given\n" << kUsage;
+        return 2;
+    }
+    if (parser.isSet(session) && (!positional.isEmpty() || parser.isSet(screenshot))) {
+        std::cerr << "motion-explorer: --session takes the place of SCENE and --screenshot\n"
+                  << kUsage;
         return 2;
     }
     const QSize shotSize = mex::parseSize(parser.value(size));
@@ -91,9 +106,18 @@ int main(int argc, char** argv) {
 
     mex::MainWindow window;
     window.show();
-    if (scene.isEmpty())
-        window.appendLog(QStringLiteral("No default scene found; use File > Open."));
+    bool opened = false;
+    if (parser.isSet(session))
+        opened = window.openSession(parser.value(session));
     else
-        window.openScene(scene);
+        opened = window.offerRecovery();
+    if (!opened && !parser.isSet(session)) {
+        if (scene.isEmpty())
+            window.appendLog(QStringLiteral("No default scene found; use File > Open."));
+        else
+            opened = window.openScene(scene);
+    }
+    if (opened && parser.isSet(expandRoot))
+        window.expandNode(0);
     return app.exec();
 }

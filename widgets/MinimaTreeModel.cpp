@@ -1,5 +1,7 @@
 #include "MinimaTreeModel.h"
 
+#include <QColor>
+
 namespace mex {
 
 MinimaTreeModel::MinimaTreeModel(QObject* parent) : QAbstractItemModel(parent) {}
@@ -39,6 +41,13 @@ bool MinimaTreeModel::addMinimum(const MinimumRecord& record) {
 
 QString MinimaTreeModel::name(int id) const {
     return hasNode(id) ? nodes_[id].name : QString();
+}
+
+int MinimaTreeModel::invalidCount() const {
+    int n = 0;
+    for (const Node& node : nodes_)
+        n += node.record.invalid ? 1 : 0;
+    return n;
 }
 
 QModelIndex MinimaTreeModel::indexOf(int id, int column) const {
@@ -96,9 +105,15 @@ QVariant MinimaTreeModel::data(const QModelIndex& index, int role) const {
     const bool root = r.parent < 0;
     if (role == Qt::TextAlignmentRole && index.column() >= CostColumn)
         return int(Qt::AlignRight | Qt::AlignVCenter);
+    if (role == Qt::ForegroundRole && r.invalid)
+        return QColor(Qt::gray);
     if (role == Qt::ToolTipRole) {
         if (root)
             return tr("The root: expand it to find the minima of level 1");
+        if (r.invalid)
+            return tr("%1 collides in the scene as it is now (the scene changed since it was "
+                      "found)")
+                .arg(nodes_[id].name);
         return tr("%1: level %2 (%3 dof), cost %4, found after %5 s, %6 waypoints, %7 children")
             .arg(nodes_[id].name)
             .arg(r.level + 1)
@@ -112,7 +127,7 @@ QVariant MinimaTreeModel::data(const QModelIndex& index, int role) const {
         return {};
     switch (index.column()) {
         case NameColumn:
-            return nodes_[id].name;
+            return r.invalid ? tr("%1 (invalid)").arg(nodes_[id].name) : nodes_[id].name;
         case LevelColumn:
             return root ? QString() : tr("%1 (%2 dof)").arg(r.level + 1).arg(r.dof);
         case CostColumn:

@@ -23,10 +23,13 @@ struct MinimumRecord {
     double cost = 0.0;       ///< Path length on its level.
     double timeFound = 0.0;  ///< Seconds of exploration when it was found.
     Path path;               ///< The minimum, start to goal.
+    bool invalid = false;    ///< Collides in the current scene (restored after a scene change).
 };
 
 /// Item model over a snapshot of the local-minima tree. Columns: name
-/// ("p0.1"), level (1-based, with its dof), cost, found at.
+/// ("p0.1"), level (1-based, with its dof), cost, found at. Invalid minima
+/// (restored from a session whose scene changed) are greyed and named
+/// "p0.1 (invalid)".
 class MinimaTreeModel : public QAbstractItemModel {
     Q_OBJECT
   public:
@@ -56,6 +59,8 @@ class MinimaTreeModel : public QAbstractItemModel {
     const std::vector<int>& children(int id) const { return nodes_[id].children; }
     /// The name shown for node \p id ("root", "p0", "p0.1").
     QString name(int id) const;
+    /// Number of minima marked invalid.
+    int invalidCount() const;
     /// The index of node \p id in column \p column (invalid if unknown).
     QModelIndex indexOf(int id, int column = 0) const;
     /// The node id of \p index, or -1 if invalid.
