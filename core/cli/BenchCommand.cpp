@@ -27,7 +27,8 @@ const char* kUsage =
     "                                [--json FILE] [--markdown FILE] [--csv DIR]\n"
     "       motion-explorer-cli bench --collision SCENE [--configs N]\n"
     "  runs the explorer (auto-expansion) and the baselines on each scene (default: every\n"
-    "  scene in the scenes folder) for K seeds (default 3) and reports medians with min-max.\n";
+    "  scene in the scenes folder) for K seeds (default 1, so that all scenes take under 15\n"
+    "  minutes on 2 cores) and reports medians with min-max.\n";
 
 struct Summary {
     double median = 0, lo = 0, hi = 0;
@@ -74,7 +75,7 @@ std::string scenesDir() {
 
 int bench(const std::vector<std::string>& args) {
     Options opt(args, {}, {"--bundle", "--seeds", "--budget", "--json", "--markdown", "--csv", "--collision", "--configs"});
-    int seeds = 3, configs = 200000;
+    int seeds = 1, configs = 200000;
     double budget = -1;
     if (!opt.ok() || !opt.integer("--seeds", seeds, 1) || !opt.number("--budget", budget, 0.0) ||
         !opt.integer("--configs", configs, 1)) {
