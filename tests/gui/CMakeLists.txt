@@ -16,3 +16,11 @@ add_dependencies(test_screenshot motion-explorer)
 # The whole application as a user drives it; keeps its picture as an artifact.
 mex_add_test(test_end_to_end SOURCES test_end_to_end.cpp LIBS mex_gui XVFB)
 target_compile_definitions(test_end_to_end PRIVATE MEX_ARTIFACTS_DIR="${CMAKE_BINARY_DIR}/artifacts")
+
+# Sessions and the recovery file; runs the real executable and kills it.
+mex_add_test(test_gui_session SOURCES test_gui_session.cpp LIBS mex_gui)
+target_compile_definitions(test_gui_session PRIVATE MEX_GUI_EXE="$<TARGET_FILE:motion-explorer>")
+add_dependencies(test_gui_session motion-explorer)
+
+# Expand/cancel and open/close loops: no crash, no hang, bounded memory.
+mex_add_test(test_soak SOURCES test_soak.cpp LIBS mex_gui)

@@ -1,0 +1,297 @@
+// Sessions in the application: save and open in a fresh window, a scene file
+// changed since (keep: invalid minima marked; fresh: empty tree), broken
+// session files (message, no crash, old tree kept) and the recovery file of a
+// run killed with SIGKILL. The windows are never shown: nothing is rendered.
+#include <QtTest>
+
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include <csignal>
+
+#include "ExplorerWorker.h"
+#include "MainWindow.h"
+#include "MinimaTreeModel.h"
+#include "io/Session.h"
+
+using namespace mex;
+
+class TestGuiSession : public QObject {
+    Q_OBJECT
+  private:
+    QTemporaryDir dir_;
+
+    /// A copy of crossing_disks.yaml in the temporary folder (so it can be edited).
+    QString sceneCopy(const QString& name) {
+        const QString to = dir_.filePath(name);
+        QFile::remove(to);
+        if (!QFile::copy(MEX_SOURCE_DIR "/scenes/crossing_disks.yaml", to))
+            return {};
+        return to;
+    }
+
+    /// Opens \p scene in \p w and expands the root until it is done.
+    bool explore(MainWindow& w, const QString& scene) {
+        if (!w.openScene(scene))
+            return false;
+        QSignalSpy finished(w.worker(), &ExplorerWorker::finished);
+        if (!w.expandNode(0))
+            return false;
+        return finished.wait(30000) && w.minimaModel()->nodeCount() >= 3;
+    }
+
+    static void write(const QString& path, const QByteArray& bytes) {
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(bytes);
+    }
+
+    static QByteArray read(const QString& path) {
+        QFile f(path);
+        return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+    }
+
+  private slots:
+    void initTestCase() {
+        QVERIFY(dir_.isValid());
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_.path());
+        QCoreApplication::setOrganizationName("mex-tests");
+        QCoreApplication::setApplicationName("test_gui_session");
+        qputenv("MEX_RECOVERY_DIR", dir_.filePath("recovery").toLocal8Bit());
+        qunsetenv("MEX_RECOVERY_ANSWER");
+    }
+
+    void saveThenOpenRestoresTreeSelectionAndCamera() {
+        const QString scene = sceneCopy("save.yaml");
+        const QString file = dir_.filePath("save.session.json");
+        std::vector<double> camera;
+        std::vector<MinimumRecord> saved;
+        {
+            MainWindow w;
+            QVERIFY(explore(w, scene));
+            w.selectMinimum(2);
+            QCOMPARE(w.selectedMinimum(), 2);
+            w.setCamera({0.5, -3.0, 2.0, 0.1, 0.2, 0.0, 0.0, 0.0, 1.0});
+            camera = w.camera();
+            for (int id = 0; id < w.minimaModel()->nodeCount(); ++id)
+                saved.push_back(w.minimaModel()->record(id));
+            QString error;
+            QVERIFY2(w.writeSession(file, &error), qPrintable(error));
+        }
+        MainWindow w;
+        QVERIFY(w.openSession(file));
+        QCOMPARE(w.scenePath(), QFileInfo(scene).absoluteFilePath());
+        const MinimaTreeModel* m = w.minimaModel();
+        QCOMPARE(m->nodeCount(), static_cast<int>(saved.size()));
+        for (int id = 1; id < m->nodeCount(); ++id) {
+            QCOMPARE(m->record(id).parent, saved[id].parent);
+            QCOMPARE(m->record(id).level, saved[id].level);
+            QCOMPARE(m->record(id).cost, saved[id].cost);
+            QVERIFY(m->record(id).path == saved[id].path);
+            QVERIFY(!m->record(id).invalid);
+        }
+        QCOMPARE(w.selectedMinimum(), 2);
+        const std::vector<double> restored = w.camera();
+        QCOMPARE(restored.size(), size_t(9));
+        for (size_t i = 0; i < 9; ++i)
+            QVERIFY2(
+                std::abs(restored[i] - camera[i]) < 1e-9,
+                qPrintable(QString("camera[%1]: %2 vs %3").arg(i).arg(restored[i]).arg(camera[i])));
+        // The restored tree is the explorer's: it expands on from there.
+        QSignalSpy finished(w.worker(), &ExplorerWorker::finished);
+        QVERIFY(w.expandNode(1));
+        QVERIFY(finished.wait(30000));
+    }
+
+    void changedSceneKeepMarksInvalidMinimaFreshStartsOver() {
+        const QString scene = sceneCopy("changed.yaml");
+        const QString file = dir_.filePath("changed.session.json");
+        int nodes = 0;
+        {
+            MainWindow w;
+            QVERIFY(explore(w, scene));
+            nodes = w.minimaModel()->nodeCount();
+            QVERIFY(w.writeSession(file));
+        }
+        // A box on disk 1's line: every path of disk 1 from start to goal crosses it.
+        QByteArray yaml = read(scene);
+        yaml +=
+            "obstacles:\n  - name: block\n    shape: {type: box, size: [0.1, 0.1, 0.2]}\n"
+            "    pose: {xyz: [0.5, 0.0, 0.0]}\n";
+        write(scene, yaml);
+
+        {
+            MainWindow w;
+            w.setSceneChangedChoice(MainWindow::SceneChangedChoice::Keep);
+            QVERIFY(w.openSession(file));
+            const MinimaTreeModel* m = w.minimaModel();
+            QCOMPARE(m->nodeCount(), nodes);
+            QCOMPARE(m->invalidCount(), nodes - 1);
+            const QModelIndex p0 = m->indexOf(1);
+            QVERIFY(m->data(p0).toString().endsWith("(invalid)"));
+            QCOMPARE(m->data(p0, Qt::ForegroundRole).value<QColor>(), QColor(Qt::gray));
+            QCOMPARE(w.scene().obstacles.size(), size_t(1));
+            const QString log = w.logView()->toPlainText();
+            QVERIFY2(log.contains(QFileInfo(scene).absoluteFilePath() + " changed since"),
+                     qPrintable(log));
+            QVERIFY2(log.contains(QString("%1 of the minima collide").arg(nodes - 1)),
+                     qPrintable(log));
+        }
+        {
+            MainWindow w;
+            w.setSceneChangedChoice(MainWindow::SceneChangedChoice::Fresh);
+            QVERIFY(w.openSession(file));
+            QCOMPARE(w.minimaModel()->nodeCount(), 1);
+            QCOMPARE(w.scene().obstacles.size(), size_t(1));
+            QCOMPARE(w.selectedMinimum(), 0);
+        }
+        {
+            MainWindow w;
+            w.setSceneChangedChoice(MainWindow::SceneChangedChoice::Cancel);
+            QVERIFY(!w.openSession(file));
+            QVERIFY(w.scenePath().isEmpty());
+        }
+    }
+
+    void brokenSessionFilesAreReportedAndTheTreeStays_data() {
+        QTest::addColumn<QString>("kind");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("truncated") << "truncated"
+                                   << "JSON syntax error; truncated?";
+        QTest::newRow("newer") << "newer"
+                               << "version 99 is newer";
+        QTest::newRow("nonsense") << "nonsense"
+                                  << "not a valid session file";
+        QTest::newRow("not a session") << "other"
+                                       << "not a Motion Explorer session";
+        QTest::newRow("bad tree") << "tree"
+                                  << "field 'parent' must name an earlier node";
+        QTest::newRow("missing") << "missing"
+                                 << "cannot open session file";
+    }
+
+    void brokenSessionFilesAreReportedAndTheTreeStays() {
+        QFETCH(QString, kind);
+        QFETCH(QString, message);
+        const QString scene = sceneCopy("broken.yaml");
+        MainWindow w;
+        QVERIFY(explore(w, scene));
+        const int nodes = w.minimaModel()->nodeCount();
+        const double cost = w.minimaModel()->record(1).cost;
+        const QString good = dir_.filePath("good.session.json");
+        QVERIFY(w.writeSession(good));
+        QByteArray text = read(good);
+        const QString bad = dir_.filePath("bad-" + kind + ".session.json");
+        if (kind == "truncated")
+            text = text.left(text.size() / 2);
+        else if (kind == "newer")
+            text.replace("\"version\": 1", "\"version\": 99");
+        else if (kind == "nonsense")
+            text = "\x01\x02 this is not JSON {{{";
+        else if (kind == "other")
+            text = "{\"format\": \"something-else\", \"version\": 1}";
+        else if (kind == "tree")
+            text.replace("\"parent\": 0", "\"parent\": 7");
+        if (kind != "missing")
+            write(bad, text);
+
+        QVERIFY(!w.openSession(bad));
+        auto* box = w.findChild<QMessageBox*>("sessionErrorBox");
+        QVERIFY(box);
+        QVERIFY(box->text().contains("could not be opened"));
+        QVERIFY2(box->informativeText().contains(message), qPrintable(box->informativeText()));
+        QVERIFY(box->informativeText().contains(bad));
+        const QString log = w.logView()->toPlainText();
+        QVERIFY2(log.contains("Could not open session " + bad) && log.contains(message),
+                 qPrintable(log));
+        // Nothing changed.
+        QCOMPARE(w.scenePath(), QFileInfo(scene).absoluteFilePath());
+        QCOMPARE(w.minimaModel()->nodeCount(), nodes);
+        QCOMPARE(w.minimaModel()->record(1).cost, cost);
+        QString why;
+        QVERIFY(!w.worker()->treeJson(&why).empty());
+        QSignalSpy finished(w.worker(), &ExplorerWorker::finished);
+        QVERIFY(w.expandNode(1));
+        QVERIFY(finished.wait(30000));
+    }
+
+    void killedRunLeavesARecoveryFileThatIsRestored() {
+        const QString recovery = dir_.filePath("killed");
+        QDir().mkpath(recovery);
+        const QString file = recovery + "/recovery.session.json";
+        QProcess app;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("QT_QPA_PLATFORM", "offscreen");
+        env.insert("MEX_RECOVERY_DIR", recovery);
+        env.insert("MEX_RECOVERY_ANSWER", "no");
+        env.insert("XDG_CONFIG_HOME", dir_.filePath("child-config"));
+        app.setProcessEnvironment(env);
+        app.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+        app.start(MEX_GUI_EXE, {"--expand-root", sceneCopy("killed.yaml")});
+        QVERIFY(app.waitForStarted(10000));
+
+        // Both minima of the crossing disks, written by the running program.
+        Session s;
+        QElapsedTimer clock;
+        clock.start();
+        while (clock.elapsed() < 30000) {
+            QTest::qWait(50);
+            if (!QFileInfo::exists(file))
+                continue;
+            s = loadSession(QFile::encodeName(file).toStdString());  // never half-written
+            if (s.nodes.size() >= 3)
+                break;
+        }
+        QVERIFY2(s.nodes.size() >= 3, "no recovery file with the minima within 30 s");
+        QCOMPARE(app.state(), QProcess::Running);
+        QCOMPARE(::kill(static_cast<pid_t>(app.processId()), SIGKILL), 0);
+        QVERIFY(app.waitForFinished(10000));
+        QCOMPARE(app.exitStatus(), QProcess::CrashExit);
+
+        const Session left = loadSession(QFile::encodeName(file).toStdString());
+        QVERIFY(left.nodes.size() >= 3);
+        for (size_t i = 1; i < left.nodes.size(); ++i)
+            QVERIFY(left.nodes[i].path.size() >= 2);
+
+        qputenv("MEX_RECOVERY_DIR", recovery.toLocal8Bit());
+        qputenv("MEX_RECOVERY_ANSWER", "yes");
+        {
+            MainWindow w;
+            QVERIFY(w.offerRecovery());
+            QCOMPARE(w.minimaModel()->nodeCount(), static_cast<int>(left.nodes.size()));
+            for (size_t i = 1; i < left.nodes.size(); ++i)
+                QCOMPARE(w.minimaModel()->record(static_cast<int>(i)).cost, left.nodes[i].cost);
+            QVERIFY(w.logView()->toPlainText().contains("Restoring the last exploration"));
+            w.close();  // a clean quit
+        }
+        QVERIFY(!QFileInfo::exists(file));
+
+        // Declined: the file goes and nothing is opened.
+        write(file, read(dir_.filePath("save.session.json")));
+        qputenv("MEX_RECOVERY_ANSWER", "no");
+        {
+            MainWindow w;
+            QVERIFY(!w.offerRecovery());
+            QVERIFY(w.scenePath().isEmpty());
+        }
+        QVERIFY(!QFileInfo::exists(file));
+        qputenv("MEX_RECOVERY_DIR", dir_.filePath("recovery").toLocal8Bit());
+        qunsetenv("MEX_RECOVERY_ANSWER");
+    }
+
+    void autosaveFollowsNewMinima() {
+        const QString file = MainWindow::recoveryPath();
+        QFile::remove(file);
+        MainWindow w;
+        QVERIFY(explore(w, sceneCopy("autosave.yaml")));
+        QVERIFY(QFileInfo::exists(file));
+        const Session s = loadSession(QFile::encodeName(file).toStdString());
+        QCOMPARE(static_cast<int>(s.nodes.size()), w.minimaModel()->nodeCount());
+        QCOMPARE(s.bundle, w.bundle()->name());
+    }
+};
+
+QTEST_MAIN(TestGuiSession)
+#include "test_gui_session.moc"
