@@ -18,6 +18,7 @@ namespace {
 const char* kUsage =
     "usage: motion-explorer-cli explore SCENE [--bundle NAME] [--select I/J/...] [--auto]\n"
     "                                  [--budget SECONDS] [--samples N] [--seed N] [--minima N]\n"
+    "                                  [--visibility F] [--bias F] [--perturbation F] [--resolution F]\n"
     "                                  [--json FILE] [--session FILE] [--quiet]\n"
     "  expands the root (or the node reached by --select, child indices from the root);\n"
     "  --auto expands the cheapest minimum level by level up to the full problem.\n"
@@ -45,7 +46,8 @@ std::vector<int> parseSelection(const std::string& s, bool& ok) {
 
 int explore(const std::vector<std::string>& args) {
     Options opt(args, {"--auto", "--quiet"},
-                {"--bundle", "--select", "--budget", "--samples", "--seed", "--minima", "--json", "--session"});
+                {"--bundle", "--select", "--budget", "--samples", "--seed", "--minima", "--json", "--session",
+                 "--visibility", "--bias", "--perturbation", "--resolution"});
     const std::string sessionFile = opt.value("--session");
     std::optional<Session> session;
     if (!sessionFile.empty() && std::filesystem::exists(sessionFile)) {
@@ -87,7 +89,10 @@ int explore(const std::vector<std::string>& args) {
     }
     ExplorerParams params = session ? session->params : scene->params;
     if (!opt.number("--budget", params.budgetSeconds, 0.0) || !opt.integer("--samples", params.budgetSamples, 0) ||
-        !opt.unsignedInteger("--seed", params.seed) || !opt.integer("--minima", params.minimaPerExpansion, 1)) {
+        !opt.unsignedInteger("--seed", params.seed) || !opt.integer("--minima", params.minimaPerExpansion, 1) ||
+        !opt.number("--visibility", params.visibilityFactor, 1e-6) || !opt.number("--bias", params.biasFactor, 1e-9) ||
+        !opt.number("--perturbation", params.perturbationFactor, 1e-12) ||
+        !opt.number("--resolution", params.resolution, 1e-6)) {
         std::cerr << opt.error() << kUsage;
         return 2;
     }

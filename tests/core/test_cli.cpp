@@ -77,6 +77,10 @@ void TestCli::checkSharedRobots() {
     if (file.contains("baxter")) {
         QVERIFY(r.err.contains("meshes/base/PEDESTAL.DAE"));
         QVERIFY(r.err.contains("meshes/torso/base_link.DAE"));
+        // The real 14-dof robot (meshes for collision) also explores.
+        const Result e = run({"explore", QString(MEX_TEST_DATA) + "/" + file, "--samples", "200"});
+        QVERIFY2(e.code == 0, qPrintable(e.out + e.err));
+        QVERIFY2(e.out.contains("p0  level 1"), qPrintable(e.out));
     }
 }
 

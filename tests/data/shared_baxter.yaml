@@ -6,4 +6,5 @@ robots:
     urdf: ../../../shared/robots/baxter_description/baxter_14dof.urdf
     space: R14
     start: [0, -0.5, 0, 1.0, 0, 0.5, 0, 0, -0.5, 0, 1.0, 0, 0.5, 0]
-    goal: [0, -0.5, 0, 1.0, 0, 0.5, 0, 0, -0.5, 0, 1.0, 0, 0.5, 0]
+    goal: [0.4, -0.5, 0, 1.0, 0, 0.5, 0, -0.4, -0.5, 0, 1.0, 0, 0.5, 0]
+explorer: {minima: 2, samples: 200, seed: 1, resolution: 0.01}
