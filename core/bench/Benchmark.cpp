@@ -22,19 +22,22 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 std::shared_ptr<const FiberBundle> buildOrThrow(const Scene& scene, const BundleSpec& spec) {
     Diagnostics d;
     auto fb = FiberBundle::build(scene, spec, d);
-    if (!fb) throw LoadError(d);
+    if (!fb)
+        throw LoadError(d);
     return fb;
 }
 
 }  // namespace
 
-ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& spec, ExplorerParams params,
-                        unsigned seed) {
+ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& spec,
+                        ExplorerParams params, unsigned seed) {
     params.seed = seed;
     Explorer ex(scene, buildOrThrow(*scene, spec), params);
     ExplorerRun run;
@@ -45,14 +48,17 @@ ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& sp
         LevelStats st;
         st.level = ex.tree().node(node).level + 1;
         st.dof = ex.bundle().levels()[st.level].dof();
-        st.expected = st.level < static_cast<int>(spec.expected.size()) ? spec.expected[st.level] : -1;
+        st.expected =
+            st.level < static_cast<int>(spec.expected.size()) ? spec.expected[st.level] : -1;
         const auto tl = Clock::now();
         double best = 0.0;
         auto onMinimum = [&](int id) {
             const double t = since(tl);
             const int count = static_cast<int>(ex.tree().node(node).children.size());
-            if (st.timeToFirst < 0) st.timeToFirst = t;
-            if (st.expected > 0 && count >= st.expected && st.timeToExpected < 0) st.timeToExpected = t;
+            if (st.timeToFirst < 0)
+                st.timeToFirst = t;
+            if (st.expected > 0 && count >= st.expected && st.timeToExpected < 0)
+                st.timeToExpected = t;
             const double c = ex.tree().node(id).cost;
             best = best == 0.0 ? c : std::min(best, c);
             st.minimaOverTime.emplace_back(t, count);
@@ -69,18 +75,20 @@ ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& sp
             st.sparseVertices = s->graph().vertexCount();
             st.sparseEdges = s->graph().edgeCount();
         }
-        if (const auto* d = ex.denseRoadmap(node)) st.denseVertices = d->graph().vertexCount();
+        if (const auto* d = ex.denseRoadmap(node))
+            st.denseVertices = d->graph().vertexCount();
         run.levels.push_back(st);
         const int next = ex.tree().cheapestChild(node);
-        if (next < 0 || ex.tree().node(next).level + 1 >= ex.bundle().size()) break;
+        if (next < 0 || ex.tree().node(next).level + 1 >= ex.bundle().size())
+            break;
         node = next;
     }
     run.seconds = since(t0);
     return run;
 }
 
-BaselineRun runRrtRestarts(std::shared_ptr<const Scene> scene, const ExplorerParams& params, unsigned seed,
-                           double seconds, int expected) {
+BaselineRun runRrtRestarts(std::shared_ptr<const Scene> scene, const ExplorerParams& params,
+                           unsigned seed, double seconds, int expected) {
     const auto fb = buildOrThrow(*scene, scene->fullBundle());
     const LevelContext c(*scene, fb->levels().front(), params.resolution);
     const PathOptimizer optimizer(c);
@@ -101,43 +109,55 @@ BaselineRun runRrtRestarts(std::shared_ptr<const Scene> scene, const ExplorerPar
         planner.setup();
         pdef->clearSolutionPaths();
         const double left = seconds - since(t0);
-        if (planner.solve(ob::timedPlannerTerminationCondition(left)) != ob::PlannerStatus::EXACT_SOLUTION) continue;
+        if (planner.solve(ob::timedPlannerTerminationCondition(left)) !=
+            ob::PlannerStatus::EXACT_SOLUTION)
+            continue;
         ++run.solutions;
         auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
         Path raw;
-        for (size_t i = 0; i < path->getStateCount(); ++i) raw.push_back(c.reals(path->getState(i)));
-        const Path opt = optimizer.optimize(raw, (static_cast<unsigned long>(seed) << 16) + ++attempt);
-        if (opt.empty() || since(t0) > seconds) continue;
+        for (size_t i = 0; i < path->getStateCount(); ++i)
+            raw.push_back(c.reals(path->getState(i)));
+        const Path opt =
+            optimizer.optimize(raw, (static_cast<unsigned long>(seed) << 16) + ++attempt);
+        if (opt.empty() || since(t0) > seconds)
+            continue;
         bool known = false;
-        for (const Path& k : kept) known = known || deformable(c, k, opt);
-        if (known) continue;
+        for (const Path& k : kept)
+            known = known || deformable(c, k, opt);
+        if (known)
+            continue;
         kept.push_back(opt);
         const double t = since(t0);
         run.minimaOverTime.emplace_back(t, static_cast<int>(kept.size()));
-        if (expected > 0 && static_cast<int>(kept.size()) >= expected && run.timeToExpected < 0) run.timeToExpected = t;
+        if (expected > 0 && static_cast<int>(kept.size()) >= expected && run.timeToExpected < 0)
+            run.timeToExpected = t;
     }
     run.distinctMinima = static_cast<int>(kept.size());
     run.seconds = since(t0);
     return run;
 }
 
-BaselineRun runSingleLevel(std::shared_ptr<const Scene> scene, ExplorerParams params, unsigned seed, double seconds,
-                           int expected) {
+BaselineRun runSingleLevel(std::shared_ptr<const Scene> scene, ExplorerParams params, unsigned seed,
+                           double seconds, int expected) {
     params.seed = seed;
     Explorer ex(scene, buildOrThrow(*scene, scene->fullBundle()), params);
     BaselineRun run;
     run.seed = seed;
     const auto t0 = Clock::now();
     do {
-        const auto r = ex.expand(0, ob::timedPlannerTerminationCondition(std::max(0.0, seconds - since(t0))), {},
-                                 [&](int) {
-                                     const int n = static_cast<int>(ex.tree().node(0).children.size());
-                                     const double t = since(t0);
-                                     run.minimaOverTime.emplace_back(t, n);
-                                     if (expected > 0 && n >= expected && run.timeToExpected < 0) run.timeToExpected = t;
-                                 });
+        const auto r =
+            ex.expand(0, ob::timedPlannerTerminationCondition(std::max(0.0, seconds - since(t0))),
+                      {}, [&](int) {
+                          const int n = static_cast<int>(ex.tree().node(0).children.size());
+                          const double t = since(t0);
+                          run.minimaOverTime.emplace_back(t, n);
+                          if (expected > 0 && n >= expected && run.timeToExpected < 0)
+                              run.timeToExpected = t;
+                      });
         run.solutions += static_cast<int>(r.added.size());
-        if (r.status == ExpansionResult::Status::Invalid || r.status == ExpansionResult::Status::Cancelled) break;
+        if (r.status == ExpansionResult::Status::Invalid ||
+            r.status == ExpansionResult::Status::Cancelled)
+            break;
     } while (since(t0) < seconds);
     run.distinctMinima = static_cast<int>(ex.tree().node(0).children.size());
     run.seconds = since(t0);
@@ -150,8 +170,10 @@ CollisionThroughput measureCollision(const Scene& scene, long configs, unsigned 
     CollisionChecker checker(scene, level);
     ConfigurationSampler sampler(scene, level);
     Rng rng(seed);
-    std::vector<std::vector<double>> xs(static_cast<size_t>(configs), std::vector<double>(level.reals()));
-    for (auto& x : xs) sampler.sample(rng, x.data());
+    std::vector<std::vector<double>> xs(static_cast<size_t>(configs),
+                                        std::vector<double>(level.reals()));
+    for (auto& x : xs)
+        sampler.sample(rng, x.data());
 
     // The raw FCL side: every shape of every robot against every obstacle and
     // every other robot's shapes, and the same self-collision pairs.
@@ -170,9 +192,10 @@ CollisionThroughput measureCollision(const Scene& scene, long configs, unsigned 
         items.push_back(std::move(it));
     }
     std::vector<std::shared_ptr<const CollisionGeometry>> obstacles;
-    for (const Obstacle& o : scene.obstacles) obstacles.push_back(CollisionGeometry::make(o.shape));
-    auto fclHit = [](const CollisionGeometry& a, const Eigen::Isometry3d& ta, const CollisionGeometry& b,
-                     const Eigen::Isometry3d& tb) {
+    for (const Obstacle& o : scene.obstacles)
+        obstacles.push_back(CollisionGeometry::make(o.shape));
+    auto fclHit = [](const CollisionGeometry& a, const Eigen::Isometry3d& ta,
+                     const CollisionGeometry& b, const Eigen::Isometry3d& tb) {
         fcl::CollisionRequestd req;
         fcl::CollisionResultd res;
         fcl::collide(a.fcl.get(), ta, b.fcl.get(), tb, req, res);
@@ -184,16 +207,19 @@ CollisionThroughput measureCollision(const Scene& scene, long configs, unsigned 
         for (size_t i = 0; i < items.size(); ++i) {
             const auto& c = *items[i].comp;
             const Robot& r = *items[i].robot;
-            const Eigen::Isometry3d base = basePose(c.space, x.data() + c.offset, r.base, r.lineFrom, r.lineTo);
+            const Eigen::Isometry3d base =
+                basePose(c.space, x.data() + c.offset, r.base, r.lineFrom, r.lineTo);
             c.model->linkPoses(base, x.data() + c.offset + c.space.baseReals(), links);
             poses[i].clear();
-            for (const auto& [l, g] : items[i].shapes) poses[i].push_back(links[l] * g->shape.origin);
+            for (const auto& [l, g] : items[i].shapes)
+                poses[i].push_back(links[l] * g->shape.origin);
         }
     };
     // Self pairs as the checker makes them: not joined, not touching at zero.
     std::vector<double> zero(level.reals(), 0.0);
     for (const auto& c : level.components)
-        if (c.space.kind == SpaceKind::SE3 || c.space.kind == SpaceKind::SE3Rn) zero[c.offset + 6] = 1.0;
+        if (c.space.kind == SpaceKind::SE3 || c.space.kind == SpaceKind::SE3Rn)
+            zero[c.offset + 6] = 1.0;
     place(zero);
     CollisionThroughput out;
     for (size_t i = 0; i < items.size(); ++i) {
@@ -201,43 +227,52 @@ CollisionThroughput measureCollision(const Scene& scene, long configs, unsigned 
         for (size_t a = 0; a < it.shapes.size(); ++a)
             for (size_t b = a + 1; b < it.shapes.size(); ++b) {
                 const int la = it.shapes[a].first, lb = it.shapes[b].first;
-                if (la == lb || it.comp->model->adjacent(la, lb)) continue;
-                if (fclHit(*it.shapes[a].second, poses[i][a], *it.shapes[b].second, poses[i][b])) continue;
+                if (la == lb || it.comp->model->adjacent(la, lb))
+                    continue;
+                if (fclHit(*it.shapes[a].second, poses[i][a], *it.shapes[b].second, poses[i][b]))
+                    continue;
                 it.self.emplace_back(static_cast<int>(a), static_cast<int>(b));
             }
         out.pairs += static_cast<int>(it.shapes.size() * obstacles.size() + it.self.size());
-        for (size_t j = 0; j < i; ++j) out.pairs += static_cast<int>(it.shapes.size() * items[j].shapes.size());
+        for (size_t j = 0; j < i; ++j)
+            out.pairs += static_cast<int>(it.shapes.size() * items[j].shapes.size());
     }
     auto raw = [&](const std::vector<double>& x) {
         place(x);
         for (size_t i = 0; i < items.size(); ++i) {
             for (size_t s = 0; s < items[i].shapes.size(); ++s)
                 for (size_t o = 0; o < obstacles.size(); ++o)
-                    if (fclHit(*items[i].shapes[s].second, poses[i][s], *obstacles[o], obstacles[o]->shape.origin))
+                    if (fclHit(*items[i].shapes[s].second, poses[i][s], *obstacles[o],
+                               obstacles[o]->shape.origin))
                         return true;
             for (const auto& [a, b] : items[i].self)
-                if (fclHit(*items[i].shapes[a].second, poses[i][a], *items[i].shapes[b].second, poses[i][b]))
+                if (fclHit(*items[i].shapes[a].second, poses[i][a], *items[i].shapes[b].second,
+                           poses[i][b]))
                     return true;
             for (size_t j = 0; j < i; ++j)
                 for (size_t s = 0; s < items[i].shapes.size(); ++s)
                     for (size_t t = 0; t < items[j].shapes.size(); ++t)
-                        if (fclHit(*items[i].shapes[s].second, poses[i][s], *items[j].shapes[t].second, poses[j][t]))
+                        if (fclHit(*items[i].shapes[s].second, poses[i][s],
+                                   *items[j].shapes[t].second, poses[j][t]))
                             return true;
         }
         return false;
     };
     std::vector<char> ours(xs.size()), theirs(xs.size());
     auto t0 = Clock::now();
-    for (size_t k = 0; k < xs.size(); ++k) ours[k] = checker.isValid(xs[k].data());
+    for (size_t k = 0; k < xs.size(); ++k)
+        ours[k] = checker.isValid(xs[k].data());
     const double tOurs = since(t0);
     t0 = Clock::now();
-    for (size_t k = 0; k < xs.size(); ++k) theirs[k] = !raw(xs[k]);
+    for (size_t k = 0; k < xs.size(); ++k)
+        theirs[k] = !raw(xs[k]);
     const double tFcl = since(t0);
     out.checks = configs;
     out.checkerPerSecond = configs / std::max(tOurs, 1e-9);
     out.fclPerSecond = configs / std::max(tFcl, 1e-9);
     long disagree = 0;
-    for (size_t k = 0; k < xs.size(); ++k) disagree += ours[k] != theirs[k];
+    for (size_t k = 0; k < xs.size(); ++k)
+        disagree += ours[k] != theirs[k];
     // FCL's GJK and the closed forms may differ on contacts within rounding.
     out.agree = disagree <= configs / 1000;
     return out;

@@ -24,10 +24,10 @@ struct LevelStats {
     long samples = 0;              ///< Samples drawn.
     int denseVertices = 0, sparseVertices = 0, sparseEdges = 0;
     std::uint64_t collisionChecks = 0;
-    double bestCost = 0.0;                           ///< Cheapest minimum found.
-    std::vector<std::pair<double, int>> minimaOverTime;  ///< (seconds, minima so far).
-    std::vector<std::pair<double, double>> costOverTime; ///< (seconds, best cost so far).
-    std::string status;  ///< The expansion's status name.
+    double bestCost = 0.0;                                ///< Cheapest minimum found.
+    std::vector<std::pair<double, int>> minimaOverTime;   ///< (seconds, minima so far).
+    std::vector<std::pair<double, double>> costOverTime;  ///< (seconds, best cost so far).
+    std::string status;                                   ///< The expansion's status name.
 };
 
 /// One automatic exploration (root, then the cheapest minimum level by level).
@@ -48,19 +48,19 @@ struct BaselineRun {
 };
 
 /// Automatic exploration of \p bundle with \p params and \p seed.
-ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& bundle, ExplorerParams params,
-                        unsigned seed);
+ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& bundle,
+                        ExplorerParams params, unsigned seed);
 
 /// Baseline A: OMPL's RRTConnect restarted for \p seconds on the full problem;
 /// each solution optimized by our optimizer and kept unless it deforms into
 /// one already kept. \p expected is the full level's count (or -1).
-BaselineRun runRrtRestarts(std::shared_ptr<const Scene> scene, const ExplorerParams& params, unsigned seed,
-                           double seconds, int expected);
+BaselineRun runRrtRestarts(std::shared_ptr<const Scene> scene, const ExplorerParams& params,
+                           unsigned seed, double seconds, int expected);
 
 /// Baseline B: the explorer on the trivial bundle (the full problem only),
 /// the root expanded again and again for \p seconds.
-BaselineRun runSingleLevel(std::shared_ptr<const Scene> scene, ExplorerParams params, unsigned seed, double seconds,
-                           int expected);
+BaselineRun runSingleLevel(std::shared_ptr<const Scene> scene, ExplorerParams params, unsigned seed,
+                           double seconds, int expected);
 
 /// Validity checks per second through our checker, against the same
 /// configurations checked as raw FCL calls, for the full level of \p scene.

@@ -5,34 +5,47 @@
 namespace mex {
 
 int projectionPrefix(const SpaceSpec& base, const SpaceSpec& bundle) {
-    if (base == bundle) return bundle.reals();
+    if (base == bundle)
+        return bundle.reals();
     const int m = base.joints;
     switch (bundle.kind) {
         case SpaceKind::Rn:
             return base.kind == SpaceKind::Rn && m >= 1 && m < bundle.joints ? m : -1;
         case SpaceKind::SO2n:
             return base.kind == SpaceKind::SO2n && m >= 1 && m < bundle.joints ? m : -1;
-        case SpaceKind::SE2: return base.kind == SpaceKind::R2 ? 2 : -1;
-        case SpaceKind::SE3: return base.kind == SpaceKind::R3 ? 3 : -1;
+        case SpaceKind::SE2:
+            return base.kind == SpaceKind::R2 ? 2 : -1;
+        case SpaceKind::SE3:
+            return base.kind == SpaceKind::R3 ? 3 : -1;
         case SpaceKind::SE2Rn:
-            if (base.kind == SpaceKind::R2) return 2;
-            if (base.kind == SpaceKind::SE2) return 3;
-            if (base.kind == SpaceKind::SE2Rn && m < bundle.joints) return 3 + m;
+            if (base.kind == SpaceKind::R2)
+                return 2;
+            if (base.kind == SpaceKind::SE2)
+                return 3;
+            if (base.kind == SpaceKind::SE2Rn && m < bundle.joints)
+                return 3 + m;
             return -1;
         case SpaceKind::SE3Rn:
-            if (base.kind == SpaceKind::R3) return 3;
-            if (base.kind == SpaceKind::SE3) return 7;
-            if (base.kind == SpaceKind::SE3Rn && m < bundle.joints) return 7 + m;
+            if (base.kind == SpaceKind::R3)
+                return 3;
+            if (base.kind == SpaceKind::SE3)
+                return 7;
+            if (base.kind == SpaceKind::SE3Rn && m < bundle.joints)
+                return 7 + m;
             return -1;
-        default: return -1;
+        default:
+            return -1;
     }
 }
 
 std::string ComponentProjection::describe(const SpaceSpec& bundle, const SpaceSpec* base) const {
     switch (type) {
-        case Type::Empty: return bundle.name() + "->{}";
-        case Type::Identity: return "identity";
-        case Type::Prefix: return bundle.name() + "->" + (base ? base->name() : "?");
+        case Type::Empty:
+            return bundle.name() + "->{}";
+        case Type::Identity:
+            return "identity";
+        case Type::Prefix:
+            return bundle.name() + "->" + (base ? base->name() : "?");
     }
     return "?";
 }
@@ -43,15 +56,19 @@ namespace {
 /// (planar) or about any axis through the root origin: then dropping the
 /// rotation keeps the projection admissible.
 bool rotationInvariant(const RobotModel& model, bool planarOnly) {
-    if (model.links().size() != 1) return false;
+    if (model.links().size() != 1)
+        return false;
     for (const Shape& s : model.links()[0].collisions) {
         const Eigen::Vector3d t = s.origin.translation();
         const bool centred = planarOnly ? std::hypot(t.x(), t.y()) < 1e-9 : t.norm() < 1e-9;
-        if (!centred) return false;
-        if (s.type == ShapeType::Sphere) continue;
+        if (!centred)
+            return false;
+        if (s.type == ShapeType::Sphere)
+            continue;
         const bool vertical = (s.origin.linear().col(2) - Eigen::Vector3d::UnitZ()).norm() < 1e-9;
         if (planarOnly && vertical &&
-            (s.type == ShapeType::Disk || s.type == ShapeType::Cylinder || s.type == ShapeType::Capsule))
+            (s.type == ShapeType::Disk || s.type == ShapeType::Cylinder ||
+             s.type == ShapeType::Capsule))
             continue;
         return false;
     }
@@ -68,22 +85,28 @@ bool dropsRotation(const SpaceSpec& base, const SpaceSpec& bundle) {
 
 int geometryJoints(const GeometrySpec& g, const RobotModel& robot) {
     switch (g.kind) {
-        case GeometrySpec::Kind::Full: return robot.dof();
-        case GeometrySpec::Kind::Links: return g.links;
-        case GeometrySpec::Kind::Sphere: return 0;
+        case GeometrySpec::Kind::Full:
+            return robot.dof();
+        case GeometrySpec::Kind::Links:
+            return g.links;
+        case GeometrySpec::Kind::Sphere:
+            return 0;
     }
     return 0;
 }
 
 /// Whether geometry \p inner (base) is contained in \p outer (bundle) for the same robot.
-bool geometryContained(const GeometrySpec& inner, const GeometrySpec& outer, const RobotModel& robot) {
+bool geometryContained(const GeometrySpec& inner, const GeometrySpec& outer,
+                       const RobotModel& robot) {
     using K = GeometrySpec::Kind;
     switch (inner.kind) {
-        case K::Full: return outer.kind == K::Full;
+        case K::Full:
+            return outer.kind == K::Full;
         case K::Links:
             return outer.kind == K::Full || (outer.kind == K::Links && outer.links >= inner.links);
         case K::Sphere:
-            if (outer.kind != K::Sphere) return true;  // the sphere was checked against the robot
+            if (outer.kind != K::Sphere)
+                return true;  // the sphere was checked against the robot
             {
                 const double fits = inscribedSphereRadius(robot);
                 const double ri = inner.radius > 0 ? inner.radius : fits;
@@ -130,40 +153,49 @@ std::shared_ptr<const FiberBundle> FiberBundle::build(const Scene& scene, const 
             }
             const int prefix = projectionPrefix(c.space, robot.space);
             if (prefix < 0) {
-                d.error(c.where, who + ": space " + c.space.name() + " is not a projection of the robot's space " +
+                d.error(c.where, who + ": space " + c.space.name() +
+                                     " is not a projection of the robot's space " +
                                      robot.space.name());
                 ok = false;
                 continue;
             }
             const int joints = geometryJoints(c.geometry, *robot.model);
             if (std::max(0, c.space.joints) != joints) {
-                d.error(c.where, who + ": space " + c.space.name() + " has " + std::to_string(std::max(0, c.space.joints)) +
+                d.error(c.where, who + ": space " + c.space.name() + " has " +
+                                     std::to_string(std::max(0, c.space.joints)) +
                                      " joints but the geometry moves " + std::to_string(joints));
                 ok = false;
                 continue;
             }
             if (c.geometry.kind == GeometrySpec::Kind::Sphere && !c.space.hasMovingBase()) {
-                d.error(c.where, who + ": a sphere on a fixed base has no degrees of freedom; leave the robot out instead");
+                d.error(c.where, who +
+                                     ": a sphere on a fixed base has no degrees of freedom; leave "
+                                     "the robot out instead");
                 ok = false;
                 continue;
             }
-            if (dropsRotation(c.space, robot.space) && c.geometry.kind != GeometrySpec::Kind::Sphere &&
+            if (dropsRotation(c.space, robot.space) &&
+                c.geometry.kind != GeometrySpec::Kind::Sphere &&
                 !rotationInvariant(*lc.model, c.space.kind == SpaceKind::R2)) {
-                d.error(c.where, who + ": space " + c.space.name() + " drops the rotation of " + robot.space.name() +
-                                     ", which is admissible only for a geometry symmetric about the root "
-                                     "(use geometry: sphere)");
+                d.error(c.where,
+                        who + ": space " + c.space.name() + " drops the rotation of " +
+                            robot.space.name() +
+                            ", which is admissible only for a geometry symmetric about the root "
+                            "(use geometry: sphere)");
                 ok = false;
                 continue;
             }
             lc.offset = offset;
             offset += c.space.reals();
-            level.start.insert(level.start.end(), robot.start.begin(), robot.start.begin() + prefix);
+            level.start.insert(level.start.end(), robot.start.begin(),
+                               robot.start.begin() + prefix);
             level.goal.insert(level.goal.end(), robot.goal.begin(), robot.goal.begin() + prefix);
             level.components.push_back(lc);
         }
         fb->levels_.push_back(std::move(level));
     }
-    if (!ok) return nullptr;
+    if (!ok)
+        return nullptr;
 
     // Projections between adjacent levels, component by component.
     for (int k = 0; k + 1 < fb->size(); ++k) {
@@ -172,9 +204,10 @@ std::shared_ptr<const FiberBundle> FiberBundle::build(const Scene& scene, const 
         std::vector<ComponentProjection> projs;
         for (const LevelComponent& b : base.components)
             if (!bundle.component(b.robot)) {
-                d.error(spec.levels[k].where, where + "robot '" + scene.robots[b.robot].name + "' is on level " +
-                                                  std::to_string(k + 1) + " but not on level " +
-                                                  std::to_string(k + 2) + "; a robot, once added, stays");
+                d.error(spec.levels[k].where, where + "robot '" + scene.robots[b.robot].name +
+                                                  "' is on level " + std::to_string(k + 1) +
+                                                  " but not on level " + std::to_string(k + 2) +
+                                                  "; a robot, once added, stays");
                 ok = false;
             }
         for (size_t i = 0; i < bundle.components.size(); ++i) {
@@ -189,18 +222,22 @@ std::shared_ptr<const FiberBundle> FiberBundle::build(const Scene& scene, const 
                 p.baseOffset = a->offset;
                 p.keep = projectionPrefix(a->space, c.space);
                 p.type = p.keep == p.bundleReals ? ComponentProjection::Type::Identity
-                                                  : ComponentProjection::Type::Prefix;
+                                                 : ComponentProjection::Type::Prefix;
                 if (p.keep < 0) {
-                    d.error(cs.where, who + ": " + c.space.name() + " does not project onto " + a->space.name() +
-                                          " of level " + std::to_string(k + 1));
+                    d.error(cs.where, who + ": " + c.space.name() + " does not project onto " +
+                                          a->space.name() + " of level " + std::to_string(k + 1));
                     ok = false;
-                } else if (!geometryContained(a->geometry, c.geometry, *scene.robots[c.robot].model)) {
+                } else if (!geometryContained(a->geometry, c.geometry,
+                                              *scene.robots[c.robot].model)) {
                     d.error(cs.where, who + ": its geometry on level " + std::to_string(k + 1) +
-                                          " is not contained in its geometry here; the bundle would not be admissible");
+                                          " is not contained in its geometry here; the bundle "
+                                          "would not be admissible");
                     ok = false;
-                } else if (dropsRotation(a->space, c.space) && a->geometry.kind != GeometrySpec::Kind::Sphere &&
+                } else if (dropsRotation(a->space, c.space) &&
+                           a->geometry.kind != GeometrySpec::Kind::Sphere &&
                            !rotationInvariant(*a->model, a->space.kind == SpaceKind::R2)) {
-                    d.error(cs.where, who + ": projecting " + c.space.name() + " to " + a->space.name() +
+                    d.error(cs.where, who + ": projecting " + c.space.name() + " to " +
+                                          a->space.name() +
                                           " drops a rotation the geometry depends on");
                     ok = false;
                 }
@@ -209,19 +246,22 @@ std::shared_ptr<const FiberBundle> FiberBundle::build(const Scene& scene, const 
         }
         fb->projections_.push_back(std::move(projs));
     }
-    if (!ok) return nullptr;
+    if (!ok)
+        return nullptr;
     return fb;
 }
 
 void FiberBundle::project(int k, const double* x, double* out) const {
     for (const auto& p : projections_[k])
         if (p.baseOffset >= 0)
-            for (int i = 0; i < p.keep; ++i) out[p.baseOffset + i] = x[p.bundleOffset + i];
+            for (int i = 0; i < p.keep; ++i)
+                out[p.baseOffset + i] = x[p.bundleOffset + i];
 }
 
 int FiberBundle::fiberReals(int k) const {
     int n = 0;
-    for (const auto& p : projections_[k]) n += p.bundleReals - (p.baseOffset >= 0 ? p.keep : 0);
+    for (const auto& p : projections_[k])
+        n += p.bundleReals - (p.baseOffset >= 0 ? p.keep : 0);
     return n;
 }
 
@@ -229,7 +269,8 @@ void FiberBundle::fiber(int k, const double* x, double* out) const {
     int f = 0;
     for (const auto& p : projections_[k]) {
         const int kept = p.baseOffset >= 0 ? p.keep : 0;
-        for (int i = kept; i < p.bundleReals; ++i) out[f++] = x[p.bundleOffset + i];
+        for (int i = kept; i < p.bundleReals; ++i)
+            out[f++] = x[p.bundleOffset + i];
     }
 }
 
@@ -237,8 +278,10 @@ void FiberBundle::lift(int k, const double* base, const double* fib, double* out
     int f = 0;
     for (const auto& p : projections_[k]) {
         const int kept = p.baseOffset >= 0 ? p.keep : 0;
-        for (int i = 0; i < kept; ++i) out[p.bundleOffset + i] = base[p.baseOffset + i];
-        for (int i = kept; i < p.bundleReals; ++i) out[p.bundleOffset + i] = fib[f++];
+        for (int i = 0; i < kept; ++i)
+            out[p.bundleOffset + i] = base[p.baseOffset + i];
+        for (int i = kept; i < p.bundleReals; ++i)
+            out[p.bundleOffset + i] = fib[f++];
     }
 }
 

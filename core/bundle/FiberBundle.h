@@ -33,7 +33,7 @@ int projectionPrefix(const SpaceSpec& base, const SpaceSpec& bundle);
 
 /// The sequence of levels with their projections.
 class FiberBundle {
-public:
+  public:
     /// Builds and validates \p spec on \p scene; on any problem the messages
     /// (naming level and component) go to \p diagnostics and nullptr is returned.
     static std::shared_ptr<const FiberBundle> build(const Scene& scene, const BundleSpec& spec,
@@ -57,7 +57,7 @@ public:
     /// Lifts base configuration \p base (level k) with fiber \p f to level k+1.
     void lift(int k, const double* base, const double* f, double* out) const;
 
-private:
+  private:
     std::string name_;
     std::vector<Level> levels_;
     std::vector<std::vector<ComponentProjection>> projections_;

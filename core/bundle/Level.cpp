@@ -6,28 +6,33 @@ namespace mex {
 
 int Level::reals() const {
     int n = 0;
-    for (const auto& c : components) n += c.space.reals();
+    for (const auto& c : components)
+        n += c.space.reals();
     return n;
 }
 
 int Level::dof() const {
     int n = 0;
-    for (const auto& c : components) n += c.space.dof();
+    for (const auto& c : components)
+        n += c.space.dof();
     return n;
 }
 
 const LevelComponent* Level::component(int robot) const {
     for (const auto& c : components)
-        if (c.robot == robot) return &c;
+        if (c.robot == robot)
+            return &c;
     return nullptr;
 }
 
 std::string Level::describe(const Scene& scene) const {
     std::string s;
     for (const auto& c : components) {
-        if (!s.empty()) s += " + ";
+        if (!s.empty())
+            s += " + ";
         s += scene.robots[c.robot].name;
-        if (c.geometry.kind == GeometrySpec::Kind::Sphere) s += "(sphere)";
+        if (c.geometry.kind == GeometrySpec::Kind::Sphere)
+            s += "(sphere)";
         if (c.geometry.kind == GeometrySpec::Kind::Links)
             s += "(" + std::to_string(c.geometry.links) + " links)";
         s += ":" + c.space.name();
@@ -53,8 +58,10 @@ std::vector<Eigen::Vector3d> spherePoints(double r) {
 
 /// Whether link \p l moves rigidly with the root (only fixed joints between).
 bool weldedToRoot(const RobotModel& m, int l) {
-    for (int j = m.links()[l].parentJoint; j >= 0; j = m.links()[m.joints()[j].parentLink].parentJoint)
-        if (m.joints()[j].type != JointType::Fixed) return false;
+    for (int j = m.links()[l].parentJoint; j >= 0;
+         j = m.links()[m.joints()[j].parentLink].parentJoint)
+        if (m.joints()[j].type != JointType::Fixed)
+            return false;
     return true;
 }
 
@@ -66,7 +73,8 @@ bool rootBodyContains(const RobotModel& model, const std::vector<Eigen::Vector3d
     for (const auto& p : pts) {
         bool inside = false;
         for (size_t l = 0; l < model.links().size() && !inside; ++l) {
-            if (!weldedToRoot(model, static_cast<int>(l))) continue;
+            if (!weldedToRoot(model, static_cast<int>(l)))
+                continue;
             const Eigen::Vector3d local = poses[l].inverse() * p;
             for (const auto& s : model.links()[l].collisions)
                 if (s.contains(local)) {
@@ -74,7 +82,8 @@ bool rootBodyContains(const RobotModel& model, const std::vector<Eigen::Vector3d
                     break;
                 }
         }
-        if (!inside) return false;
+        if (!inside)
+            return false;
     }
     return true;
 }
@@ -82,11 +91,14 @@ bool rootBodyContains(const RobotModel& model, const std::vector<Eigen::Vector3d
 }  // namespace
 
 double inscribedSphereRadius(const RobotModel& model) {
-    if (!rootBodyContains(model, {Eigen::Vector3d::Zero()})) return 0.0;
+    if (!rootBodyContains(model, {Eigen::Vector3d::Zero()}))
+        return 0.0;
     double lo = 0.0, hi = 0.0;
-    for (const auto& s : model.links()[0].collisions) hi = std::max(hi, s.boundingRadius());
+    for (const auto& s : model.links()[0].collisions)
+        hi = std::max(hi, s.boundingRadius());
     for (const auto& l : model.links())
-        for (const auto& s : l.collisions) hi = std::max(hi, s.boundingRadius());
+        for (const auto& s : l.collisions)
+            hi = std::max(hi, s.boundingRadius());
     for (int it = 0; it < 30; ++it) {
         const double mid = 0.5 * (lo + hi);
         if (rootBodyContains(model, spherePoints(mid)))
@@ -100,12 +112,14 @@ double inscribedSphereRadius(const RobotModel& model) {
 std::shared_ptr<const RobotModel> componentModel(const Robot& robot, const GeometrySpec& g,
                                                  std::string* error) {
     switch (g.kind) {
-        case GeometrySpec::Kind::Full: return robot.model;
+        case GeometrySpec::Kind::Full:
+            return robot.model;
         case GeometrySpec::Kind::Links:
             if (g.links > robot.model->dof()) {
                 if (error)
-                    *error = "asks for the first " + std::to_string(g.links) + " links but the robot has " +
-                             std::to_string(robot.model->dof()) + " joints";
+                    *error = "asks for the first " + std::to_string(g.links) +
+                             " links but the robot has " + std::to_string(robot.model->dof()) +
+                             " joints";
                 return nullptr;
             }
             return std::make_shared<RobotModel>(robot.model->firstJoints(g.links));
@@ -113,7 +127,8 @@ std::shared_ptr<const RobotModel> componentModel(const Robot& robot, const Geome
             const double fits = inscribedSphereRadius(*robot.model);
             double r = g.radius > 0.0 ? g.radius : fits * 0.999;
             if (r <= 0.0) {
-                if (error) *error = "no sphere about the root link's origin fits inside the robot";
+                if (error)
+                    *error = "no sphere about the root link's origin fits inside the robot";
                 return nullptr;
             }
             if (g.radius > 0.0 && !rootBodyContains(*robot.model, spherePoints(r))) {

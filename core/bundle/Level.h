@@ -23,7 +23,7 @@ struct LevelComponent {
 
 /// A level: its components in robot order and the flat layout of its states.
 class Level {
-public:
+  public:
     /// Index in the sequence, 0 for the base.
     int index = 0;
     /// Robots present, in robot order.

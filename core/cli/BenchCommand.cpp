@@ -39,7 +39,8 @@ Summary summarize(std::vector<double> v) {
     v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return x < 0; }), v.end());
     Summary s;
     s.n = static_cast<int>(v.size());
-    if (v.empty()) return s;
+    if (v.empty())
+        return s;
     std::sort(v.begin(), v.end());
     s.lo = v.front();
     s.hi = v.back();
@@ -48,10 +49,12 @@ Summary summarize(std::vector<double> v) {
 }
 
 std::string fmt(const Summary& s, int prec = 2, const char* unit = "") {
-    if (s.n == 0) return "-";
+    if (s.n == 0)
+        return "-";
     std::ostringstream o;
     o << std::fixed << std::setprecision(prec) << s.median << unit;
-    if (s.hi > s.lo) o << " (" << s.lo << "–" << s.hi << ")";
+    if (s.hi > s.lo)
+        o << " (" << s.lo << "–" << s.hi << ")";
     return o.str();
 }
 
@@ -59,7 +62,8 @@ std::string cpuModel() {
     std::ifstream in("/proc/cpuinfo");
     std::string line;
     while (std::getline(in, line))
-        if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+        if (line.rfind("model name", 0) == 0)
+            return line.substr(line.find(':') + 2);
     return "unknown CPU";
 }
 
@@ -67,14 +71,17 @@ std::string scenesDir() {
     std::error_code ec;
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
     const fs::path installed = exe.parent_path().parent_path() / "share/motion-explorer/scenes";
-    if (!ec && fs::is_directory(installed)) return installed.string();
+    if (!ec && fs::is_directory(installed))
+        return installed.string();
     return std::string(MEX_SOURCE_DIR) + "/scenes";
 }
 
 }  // namespace
 
 int bench(const std::vector<std::string>& args) {
-    Options opt(args, {}, {"--bundle", "--seeds", "--budget", "--json", "--markdown", "--csv", "--collision", "--configs"});
+    Options opt(args, {},
+                {"--bundle", "--seeds", "--budget", "--json", "--markdown", "--csv", "--collision",
+                 "--configs"});
     int seeds = 1, configs = 200000;
     double budget = -1;
     if (!opt.ok() || !opt.integer("--seeds", seeds, 1) || !opt.number("--budget", budget, 0.0) ||
@@ -82,7 +89,8 @@ int bench(const std::vector<std::string>& args) {
         std::cerr << opt.error() << kUsage;
         return 2;
     }
-    const std::string header = "CPU: " + cpuModel() + ", " + std::to_string(std::thread::hardware_concurrency()) +
+    const std::string header = "CPU: " + cpuModel() + ", " +
+                               std::to_string(std::thread::hardware_concurrency()) +
                                " cores; build " + MEX_BUILD_TYPE + "; revision " + MEX_GIT_REVISION;
     if (opt.has("--collision")) {
         Diagnostics d;
@@ -97,16 +105,18 @@ int bench(const std::vector<std::string>& args) {
         std::cout << header << "\n"
                   << scene.name << ": " << t.pairs << " shape pairs per configuration, " << t.checks
                   << " configurations\n"
-                  << "  our checker: " << std::setprecision(4) << t.checkerPerSecond << " checks/s\n"
+                  << "  our checker: " << std::setprecision(4) << t.checkerPerSecond
+                  << " checks/s\n"
                   << "  raw FCL:     " << t.fclPerSecond << " checks/s\n"
-                  << "  ratio ours/FCL: " << t.checkerPerSecond / t.fclPerSecond << (t.agree ? "" : "  (ANSWERS DIFFER)")
-                  << "\n";
+                  << "  ratio ours/FCL: " << t.checkerPerSecond / t.fclPerSecond
+                  << (t.agree ? "" : "  (ANSWERS DIFFER)") << "\n";
         return t.agree ? 0 : 1;
     }
     std::vector<std::string> files = opt.positional();
     if (files.empty()) {
         for (const auto& e : fs::directory_iterator(scenesDir()))
-            if (e.path().extension() == ".yaml" && e.path().stem() != "default") files.push_back(e.path().string());
+            if (e.path().extension() == ".yaml" && e.path().stem() != "default")
+                files.push_back(e.path().string());
         std::sort(files.begin(), files.end());
     }
     nlohmann::json out;
@@ -114,7 +124,8 @@ int bench(const std::vector<std::string>& args) {
     out["seeds"] = seeds;
     std::ostringstream md;
     md << "<!-- " << header << " -->\n"
-       << "| scene | bundle | level (dof) | minima found | expected | time to first | time to expected | samples | "
+       << "| scene | bundle | level (dof) | minima found | expected | time to first | time to "
+          "expected | samples | "
           "baseline A minima | baseline B minima | A: time to expected | ratio minima (ours/A) |\n"
        << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::cout << header << "\n";
@@ -130,7 +141,8 @@ int bench(const std::vector<std::string>& args) {
             continue;
         }
         const BundleSpec* spec = scene->bundle(opt.value("--bundle"));
-        if (!spec) spec = scene->bundle("");
+        if (!spec)
+            spec = scene->bundle("");
         ExplorerParams params = scene->params;
         if (budget >= 0) {
             params.budgetSeconds = budget;
@@ -145,9 +157,12 @@ int bench(const std::vector<std::string>& args) {
             const double t = runs.back().seconds;
             as.push_back(runRrtRestarts(scene, params, seed, t, topExpected));
             bs.push_back(runSingleLevel(scene, params, seed, t, topExpected));
-            std::cout << "  " << scene->name << " seed " << seed << ": " << t << " s, minima per level";
-            for (const auto& l : runs.back().levels) std::cout << " " << l.minima;
-            std::cout << "; baseline A " << as.back().distinctMinima << ", B " << bs.back().distinctMinima << "\n";
+            std::cout << "  " << scene->name << " seed " << seed << ": " << t
+                      << " s, minima per level";
+            for (const auto& l : runs.back().levels)
+                std::cout << " " << l.minima;
+            std::cout << "; baseline A " << as.back().distinctMinima << ", B "
+                      << bs.back().distinctMinima << "\n";
         }
         nlohmann::json js;
         js["scene"] = scene->name;
@@ -157,7 +172,8 @@ int bench(const std::vector<std::string>& args) {
         for (size_t l = 0; l < levels; ++l) {
             std::vector<double> minima, first, toExp, samples, checks, cps;
             for (const auto& r : runs) {
-                if (l >= r.levels.size()) continue;
+                if (l >= r.levels.size())
+                    continue;
                 const auto& s = r.levels[l];
                 minima.push_back(s.minima);
                 first.push_back(s.timeToFirst);
@@ -173,13 +189,16 @@ int bench(const std::vector<std::string>& args) {
                 aMin.push_back(a.distinctMinima);
                 aExp.push_back(a.timeToExpected);
             }
-            for (const auto& b : bs) bMin.push_back(b.distinctMinima);
+            for (const auto& b : bs)
+                bMin.push_back(b.distinctMinima);
             const Summary sm = summarize(minima), sa = summarize(aMin);
-            md << "| " << scene->name << " | " << spec->name << " | " << s0.level + 1 << " (" << s0.dof << ") | "
-               << fmt(sm, 1) << " | " << (s0.expected >= 0 ? std::to_string(s0.expected) : "-") << " | "
+            md << "| " << scene->name << " | " << spec->name << " | " << s0.level + 1 << " ("
+               << s0.dof << ") | " << fmt(sm, 1) << " | "
+               << (s0.expected >= 0 ? std::to_string(s0.expected) : "-") << " | "
                << fmt(summarize(first), 3, " s") << " | " << fmt(summarize(toExp), 3, " s") << " | "
                << fmt(summarize(samples), 0) << " | " << (top ? fmt(sa, 1) : "") << " | "
-               << (top ? fmt(summarize(bMin), 1) : "") << " | " << (top ? fmt(summarize(aExp), 3, " s") : "") << " | ";
+               << (top ? fmt(summarize(bMin), 1) : "") << " | "
+               << (top ? fmt(summarize(aExp), 3, " s") : "") << " | ";
             if (top && sa.median > 0)
                 md << std::fixed << std::setprecision(2) << sm.median / sa.median;
             else if (top)
@@ -197,28 +216,37 @@ int bench(const std::vector<std::string>& args) {
             js["levels"].push_back(jl);
         }
         for (const auto& a : as)
-            js["baseline_a"].push_back({{"seed", a.seed}, {"minima", a.distinctMinima}, {"solutions", a.solutions},
-                                        {"time_to_expected", a.timeToExpected}, {"seconds", a.seconds}});
+            js["baseline_a"].push_back({{"seed", a.seed},
+                                        {"minima", a.distinctMinima},
+                                        {"solutions", a.solutions},
+                                        {"time_to_expected", a.timeToExpected},
+                                        {"seconds", a.seconds}});
         for (const auto& b : bs)
-            js["baseline_b"].push_back({{"seed", b.seed}, {"minima", b.distinctMinima},
-                                        {"time_to_expected", b.timeToExpected}, {"seconds", b.seconds}});
-        for (const auto& r : runs) js["explorer_seconds"].push_back(r.seconds);
+            js["baseline_b"].push_back({{"seed", b.seed},
+                                        {"minima", b.distinctMinima},
+                                        {"time_to_expected", b.timeToExpected},
+                                        {"seconds", b.seconds}});
+        for (const auto& r : runs)
+            js["explorer_seconds"].push_back(r.seconds);
         out["scenes"].push_back(js);
         if (opt.has("--csv")) {
             std::error_code ec;
             fs::create_directories(opt.value("--csv"), ec);
-            std::ofstream csv(fs::path(opt.value("--csv")) / (fs::path(file).stem().string() + ".csv"));
+            std::ofstream csv(fs::path(opt.value("--csv")) /
+                              (fs::path(file).stem().string() + ".csv"));
             csv << "seed,level,seconds,minima,best_cost\n";
             for (const auto& r : runs)
                 for (const auto& l : r.levels)
                     for (size_t i = 0; i < l.minimaOverTime.size(); ++i)
-                        csv << r.seed << "," << l.level + 1 << "," << l.minimaOverTime[i].first << ","
-                            << l.minimaOverTime[i].second << "," << l.costOverTime[i].second << "\n";
+                        csv << r.seed << "," << l.level + 1 << "," << l.minimaOverTime[i].first
+                            << "," << l.minimaOverTime[i].second << "," << l.costOverTime[i].second
+                            << "\n";
         }
     }
     std::cout << "\n" << md.str();
     std::string error;
-    if (opt.has("--json") && !writeFileAtomically(opt.value("--json"), out.dump(1) + "\n", &error)) {
+    if (opt.has("--json") &&
+        !writeFileAtomically(opt.value("--json"), out.dump(1) + "\n", &error)) {
         std::cerr << error << "\n";
         return 1;
     }

@@ -26,9 +26,9 @@ int check(const std::vector<std::string>& args) {
     std::cout << "scene: " << scene.name << " (" << scene.path << ")\n";
     std::cout << "robots:\n";
     for (const Robot& r : scene.robots)
-        std::cout << "  " << std::left << std::setw(14) << r.name << " " << std::setw(10) << r.space.name()
-                  << " dof " << r.space.dof() << ", " << r.model->links().size() << " links"
-                  << (r.urdfPath.empty() ? "" : ", " + r.urdfPath) << "\n";
+        std::cout << "  " << std::left << std::setw(14) << r.name << " " << std::setw(10)
+                  << r.space.name() << " dof " << r.space.dof() << ", " << r.model->links().size()
+                  << " links" << (r.urdfPath.empty() ? "" : ", " + r.urdfPath) << "\n";
     std::cout << "obstacles: " << scene.obstacles.size() << "\n";
     bool ok = true;
     for (const BundleSpec& spec : scene.bundles) {
@@ -44,8 +44,8 @@ int check(const std::vector<std::string>& args) {
             CollisionChecker checker(scene, level);
             const std::string s = checker.firstCollision(level.start.data());
             const std::string g = checker.firstCollision(level.goal.data());
-            std::cout << "  level " << level.index + 1 << ": dof " << level.dof() << "  " << level.describe(scene)
-                      << "\n";
+            std::cout << "  level " << level.index + 1 << ": dof " << level.dof() << "  "
+                      << level.describe(scene) << "\n";
             if (level.index > 0) {
                 std::cout << "    projection:";
                 const Level& below = fb->levels()[level.index - 1];
@@ -53,20 +53,21 @@ int check(const std::vector<std::string>& args) {
                     const auto& c = level.components[i];
                     const auto* b = below.component(c.robot);
                     std::cout << " " << scene.robots[c.robot].name << " "
-                              << fb->projections(level.index - 1)[i].describe(c.space, b ? &b->space : nullptr);
+                              << fb->projections(level.index - 1)[i].describe(
+                                     c.space, b ? &b->space : nullptr);
                 }
                 std::cout << "\n";
             }
-            std::cout << "    start " << (s.empty() ? "free" : "IN COLLISION (" + s + ")") << ", goal "
-                      << (g.empty() ? "free" : "IN COLLISION (" + g + ")") << "\n";
+            std::cout << "    start " << (s.empty() ? "free" : "IN COLLISION (" + s + ")")
+                      << ", goal " << (g.empty() ? "free" : "IN COLLISION (" + g + ")") << "\n";
             if (!s.empty()) {
-                std::cerr << scene.path << ": error: bundle '" << spec.name << "' level " << level.index + 1
-                          << ": start in collision: " << s << "\n";
+                std::cerr << scene.path << ": error: bundle '" << spec.name << "' level "
+                          << level.index + 1 << ": start in collision: " << s << "\n";
                 ok = false;
             }
             if (!g.empty()) {
-                std::cerr << scene.path << ": error: bundle '" << spec.name << "' level " << level.index + 1
-                          << ": goal in collision: " << g << "\n";
+                std::cerr << scene.path << ": error: bundle '" << spec.name << "' level "
+                          << level.index + 1 << ": goal in collision: " << g << "\n";
                 ok = false;
             }
         }

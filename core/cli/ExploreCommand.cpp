@@ -18,7 +18,8 @@ namespace {
 const char* kUsage =
     "usage: motion-explorer-cli explore SCENE [--bundle NAME] [--select I/J/...] [--auto]\n"
     "                                  [--budget SECONDS] [--samples N] [--seed N] [--minima N]\n"
-    "                                  [--visibility F] [--bias F] [--perturbation F] [--resolution F]\n"
+    "                                  [--visibility F] [--bias F] [--perturbation F] "
+    "[--resolution F]\n"
     "                                  [--json FILE] [--session FILE] [--quiet]\n"
     "  expands the root (or the node reached by --select, child indices from the root);\n"
     "  --auto expands the cheapest minimum level by level up to the full problem.\n"
@@ -46,8 +47,8 @@ std::vector<int> parseSelection(const std::string& s, bool& ok) {
 
 int explore(const std::vector<std::string>& args) {
     Options opt(args, {"--auto", "--quiet"},
-                {"--bundle", "--select", "--budget", "--samples", "--seed", "--minima", "--json", "--session",
-                 "--visibility", "--bias", "--perturbation", "--resolution"});
+                {"--bundle", "--select", "--budget", "--samples", "--seed", "--minima", "--json",
+                 "--session", "--visibility", "--bias", "--perturbation", "--resolution"});
     const std::string sessionFile = opt.value("--session");
     std::optional<Session> session;
     if (!sessionFile.empty() && std::filesystem::exists(sessionFile)) {
@@ -62,7 +63,8 @@ int explore(const std::vector<std::string>& args) {
         std::cerr << opt.error() << kUsage;
         return 2;
     }
-    const std::string scenePath = opt.positional().empty() ? session->scenePath : opt.positional()[0];
+    const std::string scenePath =
+        opt.positional().empty() ? session->scenePath : opt.positional()[0];
     Diagnostics diagnostics;
     auto scene = std::make_shared<Scene>();
     try {
@@ -73,9 +75,12 @@ int explore(const std::vector<std::string>& args) {
     }
     std::cerr << diagnostics.format();
     if (session && !session->sceneHash.empty() && session->sceneHash != fileHash(scenePath))
-        std::cerr << scenePath << ": warning: the scene file changed since the session " << sessionFile
+        std::cerr << scenePath << ": warning: the scene file changed since the session "
+                  << sessionFile
                   << " was saved; its minima are checked against the scene as it is now\n";
-    const std::string bundleName = opt.has("--bundle") ? opt.value("--bundle") : session ? session->bundle : "";
+    const std::string bundleName = opt.has("--bundle") ? opt.value("--bundle")
+                                   : session           ? session->bundle
+                                                       : "";
     const BundleSpec* spec = scene->bundle(bundleName);
     if (!spec) {
         std::cerr << scene->path << ": error: no bundle named '" << bundleName << "'\n";
@@ -88,17 +93,22 @@ int explore(const std::vector<std::string>& args) {
         return 1;
     }
     ExplorerParams params = session ? session->params : scene->params;
-    if (!opt.number("--budget", params.budgetSeconds, 0.0) || !opt.integer("--samples", params.budgetSamples, 0) ||
-        !opt.unsignedInteger("--seed", params.seed) || !opt.integer("--minima", params.minimaPerExpansion, 1) ||
-        !opt.number("--visibility", params.visibilityFactor, 1e-6) || !opt.number("--bias", params.biasFactor, 1e-9) ||
+    if (!opt.number("--budget", params.budgetSeconds, 0.0) ||
+        !opt.integer("--samples", params.budgetSamples, 0) ||
+        !opt.unsignedInteger("--seed", params.seed) ||
+        !opt.integer("--minima", params.minimaPerExpansion, 1) ||
+        !opt.number("--visibility", params.visibilityFactor, 1e-6) ||
+        !opt.number("--bias", params.biasFactor, 1e-9) ||
         !opt.number("--perturbation", params.perturbationFactor, 1e-12) ||
         !opt.number("--resolution", params.resolution, 1e-6)) {
         std::cerr << opt.error() << kUsage;
         return 2;
     }
-    if (opt.has("--budget") && !opt.has("--samples")) params.budgetSamples = 0;  // seconds asked for
+    if (opt.has("--budget") && !opt.has("--samples"))
+        params.budgetSamples = 0;  // seconds asked for
     if (params.budgetSamples == 0 && params.budgetSeconds <= 0.0) {
-        std::cerr << "motion-explorer-cli: a headless run needs a budget: --budget SECONDS > 0 or --samples N > 0\n";
+        std::cerr << "motion-explorer-cli: a headless run needs a budget: --budget SECONDS > 0 or "
+                     "--samples N > 0\n";
         return 2;
     }
     Explorer explorer(scene, bundle, params);
@@ -110,28 +120,33 @@ int explore(const std::vector<std::string>& args) {
             return 1;
         }
         if (invalid > 0)
-            std::cerr << sessionFile << ": warning: " << invalid << " minima collide in the current scene (marked invalid)\n";
+            std::cerr << sessionFile << ": warning: " << invalid
+                      << " minima collide in the current scene (marked invalid)\n";
     }
     auto save = [&] {
-        if (sessionFile.empty()) return true;
+        if (sessionFile.empty())
+            return true;
         std::string error;
-        if (saveSession(sessionOf(explorer, session ? session->selected : -1, session ? session->camera
-                                                                                        : std::vector<double>{}),
+        if (saveSession(sessionOf(explorer, session ? session->selected : -1,
+                                  session ? session->camera : std::vector<double>{}),
                         sessionFile, &error))
             return true;
         std::cerr << "motion-explorer-cli: " << error << "\n";
         return false;
     };
-    if (!save()) return 1;
+    if (!save())
+        return 1;
     const bool quiet = opt.has("--quiet");
     auto run = [&](int node) {
         // Saved after every new minimum: a crash loses at most the expansion in flight.
-        const auto r = explorer.expand(node, ompl::base::plannerNonTerminatingCondition(), {}, [&](int) { save(); });
+        const auto r = explorer.expand(node, ompl::base::plannerNonTerminatingCondition(), {},
+                                       [&](int) { save(); });
         if (!quiet)
-            std::cout << "expand node " << node << " (level " << explorer.tree().node(node).level + 2 << "): "
-                      << statusName(r.status) << ", " << r.message << ", " << r.samples << " samples, "
-                      << r.candidates << " paths optimized, " << r.collisionChecks << " collision checks, " << r.seconds
-                      << " s (sampling " << r.samplingSeconds << " s)\n";
+            std::cout << "expand node " << node << " (level "
+                      << explorer.tree().node(node).level + 2 << "): " << statusName(r.status)
+                      << ", " << r.message << ", " << r.samples << " samples, " << r.candidates
+                      << " paths optimized, " << r.collisionChecks << " collision checks, "
+                      << r.seconds << " s (sampling " << r.samplingSeconds << " s)\n";
         return r;
     };
     int exitCode = 0;
@@ -141,7 +156,8 @@ int explore(const std::vector<std::string>& args) {
         int node = ok ? 0 : -1;
         // Expand along the selection so the nodes it names exist.
         for (size_t i = 0; ok && i < path.size(); ++i) {
-            if (explorer.tree().node(node).children.empty()) run(node);
+            if (explorer.tree().node(node).children.empty())
+                run(node);
             const auto& ch = explorer.tree().node(node).children;
             if (path[i] >= static_cast<int>(ch.size())) {
                 ok = false;
@@ -150,25 +166,31 @@ int explore(const std::vector<std::string>& args) {
             node = ch[path[i]];
         }
         if (!ok) {
-            std::cerr << "motion-explorer-cli: --select " << opt.value("--select") << " names no node of the tree\n";
+            std::cerr << "motion-explorer-cli: --select " << opt.value("--select")
+                      << " names no node of the tree\n";
             return 1;
         }
         const auto r = run(node);
-        if (r.status == ExpansionResult::Status::Invalid) exitCode = 1;
+        if (r.status == ExpansionResult::Status::Invalid)
+            exitCode = 1;
     } else if (opt.has("--auto")) {
         int node = 0;
         for (;;) {
             const auto r = run(node);
-            if (r.status == ExpansionResult::Status::Invalid) exitCode = 1;
+            if (r.status == ExpansionResult::Status::Invalid)
+                exitCode = 1;
             const int next = explorer.tree().cheapestChild(node);
-            if (next < 0 || explorer.tree().node(next).level + 1 >= explorer.bundle().size()) break;
+            if (next < 0 || explorer.tree().node(next).level + 1 >= explorer.bundle().size())
+                break;
             node = next;
         }
     } else {
-        if (run(0).status == ExpansionResult::Status::Invalid) exitCode = 1;
+        if (run(0).status == ExpansionResult::Status::Invalid)
+            exitCode = 1;
     }
     std::cout << explorer.tree().format();
-    if (!save()) return 1;
+    if (!save())
+        return 1;
     if (opt.has("--json")) {
         std::string error;
         if (!writeTreeJson(explorer, opt.value("--json"), &error)) {

@@ -34,49 +34,59 @@ Options::Options(const std::vector<std::string>& args, const std::set<std::strin
 
 bool Options::has(const std::string& name) const {
     for (const auto& g : given_)
-        if (g.first == name) return true;
+        if (g.first == name)
+            return true;
     return false;
 }
 
 std::string Options::value(const std::string& name) const {
     std::string v;
     for (const auto& g : given_)
-        if (g.first == name) v = g.second;
+        if (g.first == name)
+            v = g.second;
     return v;
 }
 
 bool Options::number(const std::string& name, double& out, double min) {
-    if (!has(name)) return true;
+    if (!has(name))
+        return true;
     try {
         size_t used = 0;
         const double v = std::stod(value(name), &used);
-        if (used != value(name).size() || !std::isfinite(v) || v < min) throw std::invalid_argument(name);
+        if (used != value(name).size() || !std::isfinite(v) || v < min)
+            throw std::invalid_argument(name);
         out = v;
         return true;
     } catch (const std::exception&) {
-        error_ = "option " + name + " needs a number >= " + std::to_string(min) + ", got '" + value(name) + "'\n";
+        error_ = "option " + name + " needs a number >= " + std::to_string(min) + ", got '" +
+                 value(name) + "'\n";
         return false;
     }
 }
 
 bool Options::integer(const std::string& name, int& out, int min) {
-    if (!has(name)) return true;
+    if (!has(name))
+        return true;
     try {
         size_t used = 0;
         const long v = std::stol(value(name), &used);
-        if (used != value(name).size() || v < min || v > 1000000000L) throw std::invalid_argument(name);
+        if (used != value(name).size() || v < min || v > 1000000000L)
+            throw std::invalid_argument(name);
         out = static_cast<int>(v);
         return true;
     } catch (const std::exception&) {
-        error_ = "option " + name + " needs a whole number >= " + std::to_string(min) + ", got '" + value(name) + "'\n";
+        error_ = "option " + name + " needs a whole number >= " + std::to_string(min) + ", got '" +
+                 value(name) + "'\n";
         return false;
     }
 }
 
 bool Options::unsignedInteger(const std::string& name, unsigned& out) {
     int v = 0;
-    if (!has(name)) return true;
-    if (!integer(name, v, 0)) return false;
+    if (!has(name))
+        return true;
+    if (!integer(name, v, 0))
+        return false;
     out = static_cast<unsigned>(v);
     return true;
 }

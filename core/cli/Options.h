@@ -11,7 +11,7 @@ namespace mex::cli {
 /// Splits arguments into flags, valued options and positionals, and
 /// converts values with messages that name the option.
 class Options {
-public:
+  public:
     /// Parses \p args; \p flags take no value, \p valued take one.
     Options(const std::vector<std::string>& args, const std::set<std::string>& flags,
             const std::set<std::string>& valued);
@@ -32,7 +32,7 @@ public:
     /// Reads \p name as a non-negative integer into \p out if given.
     bool unsignedInteger(const std::string& name, unsigned& out);
 
-private:
+  private:
     std::vector<std::pair<std::string, std::string>> given_;
     std::vector<std::string> positional_;
     std::string error_;

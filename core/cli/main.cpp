@@ -15,7 +15,8 @@ void usage(std::ostream& out) {
            "commands:\n"
            "  check SCENE     load a scene, list robots and fiber bundles, check start and goal\n"
            "  explore SCENE   expand local minima (see explore --help)\n"
-           "  bench [SCENE]   compare the explorer with OMPL restarts; --collision SCENE for checks/s\n"
+           "  bench [SCENE]   compare the explorer with OMPL restarts; --collision SCENE for "
+           "checks/s\n"
            "\n"
            "options:\n"
            "  --help          show this help\n"
@@ -42,9 +43,12 @@ int main(int argc, char** argv) {
         std::cout << "motion-explorer-cli " << MEX_VERSION << "\n";
         return 0;
     }
-    if (cmd == "check") return mex::cli::check(args);
-    if (cmd == "explore") return mex::cli::explore(args);
-    if (cmd == "bench") return mex::cli::bench(args);
+    if (cmd == "check")
+        return mex::cli::check(args);
+    if (cmd == "explore")
+        return mex::cli::explore(args);
+    if (cmd == "bench")
+        return mex::cli::bench(args);
     std::cerr << "motion-explorer-cli: unknown command '" << cmd << "'\n";
     usage(std::cerr);
     return 2;

@@ -40,7 +40,8 @@ struct CollisionChecker::Body {
 };
 
 CollisionChecker::CollisionChecker(const Scene& scene, const Level& level) : scene_(scene) {
-    for (const Obstacle& o : scene.obstacles) obstacles_.push_back(CollisionGeometry::make(o.shape));
+    for (const Obstacle& o : scene.obstacles)
+        obstacles_.push_back(CollisionGeometry::make(o.shape));
     for (const LevelComponent& c : level.components) {
         auto body = std::make_unique<Body>();
         body->component = &c;
@@ -53,15 +54,19 @@ CollisionChecker::CollisionChecker(const Scene& scene, const Level& level) : sce
         // Self-collision pairs: skip links that are joined, and pairs that
         // already touch at the zero configuration (they are designed to).
         std::vector<double> zero(static_cast<size_t>(level.reals()), 0.0);
-        for (int i = 0; i < c.space.reals(); ++i) zero[c.offset + i] = 0.0;
-        if (c.space.kind == SpaceKind::SE3 || c.space.kind == SpaceKind::SE3Rn) zero[c.offset + 6] = 1.0;
+        for (int i = 0; i < c.space.reals(); ++i)
+            zero[c.offset + i] = 0.0;
+        if (c.space.kind == SpaceKind::SE3 || c.space.kind == SpaceKind::SE3Rn)
+            zero[c.offset + 6] = 1.0;
         std::vector<Eigen::Isometry3d> links, poses;
         body->place(zero.data(), links, poses);
         for (size_t i = 0; i < body->shapes.size(); ++i)
             for (size_t j = i + 1; j < body->shapes.size(); ++j) {
                 const int a = body->shapes[i].link, b = body->shapes[j].link;
-                if (a == b || m.adjacent(a, b)) continue;
-                if (shapesCollide(*body->shapes[i].geometry, poses[i], *body->shapes[j].geometry, poses[j]))
+                if (a == b || m.adjacent(a, b))
+                    continue;
+                if (shapesCollide(*body->shapes[i].geometry, poses[i], *body->shapes[j].geometry,
+                                  poses[j]))
                     continue;
                 body->selfPairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
             }
@@ -73,7 +78,8 @@ CollisionChecker::~CollisionChecker() = default;
 
 int CollisionChecker::selfPairs(int robot) const {
     for (const auto& b : bodies_)
-        if (b->component->robot == robot) return static_cast<int>(b->selfPairs.size());
+        if (b->component->robot == robot)
+            return static_cast<int>(b->selfPairs.size());
     return 0;
 }
 
@@ -92,10 +98,12 @@ bool CollisionChecker::collide(const double* x, std::string* who) const {
     // Per-thread scratch space: no allocation after the first call.
     thread_local std::vector<std::vector<Eigen::Isometry3d>> poses;
     thread_local std::vector<Eigen::Isometry3d> links;
-    if (poses.size() < bodies_.size()) poses.resize(bodies_.size());
+    if (poses.size() < bodies_.size())
+        poses.resize(bodies_.size());
     auto linkName = [&](const Body& b, int shape) {
         const auto& m = *b.component->model;
-        return b.robot->name + (m.links().size() > 1 ? "." + m.links()[b.shapes[shape].link].name : "");
+        return b.robot->name +
+               (m.links().size() > 1 ? "." + m.links()[b.shapes[shape].link].name : "");
     };
     for (size_t bi = 0; bi < bodies_.size(); ++bi) {
         const Body& b = *bodies_[bi];
@@ -103,13 +111,16 @@ bool CollisionChecker::collide(const double* x, std::string* who) const {
         const auto& P = poses[bi];
         for (size_t s = 0; s < b.shapes.size(); ++s)
             for (size_t o = 0; o < obstacles_.size(); ++o)
-                if (shapesCollide(*b.shapes[s].geometry, P[s], *obstacles_[o], obstacles_[o]->shape.origin)) {
-                    if (who) *who = linkName(b, static_cast<int>(s)) + " / " + scene_.obstacles[o].name;
+                if (shapesCollide(*b.shapes[s].geometry, P[s], *obstacles_[o],
+                                  obstacles_[o]->shape.origin)) {
+                    if (who)
+                        *who = linkName(b, static_cast<int>(s)) + " / " + scene_.obstacles[o].name;
                     return true;
                 }
         for (const auto& [i, j] : b.selfPairs)
             if (shapesCollide(*b.shapes[i].geometry, P[i], *b.shapes[j].geometry, P[j])) {
-                if (who) *who = linkName(b, i) + " / " + linkName(b, j);
+                if (who)
+                    *who = linkName(b, i) + " / " + linkName(b, j);
                 return true;
             }
         for (size_t ci = 0; ci < bi; ++ci) {
@@ -118,7 +129,9 @@ bool CollisionChecker::collide(const double* x, std::string* who) const {
             for (size_t s = 0; s < b.shapes.size(); ++s)
                 for (size_t t = 0; t < c.shapes.size(); ++t)
                     if (shapesCollide(*b.shapes[s].geometry, P[s], *c.shapes[t].geometry, Q[t])) {
-                        if (who) *who = linkName(b, static_cast<int>(s)) + " / " + linkName(c, static_cast<int>(t));
+                        if (who)
+                            *who = linkName(b, static_cast<int>(s)) + " / " +
+                                   linkName(c, static_cast<int>(t));
                         return true;
                     }
         }

@@ -21,7 +21,7 @@ struct CollisionGeometry;
 /// else goes to FCL with bounding volumes built once per mesh. isValid() is
 /// safe to call from several threads at once.
 class CollisionChecker {
-public:
+  public:
     /// Prepares geometry for \p level of \p scene (both must outlive the checker).
     CollisionChecker(const Scene& scene, const Level& level);
     ~CollisionChecker();
@@ -37,7 +37,7 @@ public:
     /// Self-collision link pairs checked for the component of robot \p robot.
     int selfPairs(int robot) const;
 
-private:
+  private:
     struct Body;
     struct Placed;
     bool collide(const double* x, std::string* who) const;

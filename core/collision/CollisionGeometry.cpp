@@ -8,27 +8,33 @@ namespace mex {
 
 namespace {
 
-std::shared_ptr<fcl::CollisionGeometryd> meshGeometry(const std::shared_ptr<const TriangleMesh>& mesh) {
+std::shared_ptr<fcl::CollisionGeometryd> meshGeometry(
+    const std::shared_ptr<const TriangleMesh>& mesh) {
     static std::mutex mutex;
     static std::map<const TriangleMesh*, std::weak_ptr<fcl::CollisionGeometryd>> cache;
     std::lock_guard<std::mutex> lock(mutex);
     if (auto it = cache.find(mesh.get()); it != cache.end())
-        if (auto g = it->second.lock()) return g;
+        if (auto g = it->second.lock())
+            return g;
     auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
     std::vector<fcl::Triangle> tris;
     tris.reserve(mesh->faces.size());
-    for (const auto& f : mesh->faces) tris.emplace_back(f[0], f[1], f[2]);
+    for (const auto& f : mesh->faces)
+        tris.emplace_back(f[0], f[1], f[2]);
     model->beginModel();
     model->addSubModel(mesh->vertices, tris);
     model->endModel();
     model->computeLocalAABB();
     // Keep the mesh alive as long as its tree: the cache is keyed by its address.
-    std::shared_ptr<fcl::CollisionGeometryd> g(model.get(), [model, mesh](fcl::CollisionGeometryd*) {});
+    std::shared_ptr<fcl::CollisionGeometryd> g(model.get(),
+                                               [model, mesh](fcl::CollisionGeometryd*) {});
     cache[mesh.get()] = g;
     return g;
 }
 
-bool vertical(const Eigen::Isometry3d& t) { return std::abs(t.linear()(2, 2)) > 1.0 - 1e-9; }
+bool vertical(const Eigen::Isometry3d& t) {
+    return std::abs(t.linear()(2, 2)) > 1.0 - 1e-9;
+}
 
 /// \p p in the frame of \p t (cheaper than forming t.inverse()).
 Eigen::Vector3d toLocal(const Eigen::Isometry3d& t, const Eigen::Vector3d& p) {
@@ -54,9 +60,11 @@ int analytic(const CollisionGeometry& a, const Eigen::Isometry3d& ta, const Coll
         const Eigen::Vector3d c = p.cwiseMax(-h).cwiseMin(h);
         return (p - c).squaredNorm() < a.shape.radius * a.shape.radius;
     }
-    if (A == ShapeType::Box && B == ShapeType::Sphere) return analytic(b, tb, a, ta);
+    if (A == ShapeType::Box && B == ShapeType::Sphere)
+        return analytic(b, tb, a, ta);
     if (A == ShapeType::Disk && B == ShapeType::Disk && vertical(ta) && vertical(tb)) {
-        if (!planarOverlapZ(ta.translation().z(), a.shape.length, tb.translation().z(), b.shape.length))
+        if (!planarOverlapZ(ta.translation().z(), a.shape.length, tb.translation().z(),
+                            b.shape.length))
             return 0;
         const double r = a.shape.radius + b.shape.radius;
         return (ta.translation().head<2>() - tb.translation().head<2>()).squaredNorm() < r * r;
@@ -64,12 +72,14 @@ int analytic(const CollisionGeometry& a, const Eigen::Isometry3d& ta, const Coll
     if (A == ShapeType::Disk && B == ShapeType::Box && vertical(ta) && vertical(tb)) {
         const Eigen::Vector3d p = toLocal(tb, ta.translation());
         const Eigen::Vector3d h = 0.5 * b.shape.size;
-        if (std::abs(p.z()) > h.z() + 0.5 * a.shape.length) return 0;
+        if (std::abs(p.z()) > h.z() + 0.5 * a.shape.length)
+            return 0;
         const Eigen::Vector2d q = p.head<2>();
         const Eigen::Vector2d c = q.cwiseMax(-h.head<2>()).cwiseMin(h.head<2>());
         return (q - c).squaredNorm() < a.shape.radius * a.shape.radius;
     }
-    if (A == ShapeType::Box && B == ShapeType::Disk) return analytic(b, tb, a, ta);
+    if (A == ShapeType::Box && B == ShapeType::Disk)
+        return analytic(b, tb, a, ta);
     return -1;
 }
 
@@ -82,24 +92,34 @@ std::shared_ptr<const CollisionGeometry> CollisionGeometry::make(const Shape& sh
     local.origin = Eigen::Isometry3d::Identity();
     g->boundingRadius = local.boundingRadius();
     switch (shape.type) {
-        case ShapeType::Sphere: g->fcl = std::make_shared<fcl::Sphered>(shape.radius); break;
+        case ShapeType::Sphere:
+            g->fcl = std::make_shared<fcl::Sphered>(shape.radius);
+            break;
         case ShapeType::Box:
             g->fcl = std::make_shared<fcl::Boxd>(shape.size.x(), shape.size.y(), shape.size.z());
             break;
         case ShapeType::Cylinder:
-        case ShapeType::Disk: g->fcl = std::make_shared<fcl::Cylinderd>(shape.radius, shape.length); break;
-        case ShapeType::Capsule: g->fcl = std::make_shared<fcl::Capsuled>(shape.radius, shape.length); break;
-        case ShapeType::Mesh: g->fcl = meshGeometry(shape.mesh); break;
+        case ShapeType::Disk:
+            g->fcl = std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
+            break;
+        case ShapeType::Capsule:
+            g->fcl = std::make_shared<fcl::Capsuled>(shape.radius, shape.length);
+            break;
+        case ShapeType::Mesh:
+            g->fcl = meshGeometry(shape.mesh);
+            break;
     }
     return g;
 }
 
-bool shapesCollide(const CollisionGeometry& a, const Eigen::Isometry3d& ta, const CollisionGeometry& b,
-                   const Eigen::Isometry3d& tb) {
+bool shapesCollide(const CollisionGeometry& a, const Eigen::Isometry3d& ta,
+                   const CollisionGeometry& b, const Eigen::Isometry3d& tb) {
     const double r = a.boundingRadius + b.boundingRadius;
-    if ((ta.translation() - tb.translation()).squaredNorm() > r * r) return false;
+    if ((ta.translation() - tb.translation()).squaredNorm() > r * r)
+        return false;
     const int fast = analytic(a, ta, b, tb);
-    if (fast >= 0) return fast == 1;
+    if (fast >= 0)
+        return fast == 1;
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
     fcl::collide(a.fcl.get(), ta, b.fcl.get(), tb, request, result);

@@ -14,12 +14,18 @@ namespace mex {
 
 const char* statusName(ExpansionResult::Status s) {
     switch (s) {
-        case ExpansionResult::Status::Found: return "found";
-        case ExpansionResult::Status::NoneNew: return "no new minima";
-        case ExpansionResult::Status::Infeasible: return "infeasible so far";
-        case ExpansionResult::Status::Cancelled: return "cancelled";
-        case ExpansionResult::Status::TopLevel: return "top level";
-        case ExpansionResult::Status::Invalid: return "invalid";
+        case ExpansionResult::Status::Found:
+            return "found";
+        case ExpansionResult::Status::NoneNew:
+            return "no new minima";
+        case ExpansionResult::Status::Infeasible:
+            return "infeasible so far";
+        case ExpansionResult::Status::Cancelled:
+            return "cancelled";
+        case ExpansionResult::Status::TopLevel:
+            return "top level";
+        case ExpansionResult::Status::Invalid:
+            return "invalid";
     }
     return "?";
 }
@@ -27,7 +33,8 @@ const char* statusName(ExpansionResult::Status s) {
 /// The roadmaps grown on level (node level + 1) for one node, kept across
 /// re-expansions so that expanding again only adds.
 struct Explorer::Expansion {
-    Expansion(const LevelContext& c, double delta, unsigned long seed) : sparse(c, delta), dense(c), rng(seed) {}
+    Expansion(const LevelContext& c, double delta, unsigned long seed)
+        : sparse(c, delta), dense(c), rng(seed) {}
     SparseRoadmap sparse;
     DenseRoadmap dense;
     Rng rng;
@@ -37,7 +44,10 @@ struct Explorer::Expansion {
 
 Explorer::Explorer(std::shared_ptr<const Scene> scene, std::shared_ptr<const FiberBundle> bundle,
                    ExplorerParams params)
-    : scene_(std::move(scene)), bundle_(std::move(bundle)), params_(params), started_(std::chrono::steady_clock::now()) {
+    : scene_(std::move(scene)),
+      bundle_(std::move(bundle)),
+      params_(params),
+      started_(std::chrono::steady_clock::now()) {
     for (const Level& l : bundle_->levels())
         contexts_.push_back(std::make_unique<LevelContext>(*scene_, l, params_.resolution));
 }
@@ -50,17 +60,22 @@ bool Explorer::restoreTree(std::vector<MinimumNode> nodes, std::string* error, i
         MinimumNode& n = nodes[i];
         const std::string where = "node " + std::to_string(i) + ": ";
         if (n.level < 0 || n.level >= bundle_->size()) {
-            if (error) *error = where + "level " + std::to_string(n.level + 1) + " does not exist in bundle '" +
-                                bundle_->name() + "'";
+            if (error)
+                *error = where + "level " + std::to_string(n.level + 1) +
+                         " does not exist in bundle '" + bundle_->name() + "'";
             return false;
         }
         const LevelContext& c = *contexts_[n.level];
         if (n.path.empty() || static_cast<int>(n.path.front().size()) != c.level().reals()) {
-            if (error) *error = where + "its configurations do not fit level " + std::to_string(n.level + 1);
+            if (error)
+                *error =
+                    where + "its configurations do not fit level " + std::to_string(n.level + 1);
             return false;
         }
-        if (c.distance(n.path.front(), c.level().start) > 1e-6 || c.distance(n.path.back(), c.level().goal) > 1e-6) {
-            if (error) *error = where + "its path does not run from the level's start to its goal";
+        if (c.distance(n.path.front(), c.level().start) > 1e-6 ||
+            c.distance(n.path.back(), c.level().goal) > 1e-6) {
+            if (error)
+                *error = where + "its path does not run from the level's start to its goal";
             return false;
         }
         n.invalid = !c.pathValid(n.path, c.si());
@@ -68,13 +83,15 @@ bool Explorer::restoreTree(std::vector<MinimumNode> nodes, std::string* error, i
     }
     tree_ = LocalMinimaTree(std::move(nodes));
     expansions_.clear();
-    if (invalid) *invalid = bad;
+    if (invalid)
+        *invalid = bad;
     return true;
 }
 
 std::uint64_t Explorer::collisionChecks() const {
     std::uint64_t n = 0;
-    for (const auto& c : contexts_) n += c->checker().checks();
+    for (const auto& c : contexts_)
+        n += c->checker().checks();
     return n;
 }
 
@@ -95,7 +112,8 @@ Explorer::Expansion& Explorer::expansionOf(int id) {
         const LevelContext& c = *contexts_[level];
         // One generator per node, seeded from the scene seed and the node id:
         // the same expansions in the same order give the same tree.
-        const unsigned long seed = (static_cast<unsigned long>(params_.seed) << 20) ^ (0x5bd1e995ul * (id + 1));
+        const unsigned long seed =
+            (static_cast<unsigned long>(params_.seed) << 20) ^ (0x5bd1e995ul * (id + 1));
         slot = std::make_unique<Expansion>(c, params_.visibilityFactor * c.measure(), seed);
         slot->sparse.setStartGoal(c.level().start, c.level().goal);
         slot->dense.add(c.level().start);
@@ -133,14 +151,18 @@ bool Explorer::sampleBundle(Expansion& e, int id, std::vector<double>& x) {
         b = base.interpolate(one[i], one[i + 1], s - i);
         // Spread by rho: wider spreads reach classes whose projections still
         // deform into the minimum but that loop around the other robots.
-        std::normal_distribution<double> n(0.0, params_.biasFactor * base.measure() / std::sqrt(double(b.size())));
-        for (double& v : b) v += n(e.rng);
+        std::normal_distribution<double> n(
+            0.0, params_.biasFactor * base.measure() / std::sqrt(double(b.size())));
+        for (double& v : b)
+            v += n(e.rng);
     }
     // The epsilon-neighbourhood perturbation helps through narrow passages.
     const double eps = params_.perturbationFactor * base.measure();
-    for (double& v : b) v += (2.0 * u(e.rng) - 1.0) * eps;
+    for (double& v : b)
+        v += (2.0 * u(e.rng) - 1.0) * eps;
     base.sampler().normalize(b.data());
-    if (!base.isValid(b)) return false;  // admissible: its lifts would all collide
+    if (!base.isValid(b))
+        return false;  // admissible: its lifts would all collide
     std::vector<double> any(x.size()), fiber(bundle_->fiberReals(k - 1));
     top.sampler().sample(e.rng, any.data());
     bundle_->fiber(k - 1, any.data(), fiber.data());
@@ -149,10 +171,13 @@ bool Explorer::sampleBundle(Expansion& e, int id, std::vector<double>& x) {
 }
 
 ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& cancel,
-                                 const ProgressCallback& progress, const MinimumCallback& onMinimum) {
+                                 const ProgressCallback& progress,
+                                 const MinimumCallback& onMinimum) {
     ExpansionResult result;
     const auto t0 = std::chrono::steady_clock::now();
-    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    auto elapsed = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
     if (id < 0 || id >= tree_.size()) {
         result.status = ExpansionResult::Status::Invalid;
         result.message = "no node " + std::to_string(id);
@@ -170,7 +195,8 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
         const std::string hit = c.checker().firstCollision(x.data());
         if (!hit.empty() || !c.isValid(x)) {
             result.status = ExpansionResult::Status::Invalid;
-            result.message = std::string(what) + " is in collision on level " + std::to_string(k + 1) +
+            result.message = std::string(what) + " is in collision on level " +
+                             std::to_string(k + 1) +
                              (hit.empty() ? " (outside the bounds)" : " (" + hit + ")");
             return result;
         }
@@ -191,7 +217,8 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
     pr.budget = params_.budgetSamples > 0 ? 0.0 : params_.budgetSeconds;
     pr.sampleBudget = params_.budgetSamples;
     auto report = [&](const char* phase) {
-        if (!progress) return;
+        if (!progress)
+            return;
         pr.samples = result.samples;
         pr.totalSamples = e.samples;
         pr.denseVertices = e.dense.graph().vertexCount();
@@ -207,7 +234,8 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
     const bool bySamples = params_.budgetSamples > 0;
     std::vector<double> x;
     for (;;) {
-        if (cancel) break;
+        if (cancel)
+            break;
         // With neither budget set the expansion runs until cancelled (the GUI's "until I stop it").
         if (bySamples ? result.samples >= params_.budgetSamples
                       : params_.budgetSeconds > 0.0 && elapsed() >= params_.budgetSeconds)
@@ -218,7 +246,8 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
             e.dense.add(x);
             e.sparse.add(x);
         }
-        if (result.samples % 64 == 0) report("sampling");
+        if (result.samples % 64 == 0)
+            report("sampling");
     }
     if (cancel) {
         result.status = ExpansionResult::Status::Cancelled;
@@ -233,8 +262,8 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
     if (!e.sparse.solved()) {
         result.status = ExpansionResult::Status::Infeasible;
         result.seconds = elapsed();
-        result.message = "no path from start to goal on level " + std::to_string(k + 1) + " after " +
-                         std::to_string(e.samples) + " samples (infeasible so far)";
+        result.message = "no path from start to goal on level " + std::to_string(k + 1) +
+                         " after " + std::to_string(e.samples) + " samples (infeasible so far)";
         return result;
     }
     // 3. Update the tree (line 7).
@@ -245,8 +274,10 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
         result.status = ExpansionResult::Status::Cancelled;
         result.message = "cancelled while optimizing paths";
     } else {
-        result.status = result.added.empty() ? ExpansionResult::Status::NoneNew : ExpansionResult::Status::Found;
-        result.message = std::to_string(result.added.size()) + " new minima on level " + std::to_string(k + 1);
+        result.status = result.added.empty() ? ExpansionResult::Status::NoneNew
+                                             : ExpansionResult::Status::Found;
+        result.message =
+            std::to_string(result.added.size()) + " new minima on level " + std::to_string(k + 1);
     }
     report("done");
     return result;
@@ -262,16 +293,19 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     const int maxCandidates = 4 * wanted;
     // Known minima of this parent: new ones must not deform into them.
     std::vector<Path> known;
-    for (int child : tree_.node(id).children) known.push_back(tree_.node(child).path);
+    for (int child : tree_.node(id).children)
+        known.push_back(tree_.node(child).path);
     const double tube = params_.biasFactor * c.measure();
     auto isKnown = [&](const Path& p) {
         for (const Path& q : known)
-            if (deformable(c, p, q, 48, tube)) return true;
+            if (deformable(c, p, q, 48, tube))
+                return true;
         return false;
     };
     // Projection test: the minimum, projected, must deform into the parent.
     auto projectsOntoParent = [&](const Path& p) {
-        if (k == 0) return true;
+        if (k == 0)
+            return true;
         const LevelContext& base = *contexts_[k - 1];
         Path proj;
         for (const auto& x : p) {
@@ -283,9 +317,11 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     };
     // Optimizes one candidate; empty when it is rejected.
     auto process = [&](const Path& raw, unsigned long seed) -> Path {
-        if (isKnown(raw)) return {};
+        if (isKnown(raw))
+            return {};
         Path opt = optimizer.optimize(raw, seed, cancel);
-        if (opt.empty() || !projectsOntoParent(opt)) return {};
+        if (opt.empty() || !projectsOntoParent(opt))
+            return {};
         return opt;
     };
     int added = 0;
@@ -302,25 +338,32 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
             }
             raws.push_back(e.sparse.graph().toPath(v));
         }
-        if (raws.empty()) break;
+        if (raws.empty())
+            break;
         std::vector<std::future<Path>> jobs;
         for (size_t i = 0; i < raws.size(); ++i) {
-            const unsigned long seed = 1000003ul * static_cast<unsigned long>(e.candidatesTried + 1) + id;
+            const unsigned long seed =
+                1000003ul * static_cast<unsigned long>(e.candidatesTried + 1) + id;
             ++e.candidatesTried;
             ++result.candidates;
-            jobs.push_back(std::async(i == 0 ? std::launch::deferred : std::launch::async, process, raws[i], seed));
+            jobs.push_back(std::async(i == 0 ? std::launch::deferred : std::launch::async, process,
+                                      raws[i], seed));
         }
         std::vector<Path> done;
-        for (auto& job : jobs) done.push_back(job.get());  // all finished before `known` changes
+        for (auto& job : jobs)
+            done.push_back(job.get());  // all finished before `known` changes
         for (const Path& opt : done) {
-            if (opt.empty() || added >= wanted || isKnown(opt)) continue;
+            if (opt.empty() || added >= wanted || isKnown(opt))
+                continue;
             const double cost = c.length(opt);
-            const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+            const double t =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
             const int nid = tree_.add(id, k, opt, cost, t, e.samples);
             known.push_back(opt);
             result.added.push_back(nid);
             ++added;
-            if (onMinimum) onMinimum(nid);
+            if (onMinimum)
+                onMinimum(nid);
         }
     }
 }

@@ -47,13 +47,13 @@ struct ExpansionResult {
         Invalid,     ///< Start or goal is in collision on the level, or a bad node id.
     };
     Status status = Status::NoneNew;
-    std::vector<int> added;      ///< Ids of the new minima.
-    long samples = 0;            ///< Samples drawn.
-    int candidates = 0;          ///< Paths optimized.
-    double seconds = 0.0;        ///< Wall time.
-    double samplingSeconds = 0.0;  ///< Of which growing the roadmaps.
+    std::vector<int> added;             ///< Ids of the new minima.
+    long samples = 0;                   ///< Samples drawn.
+    int candidates = 0;                 ///< Paths optimized.
+    double seconds = 0.0;               ///< Wall time.
+    double samplingSeconds = 0.0;       ///< Of which growing the roadmaps.
     std::uint64_t collisionChecks = 0;  ///< Collision checks made.
-    std::string message;         ///< For the user.
+    std::string message;                ///< For the user.
 };
 
 /// Name of a status ("found", "infeasible so far", ...).
@@ -61,14 +61,15 @@ const char* statusName(ExpansionResult::Status status);
 
 /// The explorer: one tree over one fiber bundle.
 class Explorer {
-public:
+  public:
     /// Called from the expanding thread with progress; keep it short.
     using ProgressCallback = std::function<void(const ExplorerProgress&)>;
     /// Called from the expanding thread after each new minimum (its id).
     using MinimumCallback = std::function<void(int)>;
 
     /// Explorer over \p bundle of \p scene with \p params (both kept alive by it).
-    Explorer(std::shared_ptr<const Scene> scene, std::shared_ptr<const FiberBundle> bundle, ExplorerParams params);
+    Explorer(std::shared_ptr<const Scene> scene, std::shared_ptr<const FiberBundle> bundle,
+             ExplorerParams params);
     ~Explorer();
 
     /// Expands node \p id: grows level (its level + 1) for the budget in the
@@ -77,7 +78,8 @@ public:
     ExpansionResult expand(int id,
                            const ompl::base::PlannerTerminationCondition& cancel =
                                ompl::base::plannerNonTerminatingCondition(),
-                           const ProgressCallback& progress = {}, const MinimumCallback& onMinimum = {});
+                           const ProgressCallback& progress = {},
+                           const MinimumCallback& onMinimum = {});
 
     /// Replaces the tree by \p nodes (a saved session), checking every node
     /// against the bundle (levels, path sizes, start and goal) and marking
@@ -105,7 +107,7 @@ public:
     /// The dense roadmap grown under node \p id (nullptr if never expanded).
     const class DenseRoadmap* denseRoadmap(int id) const;
 
-private:
+  private:
     struct Expansion;
     Expansion& expansionOf(int id);
     bool sampleBundle(Expansion& e, int id, std::vector<double>& out);

@@ -9,8 +9,8 @@ namespace mex {
 
 namespace {
 
-ob::SpaceInformationPtr makeSi(const Scene& scene, const Level& level, std::shared_ptr<const CollisionChecker> c,
-                               double resolution) {
+ob::SpaceInformationPtr makeSi(const Scene& scene, const Level& level,
+                               std::shared_ptr<const CollisionChecker> c, double resolution) {
     auto si = std::make_shared<ob::SpaceInformation>(makeLevelSpace(scene, level));
     si->setStateValidityChecker(std::make_shared<LevelValidityChecker>(si, std::move(c)));
     si->setStateValidityCheckingResolution(resolution);
@@ -61,8 +61,8 @@ bool LevelContext::checkMotion(const std::vector<double>& a, const std::vector<d
     return ok;
 }
 
-std::vector<double> LevelContext::interpolate(const std::vector<double>& a, const std::vector<double>& b,
-                                              double t) const {
+std::vector<double> LevelContext::interpolate(const std::vector<double>& a,
+                                              const std::vector<double>& b, double t) const {
     ob::State* sa = state(a);
     ob::State* sb = state(b);
     si_->getStateSpace()->interpolate(sa, sb, t, sa);
@@ -74,17 +74,22 @@ std::vector<double> LevelContext::interpolate(const std::vector<double>& a, cons
 
 double LevelContext::length(const Path& path) const {
     double l = 0.0;
-    for (size_t i = 1; i < path.size(); ++i) l += distance(path[i - 1], path[i]);
+    for (size_t i = 1; i < path.size(); ++i)
+        l += distance(path[i - 1], path[i]);
     return l;
 }
 
 bool LevelContext::pathValid(const Path& path, const ob::SpaceInformationPtr& si) const {
-    if (path.empty()) return false;
+    if (path.empty())
+        return false;
     std::vector<ob::State*> states;
-    for (const auto& x : path) states.push_back(state(x));
+    for (const auto& x : path)
+        states.push_back(state(x));
     bool ok = si->isValid(states.front());
-    for (size_t i = 1; ok && i < states.size(); ++i) ok = si->checkMotion(states[i - 1], states[i]);
-    for (ob::State* s : states) si_->freeState(s);
+    for (size_t i = 1; ok && i < states.size(); ++i)
+        ok = si->checkMotion(states[i - 1], states[i]);
+    for (ob::State* s : states)
+        si_->freeState(s);
     return ok;
 }
 

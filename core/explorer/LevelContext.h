@@ -21,7 +21,7 @@ using Path = std::vector<std::vector<double>>;
 
 /// Planning context of one level. Thread-safe for queries.
 class LevelContext {
-public:
+  public:
     /// Sets up \p level of \p scene with motion checks at \p resolution
     /// (a fraction of the space's extent).
     LevelContext(const Scene& scene, const Level& level, double resolution);
@@ -52,7 +52,8 @@ public:
     bool checkMotion(const std::vector<double>& a, const std::vector<double>& b,
                      const ompl::base::SpaceInformationPtr& si) const;
     /// Interpolates a -> b at t in [0, 1] (geodesic for rotations).
-    std::vector<double> interpolate(const std::vector<double>& a, const std::vector<double>& b, double t) const;
+    std::vector<double> interpolate(const std::vector<double>& a, const std::vector<double>& b,
+                                    double t) const;
     /// Length of \p path under distance().
     double length(const Path& path) const;
     /// Whether every motion of \p path is valid in \p si (si() or fineSi()).
@@ -63,7 +64,7 @@ public:
     /// The flat form of \p s.
     std::vector<double> reals(const ompl::base::State* s) const;
 
-private:
+  private:
     const Scene& scene_;
     const Level& level_;
     std::shared_ptr<CollisionChecker> checker_;

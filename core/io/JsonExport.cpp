@@ -17,7 +17,10 @@ std::string treeToJson(const Explorer& explorer) {
     j["scene"] = {{"name", scene.name}, {"path", scene.path}};
     json levels = json::array();
     for (const Level& l : explorer.bundle().levels())
-        levels.push_back({{"index", l.index}, {"dof", l.dof()}, {"reals", l.reals()}, {"components", l.describe(scene)}});
+        levels.push_back({{"index", l.index},
+                          {"dof", l.dof()},
+                          {"reals", l.reals()},
+                          {"components", l.describe(scene)}});
     j["bundle"] = {{"name", explorer.bundle().name()}, {"levels", levels}};
     j["parameters"] = {{"minima_per_expansion", p.minimaPerExpansion},
                        {"budget_seconds", p.budgetSeconds},
@@ -29,9 +32,14 @@ std::string treeToJson(const Explorer& explorer) {
                        {"resolution", p.resolution}};
     json nodes = json::array();
     for (const MinimumNode& n : explorer.tree().nodes()) {
-        json node = {{"id", n.id},          {"parent", n.parent},          {"level", n.level},
-                     {"cost", n.cost},      {"time_found", n.timeFound},   {"samples_when_found", n.samplesWhenFound},
-                     {"children", n.children}, {"expansions", n.expansions}};
+        json node = {{"id", n.id},
+                     {"parent", n.parent},
+                     {"level", n.level},
+                     {"cost", n.cost},
+                     {"time_found", n.timeFound},
+                     {"samples_when_found", n.samplesWhenFound},
+                     {"children", n.children},
+                     {"expansions", n.expansions}};
         node["waypoints"] = n.path;
         nodes.push_back(std::move(node));
     }
@@ -44,20 +52,23 @@ bool writeFileAtomically(const std::string& path, const std::string& text, std::
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         if (!out) {
-            if (error) *error = "cannot write " + tmp;
+            if (error)
+                *error = "cannot write " + tmp;
             return false;
         }
         out << text;
         out.flush();
         if (!out) {
-            if (error) *error = "write failed: " + tmp;
+            if (error)
+                *error = "write failed: " + tmp;
             return false;
         }
     }
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
     if (ec) {
-        if (error) *error = "cannot rename " + tmp + " to " + path + ": " + ec.message();
+        if (error)
+            *error = "cannot rename " + tmp + " to " + path + ": " + ec.message();
         std::remove(tmp.c_str());
         return false;
     }

@@ -11,7 +11,8 @@ namespace {
 
 void seq(YAML::Emitter& e, const std::vector<double>& v) {
     e << YAML::Flow << YAML::BeginSeq;
-    for (double x : v) e << x;
+    for (double x : v)
+        e << x;
     e << YAML::EndSeq;
 }
 
@@ -42,29 +43,36 @@ void shape(YAML::Emitter& e, const Shape& s) {
     e << YAML::Key << "shape" << YAML::Value << YAML::Flow << YAML::BeginMap;
     e << YAML::Key << "type" << YAML::Value << shapeTypeName(s.type);
     switch (s.type) {
-        case ShapeType::Sphere: e << YAML::Key << "radius" << YAML::Value << s.radius; break;
+        case ShapeType::Sphere:
+            e << YAML::Key << "radius" << YAML::Value << s.radius;
+            break;
         case ShapeType::Disk:
-            e << YAML::Key << "radius" << YAML::Value << s.radius << YAML::Key << "height" << YAML::Value << s.length;
+            e << YAML::Key << "radius" << YAML::Value << s.radius << YAML::Key << "height"
+              << YAML::Value << s.length;
             break;
         case ShapeType::Cylinder:
         case ShapeType::Capsule:
-            e << YAML::Key << "radius" << YAML::Value << s.radius << YAML::Key << "length" << YAML::Value << s.length;
+            e << YAML::Key << "radius" << YAML::Value << s.radius << YAML::Key << "length"
+              << YAML::Value << s.length;
             break;
         case ShapeType::Box:
             e << YAML::Key << "size";
             seq(e, {s.size.x(), s.size.y(), s.size.z()});
             break;
-        case ShapeType::Mesh: break;
+        case ShapeType::Mesh:
+            break;
     }
     e << YAML::EndMap;
 }
 
 /// A configuration in the written form (SE3 rotations as roll, pitch, yaw).
 std::vector<double> written(const Robot& r, const std::vector<double>& flat) {
-    if (r.space.kind != SpaceKind::SE3 && r.space.kind != SpaceKind::SE3Rn) return flat;
+    if (r.space.kind != SpaceKind::SE3 && r.space.kind != SpaceKind::SE3Rn)
+        return flat;
     const Eigen::Quaterniond q(flat[6], flat[3], flat[4], flat[5]);
     std::vector<double> w{flat[0], flat[1], flat[2]};
-    for (double a : rpyOf(q.normalized().toRotationMatrix())) w.push_back(a);
+    for (double a : rpyOf(q.normalized().toRotationMatrix()))
+        w.push_back(a);
     w.insert(w.end(), flat.begin() + 7, flat.end());
     return w;
 }
@@ -76,7 +84,8 @@ std::string sceneToYaml(const Scene& s) {
     e.SetDoublePrecision(17);
     e << YAML::BeginMap;
     e << YAML::Key << "name" << YAML::Value << s.name;
-    e << YAML::Key << "workspace" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "min";
+    e << YAML::Key << "workspace" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+      << "min";
     seq(e, {s.workspace.min().x(), s.workspace.min().y(), s.workspace.min().z()});
     e << YAML::Key << "max";
     seq(e, {s.workspace.max().x(), s.workspace.max().y(), s.workspace.max().z()});
@@ -120,25 +129,28 @@ std::string sceneToYaml(const Scene& s) {
     }
     e << YAML::Key << "bundles" << YAML::Value << YAML::BeginSeq;
     for (const BundleSpec& b : s.bundles) {
-        e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << b.name << YAML::Key << "levels" << YAML::Value
-          << YAML::BeginSeq;
+        e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << b.name << YAML::Key << "levels"
+          << YAML::Value << YAML::BeginSeq;
         for (const LevelSpec& l : b.levels) {
             e << YAML::BeginSeq;
             for (const ComponentSpec& c : l.components) {
-                e << YAML::Flow << YAML::BeginMap << YAML::Key << "robot" << YAML::Value << s.robots[c.robot].name;
+                e << YAML::Flow << YAML::BeginMap << YAML::Key << "robot" << YAML::Value
+                  << s.robots[c.robot].name;
                 e << YAML::Key << "geometry" << YAML::Value;
                 switch (c.geometry.kind) {
-                    case GeometrySpec::Kind::Full: e << "full"; break;
+                    case GeometrySpec::Kind::Full:
+                        e << "full";
+                        break;
                     case GeometrySpec::Kind::Sphere:
                         if (c.geometry.radius > 0)
-                            e << YAML::Flow << YAML::BeginMap << YAML::Key << "sphere" << YAML::Value
-                              << c.geometry.radius << YAML::EndMap;
+                            e << YAML::Flow << YAML::BeginMap << YAML::Key << "sphere"
+                              << YAML::Value << c.geometry.radius << YAML::EndMap;
                         else
                             e << "sphere";
                         break;
                     case GeometrySpec::Kind::Links:
-                        e << YAML::Flow << YAML::BeginMap << YAML::Key << "links" << YAML::Value << c.geometry.links
-                          << YAML::EndMap;
+                        e << YAML::Flow << YAML::BeginMap << YAML::Key << "links" << YAML::Value
+                          << c.geometry.links << YAML::EndMap;
                         break;
                 }
                 e << YAML::Key << "space" << YAML::Value << c.space.name() << YAML::EndMap;
@@ -148,7 +160,8 @@ std::string sceneToYaml(const Scene& s) {
         e << YAML::EndSeq;
         if (!b.expected.empty()) {
             e << YAML::Key << "expected" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-            for (int v : b.expected) e << v;
+            for (int v : b.expected)
+                e << v;
             e << YAML::EndSeq;
         }
         e << YAML::EndMap;

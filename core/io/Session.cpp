@@ -14,7 +14,8 @@ using nlohmann::json;
 
 std::string fileHash(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) return {};
+    if (!in)
+        return {};
     std::uint64_t h = 1469598103934665603ull;
     char buf[4096];
     while (in.read(buf, sizeof buf) || in.gcount() > 0) {
@@ -22,7 +23,8 @@ std::string fileHash(const std::string& path) {
             h ^= static_cast<unsigned char>(buf[i]);
             h *= 1099511628211ull;
         }
-        if (!in) break;
+        if (!in)
+            break;
     }
     char hex[17];
     std::snprintf(hex, sizeof hex, "%016" PRIx64, h);
@@ -48,10 +50,14 @@ std::string sessionToJson(const Session& s) {
     j["scene"] = {{"path", s.scenePath}, {"hash", s.sceneHash}};
     j["bundle"] = s.bundle;
     const ExplorerParams& p = s.params;
-    j["parameters"] = {{"minima_per_expansion", p.minimaPerExpansion}, {"budget_seconds", p.budgetSeconds},
-                       {"budget_samples", p.budgetSamples},        {"visibility", p.visibilityFactor},
-                       {"bias", p.biasFactor},                     {"perturbation", p.perturbationFactor},
-                       {"seed", p.seed},                           {"resolution", p.resolution}};
+    j["parameters"] = {{"minima_per_expansion", p.minimaPerExpansion},
+                       {"budget_seconds", p.budgetSeconds},
+                       {"budget_samples", p.budgetSamples},
+                       {"visibility", p.visibilityFactor},
+                       {"bias", p.biasFactor},
+                       {"perturbation", p.perturbationFactor},
+                       {"seed", p.seed},
+                       {"resolution", p.resolution}};
     json nodes = json::array();
     for (const MinimumNode& n : s.nodes)
         nodes.push_back({{"id", n.id},
@@ -105,13 +111,17 @@ Session sessionFromJson(const std::string& text, const std::string& name) {
     }
     try {
         if (!j.is_object() || j.value("format", "") != "motion-explorer-session")
-            fail(file, "not a Motion Explorer session (field 'format' is not \"motion-explorer-session\")");
+            fail(file,
+                 "not a Motion Explorer session (field 'format' is not "
+                 "\"motion-explorer-session\")");
         Session s;
         s.version = j.at("version").get<int>();
         if (s.version > Session::kVersion)
-            fail(file, "session format version " + std::to_string(s.version) + " is newer than this program reads (" +
+            fail(file, "session format version " + std::to_string(s.version) +
+                           " is newer than this program reads (" +
                            std::to_string(Session::kVersion) + "); update Motion Explorer");
-        if (s.version < 1) fail(file, "field 'version' must be at least 1");
+        if (s.version < 1)
+            fail(file, "field 'version' must be at least 1");
         s.scenePath = j.at("scene").at("path").get<std::string>();
         s.sceneHash = j.at("scene").value("hash", "");
         s.bundle = j.at("bundle").get<std::string>();
@@ -124,12 +134,14 @@ Session sessionFromJson(const std::string& text, const std::string& name) {
         s.params.perturbationFactor = p.at("perturbation").get<double>();
         s.params.seed = p.at("seed").get<unsigned>();
         s.params.resolution = p.at("resolution").get<double>();
-        if (s.params.minimaPerExpansion < 1 || s.params.budgetSeconds < 0 || s.params.budgetSamples < 0 ||
-            !(s.params.visibilityFactor > 0) || !(s.params.biasFactor > 0) || !(s.params.perturbationFactor > 0) ||
+        if (s.params.minimaPerExpansion < 1 || s.params.budgetSeconds < 0 ||
+            s.params.budgetSamples < 0 || !(s.params.visibilityFactor > 0) ||
+            !(s.params.biasFactor > 0) || !(s.params.perturbationFactor > 0) ||
             !(s.params.resolution > 0) || s.params.resolution > 0.5)
             fail(file, "field 'parameters' holds a value out of range");
         const json& nodes = j.at("nodes");
-        if (!nodes.is_array() || nodes.empty()) fail(file, "field 'nodes' must list the tree, root first");
+        if (!nodes.is_array() || nodes.empty())
+            fail(file, "field 'nodes' must list the tree, root first");
         for (size_t i = 0; i < nodes.size(); ++i) {
             const json& jn = nodes[i];
             MinimumNode n;
@@ -142,17 +154,23 @@ Session sessionFromJson(const std::string& text, const std::string& name) {
             n.expansions = jn.value("expansions", 0);
             n.path = jn.at("waypoints").get<Path>();
             const std::string where = "node " + std::to_string(i) + ": ";
-            if (n.id != static_cast<int>(i)) fail(file, where + "field 'id' must equal its position in 'nodes'");
-            if (i == 0 && (n.parent != -1 || n.level != -1)) fail(file, where + "the first node must be the root");
+            if (n.id != static_cast<int>(i))
+                fail(file, where + "field 'id' must equal its position in 'nodes'");
+            if (i == 0 && (n.parent != -1 || n.level != -1))
+                fail(file, where + "the first node must be the root");
             if (i > 0) {
-                if (n.parent < 0 || n.parent >= n.id) fail(file, where + "field 'parent' must name an earlier node");
+                if (n.parent < 0 || n.parent >= n.id)
+                    fail(file, where + "field 'parent' must name an earlier node");
                 if (n.level != s.nodes[n.parent].level + 1)
                     fail(file, where + "field 'level' must be one more than its parent's");
-                if (n.path.size() < 2) fail(file, where + "field 'waypoints' needs at least start and goal");
+                if (n.path.size() < 2)
+                    fail(file, where + "field 'waypoints' needs at least start and goal");
                 for (const auto& w : n.path)
                     if (w.size() != n.path.front().size() || w.empty())
-                        fail(file, where + "field 'waypoints' mixes configurations of different sizes");
-                if (!(n.cost >= 0)) fail(file, where + "field 'cost' must not be negative");
+                        fail(file,
+                             where + "field 'waypoints' mixes configurations of different sizes");
+                if (!(n.cost >= 0))
+                    fail(file, where + "field 'cost' must not be negative");
                 s.nodes[n.parent].children.push_back(n.id);
             }
             s.nodes.push_back(std::move(n));
@@ -161,7 +179,8 @@ Session sessionFromJson(const std::string& text, const std::string& name) {
         if (s.selected < -1 || s.selected >= static_cast<int>(s.nodes.size()))
             fail(file, "field 'selected' names no node");
         s.camera = j.value("camera", std::vector<double>{});
-        if (!s.camera.empty() && s.camera.size() != 9) fail(file, "field 'camera' must hold 9 numbers");
+        if (!s.camera.empty() && s.camera.size() != 9)
+            fail(file, "field 'camera' must hold 9 numbers");
         return s;
     } catch (const json::exception& e) {
         fail(file, std::string("session field missing or of the wrong type: ") + e.what());
@@ -170,7 +189,8 @@ Session sessionFromJson(const std::string& text, const std::string& name) {
 
 Session loadSession(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) fail({path, 0, 0}, "cannot open session file");
+    if (!in)
+        fail({path, 0, 0}, "cannot open session file");
     std::stringstream ss;
     ss << in.rdbuf();
     return sessionFromJson(ss.str(), path);

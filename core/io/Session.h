@@ -17,13 +17,13 @@ namespace mex {
 struct Session {
     static constexpr int kVersion = 1;  ///< Format version written.
     int version = kVersion;
-    std::string scenePath;              ///< Scene file, as given when saved.
-    std::string sceneHash;              ///< FNV-1a 64 of the scene file's bytes, hex.
-    std::string bundle;                 ///< Bundle name.
-    ExplorerParams params;              ///< Parameters in use.
-    std::vector<MinimumNode> nodes;     ///< The tree, root first (ids = indices).
-    int selected = -1;                  ///< Selected node, -1 for none.
-    std::vector<double> camera;         ///< View: eye, centre, up (9 numbers), may be empty.
+    std::string scenePath;           ///< Scene file, as given when saved.
+    std::string sceneHash;           ///< FNV-1a 64 of the scene file's bytes, hex.
+    std::string bundle;              ///< Bundle name.
+    ExplorerParams params;           ///< Parameters in use.
+    std::vector<MinimumNode> nodes;  ///< The tree, root first (ids = indices).
+    int selected = -1;               ///< Selected node, -1 for none.
+    std::vector<double> camera;      ///< View: eye, centre, up (9 numbers), may be empty.
 };
 
 /// Content hash of a file (FNV-1a 64, hex); empty if it cannot be read.

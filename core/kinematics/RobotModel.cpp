@@ -8,7 +8,8 @@ namespace mex {
 
 RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Joint> joints)
     : name_(std::move(name)), links_(std::move(links)), joints_(std::move(joints)) {
-    if (links_.empty()) throw std::invalid_argument("robot '" + name_ + "' has no links");
+    if (links_.empty())
+        throw std::invalid_argument("robot '" + name_ + "' has no links");
     order();
 }
 
@@ -44,7 +45,8 @@ void RobotModel::order() {
     std::function<void(int)> visit = [&](int link) {
         for (int j : children[link]) {
             Joint J = joints_[j];
-            if (seen[J.childLink]) throw std::invalid_argument("kinematic loop in '" + name_ + "'");
+            if (seen[J.childLink])
+                throw std::invalid_argument("kinematic loop in '" + name_ + "'");
             seen[J.childLink] = true;
             ordered.push_back(J);
             linkOrder.push_back(J.childLink);
@@ -54,12 +56,15 @@ void RobotModel::order() {
     visit(0);
     for (int l = 0; l < n; ++l)
         if (!seen[l])
-            throw std::invalid_argument("link '" + links_[l].name + "' is not connected to the root");
+            throw std::invalid_argument("link '" + links_[l].name +
+                                        "' is not connected to the root");
     // Renumber links in visiting order so that index order is tree order too.
     std::vector<int> newIndex(n);
-    for (int i = 0; i < n; ++i) newIndex[linkOrder[i]] = i;
+    for (int i = 0; i < n; ++i)
+        newIndex[linkOrder[i]] = i;
     std::vector<Link> links(n);
-    for (int i = 0; i < n; ++i) links[newIndex[i]] = std::move(links_[i]);
+    for (int i = 0; i < n; ++i)
+        links[newIndex[i]] = std::move(links_[i]);
     links_ = std::move(links);
     joints_ = std::move(ordered);
     active_.clear();
@@ -84,13 +89,15 @@ void RobotModel::order() {
 
 bool RobotModel::allContinuous() const {
     for (int j : active_)
-        if (joints_[j].type != JointType::Continuous) return false;
+        if (joints_[j].type != JointType::Continuous)
+            return false;
     return !active_.empty();
 }
 
 int RobotModel::linkIndex(const std::string& name) const {
     for (int i = 0; i < static_cast<int>(links_.size()); ++i)
-        if (links_[i].name == name) return i;
+        if (links_[i].name == name)
+            return i;
     return -1;
 }
 
@@ -104,7 +111,8 @@ int RobotModel::tipLink() const {
                 next = J.childLink;
                 break;
             }
-        if (next < 0) return link;
+        if (next < 0)
+            return link;
         link = next;
     }
 }
@@ -158,12 +166,14 @@ RobotModel RobotModel::firstJoints(int k) const {
 bool RobotModel::adjacent(int a, int b) const {
     // Walk up through fixed joints: links welded together count as one body.
     auto rigidRoot = [&](int l) {
-        while (links_[l].parentJoint >= 0 && joints_[links_[l].parentJoint].type == JointType::Fixed)
+        while (links_[l].parentJoint >= 0 &&
+               joints_[links_[l].parentJoint].type == JointType::Fixed)
             l = joints_[links_[l].parentJoint].parentLink;
         return l;
     };
     const int ra = rigidRoot(a), rb = rigidRoot(b);
-    if (ra == rb) return true;
+    if (ra == rb)
+        return true;
     auto parentBody = [&](int r) {
         const int j = links_[r].parentJoint;
         return j < 0 ? -1 : rigidRoot(joints_[j].parentLink);

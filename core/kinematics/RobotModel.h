@@ -37,7 +37,7 @@ struct Joint {
 /// Kinematic tree. Joints are stored parents first, so forward kinematics is
 /// one pass; the joint vector follows that order (depth first from the root).
 class RobotModel {
-public:
+  public:
     /// Assembles a model from links (root first) and joints in any order;
     /// throws std::invalid_argument on a cycle, a second root or a bad index.
     RobotModel(std::string name, std::vector<Link> links, std::vector<Joint> joints);
@@ -74,7 +74,7 @@ public:
     /// joints only), so that their touching is not a collision.
     bool adjacent(int a, int b) const;
 
-private:
+  private:
     void order();
 
     std::string name_;

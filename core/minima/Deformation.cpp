@@ -8,14 +8,17 @@ namespace mex {
 
 Path resample(const LevelContext& context, const Path& path, int count) {
     Path out;
-    if (path.empty()) return out;
+    if (path.empty())
+        return out;
     std::vector<double> cum{0.0};
-    for (size_t i = 1; i < path.size(); ++i) cum.push_back(cum.back() + context.distance(path[i - 1], path[i]));
+    for (size_t i = 1; i < path.size(); ++i)
+        cum.push_back(cum.back() + context.distance(path[i - 1], path[i]));
     const double total = cum.back();
     size_t seg = 1;
     for (int k = 0; k < count; ++k) {
         const double s = count == 1 ? 0.0 : total * k / (count - 1);
-        while (seg + 1 < cum.size() && cum[seg] < s) ++seg;
+        while (seg + 1 < cum.size() && cum[seg] < s)
+            ++seg;
         if (path.size() == 1 || total <= 0.0) {
             out.push_back(path.front());
             continue;
@@ -35,7 +38,8 @@ int deformationRungs(const LevelContext& context, const Path& a, const Path& b) 
 
 double frechetDistance(const LevelContext& context, const Path& a, const Path& b) {
     const size_t n = a.size(), m = b.size();
-    if (n == 0 || m == 0) return std::numeric_limits<double>::infinity();
+    if (n == 0 || m == 0)
+        return std::numeric_limits<double>::infinity();
     std::vector<double> prev(m), cur(m);
     for (size_t i = 0; i < n; ++i) {
         for (size_t j = 0; j < m; ++j) {
@@ -56,7 +60,8 @@ double frechetDistance(const LevelContext& context, const Path& a, const Path& b
     return prev[m - 1];
 }
 
-bool deformable(const LevelContext& context, const Path& a, const Path& b, int maxPoints, double tube) {
+bool deformable(const LevelContext& context, const Path& a, const Path& b, int maxPoints,
+                double tube) {
     // Canonical order: the lexicographically smaller path goes first, so the
     // answer is exactly symmetric.
     const bool swap = b < a;
@@ -75,7 +80,8 @@ bool deformable(const LevelContext& context, const Path& a, const Path& b, int m
     std::vector<signed char> cell(static_cast<size_t>(n) * n, -1);  // -1 unknown, 0 blocked, 1 free
     auto freeRung = [&](int i, int j) {
         signed char& c = cell[static_cast<size_t>(i) * n + j];
-        if (c < 0) c = context.checkMotion(rp[i], rq[j]) ? 1 : 0;
+        if (c < 0)
+            c = context.checkMotion(rp[i], rq[j]) ? 1 : 0;
         return c == 1;
     };
     std::vector<bool> seen(static_cast<size_t>(n) * n, false);
@@ -84,13 +90,16 @@ bool deformable(const LevelContext& context, const Path& a, const Path& b, int m
     while (!stack.empty()) {
         const auto [i, j] = stack.back();
         stack.pop_back();
-        if (i == n - 1 && j == n - 1) return true;
+        if (i == n - 1 && j == n - 1)
+            return true;
         // Pushed in reverse preference: the diagonal is explored first.
         const std::pair<int, int> moves[3] = {{i + 1, j}, {i, j + 1}, {i + 1, j + 1}};
         for (const auto& [u, v] : moves) {
-            if (u >= n || v >= n || std::abs(u - v) > band) continue;
+            if (u >= n || v >= n || std::abs(u - v) > band)
+                continue;
             const size_t k = static_cast<size_t>(u) * n + v;
-            if (seen[k]) continue;
+            if (seen[k])
+                continue;
             if (!freeRung(u, v)) {
                 seen[k] = true;
                 continue;

@@ -27,7 +27,8 @@ int deformationRungs(const LevelContext& context, const Path& a, const Path& b);
 /// deformable too: two minima pressed against the same convex obstacle have
 /// chords between them that cut into it, so straight rungs alone would call
 /// one class two. 0 disables this.
-bool deformable(const LevelContext& context, const Path& a, const Path& b, int maxPoints = 48, double tube = 0.0);
+bool deformable(const LevelContext& context, const Path& a, const Path& b, int maxPoints = 48,
+                double tube = 0.0);
 
 /// Discrete Frechet distance between two paths of equal point counts.
 double frechetDistance(const LevelContext& context, const Path& a, const Path& b);

@@ -5,13 +5,17 @@
 
 namespace mex {
 
-LocalMinimaTree::LocalMinimaTree() { nodes_.push_back(MinimumNode{}); }
-
-LocalMinimaTree::LocalMinimaTree(std::vector<MinimumNode> nodes) : nodes_(std::move(nodes)) {
-    if (nodes_.empty()) nodes_.push_back(MinimumNode{});
+LocalMinimaTree::LocalMinimaTree() {
+    nodes_.push_back(MinimumNode{});
 }
 
-int LocalMinimaTree::add(int parent, int level, Path path, double cost, double timeFound, long samples) {
+LocalMinimaTree::LocalMinimaTree(std::vector<MinimumNode> nodes) : nodes_(std::move(nodes)) {
+    if (nodes_.empty())
+        nodes_.push_back(MinimumNode{});
+}
+
+int LocalMinimaTree::add(int parent, int level, Path path, double cost, double timeFound,
+                         long samples) {
     MinimumNode n;
     n.id = size();
     n.parent = parent;
@@ -28,7 +32,8 @@ int LocalMinimaTree::add(int parent, int level, Path path, double cost, double t
 std::vector<int> LocalMinimaTree::onLevel(int level) const {
     std::vector<int> ids;
     for (const auto& n : nodes_)
-        if (n.level == level) ids.push_back(n.id);
+        if (n.level == level)
+            ids.push_back(n.id);
     return ids;
 }
 
@@ -36,7 +41,8 @@ int LocalMinimaTree::select(const std::vector<int>& childIndices) const {
     int id = 0;
     for (int i : childIndices) {
         const auto& c = nodes_[id].children;
-        if (i < 0 || i >= static_cast<int>(c.size())) return -1;
+        if (i < 0 || i >= static_cast<int>(c.size()))
+            return -1;
         id = c[i];
     }
     return id;
@@ -45,25 +51,28 @@ int LocalMinimaTree::select(const std::vector<int>& childIndices) const {
 int LocalMinimaTree::cheapestChild(int id) const {
     int best = -1;
     for (int c : nodes_[id].children)
-        if (best < 0 || nodes_[c].cost < nodes_[best].cost) best = c;
+        if (best < 0 || nodes_[c].cost < nodes_[best].cost)
+            best = c;
     return best;
 }
 
 std::string LocalMinimaTree::format() const {
     std::string out;
-    std::function<void(int, const std::string&, const std::string&)> visit = [&](int id, const std::string& indent,
-                                                                                const std::string& label) {
-        const MinimumNode& n = nodes_[id];
-        char line[160];
-        if (n.parent < 0)
-            std::snprintf(line, sizeof line, "root (%zu minima on level 1)\n", n.children.size());
-        else
-            std::snprintf(line, sizeof line, "%sp%s  level %d  cost %.4f  found %.3f s\n", indent.c_str(),
-                          label.c_str(), n.level + 1, n.cost, n.timeFound);
-        out += line;
-        for (size_t i = 0; i < n.children.size(); ++i)
-            visit(n.children[i], indent + "  ", (n.parent < 0 ? "" : label + ".") + std::to_string(i));
-    };
+    std::function<void(int, const std::string&, const std::string&)> visit =
+        [&](int id, const std::string& indent, const std::string& label) {
+            const MinimumNode& n = nodes_[id];
+            char line[160];
+            if (n.parent < 0)
+                std::snprintf(line, sizeof line, "root (%zu minima on level 1)\n",
+                              n.children.size());
+            else
+                std::snprintf(line, sizeof line, "%sp%s  level %d  cost %.4f  found %.3f s\n",
+                              indent.c_str(), label.c_str(), n.level + 1, n.cost, n.timeFound);
+            out += line;
+            for (size_t i = 0; i < n.children.size(); ++i)
+                visit(n.children[i], indent + "  ",
+                      (n.parent < 0 ? "" : label + ".") + std::to_string(i));
+        };
     visit(0, "", "");
     return out;
 }

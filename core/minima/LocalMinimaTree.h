@@ -27,7 +27,7 @@ struct MinimumNode {
 
 /// The tree; node ids are indices and never change.
 class LocalMinimaTree {
-public:
+  public:
     LocalMinimaTree();
     /// A tree made of \p nodes (root first, ids = indices, children filled in).
     explicit LocalMinimaTree(std::vector<MinimumNode> nodes);
@@ -43,14 +43,15 @@ public:
     int size() const { return static_cast<int>(nodes_.size()); }
     /// Ids of the minima on \p level.
     std::vector<int> onLevel(int level) const;
-    /// Follows child indices from the root ("0/1" = second child of the first child); -1 if invalid.
+    /// Follows child indices from the root ("0/1" = second child of the first child); -1 if
+    /// invalid.
     int select(const std::vector<int>& childIndices) const;
     /// The cheapest child of \p id, or -1.
     int cheapestChild(int id) const;
     /// Indented text listing (level, cost, time found) of the whole tree.
     std::string format() const;
 
-private:
+  private:
     std::vector<MinimumNode> nodes_;
 };
 

@@ -12,7 +12,7 @@ namespace mex {
 
 /// Minimal-length path optimizer. Deterministic for a given seed.
 class PathOptimizer {
-public:
+  public:
     /// Optimizer for paths on \p context's level.
     explicit PathOptimizer(const LevelContext& context);
 
@@ -27,7 +27,7 @@ public:
     /// Relative length change below which optimization has converged.
     static constexpr double kConverged = 1e-3;
 
-private:
+  private:
     /// Shortcuts one robot's motion between two waypoints, the others keeping
     /// their timing; returns whether the path got shorter.
     bool partialShortcut(Path& path, std::mt19937_64& rng) const;
@@ -40,7 +40,8 @@ private:
                  const ompl::base::PlannerTerminationCondition& ptc, int maxPasses = 25) const;
     /// Makes \p path valid at ten times the checker's resolution (backing off
     /// toward \p input where it grazes an obstacle); empty if that fails.
-    Path certify(const Path& input, Path path, const ompl::base::PlannerTerminationCondition& ptc) const;
+    Path certify(const Path& input, Path path,
+                 const ompl::base::PlannerTerminationCondition& ptc) const;
 
     const LevelContext& context_;
 };

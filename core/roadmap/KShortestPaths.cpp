@@ -20,7 +20,8 @@ double KShortestPaths::cost(const std::vector<int>& p) const {
 std::vector<int> KShortestPaths::next() {
     if (found_.empty()) {
         auto p = g_.shortestPath(s_, t_);
-        if (p.empty()) return {};
+        if (p.empty())
+            return {};
         found_.push_back(p);
         return p;
     }
@@ -34,7 +35,8 @@ std::vector<int> KShortestPaths::next() {
                 bannedEdges.insert({std::min(p[i], p[i + 1]), std::max(p[i], p[i + 1])});
         std::set<int> bannedVertices(root.begin(), root.end() - 1);
         const auto spur = g_.shortestPath(root.back(), t_, bannedVertices, bannedEdges);
-        if (spur.empty()) continue;
+        if (spur.empty())
+            continue;
         std::vector<int> total = root;
         total.insert(total.end(), spur.begin() + 1, spur.end());
         candidates_.insert({cost(total), total});
@@ -43,7 +45,8 @@ std::vector<int> KShortestPaths::next() {
     while (!candidates_.empty()) {
         auto best = *candidates_.begin();
         candidates_.erase(candidates_.begin());
-        if (std::find(found_.begin(), found_.end(), best.second) != found_.end()) continue;
+        if (std::find(found_.begin(), found_.end(), best.second) != found_.end())
+            continue;
         found_.push_back(best.second);
         return best.second;
     }

@@ -14,13 +14,13 @@ namespace mex {
 
 /// Lazily enumerates simple s -> t paths in order of length.
 class KShortestPaths {
-public:
+  public:
     /// Paths from \p s to \p t in \p graph (which must not change meanwhile).
     KShortestPaths(const Roadmap& graph, int s, int t);
     /// The next shortest path, or empty when there are no more.
     std::vector<int> next();
 
-private:
+  private:
     double cost(const std::vector<int>& p) const;
 
     const Roadmap& g_;

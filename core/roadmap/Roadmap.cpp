@@ -17,7 +17,8 @@ Roadmap::Roadmap(const LevelContext& context)
 
 std::vector<int> Roadmap::nearestK(const ompl::base::State* s, size_t k) const {
     std::vector<int> out;
-    if (vertices_ == 0) return out;
+    if (vertices_ == 0)
+        return out;
     query_ = s;
     index_->nearestK(-1, k, out);
     query_ = nullptr;
@@ -26,7 +27,8 @@ std::vector<int> Roadmap::nearestK(const ompl::base::State* s, size_t k) const {
 
 std::vector<int> Roadmap::nearestR(const ompl::base::State* s, double r) const {
     std::vector<int> out;
-    if (vertices_ == 0) return out;
+    if (vertices_ == 0)
+        return out;
     query_ = s;
     index_->nearestR(-1, r, out);
     query_ = nullptr;
@@ -34,7 +36,8 @@ std::vector<int> Roadmap::nearestR(const ompl::base::State* s, double r) const {
 }
 
 Roadmap::~Roadmap() {
-    for (auto* s : states_) context_.si()->freeState(s);
+    for (auto* s : states_)
+        context_.si()->freeState(s);
 }
 
 int Roadmap::addVertex(const std::vector<double>& x) {
@@ -50,12 +53,14 @@ int Roadmap::addVertex(const std::vector<double>& x) {
 
 bool Roadmap::hasEdge(int a, int b) const {
     for (const auto& [n, w] : adjacency_[a])
-        if (n == b) return true;
+        if (n == b)
+            return true;
     return false;
 }
 
 void Roadmap::addEdge(int a, int b) {
-    if (a == b || hasEdge(a, b)) return;
+    if (a == b || hasEdge(a, b))
+        return;
     const double w = distance(a, b);
     adjacency_[a].emplace_back(b, w);
     adjacency_[b].emplace_back(a, w);
@@ -64,24 +69,31 @@ void Roadmap::addEdge(int a, int b) {
 
 void Roadmap::removeEdge(int a, int b) {
     auto drop = [](std::vector<std::pair<int, double>>& adj, int v) {
-        const auto it = std::find_if(adj.begin(), adj.end(), [v](const auto& e) { return e.first == v; });
-        if (it == adj.end()) return false;
+        const auto it =
+            std::find_if(adj.begin(), adj.end(), [v](const auto& e) { return e.first == v; });
+        if (it == adj.end())
+            return false;
         adj.erase(it);
         return true;
     };
-    if (drop(adjacency_[a], b) && drop(adjacency_[b], a)) --edges_;
+    if (drop(adjacency_[a], b) && drop(adjacency_[b], a))
+        --edges_;
 }
 
 void Roadmap::removeVertex(int v) {
-    if (!alive(v)) return;
+    if (!alive(v))
+        return;
     const auto neighbours = adjacency_[v];
-    for (const auto& [n, w] : neighbours) removeEdge(v, n);
+    for (const auto& [n, w] : neighbours)
+        removeEdge(v, n);
     alive_[v] = false;
     --vertices_;
     index_->remove(v);
 }
 
-double Roadmap::distance(int a, int b) const { return context_.si()->distance(states_[a], states_[b]); }
+double Roadmap::distance(int a, int b) const {
+    return context_.si()->distance(states_[a], states_[b]);
+}
 
 double Roadmap::distance(int v, const ompl::base::State* s) const {
     return context_.si()->distance(states_[v], s);
@@ -90,7 +102,8 @@ double Roadmap::distance(int v, const ompl::base::State* s) const {
 std::vector<int> Roadmap::shortestPath(int s, int t, const std::set<int>& bannedVertices,
                                        const std::set<std::pair<int, int>>& bannedEdges) const {
     const int n = capacity();
-    if (!alive(s) || !alive(t) || bannedVertices.count(s) || bannedVertices.count(t)) return {};
+    if (!alive(s) || !alive(t) || bannedVertices.count(s) || bannedVertices.count(t))
+        return {};
     std::vector<double> dist(n, std::numeric_limits<double>::infinity());
     std::vector<int> prev(n, -1);
     using Item = std::pair<double, int>;
@@ -100,10 +113,13 @@ std::vector<int> Roadmap::shortestPath(int s, int t, const std::set<int>& banned
     while (!open.empty()) {
         const auto [d, v] = open.top();
         open.pop();
-        if (d > dist[v]) continue;
-        if (v == t) break;
+        if (d > dist[v])
+            continue;
+        if (v == t)
+            break;
         for (const auto& [u, w] : adjacency_[v]) {
-            if (bannedVertices.count(u) || bannedEdges.count({std::min(u, v), std::max(u, v)})) continue;
+            if (bannedVertices.count(u) || bannedEdges.count({std::min(u, v), std::max(u, v)}))
+                continue;
             const double nd = d + w;
             if (nd < dist[u] || (nd == dist[u] && v < prev[u])) {
                 dist[u] = nd;
@@ -112,11 +128,13 @@ std::vector<int> Roadmap::shortestPath(int s, int t, const std::set<int>& banned
             }
         }
     }
-    if (prev[t] < 0 && s != t) return {};
+    if (prev[t] < 0 && s != t)
+        return {};
     std::vector<int> path;
     for (int v = t; v != -1; v = prev[v]) {
         path.push_back(v);
-        if (v == s) break;
+        if (v == s)
+            break;
     }
     std::reverse(path.begin(), path.end());
     return path;
@@ -124,7 +142,8 @@ std::vector<int> Roadmap::shortestPath(int s, int t, const std::set<int>& banned
 
 Path Roadmap::toPath(const std::vector<int>& vertices) const {
     Path p;
-    for (int v : vertices) p.push_back(configs_[v]);
+    for (int v : vertices)
+        p.push_back(configs_[v]);
     return p;
 }
 

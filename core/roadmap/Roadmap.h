@@ -3,13 +3,13 @@
 /// An undirected graph of configurations on one level, edges weighted by
 /// distance. The storage under both the dense and the sparse roadmap.
 
-#include <ompl/base/State.h>
-// OMPL 1.5 uses std::cout in this header without including <iostream>.
+// OMPL 1.5's GNAT header uses std::cout without including <iostream>.
 #include <iostream>
+
+#include <ompl/base/State.h>
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 
 #include <memory>
-
 #include <set>
 #include <utility>
 #include <vector>
@@ -21,7 +21,7 @@ namespace mex {
 /// Undirected weighted graph of configurations. Vertex ids stay valid after
 /// removals (removed vertices are only marked).
 class Roadmap {
-public:
+  public:
     /// A graph on \p context's level (which must outlive it).
     explicit Roadmap(const LevelContext& context);
     ~Roadmap();
@@ -74,7 +74,7 @@ public:
     /// The level context.
     const LevelContext& context() const { return context_; }
 
-private:
+  private:
     const LevelContext& context_;
     std::vector<std::vector<double>> configs_;
     std::vector<ompl::base::State*> states_;

@@ -7,16 +7,21 @@
 
 namespace mex {
 
-SparseRoadmap::SparseRoadmap(const LevelContext& context, double delta) : graph_(context), delta_(delta) {}
+SparseRoadmap::SparseRoadmap(const LevelContext& context, double delta)
+    : graph_(context), delta_(delta) {}
 
 int SparseRoadmap::find(int v) const {
-    while (component_[v] != v) v = component_[v] = component_[component_[v]];
+    while (component_[v] != v)
+        v = component_[v] = component_[component_[v]];
     return v;
 }
 
-void SparseRoadmap::unite(int a, int b) { component_[find(a)] = find(b); }
+void SparseRoadmap::unite(int a, int b) {
+    component_[find(a)] = find(b);
+}
 
-void SparseRoadmap::setStartGoal(const std::vector<double>& start, const std::vector<double>& goal) {
+void SparseRoadmap::setStartGoal(const std::vector<double>& start,
+                                 const std::vector<double>& goal) {
     graph_.addVertex(start);
     graph_.addVertex(goal);
     component_ = {0, 1};
@@ -26,7 +31,9 @@ void SparseRoadmap::setStartGoal(const std::vector<double>& start, const std::ve
     }
 }
 
-bool SparseRoadmap::solved() const { return graph_.capacity() >= 2 && find(0) == find(1); }
+bool SparseRoadmap::solved() const {
+    return graph_.capacity() >= 2 && find(0) == find(1);
+}
 
 SparseRoadmap::Added SparseRoadmap::add(const std::vector<double>& x) {
     const LevelContext& c = graph_.context();
@@ -36,7 +43,8 @@ SparseRoadmap::Added SparseRoadmap::add(const std::vector<double>& x) {
     c.si()->freeState(s);
     std::vector<int> visible;
     for (int v : near)
-        if (c.checkMotion(graph_.config(v), x)) visible.push_back(v);
+        if (c.checkMotion(graph_.config(v), x))
+            visible.push_back(v);
 
     auto insert = [&](const std::vector<int>& to) {
         const int id = graph_.addVertex(x);
@@ -72,10 +80,12 @@ SparseRoadmap::Added SparseRoadmap::add(const std::vector<double>& x) {
     for (size_t i = 0; i < visible.size() && pairs < maxPairs; ++i)
         for (size_t j = i + 1; j < visible.size() && pairs < maxPairs; ++j) {
             const int a = visible[i], b = visible[j];
-            if (graph_.hasEdge(a, b)) continue;
+            if (graph_.hasEdge(a, b))
+                continue;
             ++pairs;
             const auto route = graph_.shortestPath(a, b);
-            if (route.empty()) continue;
+            if (route.empty())
+                continue;
             const Path existing = graph_.toPath(route);
             const Path detour{graph_.config(a), x, graph_.config(b)};
             // A coarse test suffices here: a cycle kept in doubt costs one more
@@ -92,16 +102,20 @@ int SparseRoadmap::removeReducibleFaces(const ompl::base::PlannerTerminationCond
     const LevelContext& c = graph_.context();
     int removed = 0;
     for (int s = 0; s < graph_.capacity() && !ptc; ++s) {
-        if (!graph_.alive(s)) continue;
+        if (!graph_.alive(s))
+            continue;
         const auto edges = graph_.neighbours(s);
         for (const auto& [t, w] : edges) {
-            if (t <= s || !graph_.hasEdge(s, t)) continue;
+            if (t <= s || !graph_.hasEdge(s, t))
+                continue;
             const auto ns = graph_.neighbours(s);
             for (const auto& [n, wn] : ns) {
-                if (n == t || n <= 1 || !graph_.hasEdge(n, t)) continue;
+                if (n == t || n <= 1 || !graph_.hasEdge(n, t))
+                    continue;
                 const Path face{graph_.config(s), graph_.config(n), graph_.config(t)};
                 const Path direct{graph_.config(s), graph_.config(t)};
-                if (!deformable(c, face, direct, 16)) continue;
+                if (!deformable(c, face, direct, 16))
+                    continue;
                 if (graph_.neighbours(n).size() == 2)
                     graph_.removeVertex(n);
                 else if (graph_.distance(s, n) > graph_.distance(n, t))
@@ -127,7 +141,8 @@ int DenseRoadmap::add(const std::vector<double>& x) {
     }
     const int id = graph_.addVertex(x);
     for (int v : near)
-        if (graph_.context().checkMotion(graph_.config(v), x)) graph_.addEdge(id, v);
+        if (graph_.context().checkMotion(graph_.config(v), x))
+            graph_.addEdge(id, v);
     return id;
 }
 

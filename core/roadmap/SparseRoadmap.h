@@ -17,7 +17,7 @@ namespace mex {
 
 /// Visibility roadmap with useful cycles.
 class SparseRoadmap {
-public:
+  public:
     /// What add() did with a sample.
     enum class Added { Nothing, Guard, Connector, Cycle };
 
@@ -45,7 +45,7 @@ public:
     /// The visibility radius.
     double delta() const { return delta_; }
 
-private:
+  private:
     int find(int v) const;
     void unite(int a, int b);
 
@@ -60,7 +60,7 @@ private:
 /// neighbours (PRM); the explorer searches paths in the sparse graph only, so
 /// it leaves k at 0 and saves those motion checks (a third of all checks).
 class DenseRoadmap {
-public:
+  public:
     /// Dense graph on \p context's level connecting \p k nearest neighbours.
     explicit DenseRoadmap(const LevelContext& context, int k = 0);
     /// Adds valid configuration \p x; returns its id.
@@ -68,7 +68,7 @@ public:
     /// The graph.
     const Roadmap& graph() const { return graph_; }
 
-private:
+  private:
     Roadmap graph_;
     int k_;
 };

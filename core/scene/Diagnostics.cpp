@@ -6,7 +6,8 @@ std::string Diagnostic::format() const {
     std::string s = where.file.empty() ? std::string("<input>") : where.file;
     if (where.line > 0) {
         s += ":" + std::to_string(where.line);
-        if (where.column > 0) s += ":" + std::to_string(where.column);
+        if (where.column > 0)
+            s += ":" + std::to_string(where.column);
     }
     s += severity == Severity::Error ? ": error: " : ": warning: ";
     s += message;
@@ -23,13 +24,15 @@ void Diagnostics::warning(const SourceLocation& where, const std::string& messag
 
 bool Diagnostics::hasErrors() const {
     for (const auto& d : items_)
-        if (d.severity == Diagnostic::Severity::Error) return true;
+        if (d.severity == Diagnostic::Severity::Error)
+            return true;
     return false;
 }
 
 std::string Diagnostics::format() const {
     std::string s;
-    for (const auto& d : items_) s += d.format() + "\n";
+    for (const auto& d : items_)
+        s += d.format() + "\n";
     return s;
 }
 

@@ -30,7 +30,7 @@ struct Diagnostic {
 /// Messages collected while loading; loading carries on after an error where it
 /// can, so that the user sees every problem of a file at once.
 class Diagnostics {
-public:
+  public:
     /// Records an error at \p where.
     void error(const SourceLocation& where, const std::string& message);
     /// Records a warning at \p where.
@@ -42,18 +42,18 @@ public:
     /// Every message formatted, one per line.
     std::string format() const;
 
-private:
+  private:
     std::vector<Diagnostic> items_;
 };
 
 /// Thrown when an input cannot be used at all; carries every message found.
 class LoadError : public std::runtime_error {
-public:
+  public:
     explicit LoadError(Diagnostics diagnostics);
     /// The messages that made loading fail.
     const Diagnostics& diagnostics() const { return diagnostics_; }
 
-private:
+  private:
     Diagnostics diagnostics_;
 };
 

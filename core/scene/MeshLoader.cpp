@@ -26,28 +26,32 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
         }
         for (unsigned f = 0; f < m->mNumFaces; ++f) {
             const aiFace& face = m->mFaces[f];
-            if (face.mNumIndices != 3) continue;  // points and lines carry no volume
+            if (face.mNumIndices != 3)
+                continue;  // points and lines carry no volume
             out.faces.push_back(
                 {offset + face.mIndices[0], offset + face.mIndices[1], offset + face.mIndices[2]});
         }
     }
-    for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], T, scale, out);
+    for (unsigned c = 0; c < node->mNumChildren; ++c)
+        collect(scene, node->mChildren[c], T, scale, out);
 }
 
 }  // namespace
 
-std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path,
-                                             const Eigen::Vector3d& scale, std::string* error) {
+std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path, const Eigen::Vector3d& scale,
+                                             std::string* error) {
     static std::mutex mutex;
     static std::map<std::string, std::shared_ptr<const TriangleMesh>> cache;
     std::ostringstream key;
     key << path << '|' << scale.x() << ',' << scale.y() << ',' << scale.z();
     std::lock_guard<std::mutex> lock(mutex);
-    if (auto it = cache.find(key.str()); it != cache.end()) return it->second;
+    if (auto it = cache.find(key.str()); it != cache.end())
+        return it->second;
 
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) {
-        if (error) *error = "mesh file not found: " + path;
+        if (error)
+            *error = "mesh file not found: " + path;
         return nullptr;
     }
     Assimp::Importer importer;
@@ -56,14 +60,16 @@ std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path,
     const aiScene* scene = importer.ReadFile(
         path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
     if (!scene || !scene->mRootNode) {
-        if (error) *error = "cannot read mesh " + path + ": " + importer.GetErrorString();
+        if (error)
+            *error = "cannot read mesh " + path + ": " + importer.GetErrorString();
         return nullptr;
     }
     auto mesh = std::make_shared<TriangleMesh>();
     mesh->path = path;
     collect(scene, scene->mRootNode, aiMatrix4x4(), scale, *mesh);
     if (mesh->faces.empty()) {
-        if (error) *error = "mesh " + path + " contains no triangles";
+        if (error)
+            *error = "mesh " + path + " contains no triangles";
         return nullptr;
     }
     cache.emplace(key.str(), mesh);

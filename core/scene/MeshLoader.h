@@ -14,7 +14,7 @@ namespace mex {
 /// node hierarchy. Results are cached, so a mesh used by many links or
 /// robots is read and stored once. Thread-safe. Returns nullptr and sets
 /// \p error when the file is missing or holds no triangles.
-std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path,
-                                             const Eigen::Vector3d& scale, std::string* error);
+std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path, const Eigen::Vector3d& scale,
+                                             std::string* error);
 
 }  // namespace mex

@@ -4,15 +4,19 @@ namespace mex {
 
 int Scene::robotIndex(const std::string& n) const {
     for (int i = 0; i < static_cast<int>(robots.size()); ++i)
-        if (robots[i].name == n) return i;
+        if (robots[i].name == n)
+            return i;
     return -1;
 }
 
 const BundleSpec* Scene::bundle(const std::string& n) const {
-    if (bundles.empty()) return nullptr;
-    if (n.empty()) return &bundles.front();
+    if (bundles.empty())
+        return nullptr;
+    if (n.empty())
+        return &bundles.front();
     for (const auto& b : bundles)
-        if (b.name == n) return &b;
+        if (b.name == n)
+            return &b;
     return nullptr;
 }
 

@@ -18,8 +18,8 @@ namespace mex {
 /// One robot of the problem.
 struct Robot {
     std::string name;
-    std::shared_ptr<const RobotModel> model;  ///< Kinematics and geometry.
-    SpaceSpec space;                          ///< Space of the full problem.
+    std::shared_ptr<const RobotModel> model;                 ///< Kinematics and geometry.
+    SpaceSpec space;                                         ///< Space of the full problem.
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity();  ///< Mounting pose / height.
     Eigen::Vector3d lineFrom = Eigen::Vector3d::Zero();      ///< R1-line: start position.
     Eigen::Vector3d lineTo = Eigen::Vector3d::Zero();        ///< R1-line: goal position.
@@ -40,9 +40,9 @@ struct Obstacle {
 /// Geometry a robot has on one level of a fiber bundle.
 struct GeometrySpec {
     enum class Kind {
-        Full,     ///< The robot itself.
-        Sphere,   ///< A sphere (disk for planar robots) about the root link origin.
-        Links,    ///< The root and the links of the first \ref links joints.
+        Full,    ///< The robot itself.
+        Sphere,  ///< A sphere (disk for planar robots) about the root link origin.
+        Links,   ///< The root and the links of the first \ref links joints.
     };
     Kind kind = Kind::Full;
     double radius = 0.0;  ///< Sphere: radius; 0 means the largest that fits inside the robot.
@@ -75,14 +75,14 @@ struct BundleSpec {
 /// Explorer parameters (paper section 4 defaults). Factors multiply the measure
 /// of the level's space, as the paper defines them.
 struct ExplorerParams {
-    int minimaPerExpansion = 5;      ///< N.
-    double budgetSeconds = 1.0;      ///< t_b; 0 (with no sample budget) = until cancelled.
-    int budgetSamples = 0;           ///< Sample budget per expansion; 0 = none.
-    double visibilityFactor = 0.15;  ///< delta_S = factor * mu.
-    double biasFactor = 0.05;        ///< rho = factor * mu.
+    int minimaPerExpansion = 5;        ///< N.
+    double budgetSeconds = 1.0;        ///< t_b; 0 (with no sample budget) = until cancelled.
+    int budgetSamples = 0;             ///< Sample budget per expansion; 0 = none.
+    double visibilityFactor = 0.15;    ///< delta_S = factor * mu.
+    double biasFactor = 0.05;          ///< rho = factor * mu.
     double perturbationFactor = 1e-3;  ///< epsilon = factor * mu.
-    unsigned seed = 1;               ///< Random seed of an exploration.
-    double resolution = 0.01;        ///< Motion check step, fraction of the space's extent.
+    unsigned seed = 1;                 ///< Random seed of an exploration.
+    double resolution = 0.01;          ///< Motion check step, fraction of the space's extent.
 };
 
 /// The whole problem.

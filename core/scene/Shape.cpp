@@ -7,12 +7,18 @@ namespace mex {
 
 const char* shapeTypeName(ShapeType type) {
     switch (type) {
-        case ShapeType::Sphere: return "sphere";
-        case ShapeType::Box: return "box";
-        case ShapeType::Cylinder: return "cylinder";
-        case ShapeType::Capsule: return "capsule";
-        case ShapeType::Disk: return "disk";
-        case ShapeType::Mesh: return "mesh";
+        case ShapeType::Sphere:
+            return "sphere";
+        case ShapeType::Box:
+            return "box";
+        case ShapeType::Cylinder:
+            return "cylinder";
+        case ShapeType::Capsule:
+            return "capsule";
+        case ShapeType::Disk:
+            return "disk";
+        case ShapeType::Mesh:
+            return "mesh";
     }
     return "?";
 }
@@ -20,15 +26,20 @@ const char* shapeTypeName(ShapeType type) {
 double Shape::boundingRadius() const {
     const double t = origin.translation().norm();
     switch (type) {
-        case ShapeType::Sphere: return t + radius;
-        case ShapeType::Box: return t + 0.5 * size.norm();
+        case ShapeType::Sphere:
+            return t + radius;
+        case ShapeType::Box:
+            return t + 0.5 * size.norm();
         case ShapeType::Cylinder:
-        case ShapeType::Disk: return t + std::hypot(radius, 0.5 * length);
-        case ShapeType::Capsule: return t + radius + 0.5 * length;
+        case ShapeType::Disk:
+            return t + std::hypot(radius, 0.5 * length);
+        case ShapeType::Capsule:
+            return t + radius + 0.5 * length;
         case ShapeType::Mesh: {
             double r = 0.0;
             if (mesh) {
-                for (const auto& v : mesh->vertices) r = std::max(r, v.norm());
+                for (const auto& v : mesh->vertices)
+                    r = std::max(r, v.norm());
             }
             return t + r;
         }
@@ -50,14 +61,18 @@ bool meshContains(const TriangleMesh& m, const Eigen::Vector3d& p) {
         const Eigen::Vector3d e2 = m.vertices[f[2]] - a;
         const Eigen::Vector3d h = dir.cross(e2);
         const double det = e1.dot(h);
-        if (std::abs(det) < 1e-14) continue;
+        if (std::abs(det) < 1e-14)
+            continue;
         const Eigen::Vector3d s = p - a;
         const double u = s.dot(h) / det;
-        if (u < 0.0 || u > 1.0) continue;
+        if (u < 0.0 || u > 1.0)
+            continue;
         const Eigen::Vector3d q = s.cross(e1);
         const double v = dir.dot(q) / det;
-        if (v < 0.0 || u + v > 1.0) continue;
-        if (e2.dot(q) / det > 0.0) ++crossings;
+        if (v < 0.0 || u + v > 1.0)
+            continue;
+        if (e2.dot(q) / det > 0.0)
+            ++crossings;
     }
     return crossings % 2 == 1;
 }
@@ -67,7 +82,8 @@ bool meshContains(const TriangleMesh& m, const Eigen::Vector3d& p) {
 bool Shape::contains(const Eigen::Vector3d& pOwner) const {
     const Eigen::Vector3d p = origin.inverse() * pOwner;
     switch (type) {
-        case ShapeType::Sphere: return p.norm() <= radius;
+        case ShapeType::Sphere:
+            return p.norm() <= radius;
         case ShapeType::Box:
             return std::abs(p.x()) <= 0.5 * size.x() && std::abs(p.y()) <= 0.5 * size.y() &&
                    std::abs(p.z()) <= 0.5 * size.z();
@@ -78,7 +94,8 @@ bool Shape::contains(const Eigen::Vector3d& pOwner) const {
             const double z = std::clamp(p.z(), -0.5 * length, 0.5 * length);
             return (p - Eigen::Vector3d(0, 0, z)).norm() <= radius;
         }
-        case ShapeType::Mesh: return mesh && meshContains(*mesh, p);
+        case ShapeType::Mesh:
+            return mesh && meshContains(*mesh, p);
     }
     return false;
 }

@@ -18,9 +18,9 @@ struct Color {
 
 /// A triangle mesh in its own frame, loaded once and shared by every user.
 struct TriangleMesh {
-    std::string path;                                ///< File it was loaded from.
-    std::vector<Eigen::Vector3d> vertices;           ///< Vertex positions (scaled).
-    std::vector<std::array<std::uint32_t, 3>> faces; ///< Vertex indices per triangle.
+    std::string path;                                 ///< File it was loaded from.
+    std::vector<Eigen::Vector3d> vertices;            ///< Vertex positions (scaled).
+    std::vector<std::array<std::uint32_t, 3>> faces;  ///< Vertex indices per triangle.
 };
 
 /// Kinds of geometry. A disk is a vertical cylinder that planar robots use.
@@ -32,13 +32,13 @@ const char* shapeTypeName(ShapeType type);
 /// One piece of geometry with its pose relative to the frame that owns it.
 struct Shape {
     ShapeType type = ShapeType::Sphere;
-    double radius = 0.0;                          ///< Sphere, cylinder, capsule, disk.
-    double length = 0.0;                          ///< Cylinder, capsule, disk: extent along z.
-    Eigen::Vector3d size = Eigen::Vector3d::Zero(); ///< Box: full edge lengths.
-    std::shared_ptr<const TriangleMesh> mesh;     ///< Mesh: the triangles (scale applied).
-    Eigen::Isometry3d origin = Eigen::Isometry3d::Identity(); ///< Pose in the owner's frame.
-    Color color;                                  ///< Display colour.
-    bool hasColor = false;                        ///< Whether color was given explicitly.
+    double radius = 0.0;                             ///< Sphere, cylinder, capsule, disk.
+    double length = 0.0;                             ///< Cylinder, capsule, disk: extent along z.
+    Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< Box: full edge lengths.
+    std::shared_ptr<const TriangleMesh> mesh;        ///< Mesh: the triangles (scale applied).
+    Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< Pose in the owner's frame.
+    Color color;                                               ///< Display colour.
+    bool hasColor = false;  ///< Whether color was given explicitly.
 
     /// Radius of a sphere about the shape's origin that contains the shape.
     double boundingRadius() const;

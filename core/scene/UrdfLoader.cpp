@@ -17,10 +17,11 @@ namespace {
 
 /// Collects what urdfdom reports through console_bridge while one file parses.
 class CapturingHandler : public console_bridge::OutputHandler {
-public:
+  public:
     void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
         if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) {
-            if (!messages.empty()) messages += "; ";
+            if (!messages.empty())
+                messages += "; ";
             messages += text;
         }
     }
@@ -30,24 +31,29 @@ public:
 Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-    T.linear() =
-        Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
+    T.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                     .normalized()
+                     .toRotationMatrix();
     return T;
 }
 
 /// Resolves a URDF mesh file name against the URDF's folder.
 std::string resolveMesh(const std::string& name, const fs::path& urdfDir) {
     const std::string pkg = "package://", file = "file://";
-    if (name.compare(0, file.size(), file) == 0) return name.substr(file.size());
+    if (name.compare(0, file.size(), file) == 0)
+        return name.substr(file.size());
     if (name.compare(0, pkg.size(), pkg) == 0) {
         const std::string rest = name.substr(pkg.size());
         const auto slash = rest.find('/');
         const std::string package = rest.substr(0, slash);
         const std::string inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
         for (fs::path dir = urdfDir; !dir.empty(); dir = dir.parent_path()) {
-            if (dir.filename() == package) return (dir / inside).string();
-            if (fs::exists(dir / package / inside)) return (dir / package / inside).string();
-            if (dir == dir.parent_path()) break;
+            if (dir.filename() == package)
+                return (dir / inside).string();
+            if (fs::exists(dir / package / inside))
+                return (dir / package / inside).string();
+            if (dir == dir.parent_path())
+                break;
         }
         return (urdfDir / inside).string();
     }
@@ -118,7 +124,8 @@ std::shared_ptr<RobotModel> loadUrdf(const std::string& path, const SourceLocati
     // Root first, then every other link; RobotModel orders the rest.
     std::vector<urdf::LinkConstSharedPtr> ulinks{model->getRoot()};
     for (const auto& [name, l] : model->links_)
-        if (l != model->getRoot()) ulinks.push_back(l);
+        if (l != model->getRoot())
+            ulinks.push_back(l);
     std::map<std::string, int> index;
     std::vector<Link> links;
     for (const auto& ul : ulinks) {
@@ -126,7 +133,8 @@ std::shared_ptr<RobotModel> loadUrdf(const std::string& path, const SourceLocati
         Link link;
         link.name = ul->name;
         for (const auto& v : ul->visual_array) {
-            if (!v || !v->geometry) continue;
+            if (!v || !v->geometry)
+                continue;
             Shape s;
             std::string error;
             if (!convertGeometry(*v->geometry, dir, s, error)) {
@@ -135,7 +143,8 @@ std::shared_ptr<RobotModel> loadUrdf(const std::string& path, const SourceLocati
             }
             s.origin = toIsometry(v->origin);
             urdf::MaterialSharedPtr mat = v->material;
-            if (!mat && !v->material_name.empty()) mat = model->getMaterial(v->material_name);
+            if (!mat && !v->material_name.empty())
+                mat = model->getMaterial(v->material_name);
             if (mat) {
                 s.color = {mat->color.r, mat->color.g, mat->color.b, mat->color.a};
                 s.hasColor = true;
@@ -143,11 +152,13 @@ std::shared_ptr<RobotModel> loadUrdf(const std::string& path, const SourceLocati
             link.visuals.push_back(s);
         }
         for (const auto& c : ul->collision_array) {
-            if (!c || !c->geometry) continue;
+            if (!c || !c->geometry)
+                continue;
             Shape s;
             std::string error;
             if (!convertGeometry(*c->geometry, dir, s, error)) {
-                diagnostics.error(urdfWhere, "link '" + ul->name + "': collision geometry: " + error);
+                diagnostics.error(urdfWhere,
+                                  "link '" + ul->name + "': collision geometry: " + error);
                 failed = true;
                 continue;
             }
@@ -161,10 +172,18 @@ std::shared_ptr<RobotModel> loadUrdf(const std::string& path, const SourceLocati
         Joint j;
         j.name = name;
         switch (uj->type) {
-            case urdf::Joint::FIXED: j.type = JointType::Fixed; break;
-            case urdf::Joint::REVOLUTE: j.type = JointType::Revolute; break;
-            case urdf::Joint::CONTINUOUS: j.type = JointType::Continuous; break;
-            case urdf::Joint::PRISMATIC: j.type = JointType::Prismatic; break;
+            case urdf::Joint::FIXED:
+                j.type = JointType::Fixed;
+                break;
+            case urdf::Joint::REVOLUTE:
+                j.type = JointType::Revolute;
+                break;
+            case urdf::Joint::CONTINUOUS:
+                j.type = JointType::Continuous;
+                break;
+            case urdf::Joint::PRISMATIC:
+                j.type = JointType::Prismatic;
+                break;
             default:
                 diagnostics.error(urdfWhere, "joint '" + name +
                                                  "': only revolute, continuous, prismatic and "
@@ -181,15 +200,17 @@ std::shared_ptr<RobotModel> loadUrdf(const std::string& path, const SourceLocati
             j.lower = uj->limits->lower;
             j.upper = uj->limits->upper;
         }
-        if ((j.type == JointType::Revolute || j.type == JointType::Prismatic) && !(j.lower < j.upper)) {
-            diagnostics.error(urdfWhere, "joint '" + name + "': lower limit " +
-                                             std::to_string(j.lower) + " is not below upper limit " +
-                                             std::to_string(j.upper));
+        if ((j.type == JointType::Revolute || j.type == JointType::Prismatic) &&
+            !(j.lower < j.upper)) {
+            diagnostics.error(urdfWhere,
+                              "joint '" + name + "': lower limit " + std::to_string(j.lower) +
+                                  " is not below upper limit " + std::to_string(j.upper));
             failed = true;
         }
         joints.push_back(j);
     }
-    if (failed) return nullptr;
+    if (failed)
+        return nullptr;
     try {
         return std::make_shared<RobotModel>(model->getName(), std::move(links), std::move(joints));
     } catch (const std::exception& e) {

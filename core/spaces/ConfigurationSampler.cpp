@@ -14,7 +14,9 @@ ConfigurationSampler::ConfigurationSampler(const Scene& scene, const Level& leve
             angle_.push_back(false);
         };
         switch (c.space.kind) {
-            case SpaceKind::Line: add(0, 1); break;
+            case SpaceKind::Line:
+                add(0, 1);
+                break;
             case SpaceKind::R2:
             case SpaceKind::SE2:
             case SpaceKind::SE2Rn:
@@ -28,14 +30,17 @@ ConfigurationSampler::ConfigurationSampler(const Scene& scene, const Level& leve
             case SpaceKind::R3:
             case SpaceKind::SE3:
             case SpaceKind::SE3Rn:
-                for (int i = 0; i < 3; ++i) add(ws.min()[i], ws.max()[i]);
+                for (int i = 0; i < 3; ++i)
+                    add(ws.min()[i], ws.max()[i]);
                 if (c.space.kind != SpaceKind::R3) {
                     quaternionAt_.push_back(static_cast<int>(lower_.size()));
-                    for (int i = 0; i < 4; ++i) add(-1, 1);
+                    for (int i = 0; i < 4; ++i)
+                        add(-1, 1);
                 }
                 break;
             case SpaceKind::Rn:
-            case SpaceKind::SO2n: break;
+            case SpaceKind::SO2n:
+                break;
         }
         const RobotModel& m = *c.model;
         for (int j = 0; j < std::max(0, c.space.joints); ++j) {
@@ -51,7 +56,8 @@ ConfigurationSampler::ConfigurationSampler(const Scene& scene, const Level& leve
 
 void ConfigurationSampler::sample(Rng& rng, double* out) const {
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    for (size_t i = 0; i < lower_.size(); ++i) out[i] = lower_[i] + u(rng) * (upper_[i] - lower_[i]);
+    for (size_t i = 0; i < lower_.size(); ++i)
+        out[i] = lower_[i] + u(rng) * (upper_[i] - lower_[i]);
     // Uniform rotations (Shoemake's method), stored as qx, qy, qz, qw.
     for (int at : quaternionAt_) {
         const double a = u(rng), b = 2 * M_PI * u(rng), c = 2 * M_PI * u(rng);
@@ -76,10 +82,12 @@ void ConfigurationSampler::normalize(double* x) const {
             n += x[at + i] * x[at + i];
         }
         n = std::sqrt(n);
-        for (int i = 0; i < 4; ++i) x[at + i] = n > 1e-12 ? x[at + i] / n : (i == 3 ? 1.0 : 0.0);
+        for (int i = 0; i < 4; ++i)
+            x[at + i] = n > 1e-12 ? x[at + i] / n : (i == 3 ? 1.0 : 0.0);
     }
     for (size_t i = 0; i < lower_.size(); ++i) {
-        if (quaternion[i]) continue;
+        if (quaternion[i])
+            continue;
         if (angle_[i])
             x[i] = std::remainder(x[i], 2 * M_PI);
         else

@@ -17,7 +17,7 @@ using Rng = std::mt19937_64;
 
 /// Draws uniform configurations of one level.
 class ConfigurationSampler {
-public:
+  public:
     /// Sampler for \p level of \p scene (both must outlive it).
     ConfigurationSampler(const Scene& scene, const Level& level);
     /// Writes a uniform configuration (level.reals() values) to \p out.
@@ -30,7 +30,7 @@ public:
     /// Upper bounds, see lower().
     const std::vector<double>& upper() const { return upper_; }
 
-private:
+  private:
     std::vector<double> lower_, upper_;
     std::vector<int> quaternionAt_;  ///< Offsets of SE3 rotations (sampled as a whole).
     std::vector<bool> angle_;        ///< Whether a real is an angle that wraps.

@@ -25,7 +25,8 @@ ob::RealVectorBounds positionBounds(const Scene& scene, int dims) {
 ob::StateSpacePtr jointSpace(const RobotModel& model, int joints, bool so2) {
     if (so2) {
         auto c = std::make_shared<ob::CompoundStateSpace>();
-        for (int i = 0; i < joints; ++i) c->addSubspace(std::make_shared<ob::SO2StateSpace>(), 1.0);
+        for (int i = 0; i < joints; ++i)
+            c->addSubspace(std::make_shared<ob::SO2StateSpace>(), 1.0);
         c->lock();
         return c;
     }
@@ -67,8 +68,10 @@ ob::StateSpacePtr makeComponentSpace(const Scene& scene, const LevelComponent& c
             s->setBounds(positionBounds(scene, 3));
             return s;
         }
-        case SpaceKind::Rn: return jointSpace(m, c.space.joints, false);
-        case SpaceKind::SO2n: return jointSpace(m, c.space.joints, true);
+        case SpaceKind::Rn:
+            return jointSpace(m, c.space.joints, false);
+        case SpaceKind::SO2n:
+            return jointSpace(m, c.space.joints, true);
         case SpaceKind::SE2Rn:
         case SpaceKind::SE3Rn: {
             auto s = std::make_shared<ob::CompoundStateSpace>();
@@ -96,13 +99,14 @@ namespace {
 /// schedule of two robots is equally short and "the" minimum is not unique.
 /// Component-wise interpolation stays the geodesic of this product metric.
 class RobotProductSpace : public ob::CompoundStateSpace {
-public:
+  public:
     double distance(const ob::State* a, const ob::State* b) const override {
         const auto* ca = a->as<ob::CompoundState>();
         const auto* cb = b->as<ob::CompoundState>();
         double sum = 0.0;
         for (unsigned i = 0; i < componentCount_; ++i) {
-            const double d = weights_[i] * components_[i]->distance(ca->components[i], cb->components[i]);
+            const double d =
+                weights_[i] * components_[i]->distance(ca->components[i], cb->components[i]);
             sum += d * d;
         }
         return std::sqrt(sum);
@@ -121,7 +125,8 @@ public:
 
 ob::StateSpacePtr makeLevelSpace(const Scene& scene, const Level& level) {
     auto s = std::make_shared<RobotProductSpace>();
-    for (const auto& c : level.components) s->addSubspace(makeComponentSpace(scene, c), 1.0);
+    for (const auto& c : level.components)
+        s->addSubspace(makeComponentSpace(scene, c), 1.0);
     s->lock();
     return s;
 }

@@ -23,24 +23,26 @@ ompl::base::StateSpacePtr makeLevelSpace(const Scene& scene, const Level& level)
 
 /// OMPL state validity through our CollisionChecker (thread-safe).
 class LevelValidityChecker : public ompl::base::StateValidityChecker {
-public:
+  public:
     LevelValidityChecker(const ompl::base::SpaceInformationPtr& si,
                          std::shared_ptr<const CollisionChecker> checker);
     bool isValid(const ompl::base::State* state) const override;
 
-private:
+  private:
     std::shared_ptr<const CollisionChecker> checker_;
 };
 
 /// Space information for \p level: space, validity checker and motion
 /// validation at \p resolution (a fraction of the space's extent), set up.
-ompl::base::SpaceInformationPtr makeSpaceInformation(const Scene& scene, const Level& level,
-                                                     std::shared_ptr<const CollisionChecker> checker,
-                                                     double resolution);
+ompl::base::SpaceInformationPtr makeSpaceInformation(
+    const Scene& scene, const Level& level, std::shared_ptr<const CollisionChecker> checker,
+    double resolution);
 
 /// Copies state \p s into flat reals.
-void toReals(const ompl::base::StateSpace& space, const ompl::base::State* s, std::vector<double>& out);
+void toReals(const ompl::base::StateSpace& space, const ompl::base::State* s,
+             std::vector<double>& out);
 /// Copies flat reals into state \p s.
-void fromReals(const ompl::base::StateSpace& space, const std::vector<double>& in, ompl::base::State* s);
+void fromReals(const ompl::base::StateSpace& space, const std::vector<double>& in,
+               ompl::base::State* s);
 
 }  // namespace mex

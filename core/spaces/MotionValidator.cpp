@@ -11,9 +11,11 @@ namespace mex {
 MotionValidator::MotionValidator(ob::SpaceInformation* si) : ob::MotionValidator(si) {}
 
 bool MotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
-    if (!si_->isValid(s2)) return false;
+    if (!si_->isValid(s2))
+        return false;
     const unsigned n = si_->getStateSpace()->validSegmentCount(s1, s2);
-    if (n < 2) return true;
+    if (n < 2)
+        return true;
     ob::State* s = si_->allocState();
     // Bisection order over the n-1 interior points: ranges [lo, hi] of indices.
     std::queue<std::pair<unsigned, unsigned>> ranges;
@@ -25,8 +27,10 @@ bool MotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) cons
         const unsigned mid = (lo + hi) / 2;
         si_->getStateSpace()->interpolate(s1, s2, double(mid) / n, s);
         ok = si_->isValid(s);
-        if (lo < mid) ranges.emplace(lo, mid - 1);
-        if (mid < hi) ranges.emplace(mid + 1, hi);
+        if (lo < mid)
+            ranges.emplace(lo, mid - 1);
+        if (mid < hi)
+            ranges.emplace(mid + 1, hi);
     }
     si_->freeState(s);
     return ok;
@@ -47,7 +51,8 @@ bool MotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
     }
     if (!ok) {
         lastValid.second = double(i - 1) / n;
-        if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
+        if (lastValid.first)
+            si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
     }
     si_->freeState(s);
     return ok;

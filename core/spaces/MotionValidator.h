@@ -11,7 +11,7 @@ namespace mex {
 
 /// Checks segments at the space's longest valid segment length.
 class MotionValidator : public ompl::base::MotionValidator {
-public:
+  public:
     /// Validates motions of \p si's space with \p si's validity checker.
     explicit MotionValidator(ompl::base::SpaceInformation* si);
     bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;

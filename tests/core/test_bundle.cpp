@@ -50,7 +50,7 @@ bundles:
 
 class TestBundle : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void everyProjectionType();
     void roundTrip();
     void startAndGoalProjected();
@@ -68,13 +68,14 @@ void TestBundle::everyProjectionType() {
             const Level& up = fb->levels()[k + 1];
             for (size_t i = 0; i < up.components.size(); ++i) {
                 const auto* b = fb->levels()[k].component(up.components[i].robot);
-                seen.insert(fb->projections(k)[i].describe(up.components[i].space, b ? &b->space : nullptr));
+                seen.insert(fb->projections(k)[i].describe(up.components[i].space,
+                                                           b ? &b->space : nullptr));
             }
         }
     }
-    for (const char* want : {"identity", "R2->{}", "SE2->R2", "SE3->R3", "R2->R1", "SO2^2->SO2^1", "SE2xR2->SE2",
-                             "SE3xR2->SE3xR1", "SE2xR1->R2", "SE2xR2->SE2xR1", "SE3xR2->SE3", "SE2xR2->R2",
-                             "SE3xR2->R3"})
+    for (const char* want : {"identity", "R2->{}", "SE2->R2", "SE3->R3", "R2->R1", "SO2^2->SO2^1",
+                             "SE2xR2->SE2", "SE3xR2->SE3xR1", "SE2xR1->R2", "SE2xR2->SE2xR1",
+                             "SE3xR2->SE3", "SE2xR2->R2", "SE3xR2->R3"})
         QVERIFY2(seen.count(want), want);
 }
 
@@ -86,14 +87,17 @@ void TestBundle::roundTrip() {
         Diagnostics d;
         auto fb = FiberBundle::build(s, *s.bundle(name), d);
         for (int k = 0; k + 1 < fb->size(); ++k) {
-            const int n = fb->levels()[k + 1].reals(), m = fb->levels()[k].reals(), f = fb->fiberReals(k);
+            const int n = fb->levels()[k + 1].reals(), m = fb->levels()[k].reals(),
+                      f = fb->fiberReals(k);
             int dropped = 0;
-            for (const auto& p : fb->projections(k)) dropped += p.bundleReals - (p.baseOffset >= 0 ? p.keep : 0);
+            for (const auto& p : fb->projections(k))
+                dropped += p.bundleReals - (p.baseOffset >= 0 ? p.keep : 0);
             QCOMPARE(f, dropped);
             QCOMPARE(m + f, n);
             for (int trial = 0; trial < 20; ++trial) {
                 std::vector<double> x(n), base(m), fib(f), back(n);
-                for (double& v : x) v = u(rng);
+                for (double& v : x)
+                    v = u(rng);
                 fb->project(k, x.data(), base.data());
                 fb->fiber(k, x.data(), fib.data());
                 fb->lift(k, base.data(), fib.data(), back.data());
@@ -127,14 +131,16 @@ void TestBundle::startAndGoalProjected() {
 }
 
 void TestBundle::robotMustStay() {
-    const std::string yaml = std::string(kAllSpaces).substr(0, std::string(kAllSpaces).find("bundles:")) +
-                             "bundles:\n  - name: bad\n    levels:\n      - [disk, line]\n      - [line]\n";
+    const std::string yaml =
+        std::string(kAllSpaces).substr(0, std::string(kAllSpaces).find("bundles:")) +
+        "bundles:\n  - name: bad\n    levels:\n      - [disk, line]\n      - [line]\n";
     Diagnostics d;
     try {
         loadSceneFromString(yaml, "stay.yaml", MEX_TEST_DATA, d);
         QFAIL("loaded a bundle that drops a robot");
     } catch (const LoadError& e) {
-        QVERIFY2(std::string(e.what()).find("robot 'disk' is on level 1 but not on level 2") != std::string::npos,
+        QVERIFY2(std::string(e.what()).find("robot 'disk' is on level 1 but not on level 2") !=
+                     std::string::npos,
                  e.what());
     }
 }

@@ -10,7 +10,7 @@
 
 class TestCli : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void checkEveryScene_data();
     void checkEveryScene();
     void checkSharedRobots_data();
@@ -22,7 +22,7 @@ private slots:
     void badOptions();
     void benchBookkeeping();
 
-private:
+  private:
     struct Result {
         int code = -1;
         QString out, err;
@@ -44,11 +44,14 @@ private:
     static void scenes() {
         QTest::addColumn<QString>("file");
         const QDir dir(QString(MEX_SOURCE_DIR) + "/scenes");
-        for (const QString& f : dir.entryList({"*.yaml"}, QDir::Files)) QTest::newRow(qPrintable(f)) << dir.filePath(f);
+        for (const QString& f : dir.entryList({"*.yaml"}, QDir::Files))
+            QTest::newRow(qPrintable(f)) << dir.filePath(f);
     }
 };
 
-void TestCli::checkEveryScene_data() { scenes(); }
+void TestCli::checkEveryScene_data() {
+    scenes();
+}
 
 void TestCli::checkEveryScene() {
     QFETCH(QString, file);
@@ -63,12 +66,15 @@ void TestCli::checkEveryScene() {
 void TestCli::checkSharedRobots_data() {
     QTest::addColumn<QString>("file");
     QTest::addColumn<QString>("expect");
-    QTest::newRow("kuka iiwa") << "shared_kuka.yaml" << "iiwa           R7         dof 7";
-    QTest::newRow("baxter") << "shared_baxter.yaml" << "baxter         R14        dof 14";
+    QTest::newRow("kuka iiwa") << "shared_kuka.yaml"
+                               << "iiwa           R7         dof 7";
+    QTest::newRow("baxter") << "shared_baxter.yaml"
+                            << "baxter         R14        dof 14";
 }
 
 void TestCli::checkSharedRobots() {
-    if (!QFileInfo::exists(QString(MEX_SHARED_DIR) + "/robots")) QSKIP("../shared is absent: no third-party robots");
+    if (!QFileInfo::exists(QString(MEX_SHARED_DIR) + "/robots"))
+        QSKIP("../shared is absent: no third-party robots");
     QFETCH(QString, file);
     QFETCH(QString, expect);
     const Result r = run({"check", QString(MEX_TEST_DATA) + "/" + file});
@@ -89,23 +95,29 @@ void TestCli::checkReportsErrors() {
     const QString path = dir.filePath("bad.yaml");
     QFile f(path);
     QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write("robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n    space: R2\n    start: [0, 0]\n"
-            "    goal: [0.5, 0]\n    colour: [1, 0, 0]\n");
+    f.write(
+        "robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n    space: R2\n    start: [0, "
+        "0]\n"
+        "    goal: [0.5, 0]\n    colour: [1, 0, 0]\n");
     f.close();
     const Result r = run({"check", path});
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains(path + ":7:5: error: unknown key 'colour'"), qPrintable(r.err));
     // Start in collision with an obstacle: loads, but check fails naming the pair.
     QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
-    f.write("robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n    space: R2\n    start: [0, 0]\n"
-            "    goal: [0.5, 0]\nobstacles:\n  - {name: rock, shape: {type: sphere, radius: 0.2}}\n");
+    f.write(
+        "robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n    space: R2\n    start: [0, "
+        "0]\n"
+        "    goal: [0.5, 0]\nobstacles:\n  - {name: rock, shape: {type: sphere, radius: 0.2}}\n");
     f.close();
     const Result c = run({"check", path});
     QCOMPARE(c.code, 1);
     QVERIFY2(c.err.contains("start in collision: a / rock"), qPrintable(c.err));
 }
 
-void TestCli::exploreAutoEveryScene_data() { scenes(); }
+void TestCli::exploreAutoEveryScene_data() {
+    scenes();
+}
 
 void TestCli::exploreAutoEveryScene() {
     QFETCH(QString, file);
@@ -124,10 +136,12 @@ void TestCli::exploreAutoEveryScene() {
     int top = 0;
     for (const auto& v : nodes) {
         const QJsonObject n = v.toObject();
-        if (n["parent"].toInt() < 0) continue;
+        if (n["parent"].toInt() < 0)
+            continue;
         QVERIFY(n["waypoints"].toArray().size() >= 2);
         QVERIFY(n["cost"].toDouble() > 0);
-        if (n["level"].toInt() == levels - 1) ++top;
+        if (n["level"].toInt() == levels - 1)
+            ++top;
     }
     QVERIFY2(top >= 1, "--auto reached no minimum of the full problem");
 }
@@ -155,8 +169,9 @@ void TestCli::badOptions() {
 void TestCli::benchBookkeeping() {
     QTemporaryDir dir;
     const QString json = dir.filePath("bench.json"), md = dir.filePath("bench.md");
-    const Result r = run({"bench", QString(MEX_SOURCE_DIR) + "/scenes/crossing_disks.yaml", "--seeds", "2", "--json",
-                          json, "--markdown", md, "--csv", dir.filePath("csv")});
+    const Result r =
+        run({"bench", QString(MEX_SOURCE_DIR) + "/scenes/crossing_disks.yaml", "--seeds", "2",
+             "--json", json, "--markdown", md, "--csv", dir.filePath("csv")});
     QVERIFY2(r.code == 0, qPrintable(r.out + r.err));
     QVERIFY(r.out.startsWith("CPU: "));
     QFile f(json);
@@ -170,15 +185,17 @@ void TestCli::benchBookkeeping() {
     // The sample budget makes the explorer's counts exact on any machine.
     QCOMPARE(level["minima"].toArray(), QJsonArray({2, 2}));
     QCOMPARE(level["samples"].toArray(), QJsonArray({300, 300}));
-    for (const auto& t : level["time_to_expected"].toArray()) QVERIFY(t.toDouble() > 0);
+    for (const auto& t : level["time_to_expected"].toArray())
+        QVERIFY(t.toDouble() > 0);
     QCOMPARE(scene["baseline_a"].toArray().size(), 2);
     QCOMPARE(scene["baseline_b"].toArray().size(), 2);
     QFile m(md);
     QVERIFY(m.open(QIODevice::ReadOnly));
     QVERIFY(m.readAll().contains("| Crossing disks | full | 1 (2) | 2.0 | 2 |"));
     QVERIFY(QFileInfo::exists(dir.filePath("csv/crossing_disks.csv")));
-    const Result c = run({"bench", "--collision", QString(MEX_SOURCE_DIR) + "/scenes/crossing_disks.yaml",
-                          "--configs", "20000"});
+    const Result c =
+        run({"bench", "--collision", QString(MEX_SOURCE_DIR) + "/scenes/crossing_disks.yaml",
+             "--configs", "20000"});
     QVERIFY2(c.code == 0, qPrintable(c.out + c.err));
     QVERIFY(c.out.contains("ratio ours/FCL"));
 }

@@ -35,7 +35,7 @@ obstacles:
 
 class TestCollision : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void disksAtDistance_data();
     void disksAtDistance();
     void sphereAgainstBox_data();
@@ -80,7 +80,8 @@ void TestCollision::sphereAgainstBox_data() {
     QTest::newRow("top, overlapping") << 0.0 << 0.5 << 0.49 << true;
     const double c = 0.25 / std::sqrt(3.0);
     QTest::newRow("corner, apart") << 0.5 + c + 1e-3 << 1.0 + c + 1e-3 << 0.25 + c + 1e-3 << false;
-    QTest::newRow("corner, overlapping") << 0.5 + c - 1e-3 << 1.0 + c - 1e-3 << 0.25 + c - 1e-3 << true;
+    QTest::newRow("corner, overlapping")
+        << 0.5 + c - 1e-3 << 1.0 + c - 1e-3 << 0.25 + c - 1e-3 << true;
     QTest::newRow("inside") << 0.1 << 0.2 << 0.0 << true;
 }
 
@@ -149,8 +150,9 @@ void TestCollision::absentRobotNeverChecked() {
 }
 
 void TestCollision::chainSelfCollision() {
-    const std::string yaml = "robots:\n  - name: arm\n    urdf: two_link.urdf\n    space: R2\n"
-                             "    start: [0, 0]\n    goal: [1, 0]\n";
+    const std::string yaml =
+        "robots:\n  - name: arm\n    urdf: two_link.urdf\n    space: R2\n"
+        "    start: [0, 0]\n    goal: [1, 0]\n";
     const Scene s = test::sceneFromText(yaml);
     Diagnostics d;
     auto fb = FiberBundle::build(s, s.fullBundle(), d);

@@ -24,7 +24,8 @@ Auto explore(const std::string& file, const std::string& bundle) {
     Diagnostics d;
     auto scene = std::make_shared<Scene>(loadScene(test::sourcePath(file), d));
     auto fb = FiberBundle::build(*scene, *scene->bundle(bundle), d);
-    if (!fb) qFatal("%s", d.format().c_str());
+    if (!fb)
+        qFatal("%s", d.format().c_str());
     Auto a;
     a.ex = std::make_unique<Explorer>(scene, fb, scene->params);
     int node = 0;
@@ -32,7 +33,8 @@ Auto explore(const std::string& file, const std::string& bundle) {
         a.ex->expand(node);
         a.expanded.push_back(node);
         const int next = a.ex->tree().cheapestChild(node);
-        if (next < 0 || a.ex->tree().node(next).level + 1 >= fb->size()) break;
+        if (next < 0 || a.ex->tree().node(next).level + 1 >= fb->size())
+            break;
         node = next;
     }
     return a;
@@ -64,8 +66,10 @@ double relativeWinding(const Path& p, int a, int b) {
 /// Whether real \p i passes \p ci before real \p j passes \p cj.
 bool passesFirst(const Path& p, int i, double ci, int j, double cj) {
     for (const auto& x : p) {
-        if (x[i] >= ci) return x[j] < cj;
-        if (x[j] >= cj) return false;
+        if (x[i] >= ci)
+            return x[j] < cj;
+        if (x[j] >= cj)
+            return false;
     }
     return false;
 }
@@ -74,7 +78,7 @@ bool passesFirst(const Path& p, int i, double ci, int j, double cj) {
 
 class TestDemonstrations : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void soloveyTee123();
     void soloveyTee321();
     void bhattacharyaSquare();
@@ -88,7 +92,8 @@ void TestDemonstrations::soloveyTee123() {
     const Auto a = explore("scenes/solovey_tee.yaml", "123");
     QCOMPARE(a.expanded.size(), size_t(3));
     for (int k = 0; k < 3; ++k) {
-        QVERIFY2(a.minima(k).size() >= 1, qPrintable(QString("level %1").arg(k + 1)));  // paper: one per level
+        QVERIFY2(a.minima(k).size() >= 1,
+                 qPrintable(QString("level %1").arg(k + 1)));  // paper: one per level
         verifyLevel(a, k);
     }
     // On the full problem disk 3 (reals 4, 5) ends where disk 1 started: the order reversed.
@@ -113,8 +118,10 @@ void TestDemonstrations::bhattacharyaSquare() {
     int left = 0, right = 0;
     for (int id : a.minima(0)) {
         const double w = relativeWinding(a.path(id), 0, 2);
-        if (std::abs(w - M_PI) < 0.5) ++left;
-        if (std::abs(w + M_PI) < 0.5) ++right;
+        if (std::abs(w - M_PI) < 0.5)
+            ++left;
+        if (std::abs(w + M_PI) < 0.5)
+            ++right;
     }
     QVERIFY2(left >= 1 && right >= 1, qPrintable(QString("left %1 right %2").arg(left).arg(right)));
     // Bundle: the minima project onto the selected base minimum, so disks 1
@@ -124,7 +131,8 @@ void TestDemonstrations::bhattacharyaSquare() {
     QVERIFY(a.minima(1).size() >= 1);
     verifyLevel(a, 1);
     const double parentSide = relativeWinding(a.path(a.expanded[1]), 0, 2);
-    for (int id : a.minima(1)) QVERIFY(std::abs(relativeWinding(a.path(id), 0, 2) - parentSide) < 0.5);
+    for (int id : a.minima(1))
+        QVERIFY(std::abs(relativeWinding(a.path(id), 0, 2) - parentSide) < 0.5);
 }
 
 void TestDemonstrations::dronesTree() {
@@ -133,7 +141,8 @@ void TestDemonstrations::dronesTree() {
     QVERIFY(a.minima(0).size() >= 5);  // paper: 5 ways around the tree for drone 1
     QVERIFY(a.minima(1).size() >= 3);  // paper: 3 for drone 2 under the chosen one
     QVERIFY(a.minima(2).size() >= 1);  // paper: a valid minimum on the full problem
-    for (int k = 0; k < 3; ++k) verifyLevel(a, k);
+    for (int k = 0; k < 3; ++k)
+        verifyLevel(a, k);
 }
 
 void TestDemonstrations::twoArmTorso() {
@@ -147,8 +156,10 @@ void TestDemonstrations::manipulatorsCrossing() {
     verifyLevel(a, 0);
     // Bases (R2 x R2): m1 crosses x = 0 first, or m2 crosses y = 0 first.
     int m1First = 0, m2First = 0;
-    for (int id : a.minima(0)) (passesFirst(a.path(id), 0, 0.0, 3, 0.0) ? m1First : m2First)++;
-    QVERIFY2(m1First >= 1 && m2First >= 1, qPrintable(QString("%1 / %2").arg(m1First).arg(m2First)));
+    for (int id : a.minima(0))
+        (passesFirst(a.path(id), 0, 0.0, 3, 0.0) ? m1First : m2First)++;
+    QVERIFY2(m1First >= 1 && m2First >= 1,
+             qPrintable(QString("%1 / %2").arg(m1First).arg(m2First)));
     QVERIFY(a.minima(1).size() >= 3);  // paper: 3 arm motions under the chosen order
     verifyLevel(a, 1);
 }
@@ -159,7 +170,8 @@ void TestDemonstrations::droneThroughManipulators() {
     QVERIFY(a.minima(0).size() >= 3);  // paper: 5 on the arms; we reach 3
     QVERIFY(a.minima(1).size() >= 2);  // paper: 2 for the drone sphere (above / below)
     QVERIFY(a.minima(2).size() >= 4);  // paper: 4 on the full problem
-    for (int k = 0; k < 3; ++k) verifyLevel(a, k);
+    for (int k = 0; k < 3; ++k)
+        verifyLevel(a, k);
 }
 
 QTEST_APPLESS_MAIN(TestDemonstrations)

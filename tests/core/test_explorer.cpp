@@ -26,7 +26,8 @@ Run makeRun(const Scene& s, const std::string& bundle, int samples, unsigned see
     r.scene = std::make_shared<Scene>(s);
     Diagnostics d;
     auto fb = FiberBundle::build(*r.scene, *r.scene->bundle(bundle), d);
-    if (!fb) qFatal("%s", d.format().c_str());
+    if (!fb)
+        qFatal("%s", d.format().c_str());
     ExplorerParams p = r.scene->params;
     p.budgetSamples = samples;
     p.seed = seed;
@@ -43,8 +44,10 @@ Scene loadFile(const std::string& rel) {
 /// judged at the waypoint where the first of them reaches it.
 bool firstBeforeSecond(const Path& p, int i, double ci, int j, double cj) {
     for (const auto& x : p) {
-        if (x[i] >= ci) return x[j] < cj;
-        if (x[j] >= cj) return false;
+        if (x[i] >= ci)
+            return x[j] < cj;
+        if (x[j] >= cj)
+            return false;
     }
     return false;
 }
@@ -61,7 +64,8 @@ void verifyMinimum(const Explorer& ex, int id) {
     // Phi leaves a minimum (nearly) unchanged: a fixed point of the optimizer.
     const Path again = PathOptimizer(c).optimize(n.path, 99);
     QVERIFY(!again.empty());
-    QVERIFY2(c.length(again) > n.cost * 0.98, qPrintable(QString("%1 -> %2").arg(n.cost).arg(c.length(again))));
+    QVERIFY2(c.length(again) > n.cost * 0.98,
+             qPrintable(QString("%1 -> %2").arg(n.cost).arg(c.length(again))));
     QVERIFY(deformable(c, again, n.path));
 }
 
@@ -69,7 +73,7 @@ void verifyMinimum(const Explorer& ex, int id) {
 
 class TestExplorer : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void crossingDisksTwoMinima_data();
     void crossingDisksTwoMinima();
     void reExpandingAddsNone();
@@ -83,7 +87,8 @@ private slots:
 
 void TestExplorer::crossingDisksTwoMinima_data() {
     QTest::addColumn<unsigned>("seed");
-    for (unsigned s : {1u, 2u, 3u, 4u, 5u}) QTest::newRow(qPrintable(QString("seed %1").arg(s))) << s;
+    for (unsigned s : {1u, 2u, 3u, 4u, 5u})
+        QTest::newRow(qPrintable(QString("seed %1").arg(s))) << s;
 }
 
 void TestExplorer::crossingDisksTwoMinima() {
@@ -124,7 +129,8 @@ void TestExplorer::threeSpheresTreeShape() {
         QCOMPARE(ex.tree().node(b).path.front().size(), size_t(2));
     }
     // Expand the base minimum where sphere 1 passes the origin first.
-    const int p = firstBeforeSecond(ex.tree().node(base[0]).path, 0, 0.5, 1, 0.5) ? base[0] : base[1];
+    const int p =
+        firstBeforeSecond(ex.tree().node(base[0]).path, 0, 0.5, 1, 0.5) ? base[0] : base[1];
     const auto res = ex.expand(p);
     QCOMPARE(res.status, ExpansionResult::Status::Found);
     const auto kids = ex.tree().node(p).children;
@@ -137,7 +143,8 @@ void TestExplorer::threeSpheresTreeShape() {
         QCOMPARE(n.parent, p);
         // Both project onto their parent: drop sphere 3, deform into p.
         Path proj;
-        for (const auto& x : n.path) proj.push_back({x[0], x[1]});
+        for (const auto& x : n.path)
+            proj.push_back({x[0], x[1]});
         QVERIFY(deformable(ex.level(0), proj, ex.tree().node(p).path));
         // Sphere 3 crosses sphere 1's segment (s1 = 0.75 at s3 = 0.5) before or after it.
         threeFirst += firstBeforeSecond(n.path, 2, 0.5, 0, 0.75) ? 1 : 0;
@@ -160,7 +167,8 @@ obstacles:
     const Path above{{-0.8, 0}, {-0.3, 0.4}, {0.3, 0.4}, {0.8, 0}};
     const Path below{{-0.8, 0}, {-0.3, -0.4}, {0.3, -0.4}, {0.8, 0}};
     Path reparam{{-0.8, 0}};
-    for (int i = 1; i <= 10; ++i) reparam.push_back(c.interpolate({-0.8, 0}, {-0.3, 0.4}, i / 10.0));
+    for (int i = 1; i <= 10; ++i)
+        reparam.push_back(c.interpolate({-0.8, 0}, {-0.3, 0.4}, i / 10.0));
     reparam.push_back({0.3, 0.4});
     reparam.push_back({0.55, 0.2});
     reparam.push_back({0.8, 0});
@@ -179,7 +187,8 @@ void TestExplorer::sameSeedSameTree() {
         r.explorer->expand(0);
         r.explorer->expand(1);
         std::vector<Path> paths;
-        for (const auto& n : r.explorer->tree().nodes()) paths.push_back(n.path);
+        for (const auto& n : r.explorer->tree().nodes())
+            paths.push_back(n.path);
         return paths;
     };
     const auto a = grow(7), b = grow(7), c = grow(8);
@@ -198,7 +207,8 @@ void TestExplorer::cancelStopsQuickly() {
     using Clock = std::chrono::steady_clock;
     std::atomic<Clock::rep> cancelledAt{0};
     std::thread canceller([&] {
-        while (samples.load() < 200) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        while (samples.load() < 200)
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
         cancelledAt = Clock::now().time_since_epoch().count();
         cancel = true;
     });
@@ -208,7 +218,9 @@ void TestExplorer::cancelStopsQuickly() {
     const auto returned = Clock::now().time_since_epoch().count();
     canceller.join();
     QCOMPARE(res.status, ExpansionResult::Status::Cancelled);
-    const double ms = std::chrono::duration<double, std::milli>(Clock::duration(returned - cancelledAt.load())).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(Clock::duration(returned - cancelledAt.load()))
+            .count();
     QVERIFY2(ms < 100.0, qPrintable(QString("returned %1 ms after cancel").arg(ms)));
 }
 

@@ -10,7 +10,7 @@
 
 class TestFuzzRegressions : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void replay_data();
     void replay();
 };
@@ -20,10 +20,12 @@ void TestFuzzRegressions::replay_data() {
     QTest::addColumn<bool>("session");
     int n = 0;
     for (const char* sub : {"corpus", "regressions"}) {
-        QDirIterator it(QString(MEX_SOURCE_DIR) + "/tests/fuzz/" + sub, QDir::Files, QDirIterator::Subdirectories);
+        QDirIterator it(QString(MEX_SOURCE_DIR) + "/tests/fuzz/" + sub, QDir::Files,
+                        QDirIterator::Subdirectories);
         while (it.hasNext()) {
             const QString f = it.next();
-            QTest::newRow(qPrintable(QString("%1/%2").arg(sub, QFileInfo(f).fileName()))) << f << f.contains("/session/");
+            QTest::newRow(qPrintable(QString("%1/%2").arg(sub, QFileInfo(f).fileName())))
+                << f << f.contains("/session/");
             ++n;
         }
     }
@@ -42,12 +44,15 @@ void TestFuzzRegressions::replay() {
             QVERIFY(!s.nodes.empty());
         } else {
             mex::Diagnostics d;
-            const mex::Scene scene = mex::loadSceneFromString(text, "input.yaml", MEX_SOURCE_DIR "/scenes", d);
+            const mex::Scene scene =
+                mex::loadSceneFromString(text, "input.yaml", MEX_SOURCE_DIR "/scenes", d);
             QVERIFY(!scene.robots.empty());
-            for (const auto& b : scene.bundles) mex::FiberBundle::build(scene, b, d);
+            for (const auto& b : scene.bundles)
+                mex::FiberBundle::build(scene, b, d);
         }
     } catch (const mex::LoadError& e) {
-        QVERIFY(std::string(e.what()).find(session ? "input.json" : "input.yaml") != std::string::npos);
+        QVERIFY(std::string(e.what()).find(session ? "input.json" : "input.yaml") !=
+                std::string::npos);
     }
 }
 

@@ -59,9 +59,11 @@ std::map<QString, XmlJoint> readJoints(const QString& path) {
 
 /// Pose of \p link by walking the chain from the root with joint values \p q
 /// (given in root-to-tip order of the moving joints).
-QMatrix4x4 chainPose(const std::map<QString, XmlJoint>& joints, const QString& link, const std::vector<double>& q) {
+QMatrix4x4 chainPose(const std::map<QString, XmlJoint>& joints, const QString& link,
+                     const std::vector<double>& q) {
     std::vector<const XmlJoint*> chain;
-    for (QString l = link; joints.count(l); l = joints.at(l).parent) chain.insert(chain.begin(), &joints.at(l));
+    for (QString l = link; joints.count(l); l = joints.at(l).parent)
+        chain.insert(chain.begin(), &joints.at(l));
     QMatrix4x4 T;
     size_t k = 0;
     for (const XmlJoint* j : chain) {
@@ -72,7 +74,8 @@ QMatrix4x4 chainPose(const std::map<QString, XmlJoint>& joints, const QString& l
         O.rotate(j->rpy.y() * deg, 0, 1, 0);
         O.rotate(j->rpy.x() * deg, 1, 0, 0);
         T = T * O;
-        if (j->moving) T.rotate(float(q[k++]) * deg, j->axis);
+        if (j->moving)
+            T.rotate(float(q[k++]) * deg, j->axis);
     }
     return T;
 }
@@ -81,7 +84,7 @@ QMatrix4x4 chainPose(const std::map<QString, XmlJoint>& joints, const QString& l
 
 class TestRobots : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void kukaForwardKinematics_data();
     void kukaForwardKinematics();
     void kukaMeshesLoaded();
@@ -96,7 +99,8 @@ void TestRobots::kukaForwardKinematics_data() {
 }
 
 void TestRobots::kukaForwardKinematics() {
-    if (!test::haveShared()) QSKIP("../shared is absent: no third-party robots to load");
+    if (!test::haveShared())
+        QSKIP("../shared is absent: no third-party robots to load");
     QFETCH(QVector<double>, q);
     const QString path = QString(MEX_SHARED_DIR) + "/robots/kuka_iiwa/model.urdf";
     Diagnostics d;
@@ -111,17 +115,24 @@ void TestRobots::kukaForwardKinematics() {
     const QMatrix4x4 expected = chainPose(readJoints(path), "lbr_iiwa_link_7", qv);
     for (int r = 0; r < 3; ++r) {
         QVERIFY2(std::abs(poses[tip].translation()[r] - expected(r, 3)) < 1e-4,
-                 qPrintable(QString("row %1: %2 vs %3").arg(r).arg(poses[tip].translation()[r]).arg(expected(r, 3))));
-        for (int c = 0; c < 3; ++c) QVERIFY(std::abs(poses[tip].linear()(r, c) - expected(r, c)) < 1e-4);
+                 qPrintable(QString("row %1: %2 vs %3")
+                                .arg(r)
+                                .arg(poses[tip].translation()[r])
+                                .arg(expected(r, 3))));
+        for (int c = 0; c < 3; ++c)
+            QVERIFY(std::abs(poses[tip].linear()(r, c) - expected(r, c)) < 1e-4);
     }
     // The arm is about 1.3 m tall when stretched: a sanity bound on the numbers.
-    if (q[1] == 0.0) QVERIFY(std::abs(poses[tip].translation().z() - 1.266) < 0.05);
+    if (q[1] == 0.0)
+        QVERIFY(std::abs(poses[tip].translation().z() - 1.266) < 0.05);
 }
 
 void TestRobots::kukaMeshesLoaded() {
-    if (!test::haveShared()) QSKIP("../shared is absent: no third-party robots to load");
+    if (!test::haveShared())
+        QSKIP("../shared is absent: no third-party robots to load");
     Diagnostics d;
-    auto model = loadUrdf(std::string(MEX_SHARED_DIR) + "/robots/kuka_iiwa/model.urdf", {"test", 0, 0}, d);
+    auto model =
+        loadUrdf(std::string(MEX_SHARED_DIR) + "/robots/kuka_iiwa/model.urdf", {"test", 0, 0}, d);
     QVERIFY(model);
     QVERIFY2(d.all().empty(), d.format().c_str());
     int meshes = 0;
@@ -135,17 +146,20 @@ void TestRobots::kukaMeshesLoaded() {
 }
 
 void TestRobots::baxterReportsMissingVisuals() {
-    if (!test::haveShared()) QSKIP("../shared is absent: no third-party robots to load");
+    if (!test::haveShared())
+        QSKIP("../shared is absent: no third-party robots to load");
     Diagnostics d;
-    auto model = loadUrdf(std::string(MEX_SHARED_DIR) + "/robots/baxter_description/baxter_14dof.urdf",
-                          {"test", 0, 0}, d);
+    auto model =
+        loadUrdf(std::string(MEX_SHARED_DIR) + "/robots/baxter_description/baxter_14dof.urdf",
+                 {"test", 0, 0}, d);
     QVERIFY2(model, d.format().c_str());
     QCOMPARE(model->dof(), 14);
     QCOMPARE(d.all().size(), size_t(2));
     const std::string all = d.format();
     QVERIFY(all.find("meshes/base/PEDESTAL.DAE") != std::string::npos);
     QVERIFY(all.find("meshes/torso/base_link.DAE") != std::string::npos);
-    for (const auto& m : d.all()) QCOMPARE(m.severity, Diagnostic::Severity::Warning);
+    for (const auto& m : d.all())
+        QCOMPARE(m.severity, Diagnostic::Severity::Warning);
     // Everything else is there: every other mesh visual and all collision geometry.
     int visuals = 0, collisions = 0;
     for (const Link& l : model->links()) {

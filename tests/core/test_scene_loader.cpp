@@ -10,7 +10,7 @@ using namespace mex;
 
 class TestSceneLoader : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void crossingDisksLoads();
     void fullSceneFields();
     void roundTrip_data();
@@ -92,14 +92,17 @@ void TestSceneLoader::fullSceneFields() {
 void TestSceneLoader::roundTrip_data() {
     QTest::addColumn<QString>("file");
     const QDir scenes(QString(MEX_SOURCE_DIR) + "/scenes");
-    for (const QString& f : scenes.entryList({"*.yaml"}, QDir::Files)) QTest::newRow(qPrintable(f)) << scenes.filePath(f);
+    for (const QString& f : scenes.entryList({"*.yaml"}, QDir::Files))
+        QTest::newRow(qPrintable(f)) << scenes.filePath(f);
     QTest::newRow("inline: every field") << QString();
 }
 
 static bool near(const std::vector<double>& a, const std::vector<double>& b) {
-    if (a.size() != b.size()) return false;
+    if (a.size() != b.size())
+        return false;
     for (size_t i = 0; i < a.size(); ++i)
-        if (std::abs(a[i] - b[i]) > 1e-9) return false;
+        if (std::abs(a[i] - b[i]) > 1e-9)
+            return false;
     return true;
 }
 
@@ -121,7 +124,8 @@ void TestSceneLoader::roundTrip() {
         QVERIFY(rb.base.isApprox(ra.base, 1e-9));
         QCOMPARE(rb.model->dof(), ra.model->dof());
         QCOMPARE(rb.model->links().size(), ra.model->links().size());
-        QVERIFY((rb.lineFrom - ra.lineFrom).norm() < 1e-12 && (rb.lineTo - ra.lineTo).norm() < 1e-12);
+        QVERIFY((rb.lineFrom - ra.lineFrom).norm() < 1e-12 &&
+                (rb.lineTo - ra.lineTo).norm() < 1e-12);
     }
     QCOMPARE(b.obstacles.size(), a.obstacles.size());
     for (size_t i = 0; i < a.obstacles.size(); ++i) {
@@ -135,7 +139,8 @@ void TestSceneLoader::roundTrip() {
         QCOMPARE(b.bundles[i].name, a.bundles[i].name);
         QCOMPARE(b.bundles[i].levels.size(), a.bundles[i].levels.size());
         for (size_t l = 0; l < a.bundles[i].levels.size(); ++l) {
-            const auto &ca = a.bundles[i].levels[l].components, &cb = b.bundles[i].levels[l].components;
+            const auto &ca = a.bundles[i].levels[l].components,
+                       &cb = b.bundles[i].levels[l].components;
             QCOMPARE(cb.size(), ca.size());
             for (size_t c = 0; c < ca.size(); ++c) {
                 QCOMPARE(cb[c].robot, ca[c].robot);
@@ -155,75 +160,96 @@ void TestSceneLoader::malformed_data() {
     QTest::addColumn<QString>("yaml");
     QTest::addColumn<int>("line");
     QTest::addColumn<QString>("message");
-    const QString robot = "robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n    space: R2\n"
-                          "    start: [0, 0]\n    goal: [0.5, 0]\n";
+    const QString robot =
+        "robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n    space: R2\n"
+        "    start: [0, 0]\n    goal: [0.5, 0]\n";
     QTest::newRow("yaml syntax") << "robots: [\n  - name: a" << 2 << "YAML syntax error";
     QTest::newRow("empty file") << "" << 1 << "empty";
     QTest::newRow("unknown top key") << "robts: []\n" << 1 << "unknown key 'robts'";
     QTest::newRow("no robots") << "name: x\n" << 1 << "non-empty list 'robots'";
     QTest::newRow("unknown robot key") << robot + "    radus: 3\n" << 7 << "unknown key 'radus'";
-    QTest::newRow("unknown shape type") << "robots:\n  - name: a\n    shape: {type: cone, radius: 1}\n" << 3
-                                        << "unknown shape type 'cone'";
-    QTest::newRow("negative radius") << "robots:\n  - name: a\n    shape: {type: disk, radius: -1}\n" << 3
-                                     << "'radius' must be positive";
-    QTest::newRow("radius not a number") << "robots:\n  - name: a\n    shape: {type: disk, radius: big}\n" << 3
-                                         << "'radius' must be a number";
-    QTest::newRow("unknown space") << "robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n    space: R9x\n"
-                                   << 4 << "unknown space 'R9x'";
-    QTest::newRow("start wrong length") << "robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n"
-                                           "    space: SE2\n    start: [0, 0]\n    goal: [0, 0, 0]\n"
-                                        << 5 << "'start' must have 3 numbers, got 2";
-    QTest::newRow("goal outside workspace") << "robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n"
-                                               "    space: R2\n    start: [0, 0]\n    goal: [5, 0]\n"
-                                            << 6 << "outside the workspace";
+    QTest::newRow("unknown shape type")
+        << "robots:\n  - name: a\n    shape: {type: cone, radius: 1}\n"
+        << 3 << "unknown shape type 'cone'";
+    QTest::newRow("negative radius")
+        << "robots:\n  - name: a\n    shape: {type: disk, radius: -1}\n"
+        << 3 << "'radius' must be positive";
+    QTest::newRow("radius not a number")
+        << "robots:\n  - name: a\n    shape: {type: disk, radius: big}\n"
+        << 3 << "'radius' must be a number";
+    QTest::newRow("unknown space")
+        << "robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n    space: R9x\n"
+        << 4 << "unknown space 'R9x'";
+    QTest::newRow("start wrong length")
+        << "robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n"
+           "    space: SE2\n    start: [0, 0]\n    goal: [0, 0, 0]\n"
+        << 5 << "'start' must have 3 numbers, got 2";
+    QTest::newRow("goal outside workspace")
+        << "robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n"
+           "    space: R2\n    start: [0, 0]\n    goal: [5, 0]\n"
+        << 6 << "outside the workspace";
     QTest::newRow("missing goal") << "robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n"
                                      "    space: R2\n    start: [0, 0]\n"
                                   << 2 << "needs 'start' and 'goal'";
     QTest::newRow("duplicate robot") << robot + robot.mid(8) << 7 << "duplicate name 'a'";
-    QTest::newRow("shape and urdf") << "robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n"
-                                       "    urdf: x.urdf\n"
-                                    << 4 << "both 'shape' and 'urdf'";
-    QTest::newRow("missing urdf") << "robots:\n  - name: a\n    urdf: nowhere.urdf\n    space: R7\n" << 3
-                                  << "URDF file not found";
-    QTest::newRow("bad urdf") << "robots:\n  - name: a\n    urdf: broken.urdf\n    space: R1\n" << 3
-                              << "cannot parse URDF";
-    QTest::newRow("joint limits") << "robots:\n  - name: a\n    urdf: two_link.urdf\n    space: R2\n"
-                                     "    start: [0, 3.5]\n    goal: [0, 0]\n"
-                                  << 5 << "joint 'j2' value 3.5 is outside its limits";
+    QTest::newRow("shape and urdf")
+        << "robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n"
+           "    urdf: x.urdf\n"
+        << 4 << "both 'shape' and 'urdf'";
+    QTest::newRow("missing urdf") << "robots:\n  - name: a\n    urdf: nowhere.urdf\n    space: R7\n"
+                                  << 3 << "URDF file not found";
+    QTest::newRow("bad urdf") << "robots:\n  - name: a\n    urdf: broken.urdf\n    space: R1\n"
+                              << 3 << "cannot parse URDF";
+    QTest::newRow("joint limits")
+        << "robots:\n  - name: a\n    urdf: two_link.urdf\n    space: R2\n"
+           "    start: [0, 3.5]\n    goal: [0, 0]\n"
+        << 5 << "joint 'j2' value 3.5 is outside its limits";
     QTest::newRow("joint count") << "robots:\n  - name: a\n    urdf: two_link.urdf\n    space: R5\n"
                                     "    start: [0, 0]\n    goal: [0, 0]\n"
                                  << 4 << "has 5 joints but the robot has 2";
-    QTest::newRow("obstacle mesh missing") << robot + "obstacles:\n  - name: rock\n    mesh: rock.stl\n" << 9
-                                           << "mesh file not found";
-    QTest::newRow("color range") << robot + "obstacles:\n  - name: b\n    shape: {type: sphere, radius: 1}\n"
-                                            "    color: [2, 0, 0]\n"
-                                 << 10 << "'color' components must lie in [0, 1]";
-    QTest::newRow("pose length") << robot + "obstacles:\n  - name: b\n    shape: {type: sphere, radius: 1}\n"
-                                            "    pose: {xyz: [1, 2]}\n"
-                                 << 10 << "'xyz' must have 3 numbers";
-    QTest::newRow("level unknown robot") << robot + "bundles:\n  - name: b\n    levels:\n      - [ghost]\n" << 10
-                                         << "names robot 'ghost', which does not exist";
-    QTest::newRow("level not a list") << robot + "bundles:\n  - name: b\n    levels:\n      - ghost\n" << 10
-                                      << "must be a non-empty list of robots";
-    QTest::newRow("bad geometry") << robot + "bundles:\n  - name: b\n    levels:\n      - [{robot: a, geometry: blob}]\n"
-                                  << 10 << "unknown geometry 'blob'";
-    QTest::newRow("proxy not contained")
-        << robot + "bundles:\n  - name: b\n    levels:\n      - [{robot: a, geometry: {sphere: 0.5}, space: R2}]\n"
-        << 10 << "not contained in the robot";
+    QTest::newRow("obstacle mesh missing")
+        << robot + "obstacles:\n  - name: rock\n    mesh: rock.stl\n"
+        << 9 << "mesh file not found";
+    QTest::newRow("color range")
+        << robot +
+               "obstacles:\n  - name: b\n    shape: {type: sphere, radius: 1}\n"
+               "    color: [2, 0, 0]\n"
+        << 10 << "'color' components must lie in [0, 1]";
+    QTest::newRow("pose length")
+        << robot +
+               "obstacles:\n  - name: b\n    shape: {type: sphere, radius: 1}\n"
+               "    pose: {xyz: [1, 2]}\n"
+        << 10 << "'xyz' must have 3 numbers";
+    QTest::newRow("level unknown robot")
+        << robot + "bundles:\n  - name: b\n    levels:\n      - [ghost]\n"
+        << 10 << "names robot 'ghost', which does not exist";
+    QTest::newRow("level not a list")
+        << robot + "bundles:\n  - name: b\n    levels:\n      - ghost\n"
+        << 10 << "must be a non-empty list of robots";
+    QTest::newRow("bad geometry")
+        << robot + "bundles:\n  - name: b\n    levels:\n      - [{robot: a, geometry: blob}]\n"
+        << 10 << "unknown geometry 'blob'";
+    QTest::newRow("proxy not contained") << robot +
+                                                "bundles:\n  - name: b\n    levels:\n      - "
+                                                "[{robot: a, geometry: {sphere: 0.5}, space: R2}]\n"
+                                         << 10 << "not contained in the robot";
     QTest::newRow("not a projection")
-        << robot + "bundles:\n  - name: b\n    levels:\n      - [{robot: a, space: SE2}]\n" << 10
-        << "space SE2 is not a projection of the robot's space R2";
+        << robot + "bundles:\n  - name: b\n    levels:\n      - [{robot: a, space: SE2}]\n"
+        << 10 << "space SE2 is not a projection of the robot's space R2";
     QTest::newRow("rotation dropped")
         << "robots:\n  - name: car\n    shape: {type: box, size: [0.4, 0.2, 0.1]}\n    space: SE2\n"
            "    start: [0, 0, 0]\n    goal: [0.5, 0, 0]\n"
            "bundles:\n  - name: b\n    levels:\n      - [{robot: car, geometry: full, space: R2}]\n"
         << 10 << "drops the rotation";
-    QTest::newRow("duplicate bundle") << robot + "bundles:\n  - name: b\n    levels: []\n  - name: b\n    levels: []\n"
-                                      << 10 << "duplicate bundle name 'b'";
-    QTest::newRow("explorer minima") << robot + "explorer: {minima: 0}\n" << 7 << "'minima' must be at least 1";
-    QTest::newRow("explorer unknown") << robot + "explorer: {budgett: 1}\n" << 7 << "unknown key 'budgett'";
-    QTest::newRow("workspace order") << "workspace: {min: [0, 0, 0], max: [1, -1, 1]}\n" + robot << 1
-                                     << "'max' must exceed 'min'";
+    QTest::newRow("duplicate bundle")
+        << robot + "bundles:\n  - name: b\n    levels: []\n  - name: b\n    levels: []\n"
+        << 10 << "duplicate bundle name 'b'";
+    QTest::newRow("explorer minima") << robot + "explorer: {minima: 0}\n"
+                                     << 7 << "'minima' must be at least 1";
+    QTest::newRow("explorer unknown") << robot + "explorer: {budgett: 1}\n"
+                                      << 7 << "unknown key 'budgett'";
+    QTest::newRow("workspace order") << "workspace: {min: [0, 0, 0], max: [1, -1, 1]}\n" + robot
+                                     << 1 << "'max' must exceed 'min'";
 }
 
 void TestSceneLoader::malformed() {
@@ -238,8 +264,10 @@ void TestSceneLoader::malformed() {
         const std::string all = e.diagnostics().format();
         bool found = false;
         for (const auto& m : e.diagnostics().all()) {
-            if (m.severity != Diagnostic::Severity::Error) continue;
-            if (m.message.find(message.toStdString()) == std::string::npos) continue;
+            if (m.severity != Diagnostic::Severity::Error)
+                continue;
+            if (m.message.find(message.toStdString()) == std::string::npos)
+                continue;
             found = true;
             QVERIFY2(m.where.file.find("bad.yaml") != std::string::npos, all.c_str());
             QVERIFY2(m.where.line == line, all.c_str());
@@ -261,8 +289,9 @@ void TestSceneLoader::missingFileNamesIt() {
 }
 
 void TestSceneLoader::missingVisualMeshWarns() {
-    const std::string yaml = "robots:\n  - name: a\n    urdf: missing_visual.urdf\n    space: R1\n"
-                             "    start: [0]\n    goal: [1]\n";
+    const std::string yaml =
+        "robots:\n  - name: a\n    urdf: missing_visual.urdf\n    space: R1\n"
+        "    start: [0]\n    goal: [1]\n";
     Diagnostics d;
     const Scene s = loadSceneFromString(yaml, "w.yaml", MEX_TEST_DATA, d);
     QCOMPARE(s.robots.size(), size_t(1));

@@ -14,7 +14,8 @@ using namespace mex;
 
 namespace {
 
-std::unique_ptr<Explorer> makeExplorer(const std::string& sceneFile, const std::string& extraYaml = "") {
+std::unique_ptr<Explorer> makeExplorer(const std::string& sceneFile,
+                                       const std::string& extraYaml = "") {
     Diagnostics d;
     auto scene = std::make_shared<Scene>();
     if (extraYaml.empty()) {
@@ -22,7 +23,8 @@ std::unique_ptr<Explorer> makeExplorer(const std::string& sceneFile, const std::
     } else {
         QFile f(QString::fromStdString(sceneFile));
         f.open(QIODevice::ReadOnly);
-        *scene = loadSceneFromString(f.readAll().toStdString() + extraYaml, sceneFile, MEX_SOURCE_DIR "/scenes", d);
+        *scene = loadSceneFromString(f.readAll().toStdString() + extraYaml, sceneFile,
+                                     MEX_SOURCE_DIR "/scenes", d);
     }
     auto fb = FiberBundle::build(*scene, *scene->bundle(""), d);
     return std::make_unique<Explorer>(scene, fb, scene->params);
@@ -41,7 +43,7 @@ std::string errorOf(const std::string& text) {
 
 class TestSession : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void roundTrip();
     void restoredTreeKnowsItsMinima();
     void brokenFiles_data();
@@ -104,19 +106,29 @@ void TestSession::brokenFiles_data() {
     auto ex = makeExplorer(test::sourcePath("scenes/crossing_disks.yaml"));
     ex->expand(0);
     const QString good = QString::fromStdString(sessionToJson(sessionOf(*ex)));
-    QTest::newRow("empty") << "" << "JSON syntax error";
+    QTest::newRow("empty") << ""
+                           << "JSON syntax error";
     QTest::newRow("truncated") << good.left(good.size() / 2) << "truncated";
-    QTest::newRow("not a session") << R"({"format": "something else"})" << "not a Motion Explorer session";
-    QTest::newRow("newer version") << QString(good).replace("\"version\": 1", "\"version\": 7") << "version 7 is newer";
-    QTest::newRow("wrong type") << QString(good).replace("\"bundle\": \"full\"", "\"bundle\": 5") << "wrong type";
-    QTest::newRow("missing field") << QString(good).replace("\"parameters\"", "\"parametres\"") << "parameters";
-    QTest::newRow("bad parent") << QString(good).replace("\"parent\": 0", "\"parent\": 9") << "must name an earlier node";
-    QTest::newRow("bad selection") << QString(good).replace("\"selected\": -1", "\"selected\": 99") << "'selected'";
-    QTest::newRow("bad camera") << QString(good).replace("\"camera\": []", "\"camera\": [1, 2]") << "'camera'";
-    QTest::newRow("bad resolution") << QString(good).replace(QRegularExpression("\"resolution\": [0-9.e-]+"),
-                                                             "\"resolution\": 3")
-                                    << "out of range";
-    QTest::newRow("array") << "[1, 2, 3]" << "not a Motion Explorer session";
+    QTest::newRow("not a session") << R"({"format": "something else"})"
+                                   << "not a Motion Explorer session";
+    QTest::newRow("newer version")
+        << QString(good).replace("\"version\": 1", "\"version\": 7") << "version 7 is newer";
+    QTest::newRow("wrong type") << QString(good).replace("\"bundle\": \"full\"", "\"bundle\": 5")
+                                << "wrong type";
+    QTest::newRow("missing field")
+        << QString(good).replace("\"parameters\"", "\"parametres\"") << "parameters";
+    QTest::newRow("bad parent") << QString(good).replace("\"parent\": 0", "\"parent\": 9")
+                                << "must name an earlier node";
+    QTest::newRow("bad selection")
+        << QString(good).replace("\"selected\": -1", "\"selected\": 99") << "'selected'";
+    QTest::newRow("bad camera") << QString(good).replace("\"camera\": []", "\"camera\": [1, 2]")
+                                << "'camera'";
+    QTest::newRow("bad resolution")
+        << QString(good).replace(QRegularExpression("\"resolution\": [0-9.e-]+"),
+                                 "\"resolution\": 3")
+        << "out of range";
+    QTest::newRow("array") << "[1, 2, 3]"
+                           << "not a Motion Explorer session";
 }
 
 void TestSession::brokenFiles() {
@@ -136,9 +148,11 @@ void TestSession::randomBytesNeverCrash() {
     for (int trial = 0; trial < 300; ++trial) {
         std::string t = good;
         const int edits = 1 + trial % 8;
-        for (int e = 0; e < edits; ++e) t[rng() % t.size()] = static_cast<char>(rng() % 256);
+        for (int e = 0; e < edits; ++e)
+            t[rng() % t.size()] = static_cast<char>(rng() % 256);
         const std::string err = errorOf(t);  // must return (loaded or a message), never crash
-        if (!err.empty()) QVERIFY(err.find("s.json") != std::string::npos);
+        if (!err.empty())
+            QVERIFY(err.find("s.json") != std::string::npos);
     }
 }
 
@@ -147,9 +161,10 @@ void TestSession::sceneChangedMarksInvalid() {
     ex->expand(0);
     const Session s = sessionOf(*ex);
     // The same scene with a pillar where disk 1 crosses after disk 2's side.
-    auto changed = makeExplorer(test::sourcePath("scenes/crossing_disks.yaml"),
-                                "obstacles:\n  - {name: pillar, shape: {type: box, size: [0.05, 0.05, 0.5]}, "
-                                "pose: {xyz: [0.45, 0.0, 0.0]}}\n");
+    auto changed =
+        makeExplorer(test::sourcePath("scenes/crossing_disks.yaml"),
+                     "obstacles:\n  - {name: pillar, shape: {type: box, size: [0.05, 0.05, 0.5]}, "
+                     "pose: {xyz: [0.45, 0.0, 0.0]}}\n");
     std::string error;
     int invalid = 0;
     QVERIFY2(changed->restoreTree(s.nodes, &error, &invalid), error.c_str());
@@ -169,7 +184,8 @@ void TestSession::survivesKill9() {
     QCOMPARE(before.nodes.size(), size_t(3));
     // Expand node 1 with a budget that would take minutes, and kill -9 it.
     QProcess child;
-    child.start(MEX_CLI, {"explore", "--session", session, "--select", "1", "--samples", "50000000", "--quiet"});
+    child.start(MEX_CLI, {"explore", "--session", session, "--select", "1", "--samples", "50000000",
+                          "--quiet"});
     QVERIFY(child.waitForStarted());
     QTest::qWait(1500);
     QCOMPARE(child.state(), QProcess::Running);

@@ -12,7 +12,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     mex::Diagnostics d;
     try {
         const mex::Scene scene = mex::loadSceneFromString(text, "fuzz.yaml", MEX_SCENES_DIR, d);
-        for (const auto& b : scene.bundles) mex::FiberBundle::build(scene, b, d);
+        for (const auto& b : scene.bundles)
+            mex::FiberBundle::build(scene, b, d);
     } catch (const mex::LoadError&) {
     }
     return 0;
