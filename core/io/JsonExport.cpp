@@ -5,6 +5,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "io/ParametersJson.h"
+
 namespace mex {
 
 std::string treeToJson(const Explorer& explorer) {
@@ -22,14 +24,7 @@ std::string treeToJson(const Explorer& explorer) {
                           {"reals", l.reals()},
                           {"components", l.describe(scene)}});
     j["bundle"] = {{"name", explorer.bundle().name()}, {"levels", levels}};
-    j["parameters"] = {{"minima_per_expansion", p.minimaPerExpansion},
-                       {"budget_seconds", p.budgetSeconds},
-                       {"budget_samples", p.budgetSamples},
-                       {"visibility", p.visibilityFactor},
-                       {"bias", p.biasFactor},
-                       {"perturbation", p.perturbationFactor},
-                       {"seed", p.seed},
-                       {"resolution", p.resolution}};
+    j["parameters"] = parametersToJson(p);
     json nodes = json::array();
     for (const MinimumNode& n : explorer.tree().nodes()) {
         json node = {{"id", n.id},

@@ -4,7 +4,9 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+
 #include <sstream>
+#include "io/ParametersJson.h"
 
 #include "io/JsonExport.h"
 
@@ -50,14 +52,7 @@ std::string sessionToJson(const Session& s) {
     j["scene"] = {{"path", s.scenePath}, {"hash", s.sceneHash}};
     j["bundle"] = s.bundle;
     const ExplorerParams& p = s.params;
-    j["parameters"] = {{"minima_per_expansion", p.minimaPerExpansion},
-                       {"budget_seconds", p.budgetSeconds},
-                       {"budget_samples", p.budgetSamples},
-                       {"visibility", p.visibilityFactor},
-                       {"bias", p.biasFactor},
-                       {"perturbation", p.perturbationFactor},
-                       {"seed", p.seed},
-                       {"resolution", p.resolution}};
+    j["parameters"] = parametersToJson(p);
     json nodes = json::array();
     for (const MinimumNode& n : s.nodes)
         nodes.push_back({{"id", n.id},
