@@ -34,5 +34,3 @@ target_link_libraries(mex_core
   PUBLIC Eigen3::Eigen mex_ompl Threads::Threads
   PRIVATE fcl yaml-cpp urdfdom::urdfdom_model assimp::assimp nlohmann_json::nlohmann_json)
 target_compile_definitions(mex_core PUBLIC MEX_VERSION="${PROJECT_VERSION}")
-
-add_subdirectory(cli)

@@ -24,6 +24,7 @@
 #include <QToolButton>
 #include <QUndoStack>
 
+#include "ConvergenceChart.h"
 #include "ExplorerWorker.h"
 #include "FiberBundleEditor.h"
 #include "MinimaTreeModel.h"
@@ -85,6 +86,15 @@ void MainWindow::createDocks() {
     logDock_->setWidget(log_);
     addDockWidget(Qt::BottomDockWidgetArea, logDock_);
 
+    chart_ = new ConvergenceChart;
+    chart_->setObjectName(QStringLiteral("convergenceChart"));
+    chartDock_ = new QDockWidget(tr("Convergence"), this);
+    chartDock_->setObjectName(QStringLiteral("convergenceDock"));
+    chartDock_->setWidget(chart_);
+    addDockWidget(Qt::BottomDockWidgetArea, chartDock_);
+    // Log and chart both report on expansions: side by side under the view.
+    splitDockWidget(logDock_, chartDock_, Qt::Horizontal);
+
     model_ = new MinimaTreeModel(this);
     treeView_ = new MinimaTreeView;
     treeView_->setObjectName(QStringLiteral("minimaTree"));
@@ -116,6 +126,8 @@ void MainWindow::createDocks() {
     params_->setBundleSelectorVisible(false);
     resizeDocks({treeDock_, paramsDock_}, {420, 300}, Qt::Vertical);
     resizeDocks({treeDock_}, {340}, Qt::Horizontal);
+    resizeDocks({logDock_}, {230}, Qt::Vertical);
+    resizeDocks({logDock_, chartDock_}, {420, 520}, Qt::Horizontal);
 
     playback_ = new PlaybackBar;
     playback_->setObjectName(QStringLiteral("playbackBar"));
@@ -199,7 +211,7 @@ void MainWindow::createActions() {
     QMenu* view = menuBar()->addMenu(tr("&View"));
     createViewActions(view);
     view->addSeparator();
-    for (QDockWidget* d : {treeDock_, paramsDock_, editorDock_, logDock_})
+    for (QDockWidget* d : {treeDock_, paramsDock_, editorDock_, logDock_, chartDock_})
         view->addAction(d->toggleViewAction());
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));

@@ -29,6 +29,7 @@ class QToolButton;
 
 namespace mex {
 
+class ConvergenceChart;
 class ExplorerWorker;
 class FiberBundleEditor;
 class MinimaTreeModel;
@@ -186,6 +187,8 @@ class MainWindow : public QMainWindow {
     SceneView* view_ = nullptr;
     QPlainTextEdit* log_ = nullptr;
     QDockWidget *logDock_ = nullptr, *treeDock_ = nullptr, *paramsDock_ = nullptr;
+    QDockWidget* chartDock_ = nullptr;
+    ConvergenceChart* chart_ = nullptr;
     QLabel* sceneInfo_ = nullptr;
     QLabel* progressLabel_ = nullptr;
     QProgressBar* progressBar_ = nullptr;

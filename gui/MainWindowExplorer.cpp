@@ -10,6 +10,7 @@
 
 #include <sstream>
 
+#include "ConvergenceChart.h"
 #include "ExplorerWorker.h"
 #include "FiberBundleEditor.h"
 #include "MainWindow.h"
@@ -101,6 +102,7 @@ bool MainWindow::rebuildExplorer(const BundleSpec& spec) {
     played_ = PathInterpolator();
     playback_->setTrack(0.0);
     overlay_->clear();
+    chart_->clear();
     model_->reset(rootLabel());
     treeView_->selectId(0);
     QStringList levels;
@@ -145,6 +147,8 @@ void MainWindow::onStarted(int id) {
                     .arg(level + 1)
                     .arg(QString::fromStdString(bundle_->levels()[level].describe(*shared_)));
     appendLog(what);
+    if (bundle_ && level < bundle_->size())
+        chart_->beginExpansion(level, bundle_->levels()[level].dof());
     progressLabel_->setText(what + "...");
     progressBar_->setValue(0);
     autosaveTimer_->start();
@@ -171,11 +175,13 @@ void MainWindow::onProgress(const ExplorerProgress& p) {
                                 .arg(p.minima)
                                 .arg(time));
     progressBar_->setValue(static_cast<int>(std::min(1.0, fraction) * 1000));
+    chart_->setElapsed(p.elapsed);
 }
 
 void MainWindow::onMinimum(const MinimumRecord& record) {
     if (!model_->addMinimum(record))
         return;
+    chart_->addMinimum(record.cost);
     appendLog(tr("  found %1: level %2, cost %3 at %4 s")
                   .arg(model_->name(record.id))
                   .arg(record.level + 1)
@@ -203,6 +209,7 @@ void MainWindow::onFinished(int id, const ExpansionResult& result) {
             .arg(result.message.empty() ? QString()
                                         : " (" + QString::fromStdString(result.message) + ")");
     appendLog(line);
+    chart_->endExpansion(result.seconds);
     autosaveTimer_->stop();
     progressLabel_->clear();
     statusBar()->showMessage(line, 8000);

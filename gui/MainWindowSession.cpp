@@ -13,6 +13,7 @@
 
 #include <osgGA/TrackballManipulator>
 
+#include "ConvergenceChart.h"
 #include "ExplorerWorker.h"
 #include "FiberBundleEditor.h"
 #include "MainWindow.h"
@@ -244,6 +245,7 @@ bool MainWindow::restoreSession(Session s, const QString& source) {
     played_ = PathInterpolator();
     playback_->setTrack(0.0);
     overlay_->clear();
+    chart_->clear();
     model_->reset(rootLabel());
     for (size_t i = 1; i < records.size(); ++i)
         model_->addMinimum(records[i]);

@@ -12,7 +12,7 @@ if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
   exec "$build/gui/motion-explorer" "$scene"
 fi
 echo "run.sh: no display; running the headless explorer on $scene" >&2
-cli="$build/core/cli/motion-explorer-cli"
+cli="$build/cli/motion-explorer-cli"
 "$cli" check "$scene"
 if "$cli" --help | grep -q '^  explore'; then
   exec "$cli" explore "$scene" --auto

@@ -1,6 +1,12 @@
 # mex_widgets: the Qt widgets of the application (DESIGN.md section 5). They
 # show and edit what mex_core computes; they plan nothing and start no threads.
 set(CMAKE_AUTOMOC ON)
+# mex_plot: the convergence chart painter, QtGui only, shared with the CLI's
+# `bench --plot`.
+add_library(mex_plot ConvergencePlot.cpp)
+target_include_directories(mex_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mex_plot PUBLIC Qt5::Gui)
+
 add_library(mex_widgets
   ShapeNode.cpp
   SceneGraphBuilder.cpp
@@ -13,6 +19,7 @@ add_library(mex_widgets
   PlaybackBar.cpp
   ParameterPanel.cpp
   ExplorationOverlay.cpp
+  ConvergenceChart.cpp
 )
 target_include_directories(mex_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mex_widgets PUBLIC mex_core Qt5::Widgets mex_osg)
+target_link_libraries(mex_widgets PUBLIC mex_core mex_plot Qt5::Widgets mex_osg)

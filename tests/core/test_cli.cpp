@@ -1,6 +1,7 @@
 // motion-explorer-cli as a user runs it: check and explore on every shipped
 // scene and on scenes using the shared third-party robots; bad input gives
 // file:line:column messages and a non-zero exit.
+#include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -166,12 +167,31 @@ void TestCli::badOptions() {
     QVERIFY(v.out.startsWith("motion-explorer-cli "));
 }
 
+/// Pixels within a small distance of \p c (antialiased lines blend at their edges).
+static int countNear(const QImage& image, const QColor& c) {
+    int n = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const QColor p = image.pixelColor(x, y);
+            n += std::abs(p.red() - c.red()) + std::abs(p.green() - c.green()) +
+                     std::abs(p.blue() - c.blue()) <
+                 40;
+        }
+    return n;
+}
+
 void TestCli::benchBookkeeping() {
     QTemporaryDir dir;
     const QString json = dir.filePath("bench.json"), md = dir.filePath("bench.md");
-    const Result r =
-        run({"bench", QString(MEX_SOURCE_DIR) + "/scenes/crossing_disks.yaml", "--seeds", "2",
-             "--json", json, "--markdown", md, "--csv", dir.filePath("csv")});
+    QStringList args = {"bench",      QString(MEX_SOURCE_DIR) + "/scenes/crossing_disks.yaml",
+                        "--seeds",    "2",
+                        "--json",     json,
+                        "--markdown", md,
+                        "--csv",      dir.filePath("csv")};
+#ifdef MEX_HAVE_PLOT
+    args << "--plot" << dir.filePath("plot");
+#endif
+    const Result r = run(args);
     QVERIFY2(r.code == 0, qPrintable(r.out + r.err));
     QVERIFY(r.out.startsWith("CPU: "));
     QFile f(json);
@@ -193,6 +213,14 @@ void TestCli::benchBookkeeping() {
     QVERIFY(m.open(QIODevice::ReadOnly));
     QVERIFY(m.readAll().contains("| Crossing disks | full | 1 (2) | 2.0 | 2 |"));
     QVERIFY(QFileInfo::exists(dir.filePath("csv/crossing_disks.csv")));
+#ifdef MEX_HAVE_PLOT
+    // The convergence chart: the explorer's level in the first colour, the
+    // OMPL baseline in the next.
+    const QImage png(dir.filePath("plot/crossing_disks.png"));
+    QCOMPARE(png.size(), QSize(960, 540));
+    QVERIFY(countNear(png, QColor(0, 114, 178)) > 50);
+    QVERIFY(countNear(png, QColor(213, 94, 0)) > 50);
+#endif
     const Result c =
         run({"bench", "--collision", QString(MEX_SOURCE_DIR) + "/scenes/crossing_disks.yaml",
              "--configs", "20000"});

@@ -12,6 +12,7 @@
 #include <QTemporaryDir>
 #include <QToolButton>
 
+#include "ConvergenceChart.h"
 #include "ExplorerWorker.h"
 #include "MainWindow.h"
 #include "MinimaTreeModel.h"
@@ -63,6 +64,13 @@ class TestEndToEnd : public QObject {
         QTRY_VERIFY(!w.worker()->isBusy());
         QCOMPARE(finished.count(), 1);
         QCOMPARE(w.minimaModel()->children(0).size(), size_t(2));
+        // The convergence dock drew the expansion: one level-1 curve, two minima.
+        auto* chart = w.findChild<ConvergenceChart*>("convergenceChart");
+        QVERIFY(chart);
+        QCOMPARE(int(chart->curves().size()), 1);
+        QCOMPARE(chart->curves()[0].colorIndex, 0);
+        QCOMPARE(chart->curves()[0].minima.back().second, 2);
+        QVERIFY(!chart->isRunning());
 
         // Click the second minimum: ribbon, sibling and playback follow.
         clickRow(w, 2);

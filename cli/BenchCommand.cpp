@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "bench/Benchmark.h"
+#include "cli/BenchPlot.h"
 #include "cli/Commands.h"
 #include "cli/Options.h"
 #include "io/JsonExport.h"
@@ -24,11 +25,12 @@ namespace {
 
 const char* kUsage =
     "usage: motion-explorer-cli bench [SCENE...] [--bundle NAME] [--seeds K] [--budget S]\n"
-    "                                [--json FILE] [--markdown FILE] [--csv DIR]\n"
+    "                                [--json FILE] [--markdown FILE] [--csv DIR] [--plot DIR]\n"
     "       motion-explorer-cli bench --collision SCENE [--configs N]\n"
     "  runs the explorer (auto-expansion) and the baselines on each scene (default: every\n"
     "  scene in the scenes folder) for K seeds (default 1, so that all scenes take under 15\n"
-    "  minutes on 2 cores) and reports medians with min-max.\n";
+    "  minutes on 2 cores) and reports medians with min-max. --plot writes one convergence\n"
+    "  chart (PNG) per scene for the first seed.\n";
 
 struct Summary {
     double median = 0, lo = 0, hi = 0;
@@ -80,13 +82,19 @@ std::string scenesDir() {
 
 int bench(const std::vector<std::string>& args) {
     Options opt(args, {},
-                {"--bundle", "--seeds", "--budget", "--json", "--markdown", "--csv", "--collision",
-                 "--configs"});
+                {"--bundle", "--seeds", "--budget", "--json", "--markdown", "--csv", "--plot",
+                 "--collision", "--configs"});
     int seeds = 1, configs = 200000;
     double budget = -1;
     if (!opt.ok() || !opt.integer("--seeds", seeds, 1) || !opt.number("--budget", budget, 0.0) ||
         !opt.integer("--configs", configs, 1)) {
         std::cerr << opt.error() << kUsage;
+        return 2;
+    }
+    if (opt.has("--plot") && !canPlot()) {
+        std::string why;
+        writeBenchPlot("", "", {}, {}, {}, &why);
+        std::cerr << "motion-explorer-cli: " << why << "\n";
         return 2;
     }
     const std::string header = "CPU: " + cpuModel() + ", " +
@@ -241,6 +249,20 @@ int bench(const std::vector<std::string>& args) {
                         csv << r.seed << "," << l.level + 1 << "," << l.minimaOverTime[i].first
                             << "," << l.minimaOverTime[i].second << "," << l.costOverTime[i].second
                             << "\n";
+        }
+        if (opt.has("--plot")) {
+            std::error_code ec;
+            fs::create_directories(opt.value("--plot"), ec);
+            const std::string png =
+                (fs::path(opt.value("--plot")) / (fs::path(file).stem().string() + ".png"))
+                    .string();
+            const std::string title = scene->name + " — bundle '" + spec->name + "', seed " +
+                                      std::to_string(runs.front().seed);
+            std::string error;
+            if (!writeBenchPlot(png, title, runs.front(), as.front(), bs.front(), &error)) {
+                std::cerr << error << "\n";
+                ++failures;
+            }
         }
     }
     std::cout << "\n" << md.str();

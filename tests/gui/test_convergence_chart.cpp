@@ -1,0 +1,122 @@
+// The convergence dock without a display: curves follow the expansions
+// (one per expansion, starting where the last ended, minima counted and the
+// best cost kept), and the painted chart shows each level in its colour.
+#include <QtTest>
+
+#include <QImage>
+
+#include "ConvergenceChart.h"
+#include "ConvergencePlot.h"
+
+using namespace mex;
+
+namespace {
+
+int countNear(const QImage& image, const QColor& c) {
+    int n = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const QColor p = image.pixelColor(x, y);
+            n += std::abs(p.red() - c.red()) + std::abs(p.green() - c.green()) +
+                     std::abs(p.blue() - c.blue()) <
+                 40;
+        }
+    return n;
+}
+
+}  // namespace
+
+class TestConvergenceChart : public QObject {
+    Q_OBJECT
+  private slots:
+    void curvesFollowExpansions() {
+        ConvergenceChart chart;
+        QVERIFY(chart.curves().empty());
+        chart.addMinimum(1.0);  // nothing running: ignored
+        QVERIFY(chart.curves().empty());
+
+        chart.beginExpansion(0, 2);
+        QVERIFY(chart.isRunning());
+        chart.setElapsed(0.5);
+        chart.addMinimum(3.0);
+        chart.addMinimum(2.5);
+        chart.addMinimum(2.8);  // not cheaper: the best cost stays
+        chart.endExpansion(2.0);
+        QVERIFY(!chart.isRunning());
+        QCOMPARE(int(chart.curves().size()), 1);
+        const ConvergenceCurve& a = chart.curves()[0];
+        QCOMPARE(a.label, QString("level 1 (2 dof)"));
+        QCOMPARE(a.colorIndex, 0);
+        QCOMPARE(a.start, 0.0);
+        QVERIFY(a.end >= 2.0);
+        QCOMPARE(int(a.minima.size()), 3);
+        QCOMPARE(a.minima.back().second, 3);
+        for (size_t i = 1; i < a.minima.size(); ++i)
+            QVERIFY(a.minima[i].first >= a.minima[i - 1].first);
+        QVERIFY(a.minima.front().first >= 0.5);  // never before the progress seen
+        QCOMPARE(int(a.cost.size()), 2);
+        QCOMPARE(a.cost.back().second, 2.5);
+
+        // The next expansion starts where the first ended, on its own level.
+        chart.beginExpansion(1, 4);
+        chart.addMinimum(4.0);
+        chart.endExpansion(1.0);
+        const ConvergenceCurve& b = chart.curves()[1];
+        QCOMPARE(b.start, a.end);
+        QCOMPARE(b.colorIndex, 1);
+        QCOMPARE(b.minima.back().second, 1);
+        QCOMPARE(chart.explorationTime(), b.end);
+        QVERIFY(chart.explorationTime() >= a.end + 1.0);
+
+        chart.clear();
+        QVERIFY(chart.curves().empty());
+        QCOMPARE(chart.explorationTime(), 0.0);
+    }
+
+    void paintsEachLevelInItsColour() {
+        ConvergenceChart chart;
+        chart.resize(600, 360);
+        const QImage empty = chart.grab().toImage();
+        QCOMPARE(countNear(empty, convergenceColor(0)), 0);
+
+        chart.beginExpansion(0, 2);
+        chart.setElapsed(0.2);
+        chart.addMinimum(2.0);
+        chart.endExpansion(0.4);
+        chart.beginExpansion(1, 4);
+        chart.setElapsed(0.3);
+        chart.addMinimum(3.0);
+        chart.addMinimum(2.9);
+        chart.endExpansion(0.6);
+        const QImage image = chart.grab().toImage();
+        QVERIFY(countNear(image, convergenceColor(0)) > 40);
+        QVERIFY(countNear(image, convergenceColor(1)) > 40);
+        QCOMPARE(countNear(image, convergenceColor(2)), 0);
+    }
+
+    void writesPng() {
+        QTemporaryDir dir;
+        ConvergenceCurve c;
+        c.label = "level 1";
+        c.end = 2.0;
+        c.minima = {{0.5, 1}, {1.5, 2}};
+        c.cost = {{0.5, 3.0}, {1.5, 2.0}};
+        ConvergenceCurve base = c;
+        base.label = "baseline";
+        base.baseline = true;
+        base.colorIndex = 3;
+        QString error;
+        const QString file = dir.filePath("chart.png");
+        QVERIFY(writeConvergencePng(file, "title", {c, base}, QSize(640, 360), &error));
+        const QImage png(file);
+        QCOMPARE(png.size(), QSize(640, 360));
+        QVERIFY(countNear(png, convergenceColor(0)) > 40);
+        QVERIFY(countNear(png, convergenceColor(3)) > 20);
+        QVERIFY(!writeConvergencePng(dir.filePath("no/such/dir/chart.png"), "t", {c}, QSize(64, 64),
+                                     &error));
+        QVERIFY(error.contains("no/such/dir/chart.png"));
+    }
+};
+
+QTEST_MAIN(TestConvergenceChart)
+#include "test_convergence_chart.moc"
