@@ -74,17 +74,27 @@ int explore(const std::vector<std::string>& args) {
         return 1;
     }
     std::cerr << diagnostics.format();
-    if (session && !session->sceneHash.empty() && session->sceneHash != fileHash(scenePath))
+    if (session && !session->sceneHash.empty() && session->sceneHash != scene->contentHash)
         std::cerr << scenePath << ": warning: the scene file changed since the session "
                   << sessionFile
                   << " was saved; its minima are checked against the scene as it is now\n";
-    const std::string bundleName = opt.has("--bundle") ? opt.value("--bundle")
-                                   : session           ? session->bundle
-                                                       : "";
-    const BundleSpec* spec = scene->bundle(bundleName);
-    if (!spec) {
-        std::cerr << scene->path << ": error: no bundle named '" << bundleName << "'\n";
-        return 1;
+    BundleSpec sessionSpec;
+    const BundleSpec* spec = nullptr;
+    if (session && !opt.has("--bundle")) {
+        // The session's own levels, even when the scene file never had them.
+        Diagnostics sd;
+        if (!sessionBundle(*session, *scene, sessionFile, &sessionSpec, sd)) {
+            std::cerr << sd.format();
+            return 1;
+        }
+        spec = &sessionSpec;
+    } else {
+        spec = scene->bundle(opt.value("--bundle"));
+        if (!spec) {
+            std::cerr << scene->path << ": error: no bundle named '" << opt.value("--bundle")
+                      << "'\n";
+            return 1;
+        }
     }
     Diagnostics bd;
     auto bundle = FiberBundle::build(*scene, *spec, bd);

@@ -288,7 +288,7 @@ bool MainWindow::openScene(const QString& path) {
     scene_ = std::move(scene);
     shared_ = std::make_shared<const Scene>(scene_);
     path_ = absolute;
-    sceneHash_ = QString::fromStdString(fileHash(QFile::encodeName(absolute).toStdString()));
+    sceneHash_ = QString::fromStdString(scene_.contentHash);
     const QString warnings = QString::fromStdString(diagnostics.format());
     if (!warnings.isEmpty())
         appendLog(warnings);

@@ -98,6 +98,9 @@ class MainWindow : public QMainWindow {
     /// minimum, every 30 s while an expansion runs and after it); false if
     /// there is nothing to save or it cannot be written.
     bool autosave();
+    /// Milliseconds between recovery writes while an expansion runs (30 s by
+    /// default; tests shorten it).
+    void setAutosaveInterval(int ms);
     /// If a recovery file exists (the last run did not quit cleanly), asks
     /// whether to restore it — $MEX_RECOVERY_ANSWER=yes|no answers instead —
     /// and opens it; a declined one is deleted. True if it was restored.

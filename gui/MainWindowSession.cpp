@@ -1,5 +1,7 @@
 // MainWindow, part three: sessions (save, open, a changed scene file) and
 // the recovery file written while exploring.
+#include <algorithm>
+
 #include <QDir>
 #include <QFile>
 #include <QFileDialog>
@@ -22,6 +24,7 @@
 #include "ParameterPanel.h"
 #include "PlaybackBar.h"
 #include "SceneView.h"
+#include "io/SceneFileEdit.h"
 #include "io/Session.h"
 #include "scene/SceneLoader.h"
 
@@ -80,6 +83,8 @@ bool MainWindow::currentSession(Session* out, QString* error) {
     s.scenePath = encoded(path_);
     s.sceneHash = sceneHash_.toStdString();
     s.bundle = bundle_->name();
+    std::string ignored;  // the bundle explored always writes
+    s.bundleYaml = bundlesToYaml({spec_}, scene_, &ignored);
     s.selected = selected_;
     s.camera = camera();
     *out = std::move(s);
@@ -186,19 +191,17 @@ bool MainWindow::restoreSession(Session s, const QString& source) {
         return fail(QString::fromStdString(e.what()));
     }
     auto shared = std::make_shared<const Scene>(scene);
-    int bundleIndex = -1;
     BundleSpec spec;
-    for (size_t i = 0; i < scene.bundles.size(); ++i)
-        if (scene.bundles[i].name == s.bundle) {
-            bundleIndex = static_cast<int>(i);
-            spec = scene.bundles[i];
-        }
-    if (bundleIndex < 0) {
-        if (scene.fullBundle().name != s.bundle)
-            return fail(tr("the scene %1 has no bundle '%2'")
-                            .arg(scenePath, QString::fromStdString(s.bundle)));
-        spec = scene.fullBundle();
+    Diagnostics specDiagnostics;
+    SessionBundleSource specSource = SessionBundleSource::Scene;
+    if (!sessionBundle(s, scene, encoded(source), &spec, specDiagnostics, &specSource)) {
+        showSessionError(source, QString::fromStdString(specDiagnostics.format()));
+        return false;
     }
+    int bundleIndex = -1;
+    for (size_t i = 0; i < scene.bundles.size(); ++i)
+        if (specSource == SessionBundleSource::Scene && scene.bundles[i].name == spec.name)
+            bundleIndex = static_cast<int>(i);
     Diagnostics bundleDiagnostics;
     std::shared_ptr<const FiberBundle> bundle =
         FiberBundle::build(*shared, spec, bundleDiagnostics);
@@ -226,7 +229,7 @@ bool MainWindow::restoreSession(Session s, const QString& source) {
     scene_ = std::move(scene);
     shared_ = std::move(shared);
     path_ = scenePath;
-    sceneHash_ = QString::fromStdString(hash);
+    sceneHash_ = QString::fromStdString(scene_.contentHash);
     bundle_ = std::move(bundle);
     spec_ = spec;
     resolution_ = s.params.resolution;
@@ -238,7 +241,24 @@ bool MainWindow::restoreSession(Session s, const QString& source) {
     params_->setParams(s.params);
     if (bundleIndex >= 0)
         params_->setBundleIndex(bundleIndex);
-    editor_->setScene(scene_, path_);
+    if (specSource == SessionBundleSource::Session) {
+        // The editor shows the session's bundle in place of (or next to) the
+        // scene's, ready to be saved into the scene file from there.
+        Scene shown = scene_;
+        auto same = std::find_if(shown.bundles.begin(), shown.bundles.end(),
+                                 [&](const BundleSpec& b) { return b.name == spec.name; });
+        if (same != shown.bundles.end())
+            *same = spec;
+        else
+            shown.bundles.push_back(spec);
+        editor_->setScene(shown, path_);
+        editor_->selectBundleNamed(spec.name);
+        appendLog(tr("Bundle '%1' comes from the session: the scene file does not hold it with "
+                     "these levels (save it from Fiber Bundles to keep it there).")
+                      .arg(QString::fromStdString(spec.name)));
+    } else {
+        editor_->setScene(scene_, path_);
+    }
     // Whatever the form queued, the explorer keeps the session's numbers.
     worker_->setParams(s.params);
     roadmaps_.clear();
@@ -270,6 +290,10 @@ QString MainWindow::recoveryPath() {
     if (dir.isEmpty())
         dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
     return QDir(dir).filePath(QStringLiteral("recovery.session.json"));
+}
+
+void MainWindow::setAutosaveInterval(int ms) {
+    autosaveTimer_->setInterval(ms);
 }
 
 bool MainWindow::autosave() {

@@ -346,6 +346,15 @@ void FiberBundleEditor::selectBundle(int index) {
     emit changed();
 }
 
+bool FiberBundleEditor::selectBundleNamed(const std::string& name) {
+    for (int i = 0; i < doc_->count(); ++i)
+        if (doc_->bundle(i).name == name) {
+            selectBundle(i);
+            return true;
+        }
+    return false;
+}
+
 void FiberBundleEditor::onEdited(int bundle, int level) {
     if (bundle != current_) {
         current_ = bundle;

@@ -39,6 +39,8 @@ class FiberBundleEditor : public QWidget {
     /// Edits the sequences of \p scene, read from the file \p scenePath (where
     /// Save writes). Clears the undo history; selects the scene's first sequence.
     void setScene(const mex::Scene& scene, const QString& scenePath);
+    /// Edits the sequence named \p name; false (nothing changes) if there is none.
+    bool selectBundleNamed(const std::string& name);
     /// The sequence being edited, base level first, the full problem last.
     mex::BundleSpec currentBundle() const;
     /// The undo stack holding every edit.

@@ -127,6 +127,7 @@ std::shared_ptr<const FiberBundle> FiberBundle::build(const Scene& scene, const 
                                                       Diagnostics& d) {
     auto fb = std::make_shared<FiberBundle>();
     fb->name_ = spec.name;
+    fb->spec_ = spec;
     bool ok = true;
     const std::string where = "bundle '" + spec.name + "', ";
     if (spec.levels.empty()) {

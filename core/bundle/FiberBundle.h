@@ -41,6 +41,8 @@ class FiberBundle {
 
     /// The bundle's name.
     const std::string& name() const { return name_; }
+    /// The specification it was built from (for sessions and editors).
+    const BundleSpec& spec() const { return spec_; }
     /// Levels, base first; the last is the full problem.
     const std::vector<Level>& levels() const { return levels_; }
     /// Number of levels.
@@ -59,6 +61,7 @@ class FiberBundle {
 
   private:
     std::string name_;
+    BundleSpec spec_;
     std::vector<Level> levels_;
     std::vector<std::vector<ComponentProjection>> projections_;
 };

@@ -1,43 +1,38 @@
 #include "io/Session.h"
 
-#include <cinttypes>
-#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-
 #include <sstream>
-#include "io/ParametersJson.h"
 
 #include "io/JsonExport.h"
+#include "io/ParametersJson.h"
+#include "io/SceneFileEdit.h"
+#include "scene/SceneLoader.h"
 
 namespace mex {
 
+namespace fs = std::filesystem;
 using nlohmann::json;
 
 std::string fileHash(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in)
         return {};
-    std::uint64_t h = 1469598103934665603ull;
-    char buf[4096];
-    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-        for (std::streamsize i = 0; i < in.gcount(); ++i) {
-            h ^= static_cast<unsigned char>(buf[i]);
-            h *= 1099511628211ull;
-        }
-        if (!in)
-            break;
-    }
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016" PRIx64, h);
-    return hex;
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    return contentHash(bytes.str());
 }
 
 Session sessionOf(const Explorer& ex, int selected, std::vector<double> camera) {
     Session s;
     s.scenePath = ex.scene().path;
-    s.sceneHash = fileHash(ex.scene().path);
+    // The hash of the text the explorer was built from: an edit made to the
+    // file since must show as a change when the session is opened.
+    s.sceneHash = ex.scene().contentHash;
     s.bundle = ex.bundle().name();
+    std::string ignored;  // a bundle the explorer runs on always writes
+    s.bundleYaml = bundlesToYaml({ex.bundle().spec()}, ex.scene(), &ignored);
     s.params = ex.params();
     s.nodes = ex.tree().nodes();
     s.selected = selected;
@@ -51,6 +46,8 @@ std::string sessionToJson(const Session& s) {
     j["version"] = s.version;
     j["scene"] = {{"path", s.scenePath}, {"hash", s.sceneHash}};
     j["bundle"] = s.bundle;
+    if (!s.bundleYaml.empty())
+        j["bundle_yaml"] = s.bundleYaml;
     const ExplorerParams& p = s.params;
     j["parameters"] = parametersToJson(p);
     json nodes = json::array();
@@ -120,6 +117,7 @@ Session sessionFromJson(const std::string& text, const std::string& name) {
         s.scenePath = j.at("scene").at("path").get<std::string>();
         s.sceneHash = j.at("scene").value("hash", "");
         s.bundle = j.at("bundle").get<std::string>();
+        s.bundleYaml = j.value("bundle_yaml", std::string());
         const json& p = j.at("parameters");
         s.params.minimaPerExpansion = p.at("minima_per_expansion").get<int>();
         s.params.budgetSeconds = p.at("budget_seconds").get<double>();
@@ -189,6 +187,65 @@ Session loadSession(const std::string& path) {
     std::stringstream ss;
     ss << in.rdbuf();
     return sessionFromJson(ss.str(), path);
+}
+
+bool sessionBundle(const Session& s, const Scene& scene, const std::string& sessionName,
+                   BundleSpec* out, Diagnostics& d, SessionBundleSource* source) {
+    const BundleSpec* named = scene.bundle(s.bundle);
+    BundleSpec full = scene.fullBundle();
+    if (!named && full.name == s.bundle)
+        named = &full;
+    std::string ignored;
+    if (named &&
+        (s.bundleYaml.empty() || bundlesToYaml({*named}, scene, &ignored) == s.bundleYaml)) {
+        *out = *named;
+        if (source)
+            *source = SessionBundleSource::Scene;
+        return true;
+    }
+    const SourceLocation where{sessionName, 0, 0};
+    if (s.bundleYaml.empty()) {
+        d.error(where, "the scene " + scene.path + " has no bundle '" + s.bundle + "'");
+        return false;
+    }
+    // The scene file as it is now with the session's bundle in place of its
+    // own: the loader resolves robot names and checks admissibility as for
+    // any scene file.
+    std::ifstream in(scene.path, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    if (!in) {
+        d.error({scene.path, 0, 0}, "cannot open scene file");
+        return false;
+    }
+    std::string merged = text.str();
+    const TextSection section = findBundlesSection(merged);
+    if (section.found()) {
+        merged.replace(section.begin, section.end - section.begin, s.bundleYaml);
+    } else {
+        if (!merged.empty() && merged.back() != '\n')
+            merged += '\n';
+        merged += s.bundleYaml;
+    }
+    const std::string name = sessionName + " (bundle '" + s.bundle + "' on " + scene.path + ")";
+    try {
+        Diagnostics warnings;
+        const Scene withBundle = loadSceneFromString(
+            merged, name, fs::absolute(scene.path).parent_path().string(), warnings);
+        const BundleSpec* b = withBundle.bundle(s.bundle);
+        if (!b) {
+            d.error(where, "field 'bundle_yaml' holds no bundle named '" + s.bundle + "'");
+            return false;
+        }
+        *out = *b;
+    } catch (const LoadError& e) {
+        for (const auto& m : e.diagnostics().all())
+            d.error(m.where, m.message);
+        return false;
+    }
+    if (source)
+        *source = SessionBundleSource::Session;
+    return true;
 }
 
 bool saveSession(const Session& session, const std::string& path, std::string* error) {

@@ -17,9 +17,14 @@ namespace mex {
 struct Session {
     static constexpr int kVersion = 1;  ///< Format version written.
     int version = kVersion;
-    std::string scenePath;           ///< Scene file, as given when saved.
-    std::string sceneHash;           ///< FNV-1a 64 of the scene file's bytes, hex.
-    std::string bundle;              ///< Bundle name.
+    std::string scenePath;  ///< Scene file, as given when saved.
+    std::string sceneHash;  ///< FNV-1a 64 of the scene file's bytes, hex.
+    std::string bundle;     ///< Bundle name.
+    /// The bundle's levels as a scene file's `bundles:` section (one bundle),
+    /// so that a bundle edited in the application but never saved into the
+    /// scene file comes back as it was explored. Empty in older files: the
+    /// scene's bundle named `bundle` is used then.
+    std::string bundleYaml;
     ExplorerParams params;           ///< Parameters in use.
     std::vector<MinimumNode> nodes;  ///< The tree, root first (ids = indices).
     int selected = -1;               ///< Selected node, -1 for none.
@@ -31,6 +36,21 @@ std::string fileHash(const std::string& path);
 
 /// The session of \p explorer (scene path and hash from its scene).
 Session sessionOf(const Explorer& explorer, int selected = -1, std::vector<double> camera = {});
+
+/// How sessionBundle() found the bundle.
+enum class SessionBundleSource {
+    Scene,    ///< The scene's bundle of that name (the same levels).
+    Session,  ///< The session's own levels (the scene has none such, or other levels).
+};
+
+/// The bundle \p session explores, resolved on \p scene (as loaded now from
+/// Session::scenePath) into \p out: the session's own levels when it holds
+/// them, else the scene's bundle of that name. False with the reasons in
+/// \p diagnostics (naming \p sessionName) when neither gives an admissible
+/// bundle (say a robot it names is gone from the scene).
+bool sessionBundle(const Session& session, const Scene& scene, const std::string& sessionName,
+                   BundleSpec* out, Diagnostics& diagnostics,
+                   SessionBundleSource* source = nullptr);
 
 /// JSON text of \p session.
 std::string sessionToJson(const Session& session);

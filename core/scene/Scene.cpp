@@ -1,6 +1,20 @@
 #include "scene/Scene.h"
 
+#include <cinttypes>
+#include <cstdio>
+
 namespace mex {
+
+std::string contentHash(const std::string& bytes) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (const char c : bytes) {
+        h ^= static_cast<unsigned char>(c);
+        h *= 1099511628211ull;
+    }
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016" PRIx64, h);
+    return hex;
+}
 
 int Scene::robotIndex(const std::string& n) const {
     for (int i = 0; i < static_cast<int>(robots.size()); ++i)

@@ -88,7 +88,8 @@ struct ExplorerParams {
 /// The whole problem.
 struct Scene {
     std::string name;
-    std::string path;  ///< The file it came from.
+    std::string path;         ///< The file it came from.
+    std::string contentHash;  ///< contentHash() of the text it was read from.
     Eigen::AlignedBox3d workspace{Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1, 1, 1)};
     std::vector<Robot> robots;
     std::vector<Obstacle> obstacles;
@@ -102,5 +103,9 @@ struct Scene {
     /// The one-level bundle holding the full problem.
     BundleSpec fullBundle() const;
 };
+
+/// FNV-1a 64 of \p bytes as 16 hex digits: tells whether a scene file
+/// changed since a session was saved (not a cryptographic hash).
+std::string contentHash(const std::string& bytes);
 
 }  // namespace mex

@@ -722,6 +722,7 @@ Scene loadSceneFromString(const std::string& text, const std::string& name,
     Reader reader(name, baseDir, local);
     Scene scene;
     scene.path = name;
+    scene.contentHash = contentHash(text);
     scene.name = fs::path(name).stem().string();
     try {
         const YAML::Node root = YAML::Load(text);

@@ -9,6 +9,7 @@
 #include "TestUtil.h"
 #include "explorer/Explorer.h"
 #include "io/Session.h"
+#include "scene/SceneLoader.h"
 
 using namespace mex;
 
@@ -50,6 +51,8 @@ class TestSession : public QObject {
     void brokenFiles();
     void randomBytesNeverCrash();
     void sceneChangedMarksInvalid();
+    void bundleComesBackAsExplored();
+    void hashIsOfTheTextExplored();
     void survivesKill9();
 };
 
@@ -154,6 +157,83 @@ void TestSession::randomBytesNeverCrash() {
         if (!err.empty())
             QVERIFY(err.find("s.json") != std::string::npos);
     }
+}
+
+void TestSession::bundleComesBackAsExplored() {
+    // A bundle edited in the application and never saved into the scene file:
+    // sphere 1 removed first instead of sphere 3.
+    const std::string file = test::sourcePath("scenes/three_spheres.yaml");
+    Diagnostics d;
+    auto scene = std::make_shared<Scene>(loadScene(file, d));
+    BundleSpec edited = scene->fullBundle();
+    edited.name = "remove-sphere1";
+    LevelSpec base = edited.levels.front();
+    base.components.erase(base.components.begin());
+    edited.levels.insert(edited.levels.begin(), base);
+    auto fb = FiberBundle::build(*scene, edited, d);
+    QVERIFY2(fb, d.format().c_str());
+    Explorer ex(scene, fb, scene->params);
+    ex.expand(0);
+    QVERIFY(ex.tree().node(0).children.size() >= 1);
+    const Session back = sessionFromJson(sessionToJson(sessionOf(ex)), "s.json");
+    QCOMPARE(back.bundle, std::string("remove-sphere1"));
+    QVERIFY(back.bundleYaml.find("sphere2, sphere3") != std::string::npos);
+
+    BundleSpec spec;
+    SessionBundleSource source = SessionBundleSource::Scene;
+    Diagnostics sd;
+    QVERIFY2(sessionBundle(back, *scene, "s.json", &spec, sd, &source), sd.format().c_str());
+    QVERIFY(source == SessionBundleSource::Session);
+    QCOMPARE(spec.name, edited.name);
+    QCOMPARE(spec.levels.size(), size_t(2));
+    QCOMPARE(spec.levels[0].components.size(), size_t(2));
+    QCOMPARE(spec.levels[0].components[0].robot, 1);
+    QCOMPARE(spec.levels[0].components[1].robot, 2);
+    // The restored explorer takes the saved tree on that bundle.
+    Explorer again(scene, FiberBundle::build(*scene, spec, sd), scene->params);
+    std::string error;
+    QVERIFY2(again.restoreTree(back.nodes, &error), error.c_str());
+
+    // A bundle the scene holds as saved resolves to the scene's own.
+    const Session own = sessionOf(*makeExplorer(file));
+    QVERIFY(sessionBundle(own, *scene, "s.json", &spec, sd, &source));
+    QVERIFY(source == SessionBundleSource::Scene);
+    QCOMPARE(spec.name, std::string("remove-sphere3"));
+
+    // An older file without the levels: by name, or a message naming it.
+    Session old = back;
+    old.bundleYaml.clear();
+    Diagnostics od;
+    QVERIFY(!sessionBundle(old, *scene, "old.json", &spec, od));
+    QVERIFY(od.format().find("old.json") != std::string::npos);
+    QVERIFY(od.format().find("no bundle 'remove-sphere1'") != std::string::npos);
+
+    // Levels naming a robot the scene no longer has: the loader's message.
+    Session gone = back;
+    const std::string::size_type at = gone.bundleYaml.find("sphere3");
+    gone.bundleYaml.replace(at, 7, "sphere9");
+    Diagnostics gd;
+    QVERIFY(!sessionBundle(gone, *scene, "gone.json", &spec, gd));
+    QVERIFY2(gd.format().find("sphere9") != std::string::npos, gd.format().c_str());
+    QVERIFY(gd.format().find("gone.json") != std::string::npos);
+}
+
+void TestSession::hashIsOfTheTextExplored() {
+    // The file is edited while the explorer runs: the session keeps the hash
+    // of what was explored, so opening it later reports the change.
+    QTemporaryDir dir;
+    const QString path = dir.filePath("disks.yaml");
+    QVERIFY(
+        QFile::copy(QString::fromStdString(test::sourcePath("scenes/crossing_disks.yaml")), path));
+    auto ex = makeExplorer(path.toStdString());
+    const std::string before = fileHash(path.toStdString());
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::Append));
+    f.write("# edited\n");
+    f.close();
+    const Session s = sessionOf(*ex);
+    QCOMPARE(s.sceneHash, before);
+    QVERIFY(s.sceneHash != fileHash(path.toStdString()));
 }
 
 void TestSession::sceneChangedMarksInvalid() {

@@ -7,11 +7,13 @@
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QProcess>
+#include <QSpinBox>
 #include <QTemporaryDir>
 
 #include <csignal>
 
 #include "ExplorerWorker.h"
+#include "FiberBundleEditor.h"
 #include "MainWindow.h"
 #include "MinimaTreeModel.h"
 #include "io/Session.h"
@@ -290,6 +292,68 @@ class TestGuiSession : public QObject {
         const Session s = loadSession(QFile::encodeName(file).toStdString());
         QCOMPARE(static_cast<int>(s.nodes.size()), w.minimaModel()->nodeCount());
         QCOMPARE(s.bundle, w.bundle()->name());
+    }
+
+    void autosaveTimerWritesDuringALongExpansion() {
+        // A sample budget no test waits for: no minimum is reported while it
+        // samples, so every recovery write seen meanwhile is the timer's.
+        const QString file = MainWindow::recoveryPath();
+        QFile::remove(file);
+        MainWindow w;
+        w.setErrorDialogsEnabled(false);
+        w.setAutosaveInterval(50);
+        QVERIFY(w.openScene(sceneCopy("timer.yaml")));
+        auto* samples = w.findChild<QSpinBox*>("budgetSamplesBox");
+        QVERIFY(samples);
+        samples->setValue(1000000000);
+        QVERIFY(w.expandNode(0));
+        for (int round = 0; round < 3; ++round) {
+            QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(file), 10000);
+            QVERIFY(w.worker()->isBusy());
+            QCOMPARE(w.minimaModel()->nodeCount(), 1);
+            const Session s = loadSession(QFile::encodeName(file).toStdString());
+            QCOMPARE(s.bundle, w.bundle()->name());
+            QVERIFY(QFile::remove(file));
+        }
+        QSignalSpy finished(w.worker(), &ExplorerWorker::finished);
+        w.worker()->cancel();
+        QVERIFY(finished.wait(5000));
+    }
+
+    void editedBundleNotSavedInTheSceneComesBack() {
+        MainWindow w;
+        w.setErrorDialogsEnabled(false);
+        const QString scene = sceneCopy("edited.yaml");
+        QVERIFY(w.openScene(scene));
+        // Apply, without saving into the scene file, a bundle with disk 1 alone first.
+        auto* editor = w.findChild<FiberBundleEditor*>("bundleEditor");
+        QVERIFY(editor);
+        BundleSpec spec = w.scene().fullBundle();
+        spec.name = "disk1-first";
+        LevelSpec base = spec.levels.front();
+        base.components.pop_back();
+        spec.levels.insert(spec.levels.begin(), base);
+        emit editor->applyRequested(spec);
+        QCOMPARE(w.bundle()->name(), std::string("disk1-first"));
+        QCOMPARE(w.bundle()->size(), 2);
+        QSignalSpy finished(w.worker(), &ExplorerWorker::finished);
+        QVERIFY(w.expandNode(0));
+        QVERIFY(finished.wait(30000));
+        QVERIFY(w.minimaModel()->nodeCount() >= 2);
+        const QString session = dir_.filePath("edited.session.json");
+        QVERIFY(w.writeSession(session));
+        QVERIFY(!read(scene).contains("disk1-first"));  // the scene file never had it
+
+        MainWindow back;
+        back.setErrorDialogsEnabled(false);
+        QVERIFY(back.openSession(session));
+        QCOMPARE(back.bundle()->name(), std::string("disk1-first"));
+        QCOMPARE(back.bundle()->size(), 2);
+        QCOMPARE(back.minimaModel()->nodeCount(), w.minimaModel()->nodeCount());
+        auto* backEditor = back.findChild<FiberBundleEditor*>("bundleEditor");
+        QCOMPARE(backEditor->currentBundle().name, std::string("disk1-first"));
+        QCOMPARE(backEditor->currentBundle().levels.size(), size_t(2));
+        QVERIFY(back.logView()->toPlainText().contains("comes from the session"));
     }
 };
 
