@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "GitRevision.h"
 #include "bench/Benchmark.h"
 #include "cli/BenchPlot.h"
 #include "cli/Commands.h"

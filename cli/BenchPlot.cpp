@@ -1,7 +1,11 @@
 #include "cli/BenchPlot.h"
 
 #ifdef MEX_HAVE_PLOT
+#include <QDir>
+#include <QFile>
 #include <QGuiApplication>
+
+#include <unistd.h>
 
 #include <memory>
 
@@ -21,6 +25,15 @@ void ensureGuiApplication() {
         return;
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
+    // Without a login session Qt falls back to /tmp/runtime-USER and says so
+    // on stderr; take that folder ourselves, quietly (private, as Qt wants).
+    if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
+        const QString dir = QDir::temp().filePath(QStringLiteral("runtime-%1").arg(getuid()));
+        if (QDir().mkpath(dir) &&
+            QFile::setPermissions(
+                dir, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner))
+            qputenv("XDG_RUNTIME_DIR", QFile::encodeName(dir));
+    }
     static int argc = 1;
     static char name[] = "motion-explorer-cli";
     static char* argv[] = {name, nullptr};

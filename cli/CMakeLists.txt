@@ -9,13 +9,14 @@ if(TARGET mex_plot)
   target_link_libraries(motion-explorer-cli PRIVATE mex_plot)
   target_compile_definitions(motion-explorer-cli PRIVATE MEX_HAVE_PLOT)
 endif()
-execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" rev-parse --short HEAD
-                OUTPUT_VARIABLE MEX_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT MEX_GIT_REVISION)
-  set(MEX_GIT_REVISION "unknown")
-endif()
+add_custom_target(mex_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/GitRevision.h -P ${PROJECT_SOURCE_DIR}/cmake/GitRevision.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/GitRevision.h
+  COMMENT "Git revision")
+add_dependencies(motion-explorer-cli mex_git_revision)
+target_include_directories(motion-explorer-cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(motion-explorer-cli PRIVATE
   MEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MEX_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-  MEX_GIT_REVISION="${MEX_GIT_REVISION}")
+  MEX_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 install(TARGETS motion-explorer-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
