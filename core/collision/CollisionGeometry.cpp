@@ -85,29 +85,70 @@ int analytic(const CollisionGeometry& a, const Eigen::Isometry3d& ta, const Coll
 
 }  // namespace
 
+bool boxesSeparated(const Eigen::Vector3d& ca, const Eigen::Vector3d& ha,
+                    const Eigen::Isometry3d& ta, const Eigen::Vector3d& cb,
+                    const Eigen::Vector3d& hb, const Eigen::Isometry3d& tb) {
+    // B in A's frame: rotation R, centre offset t.
+    const Eigen::Matrix3d R = ta.linear().transpose() * tb.linear();
+    const Eigen::Vector3d t = ta.linear().transpose() * (tb * cb - ta * ca);
+    // A small epsilon keeps parallel edges (zero cross products) from
+    // declaring a false separation by rounding.
+    const Eigen::Matrix3d A = R.cwiseAbs().array() + 1e-9;
+    for (int i = 0; i < 3; ++i)  // A's face normals
+        if (std::abs(t[i]) > ha[i] + hb.dot(A.row(i)))
+            return true;
+    for (int j = 0; j < 3; ++j)  // B's face normals
+        if (std::abs(t.dot(R.col(j))) > ha.dot(A.col(j)) + hb[j])
+            return true;
+    for (int i = 0; i < 3; ++i) {  // edge-edge cross products
+        const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+        for (int j = 0; j < 3; ++j) {
+            const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+            const double ra = ha[i1] * A(i2, j) + ha[i2] * A(i1, j);
+            const double rb = hb[j1] * A(i, j2) + hb[j2] * A(i, j1);
+            if (std::abs(t[i2] * R(i1, j) - t[i1] * R(i2, j)) > ra + rb)
+                return true;
+        }
+    }
+    return false;
+}
+
 std::shared_ptr<const CollisionGeometry> CollisionGeometry::make(const Shape& shape) {
     auto g = std::make_shared<CollisionGeometry>();
     g->shape = shape;
     Shape local = shape;
     local.origin = Eigen::Isometry3d::Identity();
     g->boundingRadius = local.boundingRadius();
+    const double r = shape.radius;
     switch (shape.type) {
         case ShapeType::Sphere:
-            g->fcl = std::make_shared<fcl::Sphered>(shape.radius);
+            g->fcl = std::make_shared<fcl::Sphered>(r);
+            g->boxHalf = Eigen::Vector3d::Constant(r);
             break;
         case ShapeType::Box:
             g->fcl = std::make_shared<fcl::Boxd>(shape.size.x(), shape.size.y(), shape.size.z());
+            g->boxHalf = 0.5 * shape.size;
             break;
         case ShapeType::Cylinder:
         case ShapeType::Disk:
-            g->fcl = std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
+            g->fcl = std::make_shared<fcl::Cylinderd>(r, shape.length);
+            g->boxHalf = Eigen::Vector3d(r, r, 0.5 * shape.length);
             break;
         case ShapeType::Capsule:
-            g->fcl = std::make_shared<fcl::Capsuled>(shape.radius, shape.length);
+            g->fcl = std::make_shared<fcl::Capsuled>(r, shape.length);
+            g->boxHalf = Eigen::Vector3d(r, r, 0.5 * shape.length + r);
             break;
-        case ShapeType::Mesh:
+        case ShapeType::Mesh: {
             g->fcl = meshGeometry(shape.mesh);
+            Eigen::AlignedBox3d box;
+            for (const auto& v : shape.mesh->vertices)
+                box.extend(v);
+            if (!box.isEmpty()) {
+                g->boxCenter = box.center();
+                g->boxHalf = 0.5 * box.sizes();
+            }
             break;
+        }
     }
     return g;
 }
@@ -120,6 +161,9 @@ bool shapesCollide(const CollisionGeometry& a, const Eigen::Isometry3d& ta,
     const int fast = analytic(a, ta, b, tb);
     if (fast >= 0)
         return fast == 1;
+    const bool apart = boxesSeparated(a.boxCenter, a.boxHalf, ta, b.boxCenter, b.boxHalf, tb);
+    if (apart || (a.shape.type == ShapeType::Box && b.shape.type == ShapeType::Box))
+        return !apart;  // two boxes: the separating axes decide exactly
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
     fcl::collide(a.fcl.get(), ta, b.fcl.get(), tb, request, result);

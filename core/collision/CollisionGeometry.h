@@ -16,10 +16,23 @@ struct CollisionGeometry {
     Shape shape;                                   ///< The source shape (origin = local pose).
     std::shared_ptr<fcl::CollisionGeometryd> fcl;  ///< Geometry in its own frame.
     double boundingRadius = 0.0;                   ///< About the shape's own frame origin.
+    /// Bounding box in the shape's own frame (centre and half extents): the
+    /// separating-axis pre-test that spares most narrow-phase calls between
+    /// long thin shapes whose bounding spheres overlap.
+    Eigen::Vector3d boxCenter = Eigen::Vector3d::Zero();
+    Eigen::Vector3d boxHalf = Eigen::Vector3d::Zero();
 
     /// Prepares \p shape; mesh bounding-volume trees are shared per mesh.
     static std::shared_ptr<const CollisionGeometry> make(const Shape& shape);
 };
+
+/// Whether the boxes (centre \p ca, half extents \p ha) at \p ta and (\p cb,
+/// \p hb) at \p tb are disjoint, by the 15 separating axes of two oriented
+/// boxes (Gottschalk et al. 1996). Exact for boxes; for other shapes a
+/// conservative "surely apart".
+bool boxesSeparated(const Eigen::Vector3d& ca, const Eigen::Vector3d& ha,
+                    const Eigen::Isometry3d& ta, const Eigen::Vector3d& cb,
+                    const Eigen::Vector3d& hb, const Eigen::Isometry3d& tb);
 
 /// Whether \p a at pose \p ta and \p b at pose \p tb overlap.
 bool shapesCollide(const CollisionGeometry& a, const Eigen::Isometry3d& ta,

@@ -2,9 +2,12 @@
 // self-collision of a chain, and that absent robots are never checked.
 #include <QtTest>
 
+#include <random>
+
 #include "TestUtil.h"
 #include "bundle/FiberBundle.h"
 #include "collision/CollisionChecker.h"
+#include "collision/CollisionGeometry.h"
 
 using namespace mex;
 
@@ -44,6 +47,7 @@ class TestCollision : public QObject {
     void rotatedWallIsAnalyticAndExact();
     void absentRobotNeverChecked();
     void chainSelfCollision();
+    void separatingAxesAgreeWithFcl();
 };
 
 void TestCollision::disksAtDistance_data() {
@@ -165,6 +169,54 @@ void TestCollision::chainSelfCollision() {
     const double folded[2] = {0.0, 3.1};
     QVERIFY(!checker.isValid(folded));
     QCOMPARE(checker.firstCollision(folded), std::string("arm.base / arm.l2"));
+}
+
+void TestCollision::separatingAxesAgreeWithFcl() {
+    // Random pairs of boxes, cylinders and capsules at random poses: the
+    // separating-axis pre-test and exact box-box answer must give FCL's
+    // answer every time, near contact included (poses drawn so that about
+    // half the pairs touch).
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), len(0.05, 0.8);
+    auto pose = [&] {
+        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+        t.linear() =
+            Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized())
+                .toRotationMatrix();
+        t.translation() = 0.5 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+        return t;
+    };
+    auto shape = [&](int kind) {
+        Shape s;
+        s.type = kind == 0 ? ShapeType::Box : kind == 1 ? ShapeType::Cylinder : ShapeType::Capsule;
+        s.size = Eigen::Vector3d(len(rng), len(rng), len(rng));
+        s.radius = 0.3 * len(rng);
+        s.length = len(rng);
+        return CollisionGeometry::make(s);
+    };
+    int hits = 0, misses = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const auto a = shape(i % 3), b = shape((i / 3) % 3);
+        const Eigen::Isometry3d ta = pose(), tb = pose();
+        fcl::CollisionRequestd request;
+        fcl::CollisionResultd result;
+        fcl::collide(a->fcl.get(), ta, b->fcl.get(), tb, request, result);
+        const bool ours = shapesCollide(*a, ta, *b, tb);
+        QVERIFY2(ours == result.isCollision(), qPrintable(QString("pair %1").arg(i)));
+        (ours ? hits : misses)++;
+    }
+    QVERIFY(hits > 2000);
+    QVERIFY(misses > 2000);
+    // Touching faces of two axis-aligned boxes, just apart and just overlapping.
+    Shape unit;
+    unit.type = ShapeType::Box;
+    unit.size = Eigen::Vector3d::Ones();
+    const auto box = CollisionGeometry::make(unit);
+    Eigen::Isometry3d near = Eigen::Isometry3d::Identity();
+    near.translation().x() = 1.0 + 1e-6;
+    QVERIFY(!shapesCollide(*box, Eigen::Isometry3d::Identity(), *box, near));
+    near.translation().x() = 1.0 - 1e-6;
+    QVERIFY(shapesCollide(*box, Eigen::Isometry3d::Identity(), *box, near));
 }
 
 QTEST_APPLESS_MAIN(TestCollision)
