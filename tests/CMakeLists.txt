@@ -7,6 +7,22 @@ find_program(XVFB_RUN xvfb-run)
 set(MEX_TESTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 set(CMAKE_AUTOMOC ON)
 
+# Under AddressSanitizer, Mesa unloads its software rasteriser (swrast_dri.so)
+# when the GL context goes; LeakSanitizer then cannot see the memory that the
+# driver's globals still point to and reports it as leaked (112 bytes). The
+# rendering tests keep the driver mapped by preloading it (libasan first, as
+# ASan requires), so nothing needs suppressing.
+set(MEX_XVFB_ENV "")
+if(MEX_SANITIZE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  find_file(MEX_MESA_SWRAST swrast_dri.so PATHS /usr/lib/x86_64-linux-gnu/dri /usr/lib/dri
+            NO_DEFAULT_PATH)
+  if(MEX_MESA_SWRAST AND EXISTS "${asan_runtime}")
+    set(MEX_XVFB_ENV env "LD_PRELOAD=${asan_runtime}:${MEX_MESA_SWRAST}")
+  endif()
+endif()
+
 function(mex_add_test name)
   cmake_parse_arguments(T "XVFB" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES} ${T_UNPARSED_ARGUMENTS})
@@ -17,7 +33,8 @@ function(mex_add_test name)
     MEX_TEST_DATA="${MEX_TESTS_DIR}/data")
   target_include_directories(${name} PRIVATE ${MEX_TESTS_DIR})
   if(T_XVFB AND XVFB_RUN)
-    add_test(NAME ${name} COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:${name}>)
+    add_test(NAME ${name} COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${MEX_XVFB_ENV}
+                                  $<TARGET_FILE:${name}>)
   else()
     add_test(NAME ${name} COMMAND ${name})
   endif()
