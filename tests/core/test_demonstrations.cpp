@@ -5,6 +5,8 @@
 // told apart by a property of their paths, not only counted.
 #include <QtTest>
 
+#include <set>
+
 #include "TestUtil.h"
 #include "explorer/Explorer.h"
 
@@ -125,14 +127,27 @@ void TestDemonstrations::bhattacharyaSquare() {
     }
     QVERIFY2(left >= 1 && right >= 1, qPrintable(QString("left %1 right %2").arg(left).arg(right)));
     // Bundle: the minima project onto the selected base minimum, so disks 1
-    // and 2 still pass each other on its side. (The paper expects 4 classes,
-    // disk 3 before/after each of 1 and 2, and found 2; we find minima of one
-    // winding class only so far: counted, not yet told apart.)
+    // and 2 still pass each other on its side. The paper's four classes are
+    // told apart by the side on which disk 3 passes disk 1 and disk 2 (the
+    // windings 1->3 and 2->3, each +-pi).
     QVERIFY(a.minima(1).size() >= 1);
     verifyLevel(a, 1);
     const double parentSide = relativeWinding(a.path(a.expanded[1]), 0, 2);
-    for (int id : a.minima(1))
-        QVERIFY(std::abs(relativeWinding(a.path(id), 0, 2) - parentSide) < 0.5);
+    std::set<std::pair<int, int>> classes;
+    for (int id : a.minima(1)) {
+        const Path& p = a.path(id);
+        QVERIFY(std::abs(relativeWinding(p, 0, 2) - parentSide) < 0.5);
+        const double w13 = relativeWinding(p, 0, 4), w23 = relativeWinding(p, 2, 4);
+        QVERIFY2(std::abs(std::abs(w13) - M_PI) < 0.5 && std::abs(std::abs(w23) - M_PI) < 0.5,
+                 qPrintable(QString("windings %1 %2").arg(w13).arg(w23)));
+        classes.emplace(w13 > 0 ? 1 : -1, w23 > 0 ? 1 : -1);
+    }
+    // With the scene's 3000 samples we reach one of the four classes (the
+    // paper found two); more samples reach more (3 at 10000 here) but not
+    // monotonically in the budget, so this stays a count of what is reached.
+    QVERIFY(classes.size() >= 1);
+    qInfo("Bhattacharya bundle level: %d minima in %d of the 4 classes", int(a.minima(1).size()),
+          int(classes.size()));
 }
 
 void TestDemonstrations::dronesTree() {
