@@ -9,6 +9,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "PixelProbe.h"
+
 class TestCli : public QObject {
     Q_OBJECT
   private slots:
@@ -167,19 +169,6 @@ void TestCli::badOptions() {
     QVERIFY(v.out.startsWith("motion-explorer-cli "));
 }
 
-/// Pixels within a small distance of \p c (antialiased lines blend at their edges).
-static int countNear(const QImage& image, const QColor& c) {
-    int n = 0;
-    for (int y = 0; y < image.height(); ++y)
-        for (int x = 0; x < image.width(); ++x) {
-            const QColor p = image.pixelColor(x, y);
-            n += std::abs(p.red() - c.red()) + std::abs(p.green() - c.green()) +
-                     std::abs(p.blue() - c.blue()) <
-                 40;
-        }
-    return n;
-}
-
 void TestCli::benchBookkeeping() {
     QTemporaryDir dir;
     const QString json = dir.filePath("bench.json"), md = dir.filePath("bench.md");
@@ -218,8 +207,8 @@ void TestCli::benchBookkeeping() {
     // OMPL baseline in the next.
     const QImage png(dir.filePath("plot/crossing_disks.png"));
     QCOMPARE(png.size(), QSize(960, 540));
-    QVERIFY(countNear(png, QColor(0, 114, 178)) > 50);
-    QVERIFY(countNear(png, QColor(213, 94, 0)) > 50);
+    QVERIFY(mex::test::countAll(png, mex::test::closeTo(QColor(0, 114, 178))) > 50);
+    QVERIFY(mex::test::countAll(png, mex::test::closeTo(QColor(213, 94, 0))) > 50);
 #endif
     const Result c =
         run({"bench", "--collision", QString(MEX_SOURCE_DIR) + "/scenes/crossing_disks.yaml",

@@ -7,24 +7,9 @@
 
 #include "ConvergenceChart.h"
 #include "ConvergencePlot.h"
+#include "PixelProbe.h"
 
 using namespace mex;
-
-namespace {
-
-int countNear(const QImage& image, const QColor& c) {
-    int n = 0;
-    for (int y = 0; y < image.height(); ++y)
-        for (int x = 0; x < image.width(); ++x) {
-            const QColor p = image.pixelColor(x, y);
-            n += std::abs(p.red() - c.red()) + std::abs(p.green() - c.green()) +
-                     std::abs(p.blue() - c.blue()) <
-                 40;
-        }
-    return n;
-}
-
-}  // namespace
 
 class TestConvergenceChart : public QObject {
     Q_OBJECT
@@ -77,7 +62,7 @@ class TestConvergenceChart : public QObject {
         ConvergenceChart chart;
         chart.resize(600, 360);
         const QImage empty = chart.grab().toImage();
-        QCOMPARE(countNear(empty, convergenceColor(0)), 0);
+        QCOMPARE(test::countAll(empty, test::closeTo(convergenceColor(0))), 0);
 
         chart.beginExpansion(0, 2);
         chart.setElapsed(0.2);
@@ -89,9 +74,9 @@ class TestConvergenceChart : public QObject {
         chart.addMinimum(2.9);
         chart.endExpansion(0.6);
         const QImage image = chart.grab().toImage();
-        QVERIFY(countNear(image, convergenceColor(0)) > 40);
-        QVERIFY(countNear(image, convergenceColor(1)) > 40);
-        QCOMPARE(countNear(image, convergenceColor(2)), 0);
+        QVERIFY(test::countAll(image, test::closeTo(convergenceColor(0))) > 40);
+        QVERIFY(test::countAll(image, test::closeTo(convergenceColor(1))) > 40);
+        QCOMPARE(test::countAll(image, test::closeTo(convergenceColor(2))), 0);
     }
 
     void writesPng() {
@@ -110,8 +95,8 @@ class TestConvergenceChart : public QObject {
         QVERIFY(writeConvergencePng(file, "title", {c, base}, QSize(640, 360), &error));
         const QImage png(file);
         QCOMPARE(png.size(), QSize(640, 360));
-        QVERIFY(countNear(png, convergenceColor(0)) > 40);
-        QVERIFY(countNear(png, convergenceColor(3)) > 20);
+        QVERIFY(test::countAll(png, test::closeTo(convergenceColor(0))) > 40);
+        QVERIFY(test::countAll(png, test::closeTo(convergenceColor(3))) > 20);
         QVERIFY(!writeConvergencePng(dir.filePath("no/such/dir/chart.png"), "t", {c}, QSize(64, 64),
                                      &error));
         QVERIFY(error.contains("no/such/dir/chart.png"));

@@ -2,6 +2,7 @@
 // Pixel classification for the rendering tests. The rendered colours depend
 // on lighting and blending, so they are matched by hue, not by value.
 
+#include <QColor>
 #include <QImage>
 #include <QPointF>
 #include <cstdlib>
@@ -29,6 +30,16 @@ inline bool isOrange(QRgb c) {
 /// The default ribbon purple (0.55, 0.1, 0.75), unlit.
 inline bool isPurple(QRgb c) {
     return qBlue(c) > qGreen(c) + 60 && qRed(c) > qGreen(c) + 40;
+}
+
+/// Within \p tolerance (sum of channel differences) of \p c: for flat 2D
+/// drawings, whose antialiased edges blend into the background.
+inline ColorClass closeTo(const QColor& c, int tolerance = 40) {
+    return [c, tolerance](QRgb p) {
+        return std::abs(qRed(p) - c.red()) + std::abs(qGreen(p) - c.green()) +
+                   std::abs(qBlue(p) - c.blue()) <
+               tolerance;
+    };
 }
 
 /// Number of pixels of class \p cls within \p radius pixels of \p centre.
