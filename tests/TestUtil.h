@@ -3,6 +3,7 @@
 
 #include <QtTest>
 #include <string>
+#include <vector>
 
 #include "scene/SceneLoader.h"
 
@@ -32,6 +33,20 @@ inline Scene sceneFromText(const std::string& yaml, const std::string& name = "t
         qWarning("%s", e.what());
         throw;
     }
+}
+
+/// Which of two line robots (reals \p i and \p j of each waypoint) passes its
+/// crossing parameter first (\p ci, \p cj), judged at the waypoint where the
+/// first of them reaches it.
+inline bool passesFirst(const std::vector<std::vector<double>>& p, int i, double ci, int j,
+                        double cj) {
+    for (const auto& x : p) {
+        if (x[i] >= ci)
+            return x[j] < cj;
+        if (x[j] >= cj)
+            return false;
+    }
+    return false;
 }
 
 }  // namespace mex::test

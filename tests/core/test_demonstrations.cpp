@@ -65,17 +65,6 @@ double relativeWinding(const Path& p, int a, int b) {
     return total;
 }
 
-/// Whether real \p i passes \p ci before real \p j passes \p cj.
-bool passesFirst(const Path& p, int i, double ci, int j, double cj) {
-    for (const auto& x : p) {
-        if (x[i] >= ci)
-            return x[j] < cj;
-        if (x[j] >= cj)
-            return false;
-    }
-    return false;
-}
-
 }  // namespace
 
 class TestDemonstrations : public QObject {
@@ -172,7 +161,7 @@ void TestDemonstrations::manipulatorsCrossing() {
     // Bases (R2 x R2): m1 crosses x = 0 first, or m2 crosses y = 0 first.
     int m1First = 0, m2First = 0;
     for (int id : a.minima(0))
-        (passesFirst(a.path(id), 0, 0.0, 3, 0.0) ? m1First : m2First)++;
+        (test::passesFirst(a.path(id), 0, 0.0, 3, 0.0) ? m1First : m2First)++;
     QVERIFY2(m1First >= 1 && m2First >= 1,
              qPrintable(QString("%1 / %2").arg(m1First).arg(m2First)));
     QVERIFY(a.minima(1).size() >= 3);  // paper: 3 arm motions under the chosen order

@@ -40,18 +40,6 @@ Scene loadFile(const std::string& rel) {
     return loadScene(test::sourcePath(rel), d);
 }
 
-/// Which of two line robots (reals i, j) passes its crossing parameter first,
-/// judged at the waypoint where the first of them reaches it.
-bool firstBeforeSecond(const Path& p, int i, double ci, int j, double cj) {
-    for (const auto& x : p) {
-        if (x[i] >= ci)
-            return x[j] < cj;
-        if (x[j] >= cj)
-            return false;
-    }
-    return false;
-}
-
 /// Checks everything a minimum must be on its level.
 void verifyMinimum(const Explorer& ex, int id) {
     const MinimumNode& n = ex.tree().node(id);
@@ -102,7 +90,7 @@ void TestExplorer::crossingDisksTwoMinima() {
     int disk1First = 0;
     for (int id : kids) {
         verifyMinimum(*r.explorer, id);
-        disk1First += firstBeforeSecond(r.explorer->tree().node(id).path, 0, 0.5, 1, 0.5) ? 1 : 0;
+        disk1First += test::passesFirst(r.explorer->tree().node(id).path, 0, 0.5, 1, 0.5) ? 1 : 0;
     }
     QCOMPARE(disk1First, 1);
 }
@@ -130,7 +118,7 @@ void TestExplorer::threeSpheresTreeShape() {
     }
     // Expand the base minimum where sphere 1 passes the origin first.
     const int p =
-        firstBeforeSecond(ex.tree().node(base[0]).path, 0, 0.5, 1, 0.5) ? base[0] : base[1];
+        test::passesFirst(ex.tree().node(base[0]).path, 0, 0.5, 1, 0.5) ? base[0] : base[1];
     const auto res = ex.expand(p);
     QCOMPARE(res.status, ExpansionResult::Status::Found);
     const auto kids = ex.tree().node(p).children;
@@ -147,7 +135,7 @@ void TestExplorer::threeSpheresTreeShape() {
             proj.push_back({x[0], x[1]});
         QVERIFY(deformable(ex.level(0), proj, ex.tree().node(p).path));
         // Sphere 3 crosses sphere 1's segment (s1 = 0.75 at s3 = 0.5) before or after it.
-        threeFirst += firstBeforeSecond(n.path, 2, 0.5, 0, 0.75) ? 1 : 0;
+        threeFirst += test::passesFirst(n.path, 2, 0.5, 0, 0.75) ? 1 : 0;
     }
     QCOMPARE(threeFirst, 1);
 }
