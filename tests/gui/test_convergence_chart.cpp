@@ -29,7 +29,8 @@ class TestConvergenceChart : public QObject {
         chart.endExpansion(2.0);
         QVERIFY(!chart.isRunning());
         QCOMPARE(int(chart.curves().size()), 1);
-        const ConvergenceCurve& a = chart.curves()[0];
+        // Copies: the next expansion may move the curves.
+        const ConvergenceCurve a = chart.curves()[0];
         QCOMPARE(a.label, QString("level 1 (2 dof)"));
         QCOMPARE(a.colorIndex, 0);
         QCOMPARE(a.start, 0.0);
@@ -46,7 +47,7 @@ class TestConvergenceChart : public QObject {
         chart.beginExpansion(1, 4);
         chart.addMinimum(4.0);
         chart.endExpansion(1.0);
-        const ConvergenceCurve& b = chart.curves()[1];
+        const ConvergenceCurve b = chart.curves()[1];
         QCOMPARE(b.start, a.end);
         QCOMPARE(b.colorIndex, 1);
         QCOMPARE(b.minima.back().second, 1);

@@ -92,9 +92,17 @@ class TestSoak : public QObject {
         // their samples), 52.7 MB after 100 open/close cycles; about 2 s in
         // all. Bound: +16 MB over the first cycle, five times what was seen;
         // a window or explorer leaked per cycle would pass it.
+#if defined(__SANITIZE_ADDRESS__)
+        // AddressSanitizer keeps freed blocks in its quarantine (up to 256 MB)
+        // to catch use after free, so resident memory grows without a leak;
+        // the bound means nothing there, and LeakSanitizer checks leaks at exit.
+        qInfo("ASan build: resident-memory bound not applied (%ld kB over the first cycle)",
+              atEnd - afterFirst);
+#else
         const long boundKb = 16 * 1024;
         QVERIFY2(afterExpand - afterFirst < boundKb, "expand/cancel cycles grew memory by 16 MB");
         QVERIFY2(atEnd - afterFirst < boundKb, "open/close cycles grew memory by 16 MB");
+#endif
     }
 };
 
