@@ -6,6 +6,7 @@
 #include <osg/Geometry>
 
 #include "SceneGraphBuilder.h"
+#include "TestUtil.h"
 #include "bundle/FiberBundle.h"
 #include "scene/SceneLoader.h"
 
@@ -79,6 +80,8 @@ class TestSceneGraph : public QObject {
     }
 
     void chainLinksFollowKinematics() {
+        if (!test::haveShared())
+            QSKIP("../shared is absent: no KUKA iiwa to build a 7-link chain from");
         const Scene scene = load("tests/data/shared_kuka.yaml");
         SceneGraphBuilder b;
         QVERIFY(b.build(scene));
@@ -140,6 +143,8 @@ class TestSceneGraph : public QObject {
     }
 
     void ribbonTracesChainTipAlongItsArc() {
+        if (!test::haveShared())
+            QSKIP("../shared is absent: no KUKA iiwa to build a 7-link chain from");
         const Scene scene = load("tests/data/shared_kuka.yaml");
         SceneGraphBuilder b;
         QVERIFY(b.build(scene));
