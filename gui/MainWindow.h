@@ -178,6 +178,9 @@ class MainWindow : public QMainWindow {
     void showRoadmapOf(int id);
     void confirmRebuild(const BundleSpec& spec, const QString& why);
     QString rootLabel() const;
+    /// Empties what the window shows of an exploration (tree, roadmaps,
+    /// playback, overlay, chart) for a new explorer on bundle_.
+    void clearExploration();
 
     // Sessions and recovery (MainWindowSession.cpp).
     bool currentSession(Session* out, QString* error);

@@ -98,12 +98,7 @@ bool MainWindow::rebuildExplorer(const BundleSpec& spec) {
     spec_ = spec;
     resolution_ = params_->params().resolution;
     worker_->setExplorer(shared_, bundle_, params_->params());
-    roadmaps_.clear();
-    played_ = PathInterpolator();
-    playback_->setTrack(0.0);
-    overlay_->clear();
-    chart_->clear();
-    model_->reset(rootLabel());
+    clearExploration();
     treeView_->selectId(0);
     QStringList levels;
     for (const Level& l : bundle_->levels())
@@ -113,6 +108,15 @@ bool MainWindow::rebuildExplorer(const BundleSpec& spec) {
     view_->update();
     updateActions();
     return true;
+}
+
+void MainWindow::clearExploration() {
+    roadmaps_.clear();
+    played_ = PathInterpolator();
+    playback_->setTrack(0.0);
+    overlay_->clear();
+    chart_->clear();
+    model_->reset(rootLabel());
 }
 
 QString MainWindow::rootLabel() const {

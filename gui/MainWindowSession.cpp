@@ -261,12 +261,7 @@ bool MainWindow::restoreSession(Session s, const QString& source) {
     }
     // Whatever the form queued, the explorer keeps the session's numbers.
     worker_->setParams(s.params);
-    roadmaps_.clear();
-    played_ = PathInterpolator();
-    playback_->setTrack(0.0);
-    overlay_->clear();
-    chart_->clear();
-    model_->reset(rootLabel());
+    clearExploration();
     for (size_t i = 1; i < records.size(); ++i)
         model_->addMinimum(records[i]);
     treeView_->expandAll();
