@@ -23,6 +23,13 @@ if(MEX_SANITIZE)
   endif()
 endif()
 
+# Hang guards (CTest timeouts, child-process waits) stretch in instrumented
+# builds, which do the same work several times slower; see TimeScale.h.
+set(MEX_TEST_TIME_SCALE 1)
+if(MEX_SANITIZE OR MEX_TSAN)
+  set(MEX_TEST_TIME_SCALE 10)
+endif()
+
 function(mex_add_test name)
   cmake_parse_arguments(T "XVFB" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES} ${T_UNPARSED_ARGUMENTS})
@@ -30,7 +37,8 @@ function(mex_add_test name)
   target_compile_definitions(${name} PRIVATE
     MEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MEX_SHARED_DIR="${MEX_SHARED_DIR}"
-    MEX_TEST_DATA="${MEX_TESTS_DIR}/data")
+    MEX_TEST_DATA="${MEX_TESTS_DIR}/data"
+    MEX_TEST_TIME_SCALE=${MEX_TEST_TIME_SCALE})
   target_include_directories(${name} PRIVATE ${MEX_TESTS_DIR})
   if(T_XVFB AND XVFB_RUN)
     add_test(NAME ${name} COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${MEX_XVFB_ENV}

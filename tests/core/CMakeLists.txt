@@ -14,4 +14,5 @@ target_compile_definitions(test_session PRIVATE MEX_CLI="$<TARGET_FILE:motion-ex
 add_dependencies(test_session motion-explorer-cli)
 mex_add_test(test_fuzz_regressions SOURCES test_fuzz_regressions.cpp LIBS mex_core)
 mex_add_test(test_demonstrations SOURCES test_demonstrations.cpp LIBS mex_core)
-set_tests_properties(test_demonstrations PROPERTIES TIMEOUT 1200)
+math(EXPR demonstrations_timeout "1200 * ${MEX_TEST_TIME_SCALE}")
+set_tests_properties(test_demonstrations PROPERTIES TIMEOUT ${demonstrations_timeout})

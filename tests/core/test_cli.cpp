@@ -10,6 +10,7 @@
 #include <QtTest>
 
 #include "PixelProbe.h"
+#include "TimeScale.h"
 
 class TestCli : public QObject {
     Q_OBJECT
@@ -30,7 +31,7 @@ class TestCli : public QObject {
         int code = -1;
         QString out, err;
     };
-    static Result run(const QStringList& args, int timeoutMs = 300000) {
+    static Result run(const QStringList& args, int timeoutMs = mex::test::hangGuardMs(300000)) {
         QProcess p;
         p.start(MEX_CLI, args);
         Result r;

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "TestUtil.h"
+#include "TimeScale.h"
 #include "explorer/Explorer.h"
 #include "io/Session.h"
 #include "scene/SceneLoader.h"
@@ -258,7 +259,7 @@ void TestSession::survivesKill9() {
     const QString scene = QString(MEX_SOURCE_DIR) + "/scenes/three_spheres.yaml";
     QProcess first;
     first.start(MEX_CLI, {"explore", scene, "--session", session, "--quiet"});
-    QVERIFY(first.waitForFinished(120000));
+    QVERIFY(first.waitForFinished(mex::test::hangGuardMs(120000)));
     QCOMPARE(first.exitCode(), 0);
     const Session before = loadSession(session.toStdString());
     QCOMPARE(before.nodes.size(), size_t(3));
@@ -270,13 +271,13 @@ void TestSession::survivesKill9() {
     QTest::qWait(1500);
     QCOMPARE(child.state(), QProcess::Running);
     child.kill();  // SIGKILL
-    QVERIFY(child.waitForFinished(10000));
+    QVERIFY(child.waitForFinished(mex::test::hangGuardMs(10000)));
     const Session after = loadSession(session.toStdString());  // loads: never a broken file
     QVERIFY(after.nodes.size() >= before.nodes.size());
     // And the exploration continues from it.
     QProcess resume;
     resume.start(MEX_CLI, {"explore", "--session", session, "--select", "1", "--samples", "1000"});
-    QVERIFY(resume.waitForFinished(120000));
+    QVERIFY(resume.waitForFinished(mex::test::hangGuardMs(120000)));
     QVERIFY2(resume.exitCode() == 0, resume.readAllStandardError().constData());
     QVERIFY(loadSession(session.toStdString()).nodes.size() > before.nodes.size());
 }

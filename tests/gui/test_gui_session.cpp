@@ -16,6 +16,7 @@
 #include "FiberBundleEditor.h"
 #include "MainWindow.h"
 #include "MinimaTreeModel.h"
+#include "TimeScale.h"
 #include "io/Session.h"
 
 using namespace mex;
@@ -249,7 +250,7 @@ class TestGuiSession : public QObject {
         QVERIFY2(s.nodes.size() >= 3, "no recovery file with the minima within 30 s");
         QCOMPARE(app.state(), QProcess::Running);
         QCOMPARE(::kill(static_cast<pid_t>(app.processId()), SIGKILL), 0);
-        QVERIFY(app.waitForFinished(10000));
+        QVERIFY(app.waitForFinished(mex::test::hangGuardMs(10000)));
         QCOMPARE(app.exitStatus(), QProcess::CrashExit);
 
         const Session left = loadSession(QFile::encodeName(file).toStdString());

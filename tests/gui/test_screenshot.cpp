@@ -7,6 +7,8 @@
 #include <QSet>
 #include <QTemporaryDir>
 
+#include "TimeScale.h"
+
 class TestScreenshot : public QObject {
     Q_OBJECT
   private:
@@ -20,7 +22,7 @@ class TestScreenshot : public QObject {
         QProcess p;
         p.start(QStringLiteral(MEX_GUI_EXE), args);
         Result r;
-        if (!p.waitForFinished(60000)) {
+        if (!p.waitForFinished(mex::test::hangGuardMs(60000))) {
             p.kill();
             p.waitForFinished();
             r.err = QStringLiteral("timed out");
