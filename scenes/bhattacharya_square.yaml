@@ -7,7 +7,10 @@
 # two minima: disk 1 passes disk 2 on one side or the other (equivalently:
 # disk 1 or disk 2 goes through the centre first). On the full problem each
 # has up to four children: disk 3 goes before or after disk 1 and before or
-# after disk 2 (the paper found only two of the four: narrow passages).
+# after disk 2 (the paper found only two of the four: narrow passages). With
+# 10000 samples and 8 minima per expansion this seed reaches all four; the
+# shortest candidates are mostly variants of the first class, so fewer
+# minima per expansion stop before the last class comes up.
 name: Bhattacharya square
 workspace: {min: [0.0, 0.0, -0.1], max: [1.0, 1.0, 0.1]}
 robots:
@@ -48,8 +51,8 @@ bundles:
       - [disk1, disk2]
     expected: [2, 4]   # paper: 1 first / 2 first; disk 3 before/after 1 and 2
 explorer:
-  minima: 5
+  minima: 8
   budget: 0.3
-  samples: 3000
+  samples: 10000
   seed: 1
   resolution: 0.01

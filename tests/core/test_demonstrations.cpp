@@ -131,10 +131,10 @@ void TestDemonstrations::bhattacharyaSquare() {
                  qPrintable(QString("windings %1 %2").arg(w13).arg(w23)));
         classes.emplace(w13 > 0 ? 1 : -1, w23 > 0 ? 1 : -1);
     }
-    // With the scene's 3000 samples we reach one of the four classes (the
-    // paper found two); more samples reach more (3 at 10000 here) but not
-    // monotonically in the budget, so this stays a count of what is reached.
-    QVERIFY(classes.size() >= 1);
+    // All four: disk 3 passes disk 1 on the left or right and disk 2 on the
+    // left or right (before or after each of them), with the scene's 10000
+    // samples and 8 minima per expansion (the paper found two of the four).
+    QVERIFY2(classes.size() == 4, qPrintable(QString("%1 of the 4 classes").arg(classes.size())));
     qInfo("Bhattacharya bundle level: %d minima in %d of the 4 classes", int(a.minima(1).size()),
           int(classes.size()));
 }
