@@ -65,6 +65,26 @@ double relativeWinding(const Path& p, int a, int b) {
     return total;
 }
 
+/// Where a drone (reals o, o+1, o+2: x, y, z) passes the trunk's plane
+/// x = 0, as the side of the trunk and the height band: "left"/"right" below
+/// the branches (z < 1.2), "left crown"/"right crown" among branches and
+/// crown, "over" above the crown (z > 2.2). Empty if it never crosses.
+std::string trunkPassage(const Path& p, int o) {
+    for (size_t i = 1; i < p.size(); ++i) {
+        const double x0 = p[i - 1][o], x1 = p[i][o];
+        if (!(x0 < 0.0 && x1 >= 0.0))
+            continue;
+        const double t = -x0 / (x1 - x0);
+        const double y = p[i - 1][o + 1] + t * (p[i][o + 1] - p[i - 1][o + 1]);
+        const double z = p[i - 1][o + 2] + t * (p[i][o + 2] - p[i - 1][o + 2]);
+        if (z > 2.2)
+            return "over";
+        const std::string side = y > 0.0 ? "left" : "right";
+        return z < 1.2 ? side : side + " crown";
+    }
+    return {};
+}
+
 }  // namespace
 
 class TestDemonstrations : public QObject {
@@ -145,6 +165,24 @@ void TestDemonstrations::dronesTree() {
     QVERIFY(a.minima(0).size() >= 5);  // paper: 5 ways around the tree for drone 1
     QVERIFY(a.minima(1).size() >= 3);  // paper: 3 for drone 2 under the chosen one
     QVERIFY(a.minima(2).size() >= 1);  // paper: a valid minimum on the full problem
+    // Level 1 (drone 1's sphere): left and right of the trunk below the
+    // branches, and a longer way through or over the crown.
+    std::set<std::string> drone1;
+    for (int id : a.minima(0))
+        drone1.insert(trunkPassage(a.path(id), 0));
+    QVERIFY(drone1.count("left") && drone1.count("right"));
+    QVERIFY(drone1.count("left crown") || drone1.count("right crown") || drone1.count("over"));
+    // Level 2 below the cheapest minimum, drone 1 passing on the left (the
+    // paper's choice): drone 1 keeps its side, and drone 2 passes the trunk
+    // left, right and a third way (among the branches or over the crown).
+    QCOMPARE(trunkPassage(a.path(a.expanded[1]), 0), std::string("left"));
+    std::set<std::string> drone2;
+    for (int id : a.minima(1)) {
+        QVERIFY(trunkPassage(a.path(id), 0).rfind("left", 0) == 0);
+        drone2.insert(trunkPassage(a.path(id), 3));
+    }
+    QVERIFY(drone2.count("left") && drone2.count("right"));
+    QVERIFY2(drone2.size() >= 3, qPrintable(QString("%1 ways for drone 2").arg(drone2.size())));
     for (int k = 0; k < 3; ++k)
         verifyLevel(a, k);
 }
@@ -153,6 +191,32 @@ void TestDemonstrations::twoArmTorso() {
     const Auto a = explore("scenes/two_arm_torso.yaml", "full");
     QVERIFY(a.minima(0).size() >= 2);  // paper: left arm backward-down / forward-down
     verifyLevel(a, 0);
+    // The left forearm starts above the right one and ends below it; it
+    // passes behind it (backward-down) or in front of it (forward-down):
+    // the sign of the forward (x) offset between the two wrists (link 7)
+    // where their heights cross.
+    const Robot& torso = a.ex->scene().robots.front();
+    const RobotModel& model = *torso.model;
+    const int left = model.linkIndex("left_link7"), right = model.linkIndex("right_link7");
+    QVERIFY(left >= 0 && right >= 0);
+    std::set<std::string> ways;
+    for (int id : a.minima(0)) {
+        std::vector<Eigen::Isometry3d> poses;
+        double previous = 0.0;
+        for (const auto& q : a.path(id)) {
+            model.linkPoses(torso.base, q.data(), poses);
+            const Eigen::Vector3d l = poses[left].translation(), r = poses[right].translation();
+            const double dz = l.z() - r.z();
+            if (previous > 0.0 && dz <= 0.0) {
+                ways.insert(l.x() < r.x() ? "backward-down" : "forward-down");
+                qInfo("minimum %d: the left wrist passes %s the right one (dx %.3f m)", id,
+                      l.x() < r.x() ? "behind" : "in front of", l.x() - r.x());
+                break;
+            }
+            previous = dz;
+        }
+    }
+    QVERIFY2(ways.size() == 2, qPrintable(QString("%1 ways").arg(ways.size())));
 }
 
 void TestDemonstrations::manipulatorsCrossing() {
