@@ -12,7 +12,8 @@
 # the stem for disk 1, then disk 3 waits in the stem while 1 and 2 pass; the
 # paper reports two similar minima on the full problem.
 # The sample budget is per expansion and the same on every level; the full
-# level needs about 20000 samples to connect start and goal.
+# level needs about 20000 samples to connect start and goal, and 40000 for
+# '321' to reach both of its minima (disk 2 or disk 3 deepest in the stem).
 name: Solovey tee
 workspace: {min: [-0.8, -0.18, -0.1], max: [0.8, 0.93, 0.1]}
 robots:
@@ -75,6 +76,6 @@ bundles:
 explorer:
   minima: 5
   budget: 0.2
-  samples: 20000
+  samples: 40000
   seed: 1
   resolution: 0.01

@@ -116,9 +116,29 @@ void TestDemonstrations::soloveyTee321() {
     const Auto a = explore("scenes/solovey_tee.yaml", "321");
     QCOMPARE(a.expanded.size(), size_t(3));
     for (int k = 0; k < 3; ++k) {
-        QVERIFY(a.minima(k).size() >= 1);  // paper: 1, 1, 2 (we reach 1 on the full level)
+        QVERIFY(a.minima(k).size() >= 1);
         verifyLevel(a, k);
     }
+    // Paper: two minima on the full problem. Disks 1 and 3 swap sides past
+    // disk 2, so two of the disks wait in the stem, one above the other:
+    // ours are told apart by which disk goes deepest into it (disk 2 first
+    // into the stem with disk 3 below it, or disk 2 stepping aside so that
+    // disk 3 goes in first).
+    std::set<int> deepest;
+    for (int id : a.minima(2)) {
+        double top = -1.0;
+        int disk = 0;
+        for (const auto& x : a.path(id))
+            for (int d = 0; d < 3; ++d)
+                if (x[2 * d + 1] > top) {
+                    top = x[2 * d + 1];
+                    disk = d + 1;
+                }
+        QVERIFY2(top > 0.4, qPrintable(QString("minimum %1 never enters the stem").arg(id)));
+        deepest.insert(disk);
+    }
+    QVERIFY2(deepest.count(2) && deepest.count(3),
+             qPrintable(QString("%1 of the 2 minima").arg(deepest.size())));
 }
 
 void TestDemonstrations::bhattacharyaSquare() {
