@@ -23,6 +23,8 @@ const char* kUsage =
     "                                  [--json FILE] [--session FILE] [--quiet]\n"
     "  expands the root (or the node reached by --select, child indices from the root);\n"
     "  --auto expands the cheapest minimum level by level up to the full problem.\n"
+    "  --samples N spends N samples on every expansion, in place of the scene's budgets\n"
+    "  (its explorer 'samples' and the bundle's per-level 'samples').\n"
     "  --session FILE continues the session in FILE (SCENE may then be left out) and saves\n"
     "  it back after every new minimum; a missing FILE starts a new session.\n";
 
@@ -116,6 +118,8 @@ int explore(const std::vector<std::string>& args) {
     }
     if (opt.has("--budget") && !opt.has("--samples"))
         params.budgetSamples = 0;  // seconds asked for
+    if (opt.has("--samples"))
+        params.levelSamples = false;  // the budget asked for, on every level
     if (params.budgetSamples == 0 && params.budgetSeconds <= 0.0) {
         std::cerr << "motion-explorer-cli: a headless run needs a budget: --budget SECONDS > 0 or "
                      "--samples N > 0\n";

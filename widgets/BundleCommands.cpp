@@ -90,13 +90,15 @@ void BundleDocument::moveLevel(int bundle, int from, int to) {
         v.insert(v.begin() + to, std::move(item));
     };
     move(b.levels);
-    if (b.expected.size() == b.levels.size())
-        move(b.expected);
+    for (std::vector<int>* perLevel : {&b.expected, &b.samples})
+        if (perLevel->size() == b.levels.size())
+            move(*perLevel);
     emit edited(bundle, to);
 }
 
-void BundleDocument::setExpected(int bundle, std::vector<int> expected) {
+void BundleDocument::setPerLevel(int bundle, std::vector<int> expected, std::vector<int> samples) {
     bundles_.at(bundle).expected = std::move(expected);
+    bundles_.at(bundle).samples = std::move(samples);
     emit edited(bundle, -1);
 }
 
@@ -154,20 +156,21 @@ AddLevelCommand::AddLevelCommand(BundleDocument* doc, int bundle, int position, 
       bundle_(bundle),
       position_(position),
       level_(std::move(level)),
-      expected_(doc->bundle(bundle).expected) {
+      expected_(doc->bundle(bundle).expected),
+      samples_(doc->bundle(bundle).samples) {
     setText(tr("add level %1").arg(position + 1));
 }
 
 void AddLevelCommand::redo() {
-    if (!expected_.empty())
-        doc_->setExpected(bundle_, {});
+    if (!expected_.empty() || !samples_.empty())
+        doc_->setPerLevel(bundle_, {}, {});
     doc_->insertLevel(bundle_, position_, level_);
 }
 
 void AddLevelCommand::undo() {
     doc_->takeLevel(bundle_, position_);
-    if (!expected_.empty())
-        doc_->setExpected(bundle_, expected_);
+    if (!expected_.empty() || !samples_.empty())
+        doc_->setPerLevel(bundle_, expected_, samples_);
 }
 
 // --- RemoveLevelCommand ---
@@ -177,20 +180,21 @@ RemoveLevelCommand::RemoveLevelCommand(BundleDocument* doc, int bundle, int posi
       bundle_(bundle),
       position_(position),
       level_(doc->bundle(bundle).levels.at(position)),
-      expected_(doc->bundle(bundle).expected) {
+      expected_(doc->bundle(bundle).expected),
+      samples_(doc->bundle(bundle).samples) {
     setText(tr("remove level %1").arg(position + 1));
 }
 
 void RemoveLevelCommand::redo() {
-    if (!expected_.empty())
-        doc_->setExpected(bundle_, {});
+    if (!expected_.empty() || !samples_.empty())
+        doc_->setPerLevel(bundle_, {}, {});
     doc_->takeLevel(bundle_, position_);
 }
 
 void RemoveLevelCommand::undo() {
     doc_->insertLevel(bundle_, position_, level_);
-    if (!expected_.empty())
-        doc_->setExpected(bundle_, expected_);
+    if (!expected_.empty() || !samples_.empty())
+        doc_->setPerLevel(bundle_, expected_, samples_);
 }
 
 // --- MoveLevelCommand ---

@@ -50,10 +50,12 @@ class BundleDocument : public QObject {
     void insertLevel(int bundle, int position, LevelSpec level);
     /// Removes level \p position of sequence \p bundle and returns it.
     LevelSpec takeLevel(int bundle, int position);
-    /// Moves level \p from of sequence \p bundle to \p to; `expected` counts move along.
+    /// Moves level \p from of sequence \p bundle to \p to; the per-level
+    /// `expected` counts and `samples` budgets move along.
     void moveLevel(int bundle, int from, int to);
-    /// Sets the expected minima counts of sequence \p bundle.
-    void setExpected(int bundle, std::vector<int> expected);
+    /// Sets the per-level lists of sequence \p bundle: expected minima
+    /// counts and sample budgets.
+    void setPerLevel(int bundle, std::vector<int> expected, std::vector<int> samples);
     /// Puts robot \p robot on level \p level as \p component (kept in robot
     /// order), or removes it from that level when \p component is empty.
     void setComponent(int bundle, int level, int robot,
@@ -101,38 +103,40 @@ class RenameBundleCommand : public QUndoCommand {
     std::string before_, after_;
 };
 
-/// Inserts a level. The `expected` counts no longer fit and are dropped (undo restores them).
+/// Inserts a level. The per-level `expected` counts and `samples` budgets no
+/// longer fit and are dropped (undo restores them).
 class AddLevelCommand : public QUndoCommand {
   public:
     /// Inserts \p level at \p position of sequence \p bundle.
     AddLevelCommand(BundleDocument* doc, int bundle, int position, LevelSpec level);
     /// Inserts the level.
     void redo() override;
-    /// Removes it and restores `expected`.
+    /// Removes it and restores the per-level lists.
     void undo() override;
 
   private:
     BundleDocument* doc_;
     int bundle_, position_;
     LevelSpec level_;
-    std::vector<int> expected_;
+    std::vector<int> expected_, samples_;
 };
 
-/// Removes a level. The `expected` counts no longer fit and are dropped (undo restores them).
+/// Removes a level. The per-level `expected` counts and `samples` budgets no
+/// longer fit and are dropped (undo restores them).
 class RemoveLevelCommand : public QUndoCommand {
   public:
     /// Removes level \p position of sequence \p bundle.
     RemoveLevelCommand(BundleDocument* doc, int bundle, int position);
     /// Removes the level.
     void redo() override;
-    /// Puts it back and restores `expected`.
+    /// Puts it back and restores the per-level lists.
     void undo() override;
 
   private:
     BundleDocument* doc_;
     int bundle_, position_;
     LevelSpec level_;
-    std::vector<int> expected_;
+    std::vector<int> expected_, samples_;
 };
 
 /// Moves a level up or down the sequence.

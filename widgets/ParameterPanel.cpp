@@ -1,5 +1,6 @@
 #include "ParameterPanel.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -43,6 +44,11 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
     samples_->setSingleStep(100);
     samples_->setToolTip(
         tr("Samples per expansion; reproducible on any machine. 0 = use the time budget"));
+    levelSamples_ = new QCheckBox(tr("Bundle's budget per level"));
+    levelSamples_->setObjectName(QStringLiteral("levelSamplesBox"));
+    levelSamples_->setToolTip(
+        tr("Where the bundle lists samples per level, use those in place of the samples "
+           "above (when a sample budget is set)"));
     seed_ = intBox(0, std::numeric_limits<int>::max(), QString());
     seed_->setObjectName(QStringLiteral("seedBox"));
     seed_->setToolTip(tr("Random seed of the exploration"));
@@ -71,6 +77,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
     form->addRow(tr("Minima (N)"), minima_);
     form->addRow(tr("Budget"), budget_);
     form->addRow(tr("Samples"), samples_);
+    form->addRow(QString(), levelSamples_);
     form->addRow(tr("Seed"), seed_);
     form->addRow(tr("Visibility \u03b4_S/\u03bc"), visibility_);
     form->addRow(tr("Bias \u03c1/\u03bc"), bias_);
@@ -83,6 +90,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
         connect(b, QOverload<int>::of(&QSpinBox::valueChanged), this, changed);
     for (QDoubleSpinBox* b : {budget_, visibility_, bias_, perturbation_})
         connect(b, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, changed);
+    connect(levelSamples_, &QCheckBox::toggled, this, changed);
     connect(resolution_, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
             &ParameterPanel::resolutionChanged);
     connect(bundle_, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
@@ -112,12 +120,13 @@ ExplorerParams ParameterPanel::params() const {
     p.biasFactor = bias_->value();
     p.perturbationFactor = perturbation_->value();
     p.resolution = resolution_->value();
+    p.levelSamples = levelSamples_->isChecked();
     return p;
 }
 
 void ParameterPanel::setParams(const ExplorerParams& p) {
     const QSignalBlocker b1(minima_), b2(budget_), b3(samples_), b4(seed_), b5(visibility_),
-        b6(bias_), b7(perturbation_), b8(resolution_);
+        b6(bias_), b7(perturbation_), b8(resolution_), b9(levelSamples_);
     minima_->setValue(p.minimaPerExpansion);
     budget_->setValue(p.budgetSeconds);
     samples_->setValue(p.budgetSamples);
@@ -126,6 +135,7 @@ void ParameterPanel::setParams(const ExplorerParams& p) {
     bias_->setValue(p.biasFactor);
     perturbation_->setValue(p.perturbationFactor);
     resolution_->setValue(p.resolution);
+    levelSamples_->setChecked(p.levelSamples);
 }
 
 int ParameterPanel::bundleIndex() const {

@@ -8,6 +8,7 @@
 
 #include "scene/Scene.h"
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QSpinBox;
@@ -46,6 +47,7 @@ class ParameterPanel : public QWidget {
   private:
     QSpinBox *minima_, *samples_, *seed_;
     QDoubleSpinBox *budget_, *visibility_, *bias_, *perturbation_, *resolution_;
+    QCheckBox* levelSamples_;
     QComboBox* bundle_;
     QWidget* bundleLabel_ = nullptr;
 };

@@ -88,6 +88,15 @@ bool Explorer::restoreTree(std::vector<MinimumNode> nodes, std::string* error, i
     return true;
 }
 
+int Explorer::sampleBudget(int k) const {
+    if (params_.budgetSamples <= 0)
+        return 0;
+    const std::vector<int>& perLevel = bundle_->spec().samples;
+    if (params_.levelSamples && k >= 0 && k < static_cast<int>(perLevel.size()))
+        return perLevel[k];
+    return params_.budgetSamples;
+}
+
 std::uint64_t Explorer::collisionChecks() const {
     std::uint64_t n = 0;
     for (const auto& c : contexts_)
@@ -214,8 +223,9 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
     ExplorerProgress pr;
     pr.node = id;
     pr.level = k;
-    pr.budget = params_.budgetSamples > 0 ? 0.0 : params_.budgetSeconds;
-    pr.sampleBudget = params_.budgetSamples;
+    const int samplesWanted = sampleBudget(k);
+    pr.budget = samplesWanted > 0 ? 0.0 : params_.budgetSeconds;
+    pr.sampleBudget = samplesWanted;
     auto report = [&](const char* phase) {
         if (!progress)
             return;
@@ -231,13 +241,13 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
     };
 
     // 1. Grow the roadmaps (Alg. 1 lines 4-5) until the budget is spent.
-    const bool bySamples = params_.budgetSamples > 0;
+    const bool bySamples = samplesWanted > 0;
     std::vector<double> x;
     for (;;) {
         if (cancel)
             break;
         // With neither budget set the expansion runs until cancelled (the GUI's "until I stop it").
-        if (bySamples ? result.samples >= params_.budgetSamples
+        if (bySamples ? result.samples >= samplesWanted
                       : params_.budgetSeconds > 0.0 && elapsed() >= params_.budgetSeconds)
             break;
         ++result.samples;

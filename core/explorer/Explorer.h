@@ -98,6 +98,10 @@ class Explorer {
     const FiberBundle& bundle() const { return *bundle_; }
     /// The scene.
     const Scene& scene() const { return *scene_; }
+    /// Sample budget of one expansion onto level \p k: the bundle's budget
+    /// for that level where it has one (and ExplorerParams::levelSamples is
+    /// set), else ExplorerParams::budgetSamples; 0 when running by time.
+    int sampleBudget(int k) const;
     /// The planning context of level \p k.
     const LevelContext& level(int k) const { return *contexts_[k]; }
     /// Collision checks done on all levels so far.

@@ -18,7 +18,8 @@ inline nlohmann::json parametersToJson(const ExplorerParams& p) {
             {"bias", p.biasFactor},
             {"perturbation", p.perturbationFactor},
             {"seed", p.seed},
-            {"resolution", p.resolution}};
+            {"resolution", p.resolution},
+            {"level_samples", p.levelSamples}};
 }
 
 }  // namespace mex

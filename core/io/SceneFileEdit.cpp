@@ -187,16 +187,27 @@ std::string bundlesToYaml(const std::vector<BundleSpec>& bundles, const Scene& s
             }
             out += "]" + eol;
         }
-        if (!b.expected.empty()) {
-            // The loader appends the full problem unless the last written level is it.
-            const bool appended = levels.empty() || !isFullLevel(levels.back(), scene);
-            const std::size_t loaded = levels.size() + (appended ? 1 : 0);
-            if (b.expected.size() != loaded)
-                return fail(error, who + ": 'expected' has " + std::to_string(b.expected.size()) +
-                                       " counts for " + std::to_string(loaded) + " levels");
-            out += "    expected: [";
-            for (std::size_t i = 0; i < b.expected.size(); ++i)
-                out += (i ? ", " : "") + std::to_string(b.expected[i]);
+        // The loader appends the full problem unless the last written level is it.
+        const bool appended = levels.empty() || !isFullLevel(levels.back(), scene);
+        const std::size_t loaded = levels.size() + (appended ? 1 : 0);
+        struct PerLevel {
+            const char* key;
+            const char* noun;
+            const std::vector<int>* values;
+        };
+        for (const PerLevel& list : {PerLevel{"expected", "counts", &b.expected},
+                                     PerLevel{"samples", "budgets", &b.samples}}) {
+            const std::vector<int>* values = list.values;
+            const std::string key = list.key;
+            if (values->empty())
+                continue;
+            if (values->size() != loaded)
+                return fail(error, who + ": '" + key + "' has " + std::to_string(values->size()) +
+                                       " " + list.noun + " for " + std::to_string(loaded) +
+                                       " levels");
+            out += "    " + key + ": [";
+            for (std::size_t i = 0; i < values->size(); ++i)
+                out += (i ? ", " : "") + std::to_string((*values)[i]);
             out += "]" + eol;
         }
     }

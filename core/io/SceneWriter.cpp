@@ -158,9 +158,12 @@ std::string sceneToYaml(const Scene& s) {
             e << YAML::EndSeq;
         }
         e << YAML::EndSeq;
-        if (!b.expected.empty()) {
-            e << YAML::Key << "expected" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-            for (int v : b.expected)
+        for (const auto& [key, values] :
+             {std::pair{"expected", &b.expected}, std::pair{"samples", &b.samples}}) {
+            if (values->empty())
+                continue;
+            e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+            for (int v : *values)
                 e << v;
             e << YAML::EndSeq;
         }

@@ -127,6 +127,7 @@ Session sessionFromJson(const std::string& text, const std::string& name) {
         s.params.perturbationFactor = p.at("perturbation").get<double>();
         s.params.seed = p.at("seed").get<unsigned>();
         s.params.resolution = p.at("resolution").get<double>();
+        s.params.levelSamples = p.value("level_samples", true);  // absent in older files
         if (s.params.minimaPerExpansion < 1 || s.params.budgetSeconds < 0 ||
             s.params.budgetSamples < 0 || !(s.params.visibilityFactor > 0) ||
             !(s.params.biasFactor > 0) || !(s.params.perturbationFactor > 0) ||

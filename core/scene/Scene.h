@@ -69,6 +69,11 @@ struct BundleSpec {
     std::vector<LevelSpec> levels;
     /// Minima the paper reports per level (for benchmarks), empty if not given.
     std::vector<int> expected;
+    /// Sample budget of an expansion on each level, empty if not given: the
+    /// levels differ in dimension by a factor of ten, so one budget for all
+    /// either starves the base or wastes time on the full problem. Used when
+    /// the explorer runs by samples and ExplorerParams::levelSamples is set.
+    std::vector<int> samples;
     SourceLocation where;
 };
 
@@ -83,6 +88,9 @@ struct ExplorerParams {
     double perturbationFactor = 1e-3;  ///< epsilon = factor * mu.
     unsigned seed = 1;                 ///< Random seed of an exploration.
     double resolution = 0.01;          ///< Motion check step, fraction of the space's extent.
+    /// Whether a bundle's per-level budgets (BundleSpec::samples) replace
+    /// budgetSamples on their levels; false makes budgetSamples apply to all.
+    bool levelSamples = true;
 };
 
 /// The whole problem.

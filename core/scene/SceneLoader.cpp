@@ -552,7 +552,7 @@ class SceneParser {
     }
 
     void bundle(const YAML::Node& n) {
-        if (!r_.checkMap(n, "bundle", {"name", "levels", "expected"}))
+        if (!r_.checkMap(n, "bundle", {"name", "levels", "expected", "samples"}))
             return;
         BundleSpec b;
         b.where = r_.at(n);
@@ -591,20 +591,31 @@ class SceneParser {
         const BundleSpec full = s_.fullBundle();
         if (b.levels.empty() || !sameAsFull(b.levels.back()))
             b.levels.push_back(full.levels.front());
-        if (n["expected"]) {
-            std::vector<double> counts;
-            if (!r_.vector(n["expected"], "expected", counts, {b.levels.size()}))
-                return;
-            for (double v : counts) {
-                if (v < 0 || v != std::floor(v)) {
-                    r_.error(n["expected"], "'expected' holds whole numbers of minima per level");
-                    return;
-                }
-                b.expected.push_back(static_cast<int>(v));
-            }
-        }
+        if (n["expected"] &&
+            !wholeNumbers(n["expected"], "expected", "minima", b.levels.size(), 0, b.expected))
+            return;
+        if (n["samples"] &&
+            !wholeNumbers(n["samples"], "samples", "samples", b.levels.size(), 1, b.samples))
+            return;
         validateBundle(s_, b, r_.diagnostics());
         s_.bundles.push_back(std::move(b));
+    }
+
+    /// One whole number of \p what per level, each at least \p least.
+    bool wholeNumbers(const YAML::Node& n, const std::string& field, const std::string& what,
+                      size_t levels, int least, std::vector<int>& out) {
+        std::vector<double> values;
+        if (!r_.vector(n, field, values, {levels}))
+            return false;
+        for (double v : values) {
+            if (v < least || v != std::floor(v) || v > 1e9) {
+                r_.error(n, "'" + field + "' holds whole numbers of " + what + " per level" +
+                                (least > 0 ? ", each at least " + std::to_string(least) : ""));
+                return false;
+            }
+            out.push_back(static_cast<int>(v));
+        }
+        return true;
     }
 
     bool sameAsFull(const LevelSpec& l) const {

@@ -255,11 +255,54 @@ void TestDemonstrations::manipulatorsCrossing() {
 void TestDemonstrations::droneThroughManipulators() {
     const Auto a = explore("scenes/drone_manipulators.yaml", "arms-first");
     QCOMPARE(a.expanded.size(), size_t(3));
-    QVERIFY(a.minima(0).size() >= 3);  // paper: 5 on the arms; we reach 3
+    QVERIFY(a.minima(0).size() >= 5);  // paper: 5 on the arms
     QVERIFY(a.minima(1).size() >= 2);  // paper: 2 for the drone sphere (above / below)
     QVERIFY(a.minima(2).size() >= 4);  // paper: 4 on the full problem
     for (int k = 0; k < 3; ++k)
         verifyLevel(a, k);
+    const Scene& scene = a.ex->scene();
+    const Robot &arm1 = scene.robots[0], &arm2 = scene.robots[1];
+    std::vector<Eigen::Isometry3d> poses;
+    auto tip = [&](const Robot& arm, const double* q) {
+        arm.model->linkPoses(arm.base, q, poses);
+        return Eigen::Vector3d(poses[arm.model->tipLink()].translation());
+    };
+    // Arms: arm 1's hand starts above arm 2's and ends below it, passing in
+    // front of it (+x) or behind it where their heights cross.
+    std::set<std::string> arms;
+    for (int id : a.minima(0)) {
+        double previous = 0.0;
+        for (const auto& q : a.path(id)) {
+            const Eigen::Vector3d t1 = tip(arm1, q.data()), t2 = tip(arm2, q.data() + 7);
+            const double dz = t1.z() - t2.z();
+            if (previous > 0.0 && dz <= 0.0) {
+                arms.insert(t1.x() > t2.x() ? "in front" : "behind");
+                break;
+            }
+            previous = dz;
+        }
+    }
+    QVERIFY2(arms.size() == 2, qPrintable(QString("arm 1 passes %1 way(s)").arg(arms.size())));
+    // Drone sphere: where it reaches x = 0.3 (over the arms' crossing), it is
+    // above every arm link or under the highest one.
+    std::set<std::string> drone;
+    for (int id : a.minima(1)) {
+        for (const auto& q : a.path(id)) {
+            if (q[14] < 0.3)
+                continue;
+            double highest = -1e9;
+            for (int r = 0; r < 2; ++r) {
+                const Robot& arm = r == 0 ? arm1 : arm2;
+                arm.model->linkPoses(arm.base, q.data() + 7 * r, poses);
+                for (const auto& pose : poses)
+                    highest = std::max(highest, pose.translation().z());
+            }
+            drone.insert(q[16] > highest ? "over the arms" : "under the upper arm");
+            break;
+        }
+    }
+    QVERIFY2(drone.size() == 2,
+             qPrintable(QString("the drone passes %1 way(s)").arg(drone.size())));
 }
 
 QTEST_APPLESS_MAIN(TestDemonstrations)

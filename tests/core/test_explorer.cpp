@@ -66,6 +66,7 @@ class TestExplorer : public QObject {
     void crossingDisksTwoMinima();
     void reExpandingAddsNone();
     void threeSpheresTreeShape();
+    void perLevelSampleBudgets();
     void deformationTest();
     void sameSeedSameTree();
     void cancelStopsQuickly();
@@ -103,6 +104,35 @@ void TestExplorer::reExpandingAddsNone() {
     QCOMPARE(again.status, ExpansionResult::Status::NoneNew);
     QCOMPARE(r.explorer->tree().node(0).children.size(), size_t(2));
     QVERIFY(again.samples == 300);
+}
+
+void TestExplorer::perLevelSampleBudgets() {
+    // The bundle's budgets replace the explorer's on their levels.
+    Scene s = loadFile("scenes/three_spheres.yaml");
+    for (BundleSpec& b : s.bundles)
+        if (b.name == "remove-sphere3") {
+            QCOMPARE(b.levels.size(), size_t(2));
+            b.samples = {250, 700};
+        }
+    Run r = makeRun(s, "remove-sphere3", 1000, 1);
+    Explorer& ex = *r.explorer;
+    QCOMPARE(ex.sampleBudget(0), 250);
+    QCOMPARE(ex.sampleBudget(1), 700);
+    QCOMPARE(ex.expand(0).samples, 250L);
+    const int child = ex.tree().cheapestChild(0);
+    QVERIFY(child > 0);
+    QCOMPARE(ex.expand(child).samples, 700L);
+    // levelSamples off: the explorer's budget everywhere; by time: none.
+    ExplorerParams p = ex.params();
+    p.levelSamples = false;
+    ex.setParams(p);
+    QCOMPARE(ex.sampleBudget(0), 1000);
+    QCOMPARE(ex.sampleBudget(1), 1000);
+    QCOMPARE(ex.expand(child).samples, 1000L);
+    p.levelSamples = true;
+    p.budgetSamples = 0;
+    ex.setParams(p);
+    QCOMPARE(ex.sampleBudget(1), 0);
 }
 
 void TestExplorer::threeSpheresTreeShape() {

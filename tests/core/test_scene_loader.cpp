@@ -59,6 +59,8 @@ bundles:
     levels:
       - [{robot: drone, geometry: sphere, space: R3}]
       - [{robot: drone, geometry: sphere, space: R3}, car]
+    expected: [2, 3, 1]
+    samples: [50, 400, 900]
 explorer: {minima: 3, budget: 2.5, samples: 100, seed: 7, visibility: 0.2, bias: 0.1, perturbation: 0.01, resolution: 0.02}
 )";
 
@@ -80,6 +82,8 @@ void TestSceneLoader::fullSceneFields() {
     const BundleSpec* b = s.bundle("drone-first");
     QVERIFY(b);
     QCOMPARE(b->levels.size(), size_t(3));
+    QCOMPARE(b->expected, (std::vector<int>{2, 3, 1}));
+    QCOMPARE(b->samples, (std::vector<int>{50, 400, 900}));
     Diagnostics d;
     auto fb = FiberBundle::build(s, *b, d);
     QVERIFY2(fb, d.format().c_str());
@@ -138,6 +142,8 @@ void TestSceneLoader::roundTrip() {
     for (size_t i = 0; i < a.bundles.size(); ++i) {
         QCOMPARE(b.bundles[i].name, a.bundles[i].name);
         QCOMPARE(b.bundles[i].levels.size(), a.bundles[i].levels.size());
+        QCOMPARE(b.bundles[i].expected, a.bundles[i].expected);
+        QCOMPARE(b.bundles[i].samples, a.bundles[i].samples);
         for (size_t l = 0; l < a.bundles[i].levels.size(); ++l) {
             const auto &ca = a.bundles[i].levels[l].components,
                        &cb = b.bundles[i].levels[l].components;
@@ -244,6 +250,12 @@ void TestSceneLoader::malformed_data() {
     QTest::newRow("duplicate bundle")
         << robot + "bundles:\n  - name: b\n    levels: []\n  - name: b\n    levels: []\n"
         << 10 << "duplicate bundle name 'b'";
+    QTest::newRow("level samples count")
+        << robot + "bundles:\n  - name: b\n    levels: []\n    samples: [100, 200]\n"
+        << 10 << "'samples' must have 1 numbers, got 2";
+    QTest::newRow("level samples zero")
+        << robot + "bundles:\n  - name: b\n    levels: []\n    samples: [0]\n"
+        << 10 << "'samples' holds whole numbers of samples per level, each at least 1";
     QTest::newRow("explorer minima") << robot + "explorer: {minima: 0}\n"
                                      << 7 << "'minima' must be at least 1";
     QTest::newRow("explorer unknown") << robot + "explorer: {budgett: 1}\n"

@@ -70,7 +70,17 @@ void TestSession::roundTrip() {
     QCOMPARE(back.bundle, std::string("remove-sphere3"));
     QCOMPARE(back.params.seed, ex->params().seed);
     QCOMPARE(back.params.budgetSamples, ex->params().budgetSamples);
+    QCOMPARE(back.params.levelSamples, true);
     QCOMPARE(back.nodes.size(), ex->tree().nodes().size());
+    // The per-level switch is kept; files written before it existed read as on.
+    Session off = s;
+    off.params.levelSamples = false;
+    QCOMPARE(sessionFromJson(sessionToJson(off), "s.json").params.levelSamples, false);
+    std::string old = sessionToJson(s);
+    const size_t at = old.find("\"level_samples\"");
+    QVERIFY(at != std::string::npos);
+    old.erase(at, old.find(',', at) + 1 - at);
+    QCOMPARE(sessionFromJson(old, "s.json").params.levelSamples, true);
     for (size_t i = 0; i < back.nodes.size(); ++i) {
         const auto &a = ex->tree().nodes()[i], &b = back.nodes[i];
         QCOMPARE(b.parent, a.parent);

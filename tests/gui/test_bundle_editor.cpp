@@ -18,6 +18,7 @@
 #include <QTemporaryDir>
 #include <QUndoStack>
 
+#include "BundleCommands.h"
 #include "FiberBundleEditor.h"
 #include "TestUtil.h"
 #include "io/SceneFileEdit.h"
@@ -32,7 +33,8 @@ namespace {
 enum Column { PresentColumn = 1, GeometryColumn, RadiusColumn, LinksColumn, SpaceColumn };
 
 bool sameBundle(const BundleSpec& a, const BundleSpec& b) {
-    if (a.name != b.name || a.levels.size() != b.levels.size() || a.expected != b.expected)
+    if (a.name != b.name || a.levels.size() != b.levels.size() || a.expected != b.expected ||
+        a.samples != b.samples)
         return false;
     for (std::size_t k = 0; k < a.levels.size(); ++k) {
         const auto& ca = a.levels[k].components;
@@ -176,6 +178,32 @@ class TestBundleEditor : public QObject {
         QVERIFY(dir_.isValid());
     }
 
+    // --- per-level lists under level edits ---
+
+    void perLevelListsFollowLevelEdits() {
+        const Scene scene = loadFile(QStringLiteral(MEX_SOURCE_DIR "/scenes/three_spheres.yaml"));
+        BundleSpec b = *scene.bundle("remove-sphere3");
+        QCOMPARE(b.levels.size(), std::size_t(2));
+        b.expected = {2, 3};
+        b.samples = {400, 900};
+        BundleDocument doc;
+        doc.reset({b});
+        // Moving a level moves its count and its budget with it.
+        doc.moveLevel(0, 1, 0);
+        QCOMPARE(doc.bundle(0).expected, (std::vector<int>{3, 2}));
+        QCOMPARE(doc.bundle(0).samples, (std::vector<int>{900, 400}));
+        doc.moveLevel(0, 1, 0);
+        // Removing one drops both lists (they no longer fit); undo restores them.
+        QUndoStack stack;
+        stack.push(new RemoveLevelCommand(&doc, 0, 0));
+        QCOMPARE(doc.bundle(0).levels.size(), std::size_t(1));
+        QVERIFY(doc.bundle(0).expected.empty() && doc.bundle(0).samples.empty());
+        stack.undo();
+        QCOMPARE(doc.bundle(0).levels.size(), std::size_t(2));
+        QCOMPARE(doc.bundle(0).samples, (std::vector<int>{400, 900}));
+        QCOMPARE(doc.bundle(0).expected, (std::vector<int>{2, 3}));
+    }
+
     // --- replaceBundles ---
 
     void replaceAppendsWhenAbsent() {
@@ -225,12 +253,14 @@ class TestBundleEditor : public QObject {
         pa.geometry.radius = 0.04;
         proxy.levels = {levelOf({pa}), scene.fullBundle().levels[0]};
         proxy.expected = {1, 2};
+        proxy.samples = {300, 600};
         std::string error;
         const std::string out = replaceBundles(text, {scene.bundles[1], proxy}, scene, &error);
         QVERIFY2(!out.empty(), error.c_str());
         QCOMPARE(out, head + bundlesToYaml({scene.bundles[1], proxy}, scene, &error) + tail);
         QVERIFY(out.find("# the first one") == std::string::npos);  // inside: replaced
         QVERIFY(out.find("expected: [1, 2]") != std::string::npos);
+        QVERIFY(out.find("samples: [300, 600]") != std::string::npos);
         QVERIFY(out.find("name: 'a proxy'") != std::string::npos);
         const Scene back = test::sceneFromText(out);
         QCOMPARE(back.bundles.size(), std::size_t(2));
@@ -252,6 +282,11 @@ class TestBundleEditor : public QObject {
         b.expected = {1, 2, 3};
         QVERIFY(replaceBundles(text, {b}, scene, &error).empty());
         QVERIFY2(error.find("'expected' has 3 counts for 2 levels") != std::string::npos,
+                 error.c_str());
+        b.expected.clear();
+        b.samples = {100};
+        QVERIFY(replaceBundles(text, {b}, scene, &error).empty());
+        QVERIFY2(error.find("'samples' has 1 budgets for 2 levels") != std::string::npos,
                  error.c_str());
         QVERIFY(replaceBundles(text, {scene.bundles[0], scene.bundles[0]}, scene, &error).empty());
         QVERIFY(error.find("duplicate") != std::string::npos);

@@ -5,6 +5,7 @@
 #include <QtTest>
 
 #include <QAction>
+#include <QCheckBox>
 #include <QDir>
 #include <QPlainTextEdit>
 #include <QSignalSpy>
@@ -134,6 +135,28 @@ class TestEndToEnd : public QObject {
         QVERIFY(w.grab().save(artifact, "PNG"));
         QVERIFY(w.saveScreenshot(QStringLiteral(MEX_ARTIFACTS_DIR "/end_to_end_view.png")));
         QVERIFY(!QImage(artifact).isNull());
+    }
+
+    void bundleBudgetPerLevelAndItsSwitch() {
+        MainWindow w;
+        w.setErrorDialogsEnabled(false);
+        QVERIFY(w.openScene(MEX_SOURCE_DIR "/scenes/solovey_tee.yaml"));
+        auto* perLevel = w.findChild<QCheckBox*>("levelSamplesBox");
+        auto* samples = w.findChild<QSpinBox*>("budgetSamplesBox");
+        QVERIFY(perLevel && samples);
+        QVERIFY(perLevel->isChecked());
+        QCOMPARE(samples->value(), 20000);
+        // Bundle '123' spends 5000 samples on its one-disk base level.
+        QSignalSpy finished(w.worker(), &ExplorerWorker::finished);
+        QVERIFY(w.expandNode(0));
+        QVERIFY(finished.wait(60000));
+        QCOMPARE(finished.last().at(1).value<ExpansionResult>().samples, 5000L);
+        // Unchecked, the panel's budget applies on every level.
+        perLevel->setChecked(false);
+        samples->setValue(700);
+        QVERIFY(w.expandNode(0));
+        QVERIFY(finished.wait(60000));
+        QCOMPARE(finished.last().at(1).value<ExpansionResult>().samples, 700L);
     }
 
     void escapeCancelsAndClosingDuringAnExpansionIsClean() {
