@@ -11,8 +11,9 @@
 # it. Bundle '321' (base = disk 1, then disks 1 + 2, then all): disk 2 waits in
 # the stem for disk 1, then disk 3 waits in the stem while 1 and 2 pass; the
 # paper reports two similar minima on the full problem.
-# The sample budget is per expansion and the same on every level; the full
-# level needs about 20000 samples to connect start and goal.
+# Sample budgets per expansion are given per level: one disk needs few, the
+# full level about 20000 to connect start and goal and 40000 for '321' to
+# reach both of its minima (disk 2 or disk 3 deepest in the stem).
 name: Solovey tee
 workspace: {min: [-0.8, -0.18, -0.1], max: [0.8, 0.93, 0.1]}
 robots:
@@ -66,10 +67,14 @@ bundles:
     levels:
       - [disk3]
       - [disk2, disk3]
+    expected: [1, 1, 1]   # paper: one minimum per level
+    samples: [5000, 20000, 40000]
   - name: '321'
     levels:
       - [disk1]
       - [disk1, disk2]
+    expected: [1, 1, 2]   # paper: two on the full problem
+    samples: [5000, 20000, 40000]
 explorer:
   minima: 5
   budget: 0.2
