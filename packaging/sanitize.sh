@@ -20,7 +20,7 @@ case "$mode" in
     # Instrumented code runs several times slower: QtTest's own 5-minute
     # watchdog per test function would stop the demonstration and CLI suites.
     export QTEST_FUNCTION_TIMEOUT=3600000
-    cd "$build" && QT_QPA_PLATFORM=offscreen ctest --output-on-failure --timeout 3600 -E test_package
+    cd "$build" && QT_QPA_PLATFORM=offscreen ctest --output-on-failure --timeout 3600 -j "$(nproc)" -E test_package
     ;;
   tsan)
     build="$root/build-tsan"

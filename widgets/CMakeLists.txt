@@ -9,6 +9,7 @@ target_link_libraries(mex_plot PUBLIC Qt5::Gui)
 
 add_library(mex_widgets
   ShapeNode.cpp
+  DiskLabel.cpp
   SceneGraphBuilder.cpp
   SceneView.cpp
   BundleCommands.cpp

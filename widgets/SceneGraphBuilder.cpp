@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 
+#include "DiskLabel.h"
 #include "ShapeNode.h"
 #include "spaces/LevelSpace.h"
 
@@ -238,6 +239,10 @@ void SceneGraphBuilder::buildRobots() {
             nodes.base->addChild(t);
             nodes.links.push_back(t);
         }
+        if (const Shape* disk = diskShape(*c.model))
+            nodes.links.front()->addChild(
+                diskLabel(*disk, robotLabel(robot, c.robot),
+                          toOsg(disk->hasColor ? disk->color : robot.color)));
         robots_->addChild(nodes.base);
         robotNodes_.push_back(std::move(nodes));
     }

@@ -4,7 +4,9 @@
 
 #include <osg/Geode>
 #include <osg/Geometry>
+#include <osgText/Text>
 
+#include "DiskLabel.h"
 #include "SceneGraphBuilder.h"
 #include "TestUtil.h"
 #include "bundle/FiberBundle.h"
@@ -28,6 +30,21 @@ osg::Group* child(osg::Group* g, const std::string& name) {
 
 bool near(const osg::Vec3d& a, const osg::Vec3d& b, double tol = 1e-9) {
     return (a - b).length() < tol;
+}
+
+/// The text of the first label drawn below \p node, or empty.
+std::string labelBelow(osg::Node* node) {
+    struct Find : osg::NodeVisitor {
+        Find() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
+        std::string text;
+        void apply(osg::Geode& g) override {
+            for (unsigned i = 0; i < g.getNumDrawables() && text.empty(); ++i)
+                if (auto* t = dynamic_cast<osgText::Text*>(g.getDrawable(i)))
+                    text = t->getText().createUTF8EncodedString();
+        }
+    } find;
+    node->accept(find);
+    return find.text;
 }
 
 osg::Vec3d translation(const osg::MatrixTransform* t) {
@@ -64,6 +81,28 @@ class TestSceneGraph : public QObject {
         // Disks are 0.1 high and centred on z = 0: they stand on the ground.
         QVERIFY(std::abs(b.groundHeight() + 0.05) < 1e-6);
         QVERIFY(b.robotNode(2) == nullptr);
+    }
+
+    void disksCarryTheirLabels() {
+        // Bhattacharya: disks named disk1..disk3 show 1..3 on their top face.
+        const Scene scene = load("scenes/bhattacharya_square.yaml");
+        SceneGraphBuilder b;
+        QVERIFY(b.build(scene));
+        for (int r = 0; r < 3; ++r)
+            QCOMPARE(labelBelow(b.robotNode(r)), std::to_string(r + 1));
+        // A robot drawn from a URDF is no disk: no label on it.
+        const Scene tree = load("scenes/drones_tree.yaml");
+        SceneGraphBuilder drones;
+        QVERIFY(drones.build(tree));
+        QCOMPARE(labelBelow(drones.robotNode(0)), std::string());
+        // Names without a number are counted from 1.
+        Robot named = scene.robots[0];
+        named.name = "left";
+        QCOMPARE(robotLabel(named, 4), std::string("5"));
+        named.name = "robot12";
+        QCOMPARE(robotLabel(named, 0), std::string("12"));
+        QVERIFY(diskShape(*scene.robots[0].model) != nullptr);
+        QVERIFY(diskShape(*tree.robots[0].model) == nullptr);
     }
 
     void setConfigurationMovesTransformsOnly() {

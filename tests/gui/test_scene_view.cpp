@@ -136,6 +136,24 @@ class TestSceneView : public QObject {
         QCOMPARE(countNear(img, p, 4, isPurple), 0);
     }
 
+    void diskLabelIsDrawnOnItsTopFace() {
+        QVERIFY(view_->builder().setConfiguration({0.3, 0.7}));
+        const QImage img = render();
+        QVERIFY(!img.isNull());
+        const Robot& disk1 = scene_.robots[0];
+        const Eigen::Vector3d up(0, 0, 0.05);  // the disks are 0.1 high, centred on z = 0
+        const QPointF top = project(
+            *view_,
+            toOsg(Eigen::Vector3d(disk1.lineFrom + 0.3 * (disk1.lineTo - disk1.lineFrom) + up)));
+        const QPointF ghostTop = project(*view_, toOsg(Eigen::Vector3d(disk1.lineTo + up)));
+        auto isInk = [](QRgb c) { return qGray(c) < 80; };
+        // The "1" in near-black on the orange disk; the goal ghost has none.
+        const int ink = countNear(img, top, 8, isInk);
+        QVERIFY2(ink > 8, qPrintable(QString("%1 ink pixels ").arg(ink) + describe(img, top)));
+        QVERIFY(countNear(img, top, 8, isOrange) > ink);  // on the disk, not instead of it
+        QCOMPARE(countNear(img, ghostTop, 8, isInk), 0);
+    }
+
     void survivesMovingToAnotherWindow() {
         // Reparenting into another window makes Qt replace the GL context;
         // the view must rebuild its OSG state and draw the same picture.
