@@ -6,6 +6,10 @@ mex_add_test(test_explorer SOURCES test_explorer.cpp LIBS mex_core)
 mex_add_test(test_cli SOURCES test_cli.cpp LIBS Qt5::Gui)
 target_compile_definitions(test_cli PRIVATE MEX_CLI="$<TARGET_FILE:motion-explorer-cli>")
 add_dependencies(test_cli motion-explorer-cli)
+# It explores every shipped scene in child processes (about 100 s here); the
+# limit stretches with the instrumented builds' slowdown (TimeScale.h).
+math(EXPR cli_timeout "600 * ${MEX_TEST_TIME_SCALE}")
+set_tests_properties(test_cli PROPERTIES TIMEOUT ${cli_timeout})
 if(TARGET mex_plot)
   target_compile_definitions(test_cli PRIVATE MEX_HAVE_PLOT)
 endif()
