@@ -21,8 +21,7 @@ std::string robotLabel(const Robot& robot, int index) {
 const Shape* diskShape(const RobotModel& model) {
     if (model.links().size() != 1)
         return nullptr;
-    const Link& link = model.links().front();
-    const auto& shapes = link.visuals.empty() ? link.collisions : link.visuals;
+    const auto& shapes = drawnShapes(model.links().front());
     if (shapes.size() != 1 || shapes.front().type != ShapeType::Disk)
         return nullptr;
     return &shapes.front();

@@ -30,12 +30,6 @@ struct SceneGraphBuilder::RobotNodes {
 
 namespace {
 
-/// Shapes drawn for a link: what it shows, else what it collides with, so that
-/// a URDF without visuals (or a proxy model) is still visible.
-const std::vector<Shape>& drawnShapes(const Link& link) {
-    return link.visuals.empty() ? link.collisions : link.visuals;
-}
-
 /// World poses of every link of \p component at level configuration \p x.
 Eigen::Isometry3d componentPoses(const Scene& scene, const LevelComponent& c, const double* x,
                                  std::vector<Eigen::Isometry3d>& poses) {

@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 #include <map>
 
+#include "kinematics/RobotModel.h"
 #include "scene/Shape.h"
 
 namespace mex {
@@ -41,6 +42,12 @@ class ShapeNodeFactory {
 
     std::map<const TriangleMesh*, osg::ref_ptr<osg::Geometry>> meshes_;
 };
+
+/// Shapes drawn for a link: what it shows, else what it collides with, so that
+/// a URDF without visuals (or a proxy model) is still visible.
+inline const std::vector<Shape>& drawnShapes(const Link& link) {
+    return link.visuals.empty() ? link.collisions : link.visuals;
+}
 
 /// Sets a lit material of \p color on \p state; translucent if alpha < 1.
 void setMaterial(osg::StateSet& state, const osg::Vec4f& color);
