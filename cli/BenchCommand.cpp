@@ -15,8 +15,8 @@
 #include "cli/BenchPlot.h"
 #include "cli/Commands.h"
 #include "cli/Options.h"
+#include "exploration/Exploration.h"
 #include "io/JsonExport.h"
-#include "scene/SceneLoader.h"
 
 namespace fs = std::filesystem;
 
@@ -103,13 +103,12 @@ int bench(const std::vector<std::string>& args) {
                                " cores; build " + MEX_BUILD_TYPE + "; revision " + MEX_GIT_REVISION;
     if (opt.has("--collision")) {
         Diagnostics d;
-        Scene scene;
-        try {
-            scene = loadScene(opt.value("--collision"), d);
-        } catch (const LoadError& e) {
-            std::cerr << e.diagnostics().format();
+        Exploration opened;
+        const bool ok = openScene(opt.value("--collision"), {}, &opened, d);
+        std::cerr << d.format();
+        if (!ok)
             return 1;
-        }
+        const Scene& scene = *opened.scene;
         const auto t = measureCollision(scene, configs, 1);
         std::cout << header << "\n"
                   << scene.name << ": " << t.pairs << " shape pairs per configuration, " << t.checks
@@ -141,14 +140,14 @@ int bench(const std::vector<std::string>& args) {
     int failures = 0;
     for (const std::string& file : files) {
         Diagnostics d;
-        auto scene = std::make_shared<Scene>();
-        try {
-            *scene = loadScene(file, d);
-        } catch (const LoadError& e) {
-            std::cerr << e.diagnostics().format();
+        Exploration opened;
+        const bool ok = openScene(file, {}, &opened, d);
+        std::cerr << d.format();
+        if (!ok) {
             ++failures;
             continue;
         }
+        const std::shared_ptr<const Scene> scene = opened.scene;
         const BundleSpec* spec = scene->bundle(opt.value("--bundle"));
         if (!spec)
             spec = scene->bundle("");

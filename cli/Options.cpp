@@ -1,7 +1,10 @@
 #include "cli/Options.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "params/ParameterTable.h"
 
 namespace mex::cli {
 
@@ -89,6 +92,60 @@ bool Options::unsignedInteger(const std::string& name, unsigned& out) {
         return false;
     out = static_cast<unsigned>(v);
     return true;
+}
+
+bool Options::parameters(ExplorerParams& params) {
+    for (const ParameterSpec& spec : parameterTable()) {
+        if (!has(spec.flag))
+            continue;
+        const std::string text = value(spec.flag);
+        double v = 0;
+        bool read = true;
+        if (spec.type == ParameterSpec::Type::Flag) {
+            read = text == "on" || text == "off" || text == "true" || text == "false" ||
+                   text == "1" || text == "0";
+            v = text == "on" || text == "true" || text == "1" ? 1.0 : 0.0;
+        } else {
+            try {
+                size_t used = 0;
+                v = std::stod(text, &used);
+                read = used == text.size();
+            } catch (const std::exception&) {
+                read = false;
+            }
+        }
+        const std::string why = read ? spec.check(v, spec.flag) : std::string();
+        if (!read || !why.empty()) {
+            error_ = "option " + std::string(spec.flag) + " needs " +
+                     (spec.type == ParameterSpec::Type::Flag      ? "on or off"
+                      : spec.type == ParameterSpec::Type::Integer ? "a whole number"
+                                                                  : "a number") +
+                     " from " + spec.range() + ", got '" + text + "'\n";
+            return false;
+        }
+        spec.set(params, v);
+    }
+    return true;
+}
+
+std::set<std::string> Options::parameterFlags() {
+    std::set<std::string> flags;
+    for (const ParameterSpec& spec : parameterTable())
+        flags.insert(spec.flag);
+    return flags;
+}
+
+std::string Options::parameterHelp() {
+    std::string help;
+    for (const ParameterSpec& spec : parameterTable()) {
+        std::string line = std::string("  ") + spec.flag + " " +
+                           (spec.type == ParameterSpec::Type::Flag ? "on|off" : "V");
+        line.resize(std::max<size_t>(line.size() + 1, 24), ' ');
+        help += line + spec.doc + " (" + spec.range() +
+                (*spec.unit ? std::string(" ") + spec.unit : "") + "; default " +
+                spec.format(spec.defaultValue()) + "; scene key '" + spec.key + "')\n";
+    }
+    return help;
 }
 
 }  // namespace mex::cli

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "params/ExplorerParams.h"
+
 namespace mex::cli {
 
 /// Splits arguments into flags, valued options and positionals, and
@@ -31,6 +33,15 @@ class Options {
     bool integer(const std::string& name, int& out, int min);
     /// Reads \p name as a non-negative integer into \p out if given.
     bool unsignedInteger(const std::string& name, unsigned& out);
+    /// Reads every explorer parameter given by its flag (parameter table)
+    /// into \p params, with the table's ranges; false with error() set on
+    /// the first bad value.
+    bool parameters(ExplorerParams& params);
+
+    /// The flags of every explorer parameter (for the \p valued set).
+    static std::set<std::string> parameterFlags();
+    /// One help line per explorer parameter: flag, range, unit, default, doc.
+    static std::string parameterHelp();
 
   private:
     std::vector<std::pair<std::string, std::string>> given_;

@@ -1,13 +1,18 @@
 # mex_core: the planning core. No Qt here, by design (DESIGN.md section 2).
 add_library(mex_core
-  scene/Shape.cpp
+  params/ParameterTable.cpp
+  geometry/Shape.cpp
   scene/Diagnostics.cpp
   scene/MeshLoader.cpp
   scene/UrdfLoader.cpp
   scene/Scene.cpp
+  scene/YamlReader.cpp
+  scene/ShapeReader.cpp
+  scene/SceneSections.cpp
+  scene/BundleSections.cpp
   scene/SceneLoader.cpp
   kinematics/RobotModel.cpp
-  spaces/SpaceSpec.cpp
+  scene/SpaceSpec.cpp
   spaces/LevelSpace.cpp
   bundle/Level.cpp
   bundle/FiberBundle.cpp
@@ -15,18 +20,23 @@ add_library(mex_core
   collision/CollisionChecker.cpp
   spaces/ConfigurationSampler.cpp
   spaces/MotionValidator.cpp
-  explorer/LevelContext.cpp
+  spaces/LevelContext.cpp
+  spaces/PathInterpolator.cpp
+  explorer/ExpansionResult.cpp
   explorer/Explorer.cpp
   roadmap/Roadmap.cpp
   roadmap/KShortestPaths.cpp
   roadmap/SparseRoadmap.cpp
+  roadmap/DenseRoadmap.cpp
   minima/Deformation.cpp
   minima/PathOptimizer.cpp
   minima/LocalMinimaTree.cpp
   io/JsonExport.cpp
+  io/TreeJson.cpp
   io/SceneWriter.cpp
   io/Session.cpp
   io/SceneFileEdit.cpp
+  exploration/Exploration.cpp
   bench/Benchmark.cpp
 )
 target_include_directories(mex_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

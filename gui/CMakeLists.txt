@@ -5,6 +5,7 @@ add_library(mex_gui STATIC
   MainWindow.cpp
   MainWindowExplorer.cpp
   MainWindowSession.cpp
+  MainWindowActions.cpp
   ScenePaths.cpp
   Screenshot.cpp
   ExplorerRunner.cpp

@@ -26,11 +26,6 @@ void ExplorerRunner::reset(int generation, std::shared_ptr<const Scene> scene,
         explorer_ = std::make_unique<Explorer>(std::move(scene), std::move(bundle), params);
 }
 
-void ExplorerRunner::setParams(const ExplorerParams& params) {
-    if (explorer_)
-        explorer_->setParams(params);
-}
-
 MinimumRecord ExplorerRunner::recordOf(int id) const {
     const MinimumNode& n = explorer_->tree().node(id);
     MinimumRecord r;
@@ -45,7 +40,7 @@ MinimumRecord ExplorerRunner::recordOf(int id) const {
     return r;
 }
 
-void ExplorerRunner::expand(int id) {
+void ExplorerRunner::expand(int id, const ExplorerParams& params) {
     const int generation = generation_;
     emit started(generation, id);
     ExpansionResult result;
@@ -71,7 +66,7 @@ void ExplorerRunner::expand(int id) {
     };
     auto onMinimum = [&](int added) { emit minimumFound(generation, recordOf(added)); };
     try {
-        result = explorer_->expand(id, ptc, onProgress, onMinimum);
+        result = explorer_->expand(id, params, ptc, onProgress, onMinimum);
     } catch (const std::exception& e) {
         result.status = ExpansionResult::Status::Invalid;
         result.message = std::string("the explorer failed: ") + e.what();

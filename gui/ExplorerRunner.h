@@ -29,10 +29,8 @@ class ExplorerRunner : public QObject {
     /// Makes a new explorer; later signals carry \p generation.
     void reset(int generation, std::shared_ptr<const mex::Scene> scene,
                std::shared_ptr<const mex::FiberBundle> bundle, const mex::ExplorerParams& params);
-    /// Sets the parameters of later expansions.
-    void setParams(const mex::ExplorerParams& params);
-    /// Expands node \p id.
-    void expand(int id);
+    /// Expands node \p id with \p params.
+    void expand(int id, const mex::ExplorerParams& params);
     /// Writes the tree's JSON into \p out.
     void json(std::string* out);
     /// Writes the session of the explorer (mex::sessionOf) into \p out;

@@ -47,12 +47,7 @@ void ExplorerWorker::setExplorer(std::shared_ptr<const Scene> scene,
         Qt::QueuedConnection);
 }
 
-void ExplorerWorker::setParams(const ExplorerParams& params) {
-    QMetaObject::invokeMethod(
-        runner_, [runner = runner_, params] { runner->setParams(params); }, Qt::QueuedConnection);
-}
-
-bool ExplorerWorker::expand(int id) {
+bool ExplorerWorker::expand(int id, const ExplorerParams& params) {
     if (!hasExplorer()) {
         emit refused(tr("Open a scene first."));
         return false;
@@ -64,7 +59,8 @@ bool ExplorerWorker::expand(int id) {
     busy_ = true;
     cancel_->store(false);
     QMetaObject::invokeMethod(
-        runner_, [runner = runner_, id] { runner->expand(id); }, Qt::QueuedConnection);
+        runner_, [runner = runner_, id, params] { runner->expand(id, params); },
+        Qt::QueuedConnection);
     return true;
 }
 

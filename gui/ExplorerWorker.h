@@ -37,11 +37,10 @@ class ExplorerWorker : public QObject {
     /// reports is dropped.
     void setExplorer(std::shared_ptr<const Scene> scene, std::shared_ptr<const FiberBundle> bundle,
                      const ExplorerParams& params);
-    /// Parameters for the next expansions (the tree stays).
-    void setParams(const ExplorerParams& params);
-    /// Asks to expand node \p id. Refused (false, and refused() says why)
+    /// Asks to expand node \p id with \p params (the request carries the
+    /// parameters it runs with). Refused (false, and refused() says why)
     /// while an expansion runs or when there is no explorer.
-    bool expand(int id);
+    bool expand(int id, const ExplorerParams& params);
     /// Stops the running expansion (no-op when idle).
     void cancel();
     /// Whether an expansion runs.

@@ -161,103 +161,6 @@ void MainWindow::createStatusBar() {
     cancelButton_->hide();
 }
 
-void MainWindow::createActions() {
-    QMenu* file = menuBar()->addMenu(tr("&File"));
-    QAction* open = file->addAction(tr("&Open Scene..."), this, &MainWindow::openDialog);
-    open->setShortcut(QKeySequence::Open);
-    recentMenu_ = file->addMenu(tr("Open &Recent"));
-    connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
-    reloadAction_ = file->addAction(tr("&Reload"), this, [this] { reload(); });
-    reloadAction_->setShortcuts({QKeySequence(Qt::Key_F5), QKeySequence::Refresh});
-    file->addSeparator();
-    file->addAction(tr("Open Sess&ion..."), this, &MainWindow::openSessionDialog)
-        ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
-    saveSessionAction_ =
-        file->addAction(tr("Sa&ve Session..."), this, &MainWindow::saveSessionDialog);
-    saveSessionAction_->setShortcut(QKeySequence::Save);
-    file->addSeparator();
-    exportMinimaAction_ =
-        file->addAction(tr("Export &Minima (JSON)..."), this, &MainWindow::exportMinimaDialog);
-    exportMinimaAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
-    exportPathAction_ = file->addAction(tr("Export Selected &Path (CSV)..."), this,
-                                        [this] { exportPathDialog(selected_); });
-    exportPathAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
-    QAction* shot =
-        file->addAction(tr("Save &Screenshot (PNG)..."), this, &MainWindow::screenshotDialog);
-    shot->setShortcut(QKeySequence(Qt::Key_F12));
-    file->addSeparator();
-    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-    quit->setShortcut(QKeySequence::Quit);
-
-    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    QAction* undo = editor_->undoStack()->createUndoAction(this, tr("&Undo"));
-    undo->setShortcut(QKeySequence::Undo);
-    QAction* redo = editor_->undoStack()->createRedoAction(this, tr("&Redo"));
-    redo->setShortcut(QKeySequence::Redo);
-    edit->addAction(undo);
-    edit->addAction(redo);
-
-    QMenu* explore = menuBar()->addMenu(tr("&Explore"));
-    expandAction_ =
-        explore->addAction(tr("&Expand Selected"), this, [this] { expandNode(selected_); });
-    expandAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Return));
-    cancelAction_ = explore->addAction(tr("&Cancel Expansion"), this, &MainWindow::cancelExpansion);
-    cancelAction_->setShortcut(QKeySequence(Qt::Key_Escape));
-    explore->addSeparator();
-    restartAction_ = explore->addAction(tr("&New Tree"), this,
-                                        [this] { confirmRebuild(spec_, tr("Start a new tree?")); });
-    restartAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_N));
-
-    QMenu* view = menuBar()->addMenu(tr("&View"));
-    createViewActions(view);
-    view->addSeparator();
-    for (QDockWidget* d : {treeDock_, paramsDock_, editorDock_, logDock_, chartDock_})
-        view->addAction(d->toggleViewAction());
-
-    QMenu* help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&About"), this, [this] {
-        QMessageBox::about(this, tr("About Motion Explorer"),
-                           tr("<b>Motion Explorer</b> %1<p>Explores the local minima of "
-                              "multi-robot motion planning problems over fiber-bundle "
-                              "sequences.</p>")
-                               .arg(QStringLiteral(MEX_VERSION)));
-    });
-}
-
-void MainWindow::createViewActions(QMenu* menu) {
-    QAction* fit = menu->addAction(tr("&Fit to Workspace"), view_, &SceneView::fitCamera);
-    fit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
-    playAction_ = menu->addAction(tr("&Play / Pause"), playback_, &PlaybackBar::togglePlay);
-    playAction_->setShortcut(QKeySequence(Qt::Key_Space));
-    menu->addSeparator();
-    QSettings settings;
-    auto toggle = [&](const QString& text, const QString& key, bool on, const QKeySequence& keys,
-                      auto apply) {
-        QAction* a = menu->addAction(text);
-        a->setObjectName(key + QStringLiteral("Action"));
-        a->setCheckable(true);
-        a->setShortcut(keys);
-        const bool value = settings.value("view/" + key, on).toBool();
-        a->setChecked(value);
-        apply(value);
-        connect(a, &QAction::toggled, this, [this, key, apply](bool v) {
-            apply(v);
-            QSettings().setValue("view/" + key, v);
-            view_->update();
-        });
-    };
-    toggle(tr("Selected &Ribbon"), "ribbon", true, QKeySequence(Qt::CTRL | Qt::Key_1),
-           [this](bool v) { overlay_->setRibbonVisible(v); });
-    toggle(tr("&Sibling Ribbons"), "siblings", true, QKeySequence(Qt::CTRL | Qt::Key_2),
-           [this](bool v) { overlay_->setSiblingsVisible(v); });
-    toggle(tr("Road&map"), "roadmap", false, QKeySequence(Qt::CTRL | Qt::Key_3),
-           [this](bool v) { overlay_->setRoadmapVisible(v); });
-    toggle(tr("Start and &Goal"), "ghosts", true, QKeySequence(Qt::CTRL | Qt::Key_4),
-           [this](bool v) { view_->builder().setGhostsVisible(v); });
-    toggle(tr("Ground &Grid"), "grid", true, QKeySequence(Qt::CTRL | Qt::Key_5),
-           [this](bool v) { view_->builder().setGridVisible(v); });
-}
-
 void MainWindow::appendLog(const QString& line) {
     const QString stamp = QDateTime::currentDateTime().toString(QStringLiteral("HH:mm:ss"));
     for (const QString& l : line.split('\n', Qt::SkipEmptyParts))
@@ -267,16 +170,12 @@ void MainWindow::appendLog(const QString& line) {
 bool MainWindow::openScene(const QString& path) {
     const QString absolute = QFileInfo(path).absoluteFilePath();
     Diagnostics diagnostics;
-    Scene scene;
-    try {
-        scene = loadScene(QFile::encodeName(absolute).toStdString(), diagnostics);
-    } catch (const LoadError& e) {
-        showLoadError(absolute, QString::fromStdString(e.diagnostics().format()));
-        return false;
-    } catch (const std::exception& e) {
-        showLoadError(absolute, absolute + ": error: " + QString::fromStdString(e.what()));
+    Exploration exploration;
+    if (!mex::openScene(QFile::encodeName(absolute).toStdString(), {}, &exploration, diagnostics)) {
+        showLoadError(absolute, QString::fromStdString(diagnostics.format()));
         return false;
     }
+    const Scene& scene = *exploration.scene;
     std::string error;
     if (!view_->setScene(scene, &error)) {
         // The view already dropped the old graph; put the old scene back.
@@ -285,8 +184,8 @@ bool MainWindow::openScene(const QString& path) {
         showLoadError(absolute, QString::fromStdString(error));
         return false;
     }
-    scene_ = std::move(scene);
-    shared_ = std::make_shared<const Scene>(scene_);
+    scene_ = scene;
+    shared_ = exploration.scene;
     path_ = absolute;
     sceneHash_ = QString::fromStdString(scene_.contentHash);
     const QString warnings = QString::fromStdString(diagnostics.format());
@@ -296,7 +195,7 @@ bool MainWindow::openScene(const QString& path) {
     addRecent(path_);
     params_->setScene(scene_);
     editor_->setScene(scene_, path_);
-    rebuildExplorer(scene_.bundles.front());
+    startExploration(exploration);
     updateTitleAndStatus();
     return true;
 }

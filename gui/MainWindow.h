@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "ExplorationOverlay.h"
-#include "PathInterpolator.h"
 #include "bundle/FiberBundle.h"
-#include "explorer/Explorer.h"
+#include "exploration/Exploration.h"
 #include "scene/Scene.h"
+#include "spaces/PathInterpolator.h"
 
 class QAction;
 class QLabel;
@@ -59,6 +59,10 @@ class MainWindow : public QMainWindow {
 
     /// Asks the explorer to expand node \p id (refused while one runs).
     bool expandNode(int id);
+    /// Hands \p exploration (scene already shown) to the worker as a fresh tree.
+    void startExploration(const Exploration& exploration);
+    /// The parameters an expansion started now runs with.
+    ExplorerParams explorationParams() const;
     /// Stops the running expansion.
     void cancelExpansion();
     /// Selects node \p id of the tree: the 3D view and the playback follow.

@@ -43,7 +43,6 @@ void MainWindow::connectWorker() {
     connect(treeView_, &MinimaTreeView::expandRequested, this, &MainWindow::expandNode);
     connect(treeView_, &MinimaTreeView::exportPathRequested, this, &MainWindow::exportPathDialog);
     connect(playback_, &PlaybackBar::positionChanged, this, &MainWindow::onPlayback);
-    connect(params_, &ParameterPanel::paramsChanged, worker_, &ExplorerWorker::setParams);
     connect(params_, &ParameterPanel::bundleChanged, this, [this](int index) {
         if (shared_ && index >= 0 && index < static_cast<int>(shared_->bundles.size()))
             confirmRebuild(shared_->bundles[index], tr("Explore another bundle?"));
@@ -67,9 +66,7 @@ void MainWindow::confirmRebuild(const BundleSpec& spec, const QString& why) {
             QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Yes);
         if (answer != QMessageBox::Yes) {
             // Show what is still explored.
-            ExplorerParams p = params_->params();
-            p.resolution = resolution_;
-            params_->setParams(p);
+            params_->setParams(explorationParams());
             for (size_t i = 0; i < shared_->bundles.size(); ++i)
                 if (shared_->bundles[i].name == spec_.name)
                     params_->setBundleIndex(static_cast<int>(i));
@@ -83,21 +80,26 @@ bool MainWindow::rebuildExplorer(const BundleSpec& spec) {
     if (!shared_)
         return false;
     Diagnostics diagnostics;
-    std::shared_ptr<const FiberBundle> bundle = FiberBundle::build(*shared_, spec, diagnostics);
-    if (!bundle) {
+    Exploration exploration;
+    if (!openBundle(shared_, spec, &exploration, diagnostics)) {
         appendLog(tr("The bundle cannot be explored; using the full problem instead:"));
         appendLog(QString::fromStdString(diagnostics.format()));
         Diagnostics full;
-        bundle = FiberBundle::build(*shared_, shared_->fullBundle(), full);
-        if (!bundle) {
+        if (!openBundle(shared_, shared_->fullBundle(), &exploration, full)) {
             appendLog(QString::fromStdString(full.format()));
             return false;
         }
     }
-    bundle_ = bundle;
-    spec_ = spec;
-    resolution_ = params_->params().resolution;
-    worker_->setExplorer(shared_, bundle_, params_->params());
+    exploration.params = params_->params();  // the form's numbers, its resolution included
+    startExploration(exploration);
+    return true;
+}
+
+void MainWindow::startExploration(const Exploration& exploration) {
+    bundle_ = exploration.bundle;
+    spec_ = exploration.spec;
+    resolution_ = exploration.params.resolution;
+    worker_->setExplorer(shared_, bundle_, exploration.params);
     clearExploration();
     treeView_->selectId(0);
     QStringList levels;
@@ -107,7 +109,6 @@ bool MainWindow::rebuildExplorer(const BundleSpec& spec) {
         tr("Bundle '%1': %2").arg(QString::fromStdString(bundle_->name()), levels.join(" → ")));
     view_->update();
     updateActions();
-    return true;
 }
 
 void MainWindow::clearExploration() {
@@ -125,12 +126,20 @@ QString MainWindow::rootLabel() const {
     return tr("root — %1, %2").arg(QString::fromStdString(bundle_->name()), levelsText);
 }
 
+ExplorerParams MainWindow::explorationParams() const {
+    // The form's numbers, but the resolution the levels were built with: a
+    // new resolution is applied by rebuilding the explorer, after a question.
+    ExplorerParams p = params_->params();
+    p.resolution = resolution_;
+    return p;
+}
+
 bool MainWindow::expandNode(int id) {
     if (!model_->hasNode(id)) {
         statusBar()->showMessage(tr("Select a node to expand."), 5000);
         return false;
     }
-    if (!worker_->expand(id))
+    if (!worker_->expand(id, explorationParams()))
         return false;
     updateActions();
     return true;

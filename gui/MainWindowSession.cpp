@@ -61,11 +61,11 @@ bool MainWindow::currentSession(Session* out, QString* error) {
         // Idle: the explorer's own tree, read on its thread.
         if (!worker_->session(&s, error))
             return false;
+        s.params = explorationParams();  // what the form shows is what the next expansion uses
     } else {
         // An expansion runs: the explorer must not be touched; the window's
         // snapshot of the tree holds every minimum reported so far.
-        s.params = params_->params();
-        s.params.resolution = resolution_;
+        s.params = explorationParams();
         for (int id = 0; id < model_->nodeCount(); ++id) {
             const MinimumRecord& r = model_->record(id);
             MinimumNode n;
@@ -138,10 +138,8 @@ bool MainWindow::restoreSession(Session s, const QString& source) {
     };
     if (worker_->isBusy())
         return fail(tr("an expansion is running; cancel it (Esc) first"));
-    QString scenePath = QString::fromStdString(s.scenePath);
-    if (QFileInfo(scenePath).isRelative())
-        scenePath = QFileInfo(source).dir().filePath(scenePath);
-    scenePath = QFileInfo(scenePath).absoluteFilePath();
+    const QString scenePath =
+        QString::fromStdString(sessionScenePath(s, encoded(QFileInfo(source).absoluteFilePath())));
     if (!QFileInfo(scenePath).isFile())
         return fail(tr("its scene file %1 does not exist").arg(scenePath));
 
@@ -180,35 +178,22 @@ bool MainWindow::restoreSession(Session s, const QString& source) {
         }
     }
 
+    s.sceneHash.clear();  // asked above: no second warning
     Diagnostics diagnostics;
-    Scene scene;
-    try {
-        scene = loadScene(encoded(scenePath), diagnostics);
-    } catch (const LoadError& e) {
-        showSessionError(source, QString::fromStdString(e.diagnostics().format()));
-        return false;
-    } catch (const std::exception& e) {
-        return fail(QString::fromStdString(e.what()));
-    }
-    auto shared = std::make_shared<const Scene>(scene);
-    BundleSpec spec;
-    Diagnostics specDiagnostics;
-    SessionBundleSource specSource = SessionBundleSource::Scene;
-    if (!sessionBundle(s, scene, encoded(source), &spec, specDiagnostics, &specSource)) {
-        showSessionError(source, QString::fromStdString(specDiagnostics.format()));
+    Exploration exploration;
+    if (!mex::openSession(s, encoded(source), &exploration, diagnostics)) {
+        showSessionError(source, QString::fromStdString(diagnostics.format()));
         return false;
     }
+    Scene scene = *exploration.scene;
+    auto shared = exploration.scene;
+    const BundleSpec& spec = exploration.spec;
+    const SessionBundleSource specSource = exploration.bundleSource;
+    std::shared_ptr<const FiberBundle> bundle = exploration.bundle;
     int bundleIndex = -1;
     for (size_t i = 0; i < scene.bundles.size(); ++i)
         if (specSource == SessionBundleSource::Scene && scene.bundles[i].name == spec.name)
             bundleIndex = static_cast<int>(i);
-    Diagnostics bundleDiagnostics;
-    std::shared_ptr<const FiberBundle> bundle =
-        FiberBundle::build(*shared, spec, bundleDiagnostics);
-    if (!bundle) {
-        showSessionError(source, QString::fromStdString(bundleDiagnostics.format()));
-        return false;
-    }
 
     std::string viewError;
     if (!view_->setScene(scene, &viewError)) {
@@ -259,8 +244,6 @@ bool MainWindow::restoreSession(Session s, const QString& source) {
     } else {
         editor_->setScene(scene_, path_);
     }
-    // Whatever the form queued, the explorer keeps the session's numbers.
-    worker_->setParams(s.params);
     clearExploration();
     for (size_t i = 1; i < records.size(); ++i)
         model_->addMinimum(records[i]);

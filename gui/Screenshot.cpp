@@ -9,10 +9,9 @@
 #include <iostream>
 
 #include "ExplorationOverlay.h"
-#include "PathInterpolator.h"
 #include "SceneView.h"
-#include "explorer/Explorer.h"
-#include "scene/SceneLoader.h"
+#include "exploration/Exploration.h"
+#include "spaces/PathInterpolator.h"
 
 namespace mex {
 
@@ -29,52 +28,42 @@ QSize parseSize(const QString& text) {
 
 namespace {
 
-/// Explores \p scene along \p expandPath and draws the node reached; false
-/// with a message on standard error if the path leads nowhere.
-bool exploreAndShow(const Scene& scene, const QString& expandPath, SceneView& view,
+/// Explores along \p expandPath and draws the node reached; false with a
+/// message on standard error if the path leads nowhere.
+bool exploreAndShow(const Exploration& exploration, const QString& expandPath, SceneView& view,
                     ExplorationOverlay& overlay) {
     std::vector<int> indices;
-    for (const QString& part : expandPath.split('/', Qt::SkipEmptyParts)) {
-        bool ok = false;
-        const int i = part.toInt(&ok);
-        if (!ok || i < 0) {
-            std::cerr << "motion-explorer: --expand wants child indices like 0/1, not '"
-                      << expandPath.toStdString() << "'\n";
-            return false;
-        }
-        indices.push_back(i);
-    }
-    auto shared = std::make_shared<const Scene>(scene);
-    Diagnostics diagnostics;
-    auto bundle = FiberBundle::build(*shared, shared->bundles.front(), diagnostics);
-    if (!bundle) {
-        std::cerr << diagnostics.format();
+    if (!parseChildPath(expandPath.toStdString(), &indices)) {
+        std::cerr << "motion-explorer: --expand wants child indices like 0/1, not '"
+                  << expandPath.toStdString() << "'\n";
         return false;
     }
-    Explorer explorer(shared, bundle, shared->params);
-    int node = 0;
-    for (size_t step = 0; step < indices.size(); ++step) {
-        const ExpansionResult r = explorer.expand(node);
-        const MinimumNode& n = explorer.tree().node(node);
-        std::cerr << "expanded node " << node << ": " << statusName(r.status) << ", "
-                  << n.children.size() << " children\n";
-        if (indices[step] >= static_cast<int>(n.children.size())) {
-            std::cerr << "motion-explorer: --expand " << expandPath.toStdString() << ": node "
-                      << node << " has no child " << indices[step] << "\n";
-            return false;
-        }
-        node = n.children[indices[step]];
+    std::string error;
+    std::unique_ptr<Explorer> explorer = exploration.makeExplorer(&error);
+    if (!explorer) {
+        std::cerr << error << "\n";
+        return false;
+    }
+    const int node = expandAlong(
+        *explorer, indices, exploration.params, &error, [&](int id, const ExpansionResult& r) {
+            std::cerr << "expanded node " << id << ": " << statusName(r.status) << ", "
+                      << explorer->tree().node(id).children.size() << " children\n";
+        });
+    if (node < 0) {
+        std::cerr << "motion-explorer: --expand " << expandPath.toStdString() << ": " << error
+                  << "\n";
+        return false;
     }
     if (node == 0)
         return true;
-    const MinimumNode& n = explorer.tree().node(node);
-    const Level& level = bundle->levels()[n.level];
+    const MinimumNode& n = explorer->tree().node(node);
+    const Level& level = exploration.bundle->levels()[n.level];
     std::vector<Path> siblings;
-    for (int s : explorer.tree().node(n.parent).children)
+    for (int s : explorer->tree().node(n.parent).children)
         if (s != node)
-            siblings.push_back(explorer.tree().node(s).path);
+            siblings.push_back(explorer->tree().node(s).path);
     overlay.showMinimum(level, n.path, siblings);
-    view.builder().setConfiguration(PathInterpolator(*shared, level, n.path).at(0.5));
+    view.builder().setConfiguration(PathInterpolator(*exploration.scene, level, n.path).at(0.5));
     return true;
 }
 
@@ -83,17 +72,13 @@ bool exploreAndShow(const Scene& scene, const QString& expandPath, SceneView& vi
 int renderScreenshot(const QString& scenePath, const QString& outPath, const QSize& size,
                      const QString& expandPath) {
     Diagnostics diagnostics;
-    Scene scene;
-    try {
-        scene = loadScene(QFile::encodeName(scenePath).toStdString(), diagnostics);
-    } catch (const LoadError& e) {
-        std::cerr << e.diagnostics().format();
+    Exploration exploration;
+    const bool opened =
+        openScene(QFile::encodeName(scenePath).toStdString(), {}, &exploration, diagnostics);
+    std::cerr << diagnostics.format();
+    if (!opened)
         return 1;
-    } catch (const std::exception& e) {
-        std::cerr << scenePath.toStdString() << ": error: " << e.what() << "\n";
-        return 1;
-    }
-    std::cerr << diagnostics.format();  // warnings only
+    const Scene& scene = *exploration.scene;
 
     SceneView view;
     std::string error;
@@ -102,7 +87,7 @@ int renderScreenshot(const QString& scenePath, const QString& outPath, const QSi
         return 1;
     }
     ExplorationOverlay overlay(view.builder());
-    if (!expandPath.isEmpty() && !exploreAndShow(scene, expandPath, view, overlay))
+    if (!expandPath.isEmpty() && !exploreAndShow(exploration, expandPath, view, overlay))
         return 1;
     // The view is sized in logical pixels; the PNG should have the size asked for.
     const qreal dpr = view.devicePixelRatioF();

@@ -12,13 +12,18 @@ add_library(mex_widgets
   DiskLabel.cpp
   SceneGraphBuilder.cpp
   SceneView.cpp
+  BundleDocument.cpp
   BundleCommands.cpp
+  BundleSummary.cpp
+  ChoiceDelegate.cpp
+  SpinBoxDelegate.cpp
+  LevelTableModel.cpp
   FiberBundleEditor.cpp
   MinimaTreeModel.cpp
   MinimaTreeView.cpp
-  PathInterpolator.cpp
   PlaybackBar.cpp
   ParameterPanel.cpp
+  ParameterSpinBox.cpp
   ExplorationOverlay.cpp
   ConvergenceChart.cpp
 )

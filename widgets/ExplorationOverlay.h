@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "SceneGraphBuilder.h"
-#include "explorer/LevelContext.h"
+#include "spaces/LevelContext.h"
 
 namespace mex {
 

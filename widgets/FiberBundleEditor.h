@@ -6,23 +6,23 @@
 
 #include <QString>
 #include <QWidget>
-#include <vector>
+#include <memory>
+#include <string>
 
-#include "BundleCommands.h"
+#include "BundleDocument.h"
 #include "scene/Scene.h"
 
-class QCheckBox;
 class QComboBox;
-class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
 class QListWidget;
 class QPushButton;
-class QSpinBox;
-class QTableWidget;
+class QTableView;
 class QUndoStack;
 
 namespace mex {
+
+class LevelTableModel;
 
 /// Edits the fiber-bundle sequences of one scene. Every edit is a command on
 /// undoStack(). The sequence's last level is the full problem and is shown
@@ -59,23 +59,12 @@ class FiberBundleEditor : public QWidget {
     void changed();
 
   private:
-    /// Widgets of one robot's row in the component table.
-    struct RobotRow {
-        QCheckBox* present = nullptr;
-        QComboBox* geometry = nullptr;
-        QDoubleSpinBox* radius = nullptr;
-        QSpinBox* links = nullptr;
-        QComboBox* space = nullptr;
-        std::vector<SpaceSpec> spaces;  ///< What \ref space offers, in its order.
-    };
-
-    void buildRows();
     void selectBundle(int index);
     void onEdited(int bundle, int level);
     void onBundlesChanged();
     void refresh();
     void refreshLevels();
-    void refreshRows();
+    void refreshTable();
     void checkAdmissibility();
     int lastLevel() const;
 
@@ -84,22 +73,19 @@ class FiberBundleEditor : public QWidget {
     void addLevel();
     void removeLevel();
     void moveLevel(int delta);
-    void setPresent(int robot, bool present);
-    void setGeometry(int robot);
-    void setRadius(int robot);
-    void setLinks(int robot);
-    void setSpace(int robot);
-    void editComponent(int robot, const ComponentSpec& component, int mergeKey);
     void apply();
     void save();
     void showStatus(const QString& text, bool error);
 
-    Scene scene_;
+    /// Shared with model_, which may still be asked for data while the
+    /// editor's members are being destroyed.
+    std::shared_ptr<const Scene> scene_ = std::make_shared<const Scene>();
     QString scenePath_;
     BundleDocument* doc_;
     QUndoStack* undo_;
-    int current_ = -1;  ///< Index of the edited sequence in doc_.
-    int level_ = 0;     ///< Level shown in the component table.
+    LevelTableModel* model_;  ///< The robots of the shown level, for table_.
+    int current_ = -1;        ///< Index of the edited sequence in doc_.
+    int level_ = 0;           ///< Level shown in the component table.
     bool admissible_ = false;
     QString message_;
 
@@ -111,12 +97,11 @@ class FiberBundleEditor : public QWidget {
     QPushButton* removeButton_;
     QPushButton* upButton_;
     QPushButton* downButton_;
-    QTableWidget* table_;
+    QTableView* table_;
     QLabel* admissibility_;
     QPushButton* applyButton_;
     QPushButton* saveButton_;
     QLabel* status_;
-    std::vector<RobotRow> rows_;
 };
 
 }  // namespace mex

@@ -10,7 +10,7 @@
 
 #include <vector>
 
-#include "explorer/LevelContext.h"
+#include "spaces/LevelContext.h"
 
 namespace mex {
 

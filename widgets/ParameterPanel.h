@@ -1,22 +1,27 @@
 #pragma once
 /// \file ParameterPanel.h
-/// The explorer's parameters as a form: N minima, time and sample budgets,
-/// seed, the paper's visibility, bias and perturbation factors, the motion
-/// check resolution, and which fiber bundle of the scene to explore.
+/// The explorer's parameters as a form, one row per entry of the parameter
+/// table (core/params/ParameterTable.h), and which fiber bundle of the
+/// scene to explore.
 
 #include <QWidget>
 
+#include <vector>
+
+#include "params/ParameterTable.h"
 #include "scene/Scene.h"
 
 class QCheckBox;
 class QComboBox;
-class QDoubleSpinBox;
-class QSpinBox;
 
 namespace mex {
 
+class ParameterSpinBox;
+
 /// Parameter form. Edits are reported at once; the owner decides when they
 /// apply (the next expansion, or a new tree for the bundle and resolution).
+/// A value given by setParams() is kept exactly until the user edits its
+/// box, so whatever a scene or session holds survives the form.
 class ParameterPanel : public QWidget {
     Q_OBJECT
   public:
@@ -45,9 +50,16 @@ class ParameterPanel : public QWidget {
     void bundleChanged(int index);
 
   private:
-    QSpinBox *minima_, *samples_, *seed_;
-    QDoubleSpinBox *budget_, *visibility_, *bias_, *perturbation_, *resolution_;
-    QCheckBox* levelSamples_;
+    /// The editor of one table entry: a check box for flags, else a spin box.
+    struct Row {
+        const ParameterSpec* spec;
+        ParameterSpinBox* box = nullptr;
+        QCheckBox* check = nullptr;
+    };
+    void edited(const ParameterSpec& spec, double value);
+
+    std::vector<Row> rows_;
+    ExplorerParams values_;
     QComboBox* bundle_;
     QWidget* bundleLabel_ = nullptr;
 };

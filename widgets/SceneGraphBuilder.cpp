@@ -14,6 +14,7 @@
 #include "DiskLabel.h"
 #include "ShapeNode.h"
 #include "spaces/LevelSpace.h"
+#include "spaces/PathInterpolator.h"
 
 namespace mex {
 
@@ -29,16 +30,6 @@ struct SceneGraphBuilder::RobotNodes {
 };
 
 namespace {
-
-/// World poses of every link of \p component at level configuration \p x.
-Eigen::Isometry3d componentPoses(const Scene& scene, const LevelComponent& c, const double* x,
-                                 std::vector<Eigen::Isometry3d>& poses) {
-    const Robot& robot = scene.robots[c.robot];
-    const Eigen::Isometry3d base =
-        basePose(c.space, x + c.offset, robot.base, robot.lineFrom, robot.lineTo);
-    c.model->linkPoses(base, x + c.offset + c.space.baseReals(), poses);
-    return base;
-}
 
 /// A step of 1, 2 or 5 times a power of ten giving about ten cells over \p extent.
 double gridStep(double extent) {
@@ -194,7 +185,7 @@ osg::ref_ptr<osg::Node> SceneGraphBuilder::buildGhosts(const std::vector<double>
     const Level& full = fullLevel();
     std::vector<Eigen::Isometry3d> poses;
     for (const LevelComponent& c : full.components) {
-        componentPoses(scene_, c, x.data(), poses);
+        c.linkPoses(scene_, x.data(), poses);
         osg::ref_ptr<osg::Group> robot = new osg::Group;
         robot->setName(scene_.robots[c.robot].name);
         const auto& links = c.model->links();
@@ -258,8 +249,7 @@ bool SceneGraphBuilder::setConfiguration(const std::vector<double>& x) {
     config_ = x;
     std::vector<Eigen::Isometry3d> poses;
     for (size_t i = 0; i < level_.components.size(); ++i) {
-        const Eigen::Isometry3d base =
-            componentPoses(scene_, level_.components[i], x.data(), poses);
+        const Eigen::Isometry3d base = level_.components[i].linkPoses(scene_, x.data(), poses);
         RobotNodes& nodes = robotNodes_[i];
         nodes.base->setMatrix(toOsg(base));
         const Eigen::Isometry3d inv = base.inverse();
@@ -287,7 +277,7 @@ osg::MatrixTransform* SceneGraphBuilder::linkNode(int robot, int link) const {
 osg::Vec3d SceneGraphBuilder::tracePoint(const Scene& scene, const LevelComponent& c,
                                          const double* x) {
     std::vector<Eigen::Isometry3d> poses;
-    componentPoses(scene, c, x, poses);
+    c.linkPoses(scene, x, poses);
     const int link = c.space.hasMovingBase() ? 0 : c.model->tipLink();
     return toOsg(Eigen::Vector3d(poses[link].translation()));
 }
@@ -302,35 +292,10 @@ std::vector<osg::Vec3d> SceneGraphBuilder::trace(const Scene& scene, const Level
             return points;
     if (path.empty())
         return points;
-    points.push_back(tracePoint(scene, c, path.front().data()));
-    if (path.size() == 1)
-        return points;
-
-    // Interpolate as the planner does (angles wrap, rotations slerp), so the
+    // Interpolated as the planner does (angles wrap, rotations slerp), so the
     // trace is the motion the robot really makes between waypoints.
-    const ompl::base::StateSpacePtr space = makeLevelSpace(scene, level);
-    space->setup();  // computes the value locations copyFromReals() needs
-    ompl::base::State* a = space->allocState();
-    ompl::base::State* b = space->allocState();
-    ompl::base::State* s = space->allocState();
-    const double extent = space->getMaximumExtent();
-    std::vector<double> x;
-    for (size_t i = 1; i < path.size(); ++i) {
-        fromReals(*space, path[i - 1], a);
-        fromReals(*space, path[i], b);
-        const double d = space->distance(a, b);
-        const int steps =
-            extent > 0.0 ? std::clamp(static_cast<int>(std::ceil(d / (0.004 * extent))), 1, 250)
-                         : 1;
-        for (int k = 1; k <= steps; ++k) {
-            space->interpolate(a, b, static_cast<double>(k) / steps, s);
-            toReals(*space, s, x);
-            points.push_back(tracePoint(scene, c, x.data()));
-        }
-    }
-    space->freeState(a);
-    space->freeState(b);
-    space->freeState(s);
+    for (const auto& x : PathInterpolator(scene, level, path).densified(0.004, 250))
+        points.push_back(tracePoint(scene, c, x.data()));
     return points;
 }
 

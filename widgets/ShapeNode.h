@@ -13,8 +13,8 @@
 #include <Eigen/Geometry>
 #include <map>
 
+#include "geometry/Shape.h"
 #include "kinematics/RobotModel.h"
-#include "scene/Shape.h"
 
 namespace mex {
 

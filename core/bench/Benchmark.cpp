@@ -11,6 +11,7 @@
 #include "explorer/Explorer.h"
 #include "minima/Deformation.h"
 #include "minima/PathOptimizer.h"
+#include "roadmap/DenseRoadmap.h"
 #include "roadmap/SparseRoadmap.h"
 
 namespace ob = ompl::base;
@@ -205,11 +206,7 @@ CollisionThroughput measureCollision(const Scene& scene, long configs, unsigned 
     std::vector<Eigen::Isometry3d> links;
     auto place = [&](const std::vector<double>& x) {
         for (size_t i = 0; i < items.size(); ++i) {
-            const auto& c = *items[i].comp;
-            const Robot& r = *items[i].robot;
-            const Eigen::Isometry3d base =
-                basePose(c.space, x.data() + c.offset, r.base, r.lineFrom, r.lineTo);
-            c.model->linkPoses(base, x.data() + c.offset + c.space.baseReals(), links);
+            items[i].comp->linkPoses(scene, x.data(), links);
             poses[i].clear();
             for (const auto& [l, g] : items[i].shapes)
                 poses[i].push_back(links[l] * g->shape.origin);

@@ -1,5 +1,6 @@
 #include "bundle/FiberBundle.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mex {
@@ -36,6 +37,39 @@ int projectionPrefix(const SpaceSpec& base, const SpaceSpec& bundle) {
         default:
             return -1;
     }
+}
+
+int geometryJoints(const GeometrySpec& geometry, int dof) {
+    switch (geometry.kind) {
+        case GeometrySpec::Kind::Full:
+            return dof;
+        case GeometrySpec::Kind::Links:
+            return geometry.links;
+        case GeometrySpec::Kind::Sphere:
+            return 0;
+    }
+    return 0;
+}
+
+bool spaceFitsGeometry(const SpaceSpec& space, const GeometrySpec& geometry, int dof,
+                       std::string* error) {
+    // A bare "Rn" has joints = -1 until the robot fills it in: it has none yet.
+    const int spaceJoints = std::max(0, space.joints);
+    const int joints = geometryJoints(geometry, dof);
+    if (spaceJoints != joints) {
+        if (error)
+            *error = "space " + space.name() + " has " + std::to_string(spaceJoints) +
+                     " joints but the geometry moves " + std::to_string(joints);
+        return false;
+    }
+    if (geometry.kind == GeometrySpec::Kind::Sphere && !space.hasMovingBase()) {
+        if (error)
+            *error =
+                "a sphere on a fixed base has no degrees of freedom; leave the robot out "
+                "instead";
+        return false;
+    }
+    return true;
 }
 
 std::string ComponentProjection::describe(const SpaceSpec& bundle, const SpaceSpec* base) const {
@@ -81,18 +115,6 @@ bool dropsRotation(const SpaceSpec& base, const SpaceSpec& bundle) {
     const bool bundleHasRot = bundle.kind == SpaceKind::SE2 || bundle.kind == SpaceKind::SE3 ||
                               bundle.kind == SpaceKind::SE2Rn || bundle.kind == SpaceKind::SE3Rn;
     return bundleHasRot && !baseHasRot;
-}
-
-int geometryJoints(const GeometrySpec& g, const RobotModel& robot) {
-    switch (g.kind) {
-        case GeometrySpec::Kind::Full:
-            return robot.dof();
-        case GeometrySpec::Kind::Links:
-            return g.links;
-        case GeometrySpec::Kind::Sphere:
-            return 0;
-    }
-    return 0;
 }
 
 /// Whether geometry \p inner (base) is contained in \p outer (bundle) for the same robot.
@@ -160,18 +182,8 @@ std::shared_ptr<const FiberBundle> FiberBundle::build(const Scene& scene, const 
                 ok = false;
                 continue;
             }
-            const int joints = geometryJoints(c.geometry, *robot.model);
-            if (std::max(0, c.space.joints) != joints) {
-                d.error(c.where, who + ": space " + c.space.name() + " has " +
-                                     std::to_string(std::max(0, c.space.joints)) +
-                                     " joints but the geometry moves " + std::to_string(joints));
-                ok = false;
-                continue;
-            }
-            if (c.geometry.kind == GeometrySpec::Kind::Sphere && !c.space.hasMovingBase()) {
-                d.error(c.where, who +
-                                     ": a sphere on a fixed base has no degrees of freedom; leave "
-                                     "the robot out instead");
+            if (!spaceFitsGeometry(c.space, c.geometry, robot.model->dof(), &error)) {
+                d.error(c.where, who + ": " + error);
                 ok = false;
                 continue;
             }

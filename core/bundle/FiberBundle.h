@@ -31,6 +31,19 @@ struct ComponentProjection {
 /// admissible projection target of \p bundle (DESIGN.md table); -1 otherwise.
 int projectionPrefix(const SpaceSpec& base, const SpaceSpec& bundle);
 
+/// Number of joints that geometry \p geometry moves on a robot with \p dof
+/// joints: all of them for the full robot, the kept ones for its first links,
+/// none for a sphere about the root.
+int geometryJoints(const GeometrySpec& geometry, int dof);
+
+/// Whether a component may use space \p space with geometry \p geometry on a
+/// robot with \p dof joints: the space has as many joints as the geometry
+/// moves, and a sphere needs a moving base (on a fixed one it has no degrees
+/// of freedom). FiberBundle::build applies this rule; editors use it to pick
+/// a fitting space. When it does not fit, \p error (if given) gets why.
+bool spaceFitsGeometry(const SpaceSpec& space, const GeometrySpec& geometry, int dof,
+                       std::string* error = nullptr);
+
 /// The sequence of levels with their projections.
 class FiberBundle {
   public:

@@ -4,6 +4,18 @@
 
 namespace mex {
 
+Eigen::Isometry3d LevelComponent::rootPose(const Scene& scene, const double* x) const {
+    const Robot& r = scene.robots[robot];
+    return basePose(space, x + offset, r.base, r.lineFrom, r.lineTo);
+}
+
+Eigen::Isometry3d LevelComponent::linkPoses(const Scene& scene, const double* x,
+                                            std::vector<Eigen::Isometry3d>& links) const {
+    const Eigen::Isometry3d root = rootPose(scene, x);
+    model->linkPoses(root, x + offset + space.baseReals(), links);
+    return root;
+}
+
 int Level::reals() const {
     int n = 0;
     for (const auto& c : components)

@@ -19,6 +19,15 @@ struct LevelComponent {
     SpaceSpec space;                          ///< Its space on this level.
     std::shared_ptr<const RobotModel> model;  ///< Geometry and kinematics used here.
     int offset = 0;                           ///< First real in the level's flat vector.
+
+    /// World pose of the robot's root at level configuration \p x (the
+    /// whole level's reals).
+    Eigen::Isometry3d rootPose(const Scene& scene, const double* x) const;
+    /// World pose of every link at level configuration \p x into \p links:
+    /// the one forward kinematics that collision checking, the benchmarks
+    /// and the 3D view all use. Returns the root pose.
+    Eigen::Isometry3d linkPoses(const Scene& scene, const double* x,
+                                std::vector<Eigen::Isometry3d>& links) const;
 };
 
 /// A level: its components in robot order and the flat layout of its states.

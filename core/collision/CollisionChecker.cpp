@@ -14,26 +14,22 @@ struct CollisionChecker::Placed {
 /// One robot on the level: its shapes and the link pairs that may self-collide.
 struct CollisionChecker::Body {
     const LevelComponent* component = nullptr;
+    const Scene* scene = nullptr;
     const Robot* robot = nullptr;
     std::vector<Placed> shapes;
     std::vector<std::pair<int, int>> selfPairs;  ///< Indices into shapes.
 
-    Eigen::Isometry3d base(const double* x) const {
-        return basePose(component->space, x + component->offset, robot->base, robot->lineFrom,
-                        robot->lineTo);
-    }
     /// World pose of every shape for level configuration x.
     void place(const double* x, std::vector<Eigen::Isometry3d>& links,
                std::vector<Eigen::Isometry3d>& out) const {
         out.resize(shapes.size());
         if (component->model->links().size() == 1) {  // rigid body: no kinematics to run
-            const Eigen::Isometry3d b = base(x);
+            const Eigen::Isometry3d b = component->rootPose(*scene, x);
             for (size_t i = 0; i < shapes.size(); ++i)
                 out[i] = shapes[i].atLinkOrigin ? b : b * shapes[i].geometry->shape.origin;
             return;
         }
-        const double* q = x + component->offset + component->space.baseReals();
-        component->model->linkPoses(base(x), q, links);
+        component->linkPoses(*scene, x, links);
         for (size_t i = 0; i < shapes.size(); ++i)
             out[i] = links[shapes[i].link] * shapes[i].geometry->shape.origin;
     }
@@ -45,6 +41,7 @@ CollisionChecker::CollisionChecker(const Scene& scene, const Level& level) : sce
     for (const LevelComponent& c : level.components) {
         auto body = std::make_unique<Body>();
         body->component = &c;
+        body->scene = &scene;
         body->robot = &scene.robots[c.robot];
         const RobotModel& m = *c.model;
         for (size_t l = 0; l < m.links().size(); ++l)

@@ -7,7 +7,7 @@
 
 #include <memory>
 
-#include "scene/Shape.h"
+#include "geometry/Shape.h"
 
 namespace mex {
 

@@ -5,30 +5,13 @@
 
 #include "minima/Deformation.h"
 #include "minima/PathOptimizer.h"
+#include "roadmap/DenseRoadmap.h"
 #include "roadmap/KShortestPaths.h"
 #include "roadmap/SparseRoadmap.h"
 
 namespace ob = ompl::base;
 
 namespace mex {
-
-const char* statusName(ExpansionResult::Status s) {
-    switch (s) {
-        case ExpansionResult::Status::Found:
-            return "found";
-        case ExpansionResult::Status::NoneNew:
-            return "no new minima";
-        case ExpansionResult::Status::Infeasible:
-            return "infeasible so far";
-        case ExpansionResult::Status::Cancelled:
-            return "cancelled";
-        case ExpansionResult::Status::TopLevel:
-            return "top level";
-        case ExpansionResult::Status::Invalid:
-            return "invalid";
-    }
-    return "?";
-}
 
 /// The roadmaps grown on level (node level + 1) for one node, kept across
 /// re-expansions so that expanding again only adds.
@@ -177,6 +160,28 @@ bool Explorer::sampleBundle(Expansion& e, int id, std::vector<double>& x) {
     bundle_->fiber(k - 1, any.data(), fiber.data());
     bundle_->lift(k - 1, b.data(), fiber.data(), x.data());
     return top.isValid(x);
+}
+
+bool Explorer::setParams(const ExplorerParams& p) {
+    if (p.resolution != params_.resolution)
+        return false;
+    params_ = p;
+    return true;
+}
+
+ExpansionResult Explorer::expand(int id, const ExplorerParams& params,
+                                 const ob::PlannerTerminationCondition& cancel,
+                                 const ProgressCallback& progress,
+                                 const MinimumCallback& onMinimum) {
+    if (!setParams(params)) {
+        ExpansionResult result;
+        result.status = ExpansionResult::Status::Invalid;
+        result.message = "the levels were built with motion-check resolution " +
+                         std::to_string(params_.resolution) +
+                         "; another resolution needs a new explorer";
+        return result;
+    }
+    return expand(id, cancel, progress, onMinimum);
 }
 
 ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& cancel,

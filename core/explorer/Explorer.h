@@ -14,50 +14,12 @@
 #include <vector>
 
 #include "bundle/FiberBundle.h"
-#include "explorer/LevelContext.h"
+#include "explorer/ExpansionResult.h"
 #include "minima/LocalMinimaTree.h"
 #include "scene/Scene.h"
+#include "spaces/LevelContext.h"
 
 namespace mex {
-
-/// Live numbers of a running expansion.
-struct ExplorerProgress {
-    int node = 0;            ///< The node being expanded.
-    int level = 0;           ///< Level being grown (0-based).
-    long samples = 0;        ///< Samples drawn in this expansion.
-    long totalSamples = 0;   ///< Samples drawn on this node's roadmap so far.
-    int denseVertices = 0;   ///< |G|.
-    int sparseVertices = 0;  ///< |S| vertices.
-    int sparseEdges = 0;     ///< |S| edges.
-    int minima = 0;          ///< Children of the node so far.
-    double elapsed = 0.0;    ///< Seconds in this expansion.
-    double budget = 0.0;     ///< Time budget (0 when the budget is in samples).
-    long sampleBudget = 0;   ///< Sample budget (0 when the budget is in seconds).
-    std::string phase;       ///< "sampling", "simplifying", "minima".
-};
-
-/// What one expansion ended with.
-struct ExpansionResult {
-    enum class Status {
-        Found,       ///< New minima were added.
-        NoneNew,     ///< A path exists but every minimum found was already known or rejected.
-        Infeasible,  ///< No start-goal path on the level within the budget ("infeasible so far").
-        Cancelled,   ///< Stopped by the caller; the roadmap keeps what it had.
-        TopLevel,    ///< The node lies on the last level: nothing to expand.
-        Invalid,     ///< Start or goal is in collision on the level, or a bad node id.
-    };
-    Status status = Status::NoneNew;
-    std::vector<int> added;             ///< Ids of the new minima.
-    long samples = 0;                   ///< Samples drawn.
-    int candidates = 0;                 ///< Paths optimized.
-    double seconds = 0.0;               ///< Wall time.
-    double samplingSeconds = 0.0;       ///< Of which growing the roadmaps.
-    std::uint64_t collisionChecks = 0;  ///< Collision checks made.
-    std::string message;                ///< For the user.
-};
-
-/// Name of a status ("found", "infeasible so far", ...).
-const char* statusName(ExpansionResult::Status status);
 
 /// The explorer: one tree over one fiber bundle.
 class Explorer {
@@ -80,6 +42,14 @@ class Explorer {
                                ompl::base::plannerNonTerminatingCondition(),
                            const ProgressCallback& progress = {},
                            const MinimumCallback& onMinimum = {});
+    /// The same with \p params for this and later expansions (a request
+    /// that carries the parameters it runs with). Invalid, expanding
+    /// nothing, when \p params has another resolution (see setParams()).
+    ExpansionResult expand(int id, const ExplorerParams& params,
+                           const ompl::base::PlannerTerminationCondition& cancel =
+                               ompl::base::plannerNonTerminatingCondition(),
+                           const ProgressCallback& progress = {},
+                           const MinimumCallback& onMinimum = {});
 
     /// Replaces the tree by \p nodes (a saved session), checking every node
     /// against the bundle (levels, path sizes, start and goal) and marking
@@ -92,8 +62,11 @@ class Explorer {
     const LocalMinimaTree& tree() const { return tree_; }
     /// Parameters in use.
     const ExplorerParams& params() const { return params_; }
-    /// Changes the parameters for later expansions.
-    void setParams(const ExplorerParams& p) { params_ = p; }
+    /// Changes the parameters of later expansions. The motion-check
+    /// resolution is fixed when the levels are built: parameters with
+    /// another resolution are refused (false, nothing changed); a new
+    /// resolution needs a new explorer.
+    bool setParams(const ExplorerParams& p);
     /// The bundle.
     const FiberBundle& bundle() const { return *bundle_; }
     /// The scene.

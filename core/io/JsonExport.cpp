@@ -5,7 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "io/ParametersJson.h"
+#include "io/TreeJson.h"
 
 namespace mex {
 
@@ -26,18 +26,8 @@ std::string treeToJson(const Explorer& explorer) {
     j["bundle"] = {{"name", explorer.bundle().name()}, {"levels", levels}};
     j["parameters"] = parametersToJson(p);
     json nodes = json::array();
-    for (const MinimumNode& n : explorer.tree().nodes()) {
-        json node = {{"id", n.id},
-                     {"parent", n.parent},
-                     {"level", n.level},
-                     {"cost", n.cost},
-                     {"time_found", n.timeFound},
-                     {"samples_when_found", n.samplesWhenFound},
-                     {"children", n.children},
-                     {"expansions", n.expansions}};
-        node["waypoints"] = n.path;
-        nodes.push_back(std::move(node));
-    }
+    for (const MinimumNode& n : explorer.tree().nodes())
+        nodes.push_back(nodeToJson(n));
     j["nodes"] = nodes;
     return j.dump(1);
 }

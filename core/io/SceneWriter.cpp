@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "params/ParameterTable.h"
+
 namespace mex {
 
 namespace {
@@ -170,16 +172,15 @@ std::string sceneToYaml(const Scene& s) {
         e << YAML::EndMap;
     }
     e << YAML::EndSeq;
-    const ExplorerParams& p = s.params;
     e << YAML::Key << "explorer" << YAML::Value << YAML::BeginMap;
-    e << YAML::Key << "minima" << YAML::Value << p.minimaPerExpansion;
-    e << YAML::Key << "budget" << YAML::Value << p.budgetSeconds;
-    e << YAML::Key << "samples" << YAML::Value << p.budgetSamples;
-    e << YAML::Key << "visibility" << YAML::Value << p.visibilityFactor;
-    e << YAML::Key << "bias" << YAML::Value << p.biasFactor;
-    e << YAML::Key << "perturbation" << YAML::Value << p.perturbationFactor;
-    e << YAML::Key << "seed" << YAML::Value << p.seed;
-    e << YAML::Key << "resolution" << YAML::Value << p.resolution;
+    for (const ParameterSpec& spec : parameterTable()) {
+        e << YAML::Key << spec.key << YAML::Value;
+        const double v = spec.get(s.params);
+        if (spec.type == ParameterSpec::Type::Flag)
+            e << (v != 0.0);
+        else
+            e << spec.format(v);  // the shortest text that reads back the same
+    }
     e << YAML::EndMap;
     e << YAML::EndMap;
     return std::string(e.c_str()) + "\n";

@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "io/JsonExport.h"
-#include "io/ParametersJson.h"
 #include "io/SceneFileEdit.h"
+#include "io/TreeJson.h"
 #include "scene/SceneLoader.h"
 
 namespace mex {
@@ -48,18 +48,10 @@ std::string sessionToJson(const Session& s) {
     j["bundle"] = s.bundle;
     if (!s.bundleYaml.empty())
         j["bundle_yaml"] = s.bundleYaml;
-    const ExplorerParams& p = s.params;
-    j["parameters"] = parametersToJson(p);
+    j["parameters"] = parametersToJson(s.params);
     json nodes = json::array();
     for (const MinimumNode& n : s.nodes)
-        nodes.push_back({{"id", n.id},
-                         {"parent", n.parent},
-                         {"level", n.level},
-                         {"cost", n.cost},
-                         {"time_found", n.timeFound},
-                         {"samples_when_found", n.samplesWhenFound},
-                         {"expansions", n.expansions},
-                         {"waypoints", n.path}});
+        nodes.push_back(nodeToJson(n));
     j["nodes"] = nodes;
     j["selected"] = s.selected;
     j["camera"] = s.camera;
@@ -118,21 +110,7 @@ Session sessionFromJson(const std::string& text, const std::string& name) {
         s.sceneHash = j.at("scene").value("hash", "");
         s.bundle = j.at("bundle").get<std::string>();
         s.bundleYaml = j.value("bundle_yaml", std::string());
-        const json& p = j.at("parameters");
-        s.params.minimaPerExpansion = p.at("minima_per_expansion").get<int>();
-        s.params.budgetSeconds = p.at("budget_seconds").get<double>();
-        s.params.budgetSamples = p.at("budget_samples").get<int>();
-        s.params.visibilityFactor = p.at("visibility").get<double>();
-        s.params.biasFactor = p.at("bias").get<double>();
-        s.params.perturbationFactor = p.at("perturbation").get<double>();
-        s.params.seed = p.at("seed").get<unsigned>();
-        s.params.resolution = p.at("resolution").get<double>();
-        s.params.levelSamples = p.value("level_samples", true);  // absent in older files
-        if (s.params.minimaPerExpansion < 1 || s.params.budgetSeconds < 0 ||
-            s.params.budgetSamples < 0 || !(s.params.visibilityFactor > 0) ||
-            !(s.params.biasFactor > 0) || !(s.params.perturbationFactor > 0) ||
-            !(s.params.resolution > 0) || s.params.resolution > 0.5)
-            fail(file, "field 'parameters' holds a value out of range");
+        s.params = parametersFromJson(j.at("parameters"), file, s.warnings);
         const json& nodes = j.at("nodes");
         if (!nodes.is_array() || nodes.empty())
             fail(file, "field 'nodes' must list the tree, root first");

@@ -29,6 +29,9 @@ struct Session {
     std::vector<MinimumNode> nodes;  ///< The tree, root first (ids = indices).
     int selected = -1;               ///< Selected node, -1 for none.
     std::vector<double> camera;      ///< View: eye, centre, up (9 numbers), may be empty.
+    /// What reading the file found worth telling but could live with (a
+    /// parameter out of range, clamped). Not written.
+    Diagnostics warnings;
 };
 
 /// Content hash of a file (FNV-1a 64, hex); empty if it cannot be read.

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/Shape.h"
+#include "geometry/Shape.h"
 
 namespace mex {
 

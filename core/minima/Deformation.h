@@ -8,7 +8,7 @@
 /// number of points, at most 48), never with a timed sub-planner, so the
 /// answer depends on the inputs only.
 
-#include "explorer/LevelContext.h"
+#include "spaces/LevelContext.h"
 
 namespace mex {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "explorer/LevelContext.h"
+#include "spaces/LevelContext.h"
 
 namespace mex {
 

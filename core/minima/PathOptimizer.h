@@ -6,7 +6,7 @@
 
 #include <ompl/base/PlannerTerminationCondition.h>
 
-#include "explorer/LevelContext.h"
+#include "spaces/LevelContext.h"
 
 namespace mex {
 

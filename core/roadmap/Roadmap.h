@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "explorer/LevelContext.h"
+#include "spaces/LevelContext.h"
 
 namespace mex {
 

@@ -130,20 +130,4 @@ int SparseRoadmap::removeReducibleFaces(const ompl::base::PlannerTerminationCond
     return removed;
 }
 
-DenseRoadmap::DenseRoadmap(const LevelContext& context, int k) : graph_(context), k_(k) {}
-
-int DenseRoadmap::add(const std::vector<double>& x) {
-    std::vector<int> near;
-    if (k_ > 0) {
-        ompl::base::State* s = graph_.context().state(x);
-        near = graph_.nearestK(s, static_cast<size_t>(k_));
-        graph_.context().si()->freeState(s);
-    }
-    const int id = graph_.addVertex(x);
-    for (int v : near)
-        if (graph_.context().checkMotion(graph_.config(v), x))
-            graph_.addEdge(id, v);
-    return id;
-}
-
 }  // namespace mex

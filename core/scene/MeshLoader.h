@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "scene/Shape.h"
+#include "geometry/Shape.h"
 
 namespace mex {
 

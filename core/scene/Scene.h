@@ -8,10 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "geometry/Shape.h"
 #include "kinematics/RobotModel.h"
+#include "params/ExplorerParams.h"
 #include "scene/Diagnostics.h"
-#include "scene/Shape.h"
-#include "spaces/SpaceSpec.h"
+#include "scene/SpaceSpec.h"
 
 namespace mex {
 
@@ -75,22 +76,6 @@ struct BundleSpec {
     /// the explorer runs by samples and ExplorerParams::levelSamples is set.
     std::vector<int> samples;
     SourceLocation where;
-};
-
-/// Explorer parameters (paper section 4 defaults). Factors multiply the measure
-/// of the level's space, as the paper defines them.
-struct ExplorerParams {
-    int minimaPerExpansion = 5;        ///< N.
-    double budgetSeconds = 1.0;        ///< t_b; 0 (with no sample budget) = until cancelled.
-    int budgetSamples = 0;             ///< Sample budget per expansion; 0 = none.
-    double visibilityFactor = 0.15;    ///< delta_S = factor * mu.
-    double biasFactor = 0.05;          ///< rho = factor * mu.
-    double perturbationFactor = 1e-3;  ///< epsilon = factor * mu.
-    unsigned seed = 1;                 ///< Random seed of an exploration.
-    double resolution = 0.01;          ///< Motion check step, fraction of the space's extent.
-    /// Whether a bundle's per-level budgets (BundleSpec::samples) replace
-    /// budgetSamples on their levels; false makes budgetSamples apply to all.
-    bool levelSamples = true;
 };
 
 /// The whole problem.

@@ -10,10 +10,11 @@
 namespace mex {
 
 /// Loads the scene file at \p path. Relative paths inside it (URDF files,
-/// meshes) are resolved against the file's folder. Every fiber-bundle
-/// sequence is validated (see bundle/FiberBundle.h). Warnings (a missing
-/// visual mesh) are added to \p diagnostics; on any error throws LoadError
-/// holding every message found, each as file:line:column.
+/// meshes) are resolved against the file's folder. Fiber-bundle sequences are
+/// read, not judged: whether one is admissible needs the bundle layer above
+/// scene/, so callers run validateBundle (bundle/FiberBundle.h) on each.
+/// Warnings (a missing visual mesh) are added to \p diagnostics; on any error
+/// throws LoadError holding every message found, each as file:line:column.
 Scene loadScene(const std::string& path, Diagnostics& diagnostics);
 
 /// Same as loadScene() for YAML text already in memory; \p name stands for the

@@ -20,3 +20,6 @@ mex_add_test(test_fuzz_regressions SOURCES test_fuzz_regressions.cpp LIBS mex_co
 mex_add_test(test_demonstrations SOURCES test_demonstrations.cpp LIBS mex_core)
 math(EXPR demonstrations_timeout "1200 * ${MEX_TEST_TIME_SCALE}")
 set_tests_properties(test_demonstrations PROPERTIES TIMEOUT ${demonstrations_timeout})
+mex_add_test(test_exploration SOURCES test_exploration.cpp LIBS mex_core)
+# The code's shape: layering, no Qt in core, file sizes.
+mex_add_test(test_architecture SOURCES test_architecture.cpp LIBS Qt5::Core)

@@ -134,15 +134,15 @@ void TestBundle::robotMustStay() {
     const std::string yaml =
         std::string(kAllSpaces).substr(0, std::string(kAllSpaces).find("bundles:")) +
         "bundles:\n  - name: bad\n    levels:\n      - [disk, line]\n      - [line]\n";
+    // The loader loads; admissibility is checked where bundles are built.
     Diagnostics d;
-    try {
-        loadSceneFromString(yaml, "stay.yaml", MEX_TEST_DATA, d);
-        QFAIL("loaded a bundle that drops a robot");
-    } catch (const LoadError& e) {
-        QVERIFY2(std::string(e.what()).find("robot 'disk' is on level 1 but not on level 2") !=
-                     std::string::npos,
-                 e.what());
-    }
+    const Scene scene = loadSceneFromString(yaml, "stay.yaml", MEX_TEST_DATA, d);
+    Diagnostics built;
+    QVERIFY(!FiberBundle::build(scene, *scene.bundle("bad"), built));
+    QVERIFY2(
+        built.format().find("robot 'disk' is on level 1 but not on level 2") != std::string::npos,
+        built.format().c_str());
+    QVERIFY(!validateBundle(scene, *scene.bundle("bad"), d));
 }
 
 QTEST_APPLESS_MAIN(TestBundle)

@@ -17,6 +17,8 @@ class TestSceneLoader : public QObject {
     void roundTrip();
     void malformed_data();
     void malformed();
+    void inadmissibleBundleLoadsAndValidateBundleReportsIt_data();
+    void inadmissibleBundleLoadsAndValidateBundleReportsIt();
     void missingFileNamesIt();
     void missingVisualMeshWarns();
 };
@@ -235,6 +237,72 @@ void TestSceneLoader::malformed_data() {
     QTest::newRow("bad geometry")
         << robot + "bundles:\n  - name: b\n    levels:\n      - [{robot: a, geometry: blob}]\n"
         << 10 << "unknown geometry 'blob'";
+    QTest::newRow("duplicate bundle")
+        << robot + "bundles:\n  - name: b\n    levels: []\n  - name: b\n    levels: []\n"
+        << 10 << "duplicate bundle name 'b'";
+    QTest::newRow("level samples count")
+        << robot + "bundles:\n  - name: b\n    levels: []\n    samples: [100, 200]\n"
+        << 10 << "'samples' must have 1 numbers, got 2";
+    QTest::newRow("level samples zero")
+        << robot + "bundles:\n  - name: b\n    levels: []\n    samples: [0]\n"
+        << 10 << "'samples' holds whole numbers of samples per level, each at least 1";
+    QTest::newRow("explorer minima") << robot + "explorer: {minima: 0}\n"
+                                     << 7 << "'minima' must be from 1 to 1000, not 0";
+    QTest::newRow("explorer unknown") << robot + "explorer: {budgett: 1}\n"
+                                      << 7 << "unknown key 'budgett'";
+    QTest::newRow("workspace order") << "workspace: {min: [0, 0, 0], max: [1, -1, 1]}\n" + robot
+                                     << 1 << "'max' must exceed 'min'";
+}
+
+/// Checks that \p d holds an error containing \p message at bad.yaml:\p line.
+static void expectError(const Diagnostics& d, int line, const QString& message) {
+    const std::string all = d.format();
+    bool found = false;
+    for (const auto& m : d.all()) {
+        if (m.severity != Diagnostic::Severity::Error)
+            continue;
+        if (m.message.find(message.toStdString()) == std::string::npos)
+            continue;
+        found = true;
+        QVERIFY2(m.where.file.find("bad.yaml") != std::string::npos, all.c_str());
+        QVERIFY2(m.where.line == line, all.c_str());
+        QVERIFY2(m.where.column > 0, all.c_str());
+        QVERIFY2(m.format().find("bad.yaml:" + std::to_string(line) + ":") == 0, all.c_str());
+    }
+    QVERIFY2(found, all.c_str());
+}
+
+void TestSceneLoader::malformed() {
+    QFETCH(QString, yaml);
+    QFETCH(int, line);
+    QFETCH(QString, message);
+    Diagnostics d;
+    try {
+        loadSceneFromString(yaml.toStdString(), "bad.yaml", MEX_TEST_DATA, d);
+        QFAIL("the malformed scene loaded");
+    } catch (const LoadError& e) {
+        expectError(e.diagnostics(), line, message);
+    }
+}
+
+/// What the front ends do right after loading: validateBundle on every bundle.
+/// Returns every message of both steps; a scene that does not load throws
+/// LoadError, which fails the test.
+static Diagnostics loadAndValidate(const std::string& yaml) {
+    Diagnostics d;
+    const Scene scene = loadSceneFromString(yaml, "bad.yaml", MEX_TEST_DATA, d);
+    for (const BundleSpec& b : scene.bundles)
+        validateBundle(scene, b, d);
+    return d;
+}
+
+void TestSceneLoader::inadmissibleBundleLoadsAndValidateBundleReportsIt_data() {
+    QTest::addColumn<QString>("yaml");
+    QTest::addColumn<int>("line");
+    QTest::addColumn<QString>("message");
+    const QString robot =
+        "robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n    space: R2\n"
+        "    start: [0, 0]\n    goal: [0.5, 0]\n";
     QTest::newRow("proxy not contained") << robot +
                                                 "bundles:\n  - name: b\n    levels:\n      - "
                                                 "[{robot: a, geometry: {sphere: 0.5}, space: R2}]\n"
@@ -247,47 +315,16 @@ void TestSceneLoader::malformed_data() {
            "    start: [0, 0, 0]\n    goal: [0.5, 0, 0]\n"
            "bundles:\n  - name: b\n    levels:\n      - [{robot: car, geometry: full, space: R2}]\n"
         << 10 << "drops the rotation";
-    QTest::newRow("duplicate bundle")
-        << robot + "bundles:\n  - name: b\n    levels: []\n  - name: b\n    levels: []\n"
-        << 10 << "duplicate bundle name 'b'";
-    QTest::newRow("level samples count")
-        << robot + "bundles:\n  - name: b\n    levels: []\n    samples: [100, 200]\n"
-        << 10 << "'samples' must have 1 numbers, got 2";
-    QTest::newRow("level samples zero")
-        << robot + "bundles:\n  - name: b\n    levels: []\n    samples: [0]\n"
-        << 10 << "'samples' holds whole numbers of samples per level, each at least 1";
-    QTest::newRow("explorer minima") << robot + "explorer: {minima: 0}\n"
-                                     << 7 << "'minima' must be at least 1";
-    QTest::newRow("explorer unknown") << robot + "explorer: {budgett: 1}\n"
-                                      << 7 << "unknown key 'budgett'";
-    QTest::newRow("workspace order") << "workspace: {min: [0, 0, 0], max: [1, -1, 1]}\n" + robot
-                                     << 1 << "'max' must exceed 'min'";
 }
 
-void TestSceneLoader::malformed() {
+// The loader reads bundles without judging them (scene/ sits below bundle/);
+// admissibility is reported by validateBundle, still pinned to the component.
+void TestSceneLoader::inadmissibleBundleLoadsAndValidateBundleReportsIt() {
     QFETCH(QString, yaml);
     QFETCH(int, line);
     QFETCH(QString, message);
-    Diagnostics d;
-    try {
-        loadSceneFromString(yaml.toStdString(), "bad.yaml", MEX_TEST_DATA, d);
-        QFAIL("the malformed scene loaded");
-    } catch (const LoadError& e) {
-        const std::string all = e.diagnostics().format();
-        bool found = false;
-        for (const auto& m : e.diagnostics().all()) {
-            if (m.severity != Diagnostic::Severity::Error)
-                continue;
-            if (m.message.find(message.toStdString()) == std::string::npos)
-                continue;
-            found = true;
-            QVERIFY2(m.where.file.find("bad.yaml") != std::string::npos, all.c_str());
-            QVERIFY2(m.where.line == line, all.c_str());
-            QVERIFY2(m.where.column > 0, all.c_str());
-            QVERIFY2(m.format().find("bad.yaml:" + std::to_string(line) + ":") == 0, all.c_str());
-        }
-        QVERIFY2(found, all.c_str());
-    }
+    const Diagnostics d = loadAndValidate(yaml.toStdString());
+    expectError(d, line, message);
 }
 
 void TestSceneLoader::missingFileNamesIt() {

@@ -51,6 +51,7 @@ class TestSession : public QObject {
     void brokenFiles_data();
     void brokenFiles();
     void randomBytesNeverCrash();
+    void parameterOutOfRangeOpensClampedWithAWarning();
     void sceneChangedMarksInvalid();
     void bundleComesBackAsExplored();
     void hashIsOfTheTextExplored();
@@ -137,10 +138,6 @@ void TestSession::brokenFiles_data() {
         << QString(good).replace("\"selected\": -1", "\"selected\": 99") << "'selected'";
     QTest::newRow("bad camera") << QString(good).replace("\"camera\": []", "\"camera\": [1, 2]")
                                 << "'camera'";
-    QTest::newRow("bad resolution")
-        << QString(good).replace(QRegularExpression("\"resolution\": [0-9.e-]+"),
-                                 "\"resolution\": 3")
-        << "out of range";
     QTest::newRow("array") << "[1, 2, 3]"
                            << "not a Motion Explorer session";
 }
@@ -152,6 +149,25 @@ void TestSession::brokenFiles() {
     QVERIFY2(!error.isEmpty(), "a broken session loaded");
     QVERIFY2(error.contains("s.json"), qPrintable(error));
     QVERIFY2(error.contains(message), qPrintable(error));
+}
+
+void TestSession::parameterOutOfRangeOpensClampedWithAWarning() {
+    // Older panels let bias and perturbation reach 0; such a session must
+    // still open with its tree (the value clamped into the table's range).
+    auto ex = makeExplorer(test::sourcePath("scenes/crossing_disks.yaml"));
+    ex->expand(0);
+    QString text = QString::fromStdString(sessionToJson(sessionOf(*ex)));
+    text.replace(QRegularExpression("\"bias\": [0-9.e-]+"), "\"bias\": 0");
+    text.replace(QRegularExpression("\"resolution\": [0-9.e-]+"), "\"resolution\": 3");
+    const Session s = sessionFromJson(text.toStdString(), "s.json");
+    QCOMPARE(s.nodes.size(), ex->tree().nodes().size());
+    QCOMPARE(s.params.biasFactor, 1e-9);
+    QCOMPARE(s.params.resolution, 0.5);
+    const QString warnings = QString::fromStdString(s.warnings.format());
+    QVERIFY2(warnings.contains("s.json") && warnings.contains("parameters.bias") &&
+                 warnings.contains("parameters.resolution"),
+             qPrintable(warnings));
+    QVERIFY(!s.warnings.hasErrors());
 }
 
 void TestSession::randomBytesNeverCrash() {

@@ -25,3 +25,10 @@ add_dependencies(test_gui_session motion-explorer)
 
 # Expand/cancel and open/close loops: no crash, no hang, bounded memory.
 mex_add_test(test_soak SOURCES test_soak.cpp LIBS mex_gui)
+
+# The parameter table through scene files, the panel, sessions and the CLI.
+mex_add_test(test_parameters SOURCES test_parameters.cpp ${PROJECT_SOURCE_DIR}/cli/Options.cpp
+             LIBS mex_widgets nlohmann_json::nlohmann_json)
+target_include_directories(test_parameters PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(test_parameters PRIVATE MEX_CLI="$<TARGET_FILE:motion-explorer-cli>")
+add_dependencies(test_parameters motion-explorer-cli)

@@ -4,7 +4,6 @@
 // byte. Also replaceBundles() on its own.
 #include <QtTest>
 
-#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -14,11 +13,12 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
-#include <QTableWidget>
+#include <QTableView>
 #include <QTemporaryDir>
 #include <QUndoStack>
 
 #include "BundleCommands.h"
+#include "ChoiceDelegate.h"
 #include "FiberBundleEditor.h"
 #include "TestUtil.h"
 #include "io/SceneFileEdit.h"
@@ -123,7 +123,7 @@ struct Ui {
     QPushButton* newBundle;
     QListWidget* levels;
     QPushButton *add, *remove, *up, *down, *apply, *save;
-    QTableWidget* table;
+    QTableView* table;
     QLabel* admissibility;
 
     explicit Ui(FiberBundleEditor& e)
@@ -137,16 +137,39 @@ struct Ui {
           down(e.findChild<QPushButton*>("downButton")),
           apply(e.findChild<QPushButton*>("applyButton")),
           save(e.findChild<QPushButton*>("saveButton")),
-          table(e.findChild<QTableWidget*>("componentTable")),
+          table(e.findChild<QTableView*>("componentTable")),
           admissibility(e.findChild<QLabel*>("admissibilityLabel")) {}
 
     bool complete() const {
         return bundles && name && newBundle && levels && add && remove && up && down && apply &&
                save && table && admissibility;
     }
+    QModelIndex cell(int robot, int column) const { return table->model()->index(robot, column); }
+    bool enabled(int robot, int column) const {
+        return table->model()->flags(cell(robot, column)) & Qt::ItemIsEnabled;
+    }
+    bool present(int robot) const {
+        return cell(robot, PresentColumn).data(Qt::CheckStateRole).toInt() == Qt::Checked;
+    }
+    /// Ticks or clears robot \p robot's Present box, as a click on it does.
+    bool setPresent(int robot, bool on) const {
+        return table->model()->setData(cell(robot, PresentColumn), on ? Qt::Checked : Qt::Unchecked,
+                                       Qt::CheckStateRole);
+    }
+    /// The texts a cell's combo box offers.
+    QStringList choices(int robot, int column) const {
+        return cell(robot, column).data(ChoiceDelegate::ChoicesRole).toStringList();
+    }
+    /// The delegate's editor of a cell, opened as a click on the cell opens it
+    /// (closing, and so committing, the one open before); null if the cell
+    /// cannot be edited.
     template <typename W>
-    W* cell(int robot, int column) const {
-        return qobject_cast<W*>(table->cellWidget(robot, column));
+    W* editor(int robot, int column) const {
+        const QModelIndex index = cell(robot, column);
+        table->setCurrentIndex(index);
+        if (!table->indexWidget(index))
+            table->edit(index);
+        return qobject_cast<W*>(table->indexWidget(index));
     }
     void click(QPushButton* b) const { QTest::mouseClick(b, Qt::LeftButton); }
 };
@@ -337,12 +360,14 @@ class TestBundleEditor : public QObject {
         // The full level is read-only.
         ui.levels->setCurrentRow(1);
         QVERIFY(!ui.remove->isEnabled() && !ui.up->isEnabled() && !ui.down->isEnabled());
-        QVERIFY(!ui.cell<QCheckBox>(0, PresentColumn)->isEnabled());
-        QVERIFY(!ui.cell<QComboBox>(0, SpaceColumn)->isEnabled());
+        QVERIFY(!ui.enabled(0, PresentColumn));
+        QVERIFY(!ui.enabled(0, SpaceColumn));
+        QTest::ignoreMessage(QtWarningMsg, "edit: editing failed");
+        QVERIFY(!ui.editor<QComboBox>(0, SpaceColumn));  // the view opens no editor
         ui.levels->setCurrentRow(0);
-        QVERIFY(ui.cell<QCheckBox>(0, PresentColumn)->isEnabled());
-        QVERIFY(ui.cell<QCheckBox>(1, PresentColumn)->isChecked());
-        QVERIFY(!ui.cell<QCheckBox>(2, PresentColumn)->isChecked());
+        QVERIFY(ui.enabled(0, PresentColumn));
+        QVERIFY(ui.present(1));
+        QVERIFY(!ui.present(2));
     }
 
     void addRemoveReorderLevelsWithUndo() {
@@ -366,7 +391,7 @@ class TestBundleEditor : public QObject {
         history.push_back(e.currentBundle());
 
         // Take sphere2 off the new base level.
-        ui.cell<QCheckBox>(1, PresentColumn)->setChecked(false);
+        QVERIFY(ui.setPresent(1, false));
         QCOMPARE(robotsPerLevel(e.currentBundle()), (Levels{{0}, {0, 1}, {0, 1, 2}}));
         QVERIFY(e.isAdmissible());
         history.push_back(e.currentBundle());
@@ -439,18 +464,19 @@ class TestBundleEditor : public QObject {
         e.show();
         QSignalSpy apply(&e, &FiberBundleEditor::applyRequested);
         ui.levels->setCurrentRow(0);
-        auto* geometry = ui.cell<QComboBox>(0, GeometryColumn);
-        auto* radius = ui.cell<QDoubleSpinBox>(0, RadiusColumn);
-        QVERIFY(!radius->isEnabled());
-        geometry->setCurrentIndex(static_cast<int>(GeometrySpec::Kind::Sphere));
-        QVERIFY(radius->isEnabled());
+        QVERIFY(!ui.enabled(0, RadiusColumn));
+        QTest::ignoreMessage(QtWarningMsg, "edit: editing failed");
+        QVERIFY(!ui.editor<QDoubleSpinBox>(0, RadiusColumn));
+        ui.editor<QComboBox>(0, GeometryColumn)
+            ->setCurrentIndex(static_cast<int>(GeometrySpec::Kind::Sphere));
+        QVERIFY(ui.enabled(0, RadiusColumn));
         QCOMPARE(e.currentBundle().levels[0].components[0].geometry.kind,
                  GeometrySpec::Kind::Sphere);
         QCOMPARE(e.currentBundle().levels[0].components[0].space.kind, SpaceKind::Line);
         QVERIFY(e.isAdmissible());  // radius 0: the largest that fits
 
         // Larger than the robot (radius 0.15): the core's message, Apply disabled.
-        radius->setValue(0.5);
+        ui.editor<QDoubleSpinBox>(0, RadiusColumn)->setValue(0.5);
         QCOMPARE(e.currentBundle().levels[0].components[0].geometry.radius, 0.5);
         QVERIFY(!e.isAdmissible());
         QVERIFY2(e.admissibilityMessage().startsWith(
@@ -463,7 +489,7 @@ class TestBundleEditor : public QObject {
         QCOMPARE(apply.count(), 0);
 
         // A fitting radius: admissible again, Apply hands the edited sequence on.
-        radius->setValue(0.1);
+        ui.editor<QDoubleSpinBox>(0, RadiusColumn)->setValue(0.1);
         QVERIFY(e.isAdmissible());
         QVERIFY(ui.admissibility->styleSheet().contains("#1a7f37"));
         QVERIFY(ui.apply->isEnabled());
@@ -490,28 +516,30 @@ class TestBundleEditor : public QObject {
         e.setScene(scene, QString());
         QCOMPARE(e.currentBundle().levels.size(), std::size_t(1));  // only "full"
         QVERIFY(!ui.save->isEnabled());                             // no file to save into
-        QStringList mobile, disk;
-        for (int i = 0; i < ui.cell<QComboBox>(1, SpaceColumn)->count(); ++i)
-            mobile << ui.cell<QComboBox>(1, SpaceColumn)->itemText(i);
-        for (int i = 0; i < ui.cell<QComboBox>(0, SpaceColumn)->count(); ++i)
-            disk << ui.cell<QComboBox>(0, SpaceColumn)->itemText(i);
-        QCOMPARE(mobile, (QStringList{"SE2xR2", "SE2xR1", "SE2", "R2"}));
-        QCOMPARE(disk, QStringList{"R2"});
+        QCOMPARE(ui.choices(1, SpaceColumn), (QStringList{"SE2xR2", "SE2xR1", "SE2", "R2"}));
+        QCOMPARE(ui.choices(0, SpaceColumn), QStringList{"R2"});
 
         // First links: the space follows the geometry's joints.
         ui.levels->setCurrentRow(0);
         ui.click(ui.add);
-        ui.cell<QComboBox>(1, GeometryColumn)->setCurrentIndex(2);
+        // The space editor offers exactly those choices.
+        QStringList offered;
+        auto* space = ui.editor<QComboBox>(1, SpaceColumn);
+        QVERIFY(space);
+        for (int i = 0; i < space->count(); ++i)
+            offered << space->itemText(i);
+        QCOMPARE(offered, ui.choices(1, SpaceColumn));
+        ui.editor<QComboBox>(1, GeometryColumn)->setCurrentIndex(2);
         ComponentSpec m = e.currentBundle().levels[0].components[1];
         QCOMPARE(m.geometry.kind, GeometrySpec::Kind::Links);
         QCOMPARE(m.geometry.links, 0);
         QCOMPARE(m.space.name(), std::string("SE2"));
-        ui.cell<QSpinBox>(1, LinksColumn)->setValue(1);
+        ui.editor<QSpinBox>(1, LinksColumn)->setValue(1);
         m = e.currentBundle().levels[0].components[1];
         QCOMPARE(m.space.name(), std::string("SE2xR1"));
         QVERIFY2(e.isAdmissible(), qPrintable(e.admissibilityMessage()));
         // Picking a space the geometry does not fit: the core says why.
-        ui.cell<QComboBox>(1, SpaceColumn)->setCurrentText("SE2xR2");
+        ui.editor<QComboBox>(1, SpaceColumn)->setCurrentText("SE2xR2");
         QVERIFY(!e.isAdmissible());
         QVERIFY2(e.admissibilityMessage().contains("has 2 joints but the geometry moves 1"),
                  qPrintable(e.admissibilityMessage()));
@@ -558,9 +586,9 @@ class TestBundleEditor : public QObject {
         // A three-level sequence: sphere1 alone (as a small sphere), then 1 and 2.
         ui.levels->setCurrentRow(0);
         ui.click(ui.add);
-        ui.cell<QCheckBox>(1, PresentColumn)->setChecked(false);
-        ui.cell<QComboBox>(0, GeometryColumn)->setCurrentIndex(1);
-        ui.cell<QDoubleSpinBox>(0, RadiusColumn)->setValue(0.125);
+        QVERIFY(ui.setPresent(1, false));
+        ui.editor<QComboBox>(0, GeometryColumn)->setCurrentIndex(1);
+        ui.editor<QDoubleSpinBox>(0, RadiusColumn)->setValue(0.125);
         QVERIFY2(e.isAdmissible(), qPrintable(e.admissibilityMessage()));
         const BundleSpec edited = e.currentBundle();
         QVERIFY(!e.undoStack()->isClean());
@@ -594,8 +622,8 @@ class TestBundleEditor : public QObject {
         e.setScene(loadFile(path), path);
         QSignalSpy saved(&e, &FiberBundleEditor::saved);
         ui.levels->setCurrentRow(0);
-        ui.cell<QComboBox>(0, GeometryColumn)->setCurrentIndex(1);
-        ui.cell<QDoubleSpinBox>(0, RadiusColumn)->setValue(0.5);
+        ui.editor<QComboBox>(0, GeometryColumn)->setCurrentIndex(1);
+        ui.editor<QDoubleSpinBox>(0, RadiusColumn)->setValue(0.5);
         QVERIFY(!e.isAdmissible());
         ui.click(ui.save);
         QCOMPARE(saved.count(), 0);
@@ -615,7 +643,7 @@ class TestBundleEditor : public QObject {
         QCOMPARE(e.currentBundle().name, std::string("full"));
         ui.levels->setCurrentRow(0);
         ui.click(ui.add);
-        ui.cell<QCheckBox>(1, PresentColumn)->setChecked(false);
+        QVERIFY(ui.setPresent(1, false));
         QVERIFY(e.isAdmissible());
         ui.click(ui.save);
         const std::string after = readText(path);

@@ -7,6 +7,7 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QPlainTextEdit>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -142,7 +143,7 @@ class TestEndToEnd : public QObject {
         w.setErrorDialogsEnabled(false);
         QVERIFY(w.openScene(MEX_SOURCE_DIR "/scenes/solovey_tee.yaml"));
         auto* perLevel = w.findChild<QCheckBox*>("levelSamplesBox");
-        auto* samples = w.findChild<QSpinBox*>("budgetSamplesBox");
+        auto* samples = w.findChild<QDoubleSpinBox*>("budgetSamplesBox");
         QVERIFY(perLevel && samples);
         QVERIFY(perLevel->isChecked());
         QCOMPARE(samples->value(), 20000);
@@ -166,7 +167,7 @@ class TestEndToEnd : public QObject {
         QVERIFY(QTest::qWaitForWindowExposed(w));
         QVERIFY(w->openScene(MEX_SOURCE_DIR "/scenes/crossing_disks.yaml"));
         // A budget no test waits for.
-        auto* samples = w->findChild<QSpinBox*>("budgetSamplesBox");
+        auto* samples = w->findChild<QDoubleSpinBox*>("budgetSamplesBox");
         QVERIFY(samples);
         samples->setValue(1000000000);
         QSignalSpy finished(w->worker(), &ExplorerWorker::finished);

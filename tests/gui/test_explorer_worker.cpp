@@ -43,7 +43,7 @@ class TestExplorerWorker : public QObject {
         QSignalSpy finished(&worker, &ExplorerWorker::finished);
         QSignalSpy roadmap(&worker, &ExplorerWorker::roadmapGrown);
         worker.setExplorer(scene_, bundle_, scene_->params);  // a 300-sample budget
-        QVERIFY(worker.expand(0));
+        QVERIFY(worker.expand(0, scene_->params));
         QVERIFY(worker.isBusy());
         QVERIFY(finished.wait(60000));
         QVERIFY(!worker.isBusy());
@@ -67,7 +67,7 @@ class TestExplorerWorker : public QObject {
         QTimer timer;
         connect(&timer, &QTimer::timeout, [&] { ++ticks; });
         timer.start(10);
-        QVERIFY(worker.expand(0));
+        QVERIFY(worker.expand(0, endless()));
         QTest::qWait(500);
         // The expansion has no budget: it is still running, and yet the
         // event loop ran the timer and delivered progress.
@@ -92,8 +92,8 @@ class TestExplorerWorker : public QObject {
         QSignalSpy refused(&worker, &ExplorerWorker::refused);
         QSignalSpy started(&worker, &ExplorerWorker::started);
         QSignalSpy finished(&worker, &ExplorerWorker::finished);
-        QVERIFY(worker.expand(0));
-        QVERIFY(!worker.expand(0));
+        QVERIFY(worker.expand(0, endless()));
+        QVERIFY(!worker.expand(0, endless()));
         QCOMPARE(refused.count(), 1);
         QVERIFY(refused.last().at(0).toString().contains("already running"));
         worker.cancel();
@@ -102,7 +102,7 @@ class TestExplorerWorker : public QObject {
         QCOMPARE(started.count(), 1);
         QCOMPARE(finished.count(), 1);
         // Idle again: the next one is taken.
-        QVERIFY(worker.expand(0));
+        QVERIFY(worker.expand(0, endless()));
         worker.cancel();
         QVERIFY(finished.wait(5000));
     }
@@ -114,7 +114,7 @@ class TestExplorerWorker : public QObject {
             ExplorerWorker worker;
             thread = worker.thread();
             worker.setExplorer(scene_, bundle_, endless());
-            QVERIFY(worker.expand(0));
+            QVERIFY(worker.expand(0, endless()));
             QTest::qWait(200);
             QVERIFY(worker.isBusy());
             QVERIFY(thread->isRunning());
@@ -123,16 +123,36 @@ class TestExplorerWorker : public QObject {
         QVERIFY2(clock.elapsed() < 1000, qPrintable(QString::number(clock.elapsed())));
     }
 
+    void eachRequestRunsWithTheParametersItCarries() {
+        ExplorerWorker worker;
+        worker.setExplorer(scene_, bundle_, scene_->params);  // a 300-sample budget
+        QSignalSpy finished(&worker, &ExplorerWorker::finished);
+        ExplorerParams fewer = scene_->params;
+        fewer.budgetSamples = 40;
+        QVERIFY(worker.expand(0, fewer));
+        QVERIFY(finished.wait(60000));
+        QCOMPARE(finished.last().at(1).value<ExpansionResult>().samples, 40L);
+        // Another resolution than the levels were built with is refused, not ignored.
+        ExplorerParams coarser = scene_->params;
+        coarser.resolution *= 2;
+        QVERIFY(worker.expand(0, coarser));
+        QVERIFY(finished.wait(60000));
+        const auto refused = finished.last().at(1).value<ExpansionResult>();
+        QCOMPARE(refused.status, ExpansionResult::Status::Invalid);
+        QVERIFY2(QString::fromStdString(refused.message).contains("resolution"),
+                 refused.message.c_str());
+    }
+
     void newExplorerDropsTheOldOnesResults() {
         ExplorerWorker worker;
         worker.setExplorer(scene_, bundle_, endless());
         QSignalSpy finished(&worker, &ExplorerWorker::finished);
-        QVERIFY(worker.expand(0));
+        QVERIFY(worker.expand(0, endless()));
         QTest::qWait(100);
         worker.setExplorer(scene_, bundle_, scene_->params);  // cancels the running one
         QTRY_VERIFY_WITH_TIMEOUT(!worker.isBusy(), 2000);
         QCOMPARE(finished.count(), 0);
-        QVERIFY(worker.expand(0));
+        QVERIFY(worker.expand(0, scene_->params));
         QVERIFY(finished.wait(60000));
         QCOMPARE(finished.last().at(1).value<ExpansionResult>().status,
                  ExpansionResult::Status::Found);

@@ -4,6 +4,7 @@
 // run killed with SIGKILL. The windows are never shown: nothing is rendered.
 #include <QtTest>
 
+#include <QDoubleSpinBox>
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QProcess>
@@ -304,7 +305,7 @@ class TestGuiSession : public QObject {
         w.setErrorDialogsEnabled(false);
         w.setAutosaveInterval(50);
         QVERIFY(w.openScene(sceneCopy("timer.yaml")));
-        auto* samples = w.findChild<QSpinBox*>("budgetSamplesBox");
+        auto* samples = w.findChild<QDoubleSpinBox*>("budgetSamplesBox");
         QVERIFY(samples);
         samples->setValue(1000000000);
         QVERIFY(w.expandNode(0));

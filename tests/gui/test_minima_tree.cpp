@@ -71,7 +71,7 @@ class TestMinimaTree : public QObject {
         QSignalSpy inserted(&model, &QAbstractItemModel::rowsInserted);
         QSignalSpy finished(&worker, &ExplorerWorker::finished);
         worker.setExplorer(scene, bundle, scene->params);
-        QVERIFY(worker.expand(0));
+        QVERIFY(worker.expand(0, scene->params));
         QVERIFY(finished.wait(60000));
         QVERIFY2(model.rowCount(model.index(0, 0)) >= 2,
                  qPrintable(QString::number(model.rowCount(model.index(0, 0)))));

@@ -8,10 +8,10 @@
 #include "ExplorerWorker.h"
 #include "MainWindow.h"
 #include "MinimaTreeModel.h"
-#include "PathInterpolator.h"
 #include "PlaybackBar.h"
 #include "SceneView.h"
 #include "TestUtil.h"
+#include "spaces/PathInterpolator.h"
 
 using namespace mex;
 

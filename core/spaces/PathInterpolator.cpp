@@ -1,6 +1,9 @@
-#include "PathInterpolator.h"
+#include "spaces/PathInterpolator.h"
+
+#include <ompl/base/ScopedState.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "spaces/LevelSpace.h"
 
@@ -16,15 +19,12 @@ PathInterpolator::PathInterpolator(const Scene& scene, const Level& level, const
     space_->setup();
     path_ = path;
     cumulative_.assign(1, 0.0);
-    ompl::base::State* a = space_->allocState();
-    ompl::base::State* b = space_->allocState();
+    ompl::base::ScopedState<> a(space_), b(space_);
     for (size_t i = 1; i < path_.size(); ++i) {
-        fromReals(*space_, path_[i - 1], a);
-        fromReals(*space_, path_[i], b);
-        cumulative_.push_back(cumulative_.back() + space_->distance(a, b));
+        fromReals(*space_, path_[i - 1], a.get());
+        fromReals(*space_, path_[i], b.get());
+        cumulative_.push_back(cumulative_.back() + space_->distance(a.get(), b.get()));
     }
-    space_->freeState(a);
-    space_->freeState(b);
 }
 
 PathInterpolator::~PathInterpolator() = default;
@@ -60,16 +60,36 @@ std::vector<double> PathInterpolator::at(double s) const {
     i = std::max<size_t>(i, 1);
     const double seg = cumulative_[i] - cumulative_[i - 1];
     const double t = seg > 0.0 ? (d - cumulative_[i - 1]) / seg : 0.0;
-    ompl::base::State* a = space_->allocState();
-    ompl::base::State* b = space_->allocState();
-    ompl::base::State* x = space_->allocState();
-    fromReals(*space_, path_[i - 1], a);
-    fromReals(*space_, path_[i], b);
-    space_->interpolate(a, b, t, x);
+    ompl::base::ScopedState<> a(space_), b(space_), x(space_);
+    fromReals(*space_, path_[i - 1], a.get());
+    fromReals(*space_, path_[i], b.get());
+    space_->interpolate(a.get(), b.get(), t, x.get());
     std::vector<double> out;
-    toReals(*space_, x, out);
-    for (ompl::base::State* st : {a, b, x})
-        space_->freeState(st);
+    toReals(*space_, x.get(), out);
+    return out;
+}
+
+Path PathInterpolator::densified(double stepFraction, int maxSteps) const {
+    if (path_.size() < 2)
+        return path_;
+    Path out{path_.front()};
+    const double extent = space_->getMaximumExtent();
+    ompl::base::ScopedState<> a(space_), b(space_), x(space_);
+    std::vector<double> reals;
+    for (size_t i = 1; i < path_.size(); ++i) {
+        const double d = cumulative_[i] - cumulative_[i - 1];
+        const int steps =
+            extent > 0.0 && stepFraction > 0.0
+                ? std::clamp(static_cast<int>(std::ceil(d / (stepFraction * extent))), 1, maxSteps)
+                : 1;
+        fromReals(*space_, path_[i - 1], a.get());
+        fromReals(*space_, path_[i], b.get());
+        for (int k = 1; k <= steps; ++k) {
+            space_->interpolate(a.get(), b.get(), static_cast<double>(k) / steps, x.get());
+            toReals(*space_, x.get(), reals);
+            out.push_back(reals);
+        }
+    }
     return out;
 }
 

@@ -9,12 +9,13 @@
 #include <vector>
 
 #include "bundle/Level.h"
-#include "explorer/LevelContext.h"
 #include "scene/Scene.h"
+#include "spaces/Path.h"
 
 namespace mex {
 
-/// Arc-length parametrisation of one path on one level. No Qt.
+/// Arc-length parametrisation of one path on one level: what playback, the
+/// view's traces and the screenshot mode all move along.
 class PathInterpolator {
   public:
     /// An empty interpolator (at() returns an empty vector).
@@ -39,6 +40,10 @@ class PathInterpolator {
     double durationHint() const;
     /// The configuration at fraction \p s of the arc length (clamped to [0, 1]).
     std::vector<double> at(double s) const;
+    /// The path with configurations interpolated between its waypoints, at
+    /// most \p stepFraction of the space's largest extent apart and at most
+    /// \p maxSteps per segment: the motion the robots really make.
+    Path densified(double stepFraction, int maxSteps) const;
 
   private:
     ompl::base::StateSpacePtr space_;

@@ -1,4 +1,4 @@
-#include "explorer/LevelContext.h"
+#include "spaces/LevelContext.h"
 
 #include "spaces/LevelSpace.h"
 #include "spaces/MotionValidator.h"

@@ -1,4 +1,4 @@
-#include "spaces/SpaceSpec.h"
+#include "scene/SpaceSpec.h"
 
 #include <cctype>
 

@@ -1,4 +1,4 @@
-#include "scene/Shape.h"
+#include "geometry/Shape.h"
 
 #include <algorithm>
 #include <cmath>

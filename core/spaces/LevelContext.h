@@ -13,11 +13,9 @@
 #include "collision/CollisionChecker.h"
 #include "scene/Scene.h"
 #include "spaces/ConfigurationSampler.h"
+#include "spaces/Path.h"
 
 namespace mex {
-
-/// A path on one level: configurations in the level's flat layout.
-using Path = std::vector<std::vector<double>>;
 
 /// Planning context of one level. Thread-safe for queries.
 class LevelContext {

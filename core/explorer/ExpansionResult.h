@@ -1,0 +1,51 @@
+#pragma once
+/// \file ExpansionResult.h
+/// What an expansion reports while it runs (ExplorerProgress) and when it
+/// ends (ExpansionResult); both cross threads by value.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace mex {
+
+/// Live numbers of a running expansion.
+struct ExplorerProgress {
+    int node = 0;            ///< The node being expanded.
+    int level = 0;           ///< Level being grown (0-based).
+    long samples = 0;        ///< Samples drawn in this expansion.
+    long totalSamples = 0;   ///< Samples drawn on this node's roadmap so far.
+    int denseVertices = 0;   ///< |G|.
+    int sparseVertices = 0;  ///< |S| vertices.
+    int sparseEdges = 0;     ///< |S| edges.
+    int minima = 0;          ///< Children of the node so far.
+    double elapsed = 0.0;    ///< Seconds in this expansion.
+    double budget = 0.0;     ///< Time budget (0 when the budget is in samples).
+    long sampleBudget = 0;   ///< Sample budget (0 when the budget is in seconds).
+    std::string phase;       ///< "sampling", "simplifying", "minima".
+};
+
+/// What one expansion ended with.
+struct ExpansionResult {
+    enum class Status {
+        Found,       ///< New minima were added.
+        NoneNew,     ///< A path exists but every minimum found was already known or rejected.
+        Infeasible,  ///< No start-goal path on the level within the budget ("infeasible so far").
+        Cancelled,   ///< Stopped by the caller; the roadmap keeps what it had.
+        TopLevel,    ///< The node lies on the last level: nothing to expand.
+        Invalid,     ///< Start or goal is in collision on the level, or a bad node id.
+    };
+    Status status = Status::NoneNew;
+    std::vector<int> added;             ///< Ids of the new minima.
+    long samples = 0;                   ///< Samples drawn.
+    int candidates = 0;                 ///< Paths optimized.
+    double seconds = 0.0;               ///< Wall time.
+    double samplingSeconds = 0.0;       ///< Of which growing the roadmaps.
+    std::uint64_t collisionChecks = 0;  ///< Collision checks made.
+    std::string message;                ///< For the user.
+};
+
+/// Name of a status ("found", "infeasible so far", ...).
+const char* statusName(ExpansionResult::Status status);
+
+}  // namespace mex

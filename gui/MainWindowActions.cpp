@@ -1,0 +1,114 @@
+// MainWindow's menus and actions: what a user can do and by which keys.
+#include <QAction>
+#include <QDockWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QUndoStack>
+
+#include "ExplorationOverlay.h"
+#include "FiberBundleEditor.h"
+#include "MainWindow.h"
+#include "PlaybackBar.h"
+#include "SceneView.h"
+
+namespace mex {
+
+void MainWindow::createActions() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* open = file->addAction(tr("&Open Scene..."), this, &MainWindow::openDialog);
+    open->setShortcut(QKeySequence::Open);
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
+    reloadAction_ = file->addAction(tr("&Reload"), this, [this] { reload(); });
+    reloadAction_->setShortcuts({QKeySequence(Qt::Key_F5), QKeySequence::Refresh});
+    file->addSeparator();
+    file->addAction(tr("Open Sess&ion..."), this, &MainWindow::openSessionDialog)
+        ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+    saveSessionAction_ =
+        file->addAction(tr("Sa&ve Session..."), this, &MainWindow::saveSessionDialog);
+    saveSessionAction_->setShortcut(QKeySequence::Save);
+    file->addSeparator();
+    exportMinimaAction_ =
+        file->addAction(tr("Export &Minima (JSON)..."), this, &MainWindow::exportMinimaDialog);
+    exportMinimaAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    exportPathAction_ = file->addAction(tr("Export Selected &Path (CSV)..."), this,
+                                        [this] { exportPathDialog(selected_); });
+    exportPathAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
+    QAction* shot =
+        file->addAction(tr("Save &Screenshot (PNG)..."), this, &MainWindow::screenshotDialog);
+    shot->setShortcut(QKeySequence(Qt::Key_F12));
+    file->addSeparator();
+    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = editor_->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = editor_->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+
+    QMenu* explore = menuBar()->addMenu(tr("&Explore"));
+    expandAction_ =
+        explore->addAction(tr("&Expand Selected"), this, [this] { expandNode(selected_); });
+    expandAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Return));
+    cancelAction_ = explore->addAction(tr("&Cancel Expansion"), this, &MainWindow::cancelExpansion);
+    cancelAction_->setShortcut(QKeySequence(Qt::Key_Escape));
+    explore->addSeparator();
+    restartAction_ = explore->addAction(tr("&New Tree"), this,
+                                        [this] { confirmRebuild(spec_, tr("Start a new tree?")); });
+    restartAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_N));
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    createViewActions(view);
+    view->addSeparator();
+    for (QDockWidget* d : {treeDock_, paramsDock_, editorDock_, logDock_, chartDock_})
+        view->addAction(d->toggleViewAction());
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About"), this, [this] {
+        QMessageBox::about(this, tr("About Motion Explorer"),
+                           tr("<b>Motion Explorer</b> %1<p>Explores the local minima of "
+                              "multi-robot motion planning problems over fiber-bundle "
+                              "sequences.</p>")
+                               .arg(QStringLiteral(MEX_VERSION)));
+    });
+}
+
+void MainWindow::createViewActions(QMenu* menu) {
+    QAction* fit = menu->addAction(tr("&Fit to Workspace"), view_, &SceneView::fitCamera);
+    fit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
+    playAction_ = menu->addAction(tr("&Play / Pause"), playback_, &PlaybackBar::togglePlay);
+    playAction_->setShortcut(QKeySequence(Qt::Key_Space));
+    menu->addSeparator();
+    QSettings settings;
+    auto toggle = [&](const QString& text, const QString& key, bool on, const QKeySequence& keys,
+                      auto apply) {
+        QAction* a = menu->addAction(text);
+        a->setObjectName(key + QStringLiteral("Action"));
+        a->setCheckable(true);
+        a->setShortcut(keys);
+        const bool value = settings.value("view/" + key, on).toBool();
+        a->setChecked(value);
+        apply(value);
+        connect(a, &QAction::toggled, this, [this, key, apply](bool v) {
+            apply(v);
+            QSettings().setValue("view/" + key, v);
+            view_->update();
+        });
+    };
+    toggle(tr("Selected &Ribbon"), "ribbon", true, QKeySequence(Qt::CTRL | Qt::Key_1),
+           [this](bool v) { overlay_->setRibbonVisible(v); });
+    toggle(tr("&Sibling Ribbons"), "siblings", true, QKeySequence(Qt::CTRL | Qt::Key_2),
+           [this](bool v) { overlay_->setSiblingsVisible(v); });
+    toggle(tr("Road&map"), "roadmap", false, QKeySequence(Qt::CTRL | Qt::Key_3),
+           [this](bool v) { overlay_->setRoadmapVisible(v); });
+    toggle(tr("Start and &Goal"), "ghosts", true, QKeySequence(Qt::CTRL | Qt::Key_4),
+           [this](bool v) { view_->builder().setGhostsVisible(v); });
+    toggle(tr("Ground &Grid"), "grid", true, QKeySequence(Qt::CTRL | Qt::Key_5),
+           [this](bool v) { view_->builder().setGridVisible(v); });
+}
+
+}  // namespace mex

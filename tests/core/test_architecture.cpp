@@ -1,0 +1,141 @@
+// The shape of the code as a specification: core's folders import only the
+// folders below them, core has no Qt, widgets never reach into the
+// application, and no source file outgrows one sitting.
+#include <QDirIterator>
+#include <QRegularExpression>
+#include <QtTest>
+
+namespace {
+
+/// Core's folders, lowest first: a folder may include only itself and the
+/// folders before it (DESIGN.md section 2: "a core that reads top to bottom").
+const QStringList kCoreLayers = {
+    "params",       // explorer parameters and their table: plain data
+    "geometry",     // shapes and colours
+    "kinematics",   // robot models, forward kinematics
+    "scene",        // the problem as read from a file, and its reader
+    "bundle",       // fiber-bundle sequences, levels, projections, admissibility
+    "collision",    // collision checking of a level
+    "spaces",       // OMPL spaces of a level, its planning context, paths
+    "minima",       // path optimizer, deformation test, the local-minima tree
+    "roadmap",      // dense and sparse roadmaps, k shortest paths
+    "explorer",     // the explorer's loop
+    "io",           // tree export, sessions, scene writing
+    "exploration",  // the one way in: scene or session to an explorer
+    "bench",        // benchmarks against baselines
+};
+
+struct Include {
+    QString file;
+    int line;
+    QString target;
+};
+
+QString root() {
+    return QStringLiteral(MEX_SOURCE_DIR);
+}
+
+QStringList sources(const QString& folder) {
+    QStringList out;
+    QDirIterator it(root() + "/" + folder, {"*.h", "*.cpp"}, QDir::Files,
+                    QDirIterator::Subdirectories);
+    while (it.hasNext())
+        out << it.next();
+    out.sort();
+    return out;
+}
+
+std::vector<Include> includes(const QString& folder) {
+    static const QRegularExpression re(QStringLiteral("^\\s*#\\s*include\\s*[<\"]([^>\"]+)[>\"]"));
+    std::vector<Include> out;
+    for (const QString& path : sources(folder)) {
+        QFile f(path);
+        if (!f.open(QIODevice::ReadOnly | QIODevice::Text))
+            continue;
+        int n = 0;
+        while (!f.atEnd()) {
+            ++n;
+            const auto m = re.match(QString::fromUtf8(f.readLine()));
+            if (m.hasMatch())
+                out.push_back({path.mid(root().size() + 1), n, m.captured(1)});
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+class TestArchitecture : public QObject {
+    Q_OBJECT
+  private slots:
+    void everyCoreFolderIsInTheLayerList() {
+        const QStringList folders =
+            QDir(root() + "/core").entryList(QDir::Dirs | QDir::NoDotAndDotDot);
+        for (const QString& f : folders)
+            if (f != "CMakeFiles")
+                QVERIFY2(kCoreLayers.contains(f), qPrintable("core/" + f + " has no layer"));
+    }
+
+    void coreFoldersIncludeOnlyFoldersBelowThem() {
+        QStringList upward;
+        for (const Include& inc : includes("core")) {
+            const QString from = inc.file.section('/', 1, 1);
+            const QString to = inc.target.section('/', 0, 0);
+            if (!inc.target.contains('/') || !kCoreLayers.contains(to))
+                continue;  // a sibling or a system header
+            if (kCoreLayers.indexOf(to) > kCoreLayers.indexOf(from))
+                upward << QStringLiteral("%1:%2 includes %3")
+                              .arg(inc.file)
+                              .arg(inc.line)
+                              .arg(inc.target);
+        }
+        QVERIFY2(upward.isEmpty(), qPrintable(upward.join('\n')));
+    }
+
+    void coreHasNoQtAndNoFrontEnd() {
+        QStringList bad;
+        static const QRegularExpression qt(QStringLiteral("^Q[A-Za-z]|^Qt"));
+        for (const Include& inc : includes("core"))
+            if (qt.match(inc.target).hasMatch() || inc.target.startsWith("widgets/") ||
+                inc.target.startsWith("gui/") || inc.target.startsWith("cli/"))
+                bad << QStringLiteral("%1:%2 includes %3")
+                           .arg(inc.file)
+                           .arg(inc.line)
+                           .arg(inc.target);
+        QVERIFY2(bad.isEmpty(), qPrintable(bad.join('\n')));
+    }
+
+    void widgetsNeverIncludeTheApplication() {
+        // gui -> widgets -> core: the widgets know no window, worker or CLI.
+        QSet<QString> guiHeaders;
+        for (const QString& path : sources("gui"))
+            guiHeaders.insert(QFileInfo(path).fileName());
+        QStringList bad;
+        for (const Include& inc : includes("widgets"))
+            if (guiHeaders.contains(inc.target) || inc.target.startsWith("gui/") ||
+                inc.target.startsWith("cli/"))
+                bad << QStringLiteral("%1:%2 includes %3")
+                           .arg(inc.file)
+                           .arg(inc.line)
+                           .arg(inc.target);
+        QVERIFY2(bad.isEmpty(), qPrintable(bad.join('\n')));
+    }
+
+    void noSourceFileIsOver400Lines() {
+        QStringList big;
+        for (const char* folder : {"core", "widgets", "gui", "cli"})
+            for (const QString& path : sources(folder)) {
+                QFile f(path);
+                QVERIFY(f.open(QIODevice::ReadOnly | QIODevice::Text));
+                const int lines = f.readAll().count('\n');
+                if (lines > 400)
+                    big << QStringLiteral("%1: %2 lines")
+                               .arg(path.mid(root().size() + 1))
+                               .arg(lines);
+            }
+        QVERIFY2(big.isEmpty(), qPrintable(big.join('\n')));
+    }
+};
+
+QTEST_APPLESS_MAIN(TestArchitecture)
+#include "test_architecture.moc"
