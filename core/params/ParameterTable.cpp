@@ -107,25 +107,26 @@ const std::vector<ParameterSpec>& parameterTable() {
     return kTable;
 }
 
-const ParameterSpec* parameterByKey(const std::string& key) {
+namespace {
+/// The entry whose name \p field equals \p name, or nullptr.
+const ParameterSpec* findBy(const char* ParameterSpec::*field, const std::string& name) {
     for (const ParameterSpec& s : kTable)
-        if (key == s.key)
+        if (name == s.*field)
             return &s;
     return nullptr;
+}
+}  // namespace
+
+const ParameterSpec* parameterByKey(const std::string& key) {
+    return findBy(&ParameterSpec::key, key);
 }
 
 const ParameterSpec* parameterByJsonKey(const std::string& jsonKey) {
-    for (const ParameterSpec& s : kTable)
-        if (jsonKey == s.jsonKey)
-            return &s;
-    return nullptr;
+    return findBy(&ParameterSpec::jsonKey, jsonKey);
 }
 
 const ParameterSpec* parameterByFlag(const std::string& flag) {
-    for (const ParameterSpec& s : kTable)
-        if (flag == s.flag)
-            return &s;
-    return nullptr;
+    return findBy(&ParameterSpec::flag, flag);
 }
 
 std::string checkParameters(const ExplorerParams& params) {

@@ -65,6 +65,10 @@ class TestParameters : public QObject {
     void everyParameterRoundTripsThroughEveryEntryPoint() {
         ParameterPanel panel;
         for (const ParameterSpec& spec : parameterTable()) {
+            // Each name finds its entry, and only its own.
+            QCOMPARE(parameterByKey(spec.key), &spec);
+            QCOMPARE(parameterByJsonKey(spec.jsonKey), &spec);
+            QCOMPARE(parameterByFlag(spec.flag), &spec);
             for (double value : valuesOf(spec)) {
                 const QString what = QStringLiteral("%1 = %2").arg(spec.key).arg(
                     QString::fromStdString(spec.format(value)));
