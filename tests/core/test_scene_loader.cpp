@@ -8,6 +8,20 @@
 
 using namespace mex;
 
+namespace {
+/// One disk robot: the smallest scene that the malformed cases build on.
+const char* const kOneRobot =
+    "robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n    space: R2\n"
+    "    start: [0, 0]\n    goal: [0.5, 0]\n";
+
+/// The three columns every table of broken scenes has.
+void brokenSceneColumns() {
+    QTest::addColumn<QString>("yaml");
+    QTest::addColumn<int>("line");
+    QTest::addColumn<QString>("message");
+}
+}  // namespace
+
 class TestSceneLoader : public QObject {
     Q_OBJECT
   private slots:
@@ -165,12 +179,8 @@ void TestSceneLoader::roundTrip() {
 }
 
 void TestSceneLoader::malformed_data() {
-    QTest::addColumn<QString>("yaml");
-    QTest::addColumn<int>("line");
-    QTest::addColumn<QString>("message");
-    const QString robot =
-        "robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n    space: R2\n"
-        "    start: [0, 0]\n    goal: [0.5, 0]\n";
+    brokenSceneColumns();
+    const QString robot = kOneRobot;
     QTest::newRow("yaml syntax") << "robots: [\n  - name: a" << 2 << "YAML syntax error";
     QTest::newRow("empty file") << "" << 1 << "empty";
     QTest::newRow("unknown top key") << "robts: []\n" << 1 << "unknown key 'robts'";
@@ -297,12 +307,8 @@ static Diagnostics loadAndValidate(const std::string& yaml) {
 }
 
 void TestSceneLoader::inadmissibleBundleLoadsAndValidateBundleReportsIt_data() {
-    QTest::addColumn<QString>("yaml");
-    QTest::addColumn<int>("line");
-    QTest::addColumn<QString>("message");
-    const QString robot =
-        "robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n    space: R2\n"
-        "    start: [0, 0]\n    goal: [0.5, 0]\n";
+    brokenSceneColumns();
+    const QString robot = kOneRobot;
     QTest::newRow("proxy not contained") << robot +
                                                 "bundles:\n  - name: b\n    levels:\n      - "
                                                 "[{robot: a, geometry: {sphere: 0.5}, space: R2}]\n"
