@@ -40,6 +40,7 @@ include(cmake/Dependencies.cmake)
 
 add_subdirectory(core)
 if(MEX_BUILD_GUI)
+  add_subdirectory(plot)
   add_subdirectory(widgets)
   add_subdirectory(gui)
 endif()

@@ -1,6 +1,6 @@
 include(GNUInstallDirs)
-# The headless front end: core only, plus the chart painter for `bench --plot`
-# when the widgets are built.
+# The headless front end: core only, plus the chart painter (plot/, mex_plot) for `bench --plot`
+# when the Qt parts are built.
 add_executable(motion-explorer-cli main.cpp Options.cpp CheckCommand.cpp ExploreCommand.cpp
                BenchCommand.cpp BenchPlot.cpp)
 target_include_directories(motion-explorer-cli PRIVATE ${PROJECT_SOURCE_DIR})

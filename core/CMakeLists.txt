@@ -24,6 +24,7 @@ add_library(mex_core
   spaces/PathInterpolator.cpp
   explorer/ExpansionResult.cpp
   explorer/Explorer.cpp
+  explorer/Snapshots.cpp
   roadmap/Roadmap.cpp
   roadmap/KShortestPaths.cpp
   roadmap/SparseRoadmap.cpp

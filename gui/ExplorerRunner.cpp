@@ -1,9 +1,6 @@
 #include "ExplorerRunner.h"
 
-#include <map>
-
 #include "io/JsonExport.h"
-#include "roadmap/SparseRoadmap.h"
 
 namespace mex {
 
@@ -26,20 +23,6 @@ void ExplorerRunner::reset(int generation, std::shared_ptr<const Scene> scene,
         explorer_ = std::make_unique<Explorer>(std::move(scene), std::move(bundle), params);
 }
 
-MinimumRecord ExplorerRunner::recordOf(int id) const {
-    const MinimumNode& n = explorer_->tree().node(id);
-    MinimumRecord r;
-    r.id = n.id;
-    r.parent = n.parent;
-    r.level = n.level;
-    r.dof = n.level >= 0 ? explorer_->bundle().levels()[n.level].dof() : 0;
-    r.cost = n.cost;
-    r.timeFound = n.timeFound;
-    r.path = n.path;
-    r.invalid = n.invalid;
-    return r;
-}
-
 void ExplorerRunner::expand(int id, const ExplorerParams& params) {
     const int generation = generation_;
     emit started(generation, id);
@@ -57,6 +40,8 @@ void ExplorerRunner::expand(int id, const ExplorerParams& params) {
     bool any = false;
     auto onProgress = [&](const ExplorerProgress& p) {
         latest = p;
+        if (!any)  // the expansion has begun: the node counts it now
+            emit nodeUpdated(generation, recordOf(*explorer_, id));
         any = true;
         const auto now = std::chrono::steady_clock::now();
         if (now - last < kProgressInterval)
@@ -64,7 +49,7 @@ void ExplorerRunner::expand(int id, const ExplorerParams& params) {
         last = now;
         emit progress(generation, p);
     };
-    auto onMinimum = [&](int added) { emit minimumFound(generation, recordOf(added)); };
+    auto onMinimum = [&](int added) { emit minimumFound(generation, recordOf(*explorer_, added)); };
     try {
         result = explorer_->expand(id, params, ptc, onProgress, onMinimum);
     } catch (const std::exception& e) {
@@ -74,25 +59,12 @@ void ExplorerRunner::expand(int id, const ExplorerParams& params) {
     if (any)
         emit progress(generation, latest);
 
-    if (const SparseRoadmap* sparse = explorer_->sparseRoadmap(id)) {
-        RoadmapSnapshot snapshot;
-        snapshot.node = id;
-        snapshot.level = explorer_->tree().node(id).level + 1;
-        const Roadmap& g = sparse->graph();
-        std::map<int, int> index;
-        for (int v = 0; v < g.capacity(); ++v)
-            if (g.alive(v)) {
-                index[v] = static_cast<int>(snapshot.vertices.size());
-                snapshot.vertices.push_back(g.config(v));
-            }
-        for (const auto& [v, i] : index)
-            for (const auto& [w, length] : g.neighbours(v)) {
-                (void)length;
-                if (v < w && index.count(w))
-                    snapshot.edges.emplace_back(i, index[w]);
-            }
+    // The node as the explorer left it (its expansion count, if it ran).
+    if (id >= 0 && id < explorer_->tree().size())
+        emit nodeUpdated(generation, recordOf(*explorer_, id));
+    RoadmapSnapshot snapshot;
+    if (roadmapOf(*explorer_, id, &snapshot))
         emit roadmapGrown(generation, snapshot);
-    }
     emit finished(generation, id, result);
 }
 
@@ -126,7 +98,7 @@ bool ExplorerRunner::restore(int generation, std::shared_ptr<const Scene> scene,
     generation_ = generation;
     records->clear();
     for (int id = 0; id < explorer_->tree().size(); ++id)
-        records->push_back(recordOf(id));
+        records->push_back(recordOf(*explorer_, id));
     *invalid = bad;
     return true;
 }

@@ -53,14 +53,14 @@ class ExplorerRunner : public QObject {
     void progress(int generation, const mex::ExplorerProgress& progress);
     /// See ExplorerWorker::minimumFound.
     void minimumFound(int generation, const mex::MinimumRecord& record);
+    /// See ExplorerWorker::nodeUpdated.
+    void nodeUpdated(int generation, const mex::MinimumRecord& record);
     /// See ExplorerWorker::roadmapGrown.
     void roadmapGrown(int generation, const mex::RoadmapSnapshot& roadmap);
     /// See ExplorerWorker::finished.
     void finished(int generation, int id, const mex::ExpansionResult& result);
 
   private:
-    MinimumRecord recordOf(int id) const;
-
     std::shared_ptr<std::atomic<bool>> cancel_;
     std::unique_ptr<Explorer> explorer_;
     int generation_ = 0;

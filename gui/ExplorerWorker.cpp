@@ -18,6 +18,7 @@ ExplorerWorker::ExplorerWorker(QObject* parent)
     connect(runner_, &ExplorerRunner::started, this, &ExplorerWorker::onStarted);
     connect(runner_, &ExplorerRunner::progress, this, &ExplorerWorker::onProgress);
     connect(runner_, &ExplorerRunner::minimumFound, this, &ExplorerWorker::onMinimum);
+    connect(runner_, &ExplorerRunner::nodeUpdated, this, &ExplorerWorker::onNodeUpdated);
     connect(runner_, &ExplorerRunner::roadmapGrown, this, &ExplorerWorker::onRoadmap);
     connect(runner_, &ExplorerRunner::finished, this, &ExplorerWorker::onFinished);
     thread_->start();
@@ -143,6 +144,11 @@ void ExplorerWorker::onProgress(int generation, const ExplorerProgress& progress
 void ExplorerWorker::onMinimum(int generation, const MinimumRecord& record) {
     if (generation == generation_)
         emit minimumFound(record);
+}
+
+void ExplorerWorker::onNodeUpdated(int generation, const MinimumRecord& record) {
+    if (generation == generation_)
+        emit nodeUpdated(record);
 }
 
 void ExplorerWorker::onRoadmap(int generation, const RoadmapSnapshot& roadmap) {

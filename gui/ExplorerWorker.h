@@ -77,6 +77,9 @@ class ExplorerWorker : public QObject {
     void progress(const mex::ExplorerProgress& progress);
     /// A new minimum was added to the tree.
     void minimumFound(const mex::MinimumRecord& record);
+    /// A known node changed (its expansion count, when an expansion of it
+    /// begins and ends).
+    void nodeUpdated(const mex::MinimumRecord& record);
     /// The sparse roadmap grown by the last expansion.
     void roadmapGrown(const mex::RoadmapSnapshot& roadmap);
     /// Expansion of node \p id ended with \p result.
@@ -88,6 +91,7 @@ class ExplorerWorker : public QObject {
     void onStarted(int generation, int id);
     void onProgress(int generation, const mex::ExplorerProgress& progress);
     void onMinimum(int generation, const mex::MinimumRecord& record);
+    void onNodeUpdated(int generation, const mex::MinimumRecord& record);
     void onRoadmap(int generation, const mex::RoadmapSnapshot& roadmap);
     void onFinished(int generation, int id, const mex::ExpansionResult& result);
 

@@ -33,6 +33,7 @@ void MainWindow::connectWorker() {
     connect(worker_, &ExplorerWorker::started, this, &MainWindow::onStarted);
     connect(worker_, &ExplorerWorker::progress, this, &MainWindow::onProgress);
     connect(worker_, &ExplorerWorker::minimumFound, this, &MainWindow::onMinimum);
+    connect(worker_, &ExplorerWorker::nodeUpdated, model_, &MinimaTreeModel::updateRecord);
     connect(worker_, &ExplorerWorker::roadmapGrown, this, &MainWindow::onRoadmap);
     connect(worker_, &ExplorerWorker::finished, this, &MainWindow::onFinished);
     connect(worker_, &ExplorerWorker::refused, this, [this](const QString& why) {

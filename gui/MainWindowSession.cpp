@@ -66,18 +66,8 @@ bool MainWindow::currentSession(Session* out, QString* error) {
         // An expansion runs: the explorer must not be touched; the window's
         // snapshot of the tree holds every minimum reported so far.
         s.params = explorationParams();
-        for (int id = 0; id < model_->nodeCount(); ++id) {
-            const MinimumRecord& r = model_->record(id);
-            MinimumNode n;
-            n.id = id;
-            n.parent = r.parent;
-            n.level = r.level;
-            n.cost = r.cost;
-            n.timeFound = r.timeFound;
-            n.path = r.path;
-            n.invalid = r.invalid;
-            s.nodes.push_back(std::move(n));
-        }
+        for (int id = 0; id < model_->nodeCount(); ++id)
+            s.nodes.push_back(nodeOf(model_->record(id)));
     }
     // The scene as it was opened: a file edited since must show as changed.
     s.scenePath = encoded(path_);

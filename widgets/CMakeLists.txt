@@ -1,12 +1,6 @@
 # mex_widgets: the Qt widgets of the application (DESIGN.md section 5). They
 # show and edit what mex_core computes; they plan nothing and start no threads.
 set(CMAKE_AUTOMOC ON)
-# mex_plot: the convergence chart painter, QtGui only, shared with the CLI's
-# `bench --plot`.
-add_library(mex_plot ConvergencePlot.cpp)
-target_include_directories(mex_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mex_plot PUBLIC Qt5::Gui)
-
 add_library(mex_widgets
   ShapeNode.cpp
   DiskLabel.cpp

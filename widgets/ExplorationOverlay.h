@@ -11,17 +11,10 @@
 #include <vector>
 
 #include "SceneGraphBuilder.h"
+#include "explorer/Snapshots.h"
 #include "spaces/LevelContext.h"
 
 namespace mex {
-
-/// A copy of a sparse roadmap for drawing.
-struct RoadmapSnapshot {
-    int node = -1;                              ///< Node whose expansion grew it.
-    int level = -1;                             ///< Level it lies on.
-    std::vector<std::vector<double>> vertices;  ///< Configurations (level layout).
-    std::vector<std::pair<int, int>> edges;     ///< Pairs of indices into vertices.
-};
 
 /// Draws exploration results into a SceneGraphBuilder's graph.
 class ExplorationOverlay {

@@ -39,6 +39,14 @@ bool MinimaTreeModel::addMinimum(const MinimumRecord& record) {
     return true;
 }
 
+bool MinimaTreeModel::updateRecord(const MinimumRecord& record) {
+    if (!hasNode(record.id) || nodes_[record.id].record.parent != record.parent)
+        return false;
+    nodes_[record.id].record = record;
+    emit dataChanged(indexOf(record.id, 0), indexOf(record.id, ColumnCount - 1));
+    return true;
+}
+
 QString MinimaTreeModel::name(int id) const {
     return hasNode(id) ? nodes_[id].name : QString();
 }

@@ -10,21 +10,9 @@
 
 #include <vector>
 
-#include "spaces/LevelContext.h"
+#include "explorer/Snapshots.h"
 
 namespace mex {
-
-/// What the GUI knows of one node of the tree (a copy, safe to pass between threads).
-struct MinimumRecord {
-    int id = 0;              ///< Node id in the explorer's tree.
-    int parent = -1;         ///< Parent id; -1 for the root.
-    int level = -1;          ///< Level index (0 = base); -1 for the root.
-    int dof = 0;             ///< Degrees of freedom of the level.
-    double cost = 0.0;       ///< Path length on its level.
-    double timeFound = 0.0;  ///< Seconds of exploration when it was found.
-    Path path;               ///< The minimum, start to goal.
-    bool invalid = false;    ///< Collides in the current scene (restored after a scene change).
-};
 
 /// Item model over a snapshot of the local-minima tree. Columns: name
 /// ("p0.1"), level (1-based, with its dof), cost, found at. Invalid minima
@@ -48,6 +36,9 @@ class MinimaTreeModel : public QAbstractItemModel {
     /// Inserts \p record under its parent. Ignored (false) if its parent is
     /// unknown or its id is not the next one.
     bool addMinimum(const MinimumRecord& record);
+    /// Replaces the record of a known node (same id and parent), e.g. its
+    /// expansion count; false if there is no such node.
+    bool updateRecord(const MinimumRecord& record);
 
     /// Number of nodes, root included.
     int nodeCount() const { return static_cast<int>(nodes_.size()); }

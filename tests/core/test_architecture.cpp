@@ -121,9 +121,23 @@ class TestArchitecture : public QObject {
         QVERIFY2(bad.isEmpty(), qPrintable(bad.join('\n')));
     }
 
+    void theChartPainterNeedsNoWidgets() {
+        // plot/ serves the CLI too: QtGui and itself only.
+        QStringList bad;
+        for (const Include& inc : includes("plot"))
+            if (inc.target.startsWith("QtWidgets") || inc.target.startsWith("QWidget") ||
+                inc.target.contains('/') || inc.target.startsWith("osg"))
+                bad << QStringLiteral("%1:%2 includes %3")
+                           .arg(inc.file)
+                           .arg(inc.line)
+                           .arg(inc.target);
+        QVERIFY2(bad.isEmpty(), qPrintable(bad.join('\n')));
+        QVERIFY(!sources("plot").isEmpty());
+    }
+
     void noSourceFileIsOver400Lines() {
         QStringList big;
-        for (const char* folder : {"core", "widgets", "gui", "cli"})
+        for (const char* folder : {"core", "plot", "widgets", "gui", "cli"})
             for (const QString& path : sources(folder)) {
                 QFile f(path);
                 QVERIFY(f.open(QIODevice::ReadOnly | QIODevice::Text));

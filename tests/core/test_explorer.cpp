@@ -8,6 +8,7 @@
 
 #include "TestUtil.h"
 #include "explorer/Explorer.h"
+#include "explorer/Snapshots.h"
 #include "minima/Deformation.h"
 #include "minima/PathOptimizer.h"
 #include "roadmap/SparseRoadmap.h"
@@ -66,6 +67,7 @@ class TestExplorer : public QObject {
     void crossingDisksTwoMinima();
     void reExpandingAddsNone();
     void threeSpheresTreeShape();
+    void snapshotsAreLossless();
     void perLevelSampleBudgets();
     void deformationTest();
     void sameSeedSameTree();
@@ -133,6 +135,36 @@ void TestExplorer::perLevelSampleBudgets() {
     p.budgetSamples = 0;
     ex.setParams(p);
     QCOMPARE(ex.sampleBudget(1), 0);
+}
+
+void TestExplorer::snapshotsAreLossless() {
+    // What a front end keeps of a node (and saves during an expansion) is
+    // the explorer's node; the roadmap copy holds every live vertex.
+    Run r = makeRun(loadFile("scenes/three_spheres.yaml"), "remove-sphere3", 1000, 1);
+    Explorer& ex = *r.explorer;
+    ex.expand(0);
+    ex.expand(ex.tree().node(0).children.front());
+    QVERIFY(ex.tree().size() > 3);
+    for (int id = 0; id < ex.tree().size(); ++id) {
+        const MinimumNode& n = ex.tree().node(id);
+        const MinimumNode back = nodeOf(recordOf(ex, id));
+        QCOMPARE(back.id, n.id);
+        QCOMPARE(back.parent, n.parent);
+        QCOMPARE(back.level, n.level);
+        QCOMPARE(back.cost, n.cost);
+        QCOMPARE(back.timeFound, n.timeFound);
+        QCOMPARE(back.samplesWhenFound, n.samplesWhenFound);
+        QCOMPARE(back.expansions, n.expansions);
+        QCOMPARE(back.path, n.path);
+        QCOMPARE(back.invalid, n.invalid);
+    }
+    QCOMPARE(recordOf(ex, 0).expansions, 1);
+    QVERIFY(recordOf(ex, 1).samplesWhenFound > 0);
+    RoadmapSnapshot roadmap;
+    QVERIFY(roadmapOf(ex, 0, &roadmap));
+    QCOMPARE(static_cast<int>(roadmap.vertices.size()), ex.sparseRoadmap(0)->graph().vertexCount());
+    QVERIFY(!roadmap.edges.empty());
+    QVERIFY(!roadmapOf(ex, ex.tree().size() - 1, &roadmap));  // never expanded
 }
 
 void TestExplorer::threeSpheresTreeShape() {

@@ -16,6 +16,7 @@
 
 #include "ConvergenceChart.h"
 #include "ExplorerWorker.h"
+#include "IsolatedSettings.h"
 #include "MainWindow.h"
 #include "MinimaTreeModel.h"
 #include "MinimaTreeView.h"
@@ -40,9 +41,7 @@ class TestEndToEnd : public QObject {
   private slots:
     void initTestCase() {
         QVERIFY(dir_.isValid());
-        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_.path());
-        QCoreApplication::setOrganizationName("mex-tests");
-        QCoreApplication::setApplicationName("test_end_to_end");
+        test::isolateSettings(dir_, "test_end_to_end");
     }
 
     void exploreSelectPlayAndExport() {

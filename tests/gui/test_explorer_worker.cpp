@@ -123,6 +123,22 @@ class TestExplorerWorker : public QObject {
         QVERIFY2(clock.elapsed() < 1000, qPrintable(QString::number(clock.elapsed())));
     }
 
+    void theWindowsCopyOfANodeFollowsItsExpansions() {
+        ExplorerWorker worker;
+        worker.setExplorer(scene_, bundle_, scene_->params);
+        QSignalSpy updated(&worker, &ExplorerWorker::nodeUpdated);
+        QSignalSpy minima(&worker, &ExplorerWorker::minimumFound);
+        QSignalSpy finished(&worker, &ExplorerWorker::finished);
+        QVERIFY(worker.expand(0, scene_->params));
+        QVERIFY(finished.wait(60000));
+        QVERIFY(updated.count() >= 1);
+        const auto root = updated.last().at(0).value<MinimumRecord>();
+        QCOMPARE(root.id, 0);
+        QCOMPARE(root.expansions, 1);
+        QVERIFY(minima.count() >= 1);
+        QVERIFY(minima.first().at(0).value<MinimumRecord>().samplesWhenFound > 0);
+    }
+
     void eachRequestRunsWithTheParametersItCarries() {
         ExplorerWorker worker;
         worker.setExplorer(scene_, bundle_, scene_->params);  // a 300-sample budget

@@ -15,6 +15,7 @@
 
 #include "ExplorerWorker.h"
 #include "FiberBundleEditor.h"
+#include "IsolatedSettings.h"
 #include "MainWindow.h"
 #include "MinimaTreeModel.h"
 #include "TimeScale.h"
@@ -60,11 +61,8 @@ class TestGuiSession : public QObject {
   private slots:
     void initTestCase() {
         QVERIFY(dir_.isValid());
-        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_.path());
-        QCoreApplication::setOrganizationName("mex-tests");
-        QCoreApplication::setApplicationName("test_gui_session");
-        qputenv("MEX_RECOVERY_DIR", dir_.filePath("recovery").toLocal8Bit());
-        qunsetenv("MEX_RECOVERY_ANSWER");
+        test::isolateSettings(dir_, "test_gui_session");
+        test::isolateRecovery(dir_);
     }
 
     void saveThenOpenRestoresTreeSelectionAndCamera() {
@@ -320,6 +318,46 @@ class TestGuiSession : public QObject {
         QSignalSpy finished(w.worker(), &ExplorerWorker::finished);
         w.worker()->cancel();
         QVERIFY(finished.wait(5000));
+    }
+
+    void sessionSavedDuringAnExpansionKeepsEveryField() {
+        MainWindow w;
+        w.setErrorDialogsEnabled(false);
+        QVERIFY(w.openScene(sceneCopy("busy.yaml")));
+        QSignalSpy finished(w.worker(), &ExplorerWorker::finished);
+        QVERIFY(w.expandNode(0));  // the scene's own sample budget
+        QVERIFY(finished.wait(60000));
+        QVERIFY(w.minimaModel()->nodeCount() > 1);
+        // An expansion of the root again, one that no test waits for: the
+        // window writes the session from its own copy of the tree.
+        auto* samples = w.findChild<QDoubleSpinBox*>("budgetSamplesBox");
+        QVERIFY(samples);
+        samples->setValue(1000000000);
+        QSignalSpy progress(w.worker(), &ExplorerWorker::progress);
+        QVERIFY(w.expandNode(0));
+        QVERIFY(progress.wait(10000));
+        QVERIFY(w.worker()->isBusy());
+        const QString file = dir_.filePath("busy.json");
+        QString error;
+        QVERIFY2(w.writeSession(file, &error), qPrintable(error));
+        w.worker()->cancel();
+        QVERIFY(finished.wait(5000));
+        const Session busy = loadSession(QFile::encodeName(file).toStdString());
+        // The same session written idle, from the explorer's own tree.
+        const QString idleFile = dir_.filePath("idle.json");
+        QVERIFY2(w.writeSession(idleFile, &error), qPrintable(error));
+        const Session idle = loadSession(QFile::encodeName(idleFile).toStdString());
+        QCOMPARE(busy.nodes.size(), idle.nodes.size());
+        for (size_t i = 0; i < idle.nodes.size(); ++i) {
+            QCOMPARE(busy.nodes[i].parent, idle.nodes[i].parent);
+            QCOMPARE(busy.nodes[i].cost, idle.nodes[i].cost);
+            QCOMPARE(busy.nodes[i].timeFound, idle.nodes[i].timeFound);
+            QCOMPARE(busy.nodes[i].samplesWhenFound, idle.nodes[i].samplesWhenFound);
+            QCOMPARE(busy.nodes[i].expansions, idle.nodes[i].expansions);
+            QCOMPARE(busy.nodes[i].path, idle.nodes[i].path);
+        }
+        QCOMPARE(idle.nodes[0].expansions, 2);
+        QVERIFY(idle.nodes[1].samplesWhenFound > 0);
     }
 
     void editedBundleNotSavedInTheSceneComesBack() {

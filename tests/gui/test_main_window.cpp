@@ -9,6 +9,7 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 
+#include "IsolatedSettings.h"
 #include "MainWindow.h"
 #include "SceneView.h"
 
@@ -29,10 +30,7 @@ class TestMainWindow : public QObject {
   private slots:
     void initTestCase() {
         QVERIFY(dir_.isValid());
-        // Keep the user's own settings out of it.
-        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_.path());
-        QCoreApplication::setOrganizationName("mex-tests");
-        QCoreApplication::setApplicationName("test_main_window");
+        test::isolateSettings(dir_, "test_main_window");
     }
 
     void opensASceneAndShowsItsName() {

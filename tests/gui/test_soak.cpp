@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "ExplorerWorker.h"
+#include "IsolatedSettings.h"
 #include "MainWindow.h"
 #include "MinimaTreeModel.h"
 
@@ -36,11 +37,8 @@ class TestSoak : public QObject {
   private slots:
     void initTestCase() {
         QVERIFY(dir_.isValid());
-        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_.path());
-        QCoreApplication::setOrganizationName("mex-tests");
-        QCoreApplication::setApplicationName("test_soak");
-        qputenv("MEX_RECOVERY_DIR", dir_.filePath("recovery").toLocal8Bit());
-        qputenv("MEX_RECOVERY_ANSWER", "no");
+        test::isolateSettings(dir_, "test_soak");
+        test::isolateRecovery(dir_, "no");
     }
 
     void expandCancelThenOpenCloseStayBounded() {
