@@ -28,10 +28,12 @@ const char* kUsage =
     "usage: motion-explorer-cli bench [SCENE...] [--bundle NAME] [--seeds K] [--budget S]\n"
     "                                [--json FILE] [--markdown FILE] [--csv DIR] [--plot DIR]\n"
     "       motion-explorer-cli bench --collision SCENE [--configs N]\n"
+    "       motion-explorer-cli bench --fidelity [--seeds K] [--json FILE] [--markdown FILE]\n"
     "  runs the explorer (auto-expansion) and the baselines on each scene (default: every\n"
     "  scene in the scenes folder) for K seeds (default 1, so that all scenes take under 15\n"
     "  minutes on 2 cores) and reports medians with min-max. --plot writes one convergence\n"
-    "  chart (PNG) per scene for the first seed.\n";
+    "  chart (PNG) per scene for the first seed. --fidelity judges the minima of constructed\n"
+    "  problems against their known classes (default 20 seeds).\n";
 
 struct Summary {
     double median = 0, lo = 0, hi = 0;
@@ -70,6 +72,8 @@ std::string cpuModel() {
     return "unknown CPU";
 }
 
+}  // namespace
+
 std::string scenesDir() {
     std::error_code ec;
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
@@ -79,9 +83,9 @@ std::string scenesDir() {
     return std::string(MEX_SOURCE_DIR) + "/scenes";
 }
 
-}  // namespace
-
 int bench(const std::vector<std::string>& args) {
+    if (std::find(args.begin(), args.end(), "--fidelity") != args.end())
+        return benchFidelity(args);
     Options opt(args, {},
                 {"--bundle", "--seeds", "--budget", "--json", "--markdown", "--csv", "--plot",
                  "--collision", "--configs"});

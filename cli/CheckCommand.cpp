@@ -5,7 +5,7 @@
 #include "bundle/FiberBundle.h"
 #include "cli/Commands.h"
 #include "collision/CollisionChecker.h"
-#include "scene/SceneLoader.h"
+#include "exploration/Exploration.h"
 
 namespace mex::cli {
 
@@ -15,14 +15,11 @@ int check(const std::vector<std::string>& args) {
         return 2;
     }
     Diagnostics diagnostics;
-    Scene scene;
-    try {
-        scene = loadScene(args[0], diagnostics);
-    } catch (const LoadError& e) {
-        std::cerr << e.diagnostics().format();
+    const std::shared_ptr<const Scene> loaded = loadSceneFile(args[0], diagnostics);
+    std::cerr << diagnostics.format();
+    if (!loaded)
         return 1;
-    }
-    std::cerr << diagnostics.format();  // warnings
+    const Scene& scene = *loaded;
     std::cout << "scene: " << scene.name << " (" << scene.path << ")\n";
     std::cout << "robots:\n";
     for (const Robot& r : scene.robots)

@@ -16,4 +16,11 @@ int explore(const std::vector<std::string>& args);
 /// `bench [SCENE...] [...]`: explorer against the baselines, and collision throughput.
 int bench(const std::vector<std::string>& args);
 
+/// `bench --fidelity [--seeds K] [--json FILE] [--markdown FILE]`: the
+/// explorer's minima on constructed problems against their known classes.
+int benchFidelity(const std::vector<std::string>& args);
+
+/// The shipped scenes folder (installed, or the source tree's).
+std::string scenesDir();
+
 }  // namespace mex::cli

@@ -37,8 +37,10 @@ add_library(mex_core
   io/SceneWriter.cpp
   io/Session.cpp
   io/SceneFileEdit.cpp
+  io/BundleEntryText.cpp
   exploration/Exploration.cpp
   bench/Benchmark.cpp
+  bench/Fidelity.cpp
 )
 target_include_directories(mex_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mex_core

@@ -10,6 +10,8 @@ add_library(mex_gui STATIC
   Screenshot.cpp
   ExplorerRunner.cpp
   ExplorerWorker.cpp
+  ExplorationController.cpp
+  SessionController.cpp
 )
 target_include_directories(mex_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mex_gui PUBLIC mex_widgets)

@@ -7,7 +7,6 @@
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
-#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFontDatabase>
@@ -19,13 +18,11 @@
 #include <QProgressBar>
 #include <QSettings>
 #include <QStatusBar>
-#include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoStack>
 
 #include "ConvergenceChart.h"
-#include "ExplorerWorker.h"
 #include "FiberBundleEditor.h"
 #include "MinimaTreeModel.h"
 #include "MinimaTreeView.h"
@@ -33,8 +30,6 @@
 #include "PlaybackBar.h"
 #include "ScenePaths.h"
 #include "SceneView.h"
-#include "io/Session.h"
-#include "scene/SceneLoader.h"
 
 namespace mex {
 
@@ -48,17 +43,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     view_->setObjectName(QStringLiteral("sceneView"));
     setCentralWidget(view_);
     overlay_ = std::make_unique<ExplorationOverlay>(view_->builder());
-    worker_ = new ExplorerWorker(this);
+    explorer_ = new ExplorationController(this);
     setAcceptDrops(true);
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
     createDocks();
     createStatusBar();
     createActions();
-    connectWorker();
-    autosaveTimer_ = new QTimer(this);
-    autosaveTimer_->setInterval(30000);
-    connect(autosaveTimer_, &QTimer::timeout, this, &MainWindow::autosave);
+    sessions_ = new SessionController(explorer_, model_, this);
+    connectControllers();
+    connectSessions();
     resize(1280, 820);
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
@@ -67,10 +61,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 MainWindow::~MainWindow() {
-    // The worker (a child) joins its thread when deleted; cancel first so
-    // that it does not finish its expansion.
-    worker_->cancel();
-    discardRecovery();
+    // The worker (the controller's child) joins its thread when deleted;
+    // cancel first so that it does not finish its expansion.
+    explorer_->cancel();
+    sessions_->discardRecovery();
 }
 
 void MainWindow::createDocks() {
@@ -169,47 +163,35 @@ void MainWindow::appendLog(const QString& line) {
 
 bool MainWindow::openScene(const QString& path) {
     const QString absolute = QFileInfo(path).absoluteFilePath();
-    Diagnostics diagnostics;
-    Exploration exploration;
-    if (!mex::openScene(QFile::encodeName(absolute).toStdString(), {}, &exploration, diagnostics)) {
-        showLoadError(absolute, QString::fromStdString(diagnostics.format()));
-        return false;
-    }
-    const Scene& scene = *exploration.scene;
-    std::string error;
-    if (!view_->setScene(scene, &error)) {
-        // The view already dropped the old graph; put the old scene back.
-        if (!path_.isEmpty())
-            view_->setScene(scene_);
-        showLoadError(absolute, QString::fromStdString(error));
-        return false;
-    }
-    scene_ = scene;
-    shared_ = exploration.scene;
-    path_ = absolute;
-    sceneHash_ = QString::fromStdString(scene_.contentHash);
-    const QString warnings = QString::fromStdString(diagnostics.format());
+    QString messages;
+    // On success the controller's sceneOpened() and treeReset() show it.
+    if (explorer_->openScene(absolute, &messages))
+        return true;
+    showLoadError(absolute, messages);
+    return false;
+}
+
+void MainWindow::onSceneOpened(const Exploration& exploration, const QString& warnings) {
+    const Scene& opened = *exploration.scene;
     if (!warnings.isEmpty())
         appendLog(warnings);
-    appendLog(tr("Opened '%1' (%2)").arg(QString::fromStdString(scene_.name), path_));
-    addRecent(path_);
-    params_->setScene(scene_);
-    editor_->setScene(scene_, path_);
-    startExploration(exploration);
+    appendLog(tr("Opened '%1' (%2)").arg(QString::fromStdString(opened.name), scenePath()));
+    addRecent(scenePath());
+    params_->setScene(opened);
+    editor_->setScene(opened, scenePath());
     updateTitleAndStatus();
-    return true;
 }
 
 bool MainWindow::reload() {
-    if (path_.isEmpty())
+    if (scenePath().isEmpty())
         return false;
-    return openScene(path_);
+    return openScene(scenePath());
 }
 
 void MainWindow::openDialog() {
     QSettings settings;
-    QString dir = path_.isEmpty() ? settings.value(QStringLiteral("files/lastDir")).toString()
-                                  : QFileInfo(path_).absolutePath();
+    QString dir = scenePath().isEmpty() ? settings.value(QStringLiteral("files/lastDir")).toString()
+                                        : QFileInfo(scenePath()).absolutePath();
     if (dir.isEmpty())
         dir = scenesDirectory();
     const QString file = QFileDialog::getOpenFileName(
@@ -294,31 +276,33 @@ void MainWindow::showError(const QString& title, const QString& objectName, cons
 
 void MainWindow::updateTitleAndStatus() {
     updateActions();
-    if (path_.isEmpty()) {
+    if (scenePath().isEmpty()) {
         setWindowTitle(tr("Motion Explorer"));
         sceneInfo_->setText(tr("no scene"));
         return;
     }
-    setWindowTitle(tr("%1 — Motion Explorer").arg(QString::fromStdString(scene_.name)));
+    const Scene& shown = scene();
+    setWindowTitle(tr("%1 — Motion Explorer").arg(QString::fromStdString(shown.name)));
     int dof = 0;
-    for (const Robot& r : scene_.robots)
+    for (const Robot& r : shown.robots)
         dof += r.space.dof();
     auto count = [](int n, const char* one, const char* many) {
         return QStringLiteral("%1 %2").arg(n).arg(QLatin1String(n == 1 ? one : many));
     };
-    sceneInfo_->setText(count(static_cast<int>(scene_.robots.size()), "robot", "robots") + ", " +
+    sceneInfo_->setText(count(static_cast<int>(shown.robots.size()), "robot", "robots") + ", " +
                         count(dof, "dof", "dof") + ", " +
-                        count(static_cast<int>(scene_.obstacles.size()), "obstacle", "obstacles"));
+                        count(static_cast<int>(shown.obstacles.size()), "obstacle", "obstacles"));
 }
 
 void MainWindow::updateActions() {
-    const bool busy = worker_->isBusy();
-    reloadAction_->setEnabled(!path_.isEmpty());
+    const bool busy = explorer_->isBusy();
+    reloadAction_->setEnabled(!scenePath().isEmpty());
     expandAction_->setEnabled(!busy && selected_ >= 0);
     cancelAction_->setEnabled(busy);
-    restartAction_->setEnabled(bundle_ != nullptr);
-    exportMinimaAction_->setEnabled(!busy && bundle_ != nullptr);
-    saveSessionAction_->setEnabled(bundle_ != nullptr);
+    const bool open = bundle() != nullptr;
+    restartAction_->setEnabled(open);
+    exportMinimaAction_->setEnabled(!busy && open);
+    saveSessionAction_->setEnabled(open);
     exportPathAction_->setEnabled(selected_ > 0);
     // Space is only taken from the focused widget while there is something to play.
     playAction_->setEnabled(playback_->isEnabled());
@@ -334,11 +318,11 @@ void MainWindow::saveSettings() const {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
     saveSettings();
-    worker_->cancel();
+    explorer_->cancel();
     QMainWindow::closeEvent(event);
     // A clean quit leaves nothing to recover.
     if (event->isAccepted())
-        discardRecovery();
+        sessions_->discardRecovery();
 }
 
 }  // namespace mex

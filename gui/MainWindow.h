@@ -3,7 +3,9 @@
 /// The application window: the 3D view in the centre with the playback bar
 /// below it, docks for the local-minima tree, the explorer's parameters and
 /// the fiber-bundle editor and the log, a status bar with the live progress of an expansion and a
-/// Cancel button, and the File, Explore and View menus.
+/// Cancel button, and the File, Explore and View menus. The window only
+/// shows: the open problem and its explorer live in an ExplorationController,
+/// sessions and the recovery file in a SessionController.
 
 #include <QMainWindow>
 #include <QString>
@@ -12,7 +14,9 @@
 #include <memory>
 #include <vector>
 
+#include "ExplorationController.h"
 #include "ExplorationOverlay.h"
+#include "SessionController.h"
 #include "bundle/FiberBundle.h"
 #include "exploration/Exploration.h"
 #include "scene/Scene.h"
@@ -24,7 +28,6 @@ class QMenu;
 class QPlainTextEdit;
 class QDockWidget;
 class QProgressBar;
-class QTimer;
 class QToolButton;
 
 namespace mex {
@@ -38,7 +41,6 @@ class ParameterPanel;
 class PlaybackBar;
 class SceneView;
 struct MinimumRecord;
-struct Session;
 
 /// Main window. A scene that fails to load leaves the open one as it was and
 /// reports every message (file:line:column) in a message box and in the log.
@@ -59,8 +61,6 @@ class MainWindow : public QMainWindow {
 
     /// Asks the explorer to expand node \p id (refused while one runs).
     bool expandNode(int id);
-    /// Hands \p exploration (scene already shown) to the worker as a fresh tree.
-    void startExploration(const Exploration& exploration);
     /// The parameters an expansion started now runs with.
     ExplorerParams explorationParams() const;
     /// Stops the running expansion.
@@ -77,34 +77,33 @@ class MainWindow : public QMainWindow {
     /// Renders the 3D view and writes it as PNG; false on failure.
     bool saveScreenshot(const QString& path);
 
-    /// What to do when a session's scene file changed since it was saved.
-    enum class SceneChangedChoice {
-        Ask,    ///< Ask the user (a warning naming the file).
-        Keep,   ///< Keep the old minima, re-validated (colliding ones marked invalid).
-        Fresh,  ///< Start a fresh tree over the session's bundle and parameters.
-        Cancel  ///< Do not open the session.
-    };
+    /// What to do when a session's scene file changed since it was saved
+    /// (Ask: a warning naming the file).
+    using SceneChangedChoice = SessionController::SceneChangedChoice;
     /// Writes the exploration (scene path and hash, bundle, parameters, the
     /// whole tree, selection, camera) to \p path atomically; false with
     /// \p error. Safe while an expansion runs (uses the window's snapshot).
-    bool writeSession(const QString& path, QString* error = nullptr);
+    bool writeSession(const QString& path, QString* error = nullptr) {
+        return sessions_->write(path, error);
+    }
     /// Opens the session file \p path: its scene, bundle, parameters, tree,
     /// selection and camera. A file that cannot be read (truncated, corrupt,
     /// newer version) or whose tree does not fit the scene is reported in a
     /// message box and the log; the open scene and tree then stay.
     bool openSession(const QString& path);
     /// How openSession() treats a changed scene file (Ask by default).
-    void setSceneChangedChoice(SceneChangedChoice choice) { sceneChangedChoice_ = choice; }
-    /// The recovery file: recovery.session.json in $MEX_RECOVERY_DIR, or in
-    /// the application's data folder (QStandardPaths::AppDataLocation).
-    static QString recoveryPath();
+    void setSceneChangedChoice(SceneChangedChoice choice) {
+        sessions_->setSceneChangedChoice(choice);
+    }
+    /// The recovery file (SessionController::recoveryPath()).
+    static QString recoveryPath() { return SessionController::recoveryPath(); }
     /// Writes the exploration to the recovery file now (done after every new
     /// minimum, every 30 s while an expansion runs and after it); false if
     /// there is nothing to save or it cannot be written.
-    bool autosave();
+    bool autosave() { return sessions_->autosave(); }
     /// Milliseconds between recovery writes while an expansion runs (30 s by
     /// default; tests shorten it).
-    void setAutosaveInterval(int ms);
+    void setAutosaveInterval(int ms) { sessions_->setAutosaveInterval(ms); }
     /// If a recovery file exists (the last run did not quit cleanly), asks
     /// whether to restore it — $MEX_RECOVERY_ANSWER=yes|no answers instead —
     /// and opens it; a declined one is deleted. True if it was restored.
@@ -115,17 +114,21 @@ class MainWindow : public QMainWindow {
     void setCamera(const std::vector<double>& eyeCentreUp);
 
     /// The file of the scene shown; empty if none.
-    const QString& scenePath() const { return path_; }
+    const QString& scenePath() const { return explorer_->scenePath(); }
     /// The scene shown (empty if none).
-    const Scene& scene() const { return scene_; }
+    const Scene& scene() const { return explorer_->scene(); }
     /// The bundle explored (null without a scene).
-    const std::shared_ptr<const FiberBundle>& bundle() const { return bundle_; }
+    const std::shared_ptr<const FiberBundle>& bundle() const { return explorer_->bundle(); }
+    /// The open problem and its explorer.
+    ExplorationController* explorationController() const { return explorer_; }
+    /// Sessions and the recovery file.
+    SessionController* sessionController() const { return sessions_; }
     /// The 3D view.
     SceneView* sceneView() const { return view_; }
     /// The log panel.
     QPlainTextEdit* logView() const { return log_; }
     /// The explorer thread.
-    ExplorerWorker* worker() const { return worker_; }
+    ExplorerWorker* worker() const { return explorer_->worker(); }
     /// The local-minima tree.
     MinimaTreeModel* minimaModel() const { return model_; }
     /// The view of the tree.
@@ -171,8 +174,9 @@ class MainWindow : public QMainWindow {
     void screenshotDialog();
 
     // Exploration (MainWindowExplorer.cpp).
-    void connectWorker();
-    bool rebuildExplorer(const BundleSpec& spec);
+    void connectControllers();
+    void onSceneOpened(const Exploration& exploration, const QString& warnings);
+    void onTreeReset();
     void onStarted(int id);
     void onProgress(const ExplorerProgress& p);
     void onMinimum(const MinimumRecord& record);
@@ -181,19 +185,29 @@ class MainWindow : public QMainWindow {
     void onPlayback(double fraction);
     void showRoadmapOf(int id);
     void confirmRebuild(const BundleSpec& spec, const QString& why);
+    /// Selects the scene's bundle \p name in the parameter form (if it has one).
+    void showBundleInForm(const std::string& name);
     QString rootLabel() const;
     /// Empties what the window shows of an exploration (tree, roadmaps,
-    /// playback, overlay, chart) for a new explorer on bundle_.
+    /// playback, overlay, chart) for a new explorer on bundle().
     void clearExploration();
 
     // Sessions and recovery (MainWindowSession.cpp).
-    bool currentSession(Session* out, QString* error);
-    bool restoreSession(Session session, const QString& source);
+    void connectSessions();
+    void onSessionOpened(const Exploration& exploration, const QString& warnings,
+                         const std::vector<MinimumRecord>& records, int invalid);
+    /// Form and editor show the session's bundle (which the scene may lack).
+    void showSessionBundle(const Exploration& exploration);
+    /// The Scene Changed question, for SessionController.
+    SceneChangedChoice askSceneChanged(const QString& warning, int minima);
     void showSessionError(const QString& path, const QString& messages);
     void saveSessionDialog();
     void openSessionDialog();
-    void discardRecovery();
 
+    /// The open problem and the explorer thread; the window keeps no copy.
+    ExplorationController* explorer_ = nullptr;
+    /// Session files and the recovery file of explorer_'s problem.
+    SessionController* sessions_ = nullptr;
     SceneView* view_ = nullptr;
     QPlainTextEdit* log_ = nullptr;
     QDockWidget *logDock_ = nullptr, *treeDock_ = nullptr, *paramsDock_ = nullptr;
@@ -207,28 +221,17 @@ class MainWindow : public QMainWindow {
     QAction *restartAction_ = nullptr, *exportMinimaAction_ = nullptr;
     QAction *exportPathAction_ = nullptr, *playAction_ = nullptr;
     QAction* saveSessionAction_ = nullptr;
-    QTimer* autosaveTimer_ = nullptr;
-    bool autosaveFailed_ = false;
-    SceneChangedChoice sceneChangedChoice_ = SceneChangedChoice::Ask;
-    QString sceneHash_;  ///< Content hash of the scene file when it was opened.
     QMenu* recentMenu_ = nullptr;
-    ExplorerWorker* worker_ = nullptr;
     MinimaTreeModel* model_ = nullptr;
     MinimaTreeView* treeView_ = nullptr;
     ParameterPanel* params_ = nullptr;
     PlaybackBar* playback_ = nullptr;
     std::unique_ptr<ExplorationOverlay> overlay_;
     PathInterpolator played_;
-    std::map<int, RoadmapSnapshot> roadmaps_;
-    Scene scene_;
-    std::shared_ptr<const Scene> shared_;
-    std::shared_ptr<const FiberBundle> bundle_;
-    BundleSpec spec_;          ///< The bundle explored, as specified.
-    double resolution_ = 0.0;  ///< Resolution the explorer was built with.
+    std::map<int, RoadmapSnapshot> roadmaps_;  ///< Per node, the roadmap its expansion grew.
     FiberBundleEditor* editor_ = nullptr;
     QDockWidget* editorDock_ = nullptr;
     int selected_ = -1;
-    QString path_;
     bool errorDialogs_ = true;
 };
 

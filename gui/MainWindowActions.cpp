@@ -57,8 +57,9 @@ void MainWindow::createActions() {
     cancelAction_ = explore->addAction(tr("&Cancel Expansion"), this, &MainWindow::cancelExpansion);
     cancelAction_->setShortcut(QKeySequence(Qt::Key_Escape));
     explore->addSeparator();
-    restartAction_ = explore->addAction(tr("&New Tree"), this,
-                                        [this] { confirmRebuild(spec_, tr("Start a new tree?")); });
+    restartAction_ = explore->addAction(tr("&New Tree"), this, [this] {
+        confirmRebuild(explorer_->spec(), tr("Start a new tree?"));
+    });
     restartAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_N));
 
     QMenu* view = menuBar()->addMenu(tr("&View"));

@@ -1,4 +1,4 @@
-// MainWindow, part two: the exploration — the worker's signals, selection,
+// MainWindow, part two: the exploration as shown — the controller's signals, selection,
 // playback and the exports.
 #include <QFileDialog>
 #include <QFileInfo>
@@ -29,14 +29,20 @@ QString phaseText(const std::string& phase) {
 }
 }  // namespace
 
-void MainWindow::connectWorker() {
-    connect(worker_, &ExplorerWorker::started, this, &MainWindow::onStarted);
-    connect(worker_, &ExplorerWorker::progress, this, &MainWindow::onProgress);
-    connect(worker_, &ExplorerWorker::minimumFound, this, &MainWindow::onMinimum);
-    connect(worker_, &ExplorerWorker::nodeUpdated, model_, &MinimaTreeModel::updateRecord);
-    connect(worker_, &ExplorerWorker::roadmapGrown, this, &MainWindow::onRoadmap);
-    connect(worker_, &ExplorerWorker::finished, this, &MainWindow::onFinished);
-    connect(worker_, &ExplorerWorker::refused, this, [this](const QString& why) {
+void MainWindow::connectControllers() {
+    // A scene is opened only once the 3D view could build it.
+    explorer_->setSceneShower(
+        [this](const Scene& scene, std::string* error) { return view_->setScene(scene, error); });
+    connect(explorer_, &ExplorationController::message, this, &MainWindow::appendLog);
+    connect(explorer_, &ExplorationController::sceneOpened, this, &MainWindow::onSceneOpened);
+    connect(explorer_, &ExplorationController::treeReset, this, &MainWindow::onTreeReset);
+    connect(explorer_, &ExplorationController::expansionStarted, this, &MainWindow::onStarted);
+    connect(explorer_, &ExplorationController::progress, this, &MainWindow::onProgress);
+    connect(explorer_, &ExplorationController::minimumFound, this, &MainWindow::onMinimum);
+    connect(explorer_, &ExplorationController::nodeUpdated, model_, &MinimaTreeModel::updateRecord);
+    connect(explorer_, &ExplorationController::roadmapGrown, this, &MainWindow::onRoadmap);
+    connect(explorer_, &ExplorationController::expansionFinished, this, &MainWindow::onFinished);
+    connect(explorer_, &ExplorationController::refused, this, [this](const QString& why) {
         statusBar()->showMessage(why, 5000);
         appendLog(why);
     });
@@ -45,11 +51,13 @@ void MainWindow::connectWorker() {
     connect(treeView_, &MinimaTreeView::exportPathRequested, this, &MainWindow::exportPathDialog);
     connect(playback_, &PlaybackBar::positionChanged, this, &MainWindow::onPlayback);
     connect(params_, &ParameterPanel::bundleChanged, this, [this](int index) {
-        if (shared_ && index >= 0 && index < static_cast<int>(shared_->bundles.size()))
-            confirmRebuild(shared_->bundles[index], tr("Explore another bundle?"));
+        const std::vector<BundleSpec>& bundles = scene().bundles;  // none without a scene
+        if (index >= 0 && index < static_cast<int>(bundles.size()))
+            confirmRebuild(bundles[index], tr("Explore another bundle?"));
     });
-    connect(params_, &ParameterPanel::resolutionChanged, this,
-            [this] { confirmRebuild(spec_, tr("Change the motion check resolution?")); });
+    connect(params_, &ParameterPanel::resolutionChanged, this, [this] {
+        confirmRebuild(explorer_->spec(), tr("Change the motion check resolution?"));
+    });
     connect(editor_, &FiberBundleEditor::applyRequested, this, [this](const BundleSpec& spec) {
         confirmRebuild(
             spec, tr("Explore the edited bundle '%1'?").arg(QString::fromStdString(spec.name)));
@@ -57,9 +65,9 @@ void MainWindow::connectWorker() {
 }
 
 void MainWindow::confirmRebuild(const BundleSpec& spec, const QString& why) {
-    if (!shared_)
+    if (!explorer_->isOpen())
         return;
-    if (model_->nodeCount() > 1 || worker_->isBusy()) {
+    if (model_->nodeCount() > 1 || explorer_->isBusy()) {
         const auto answer = QMessageBox::question(
             this, tr("Clear the Tree?"),
             why + "\n" +
@@ -68,46 +76,28 @@ void MainWindow::confirmRebuild(const BundleSpec& spec, const QString& why) {
         if (answer != QMessageBox::Yes) {
             // Show what is still explored.
             params_->setParams(explorationParams());
-            for (size_t i = 0; i < shared_->bundles.size(); ++i)
-                if (shared_->bundles[i].name == spec_.name)
-                    params_->setBundleIndex(static_cast<int>(i));
+            showBundleInForm(explorer_->spec().name);
             return;
         }
     }
-    rebuildExplorer(spec);
+    explorer_->rebuild(spec, params_->params());  // the form's numbers, its resolution included
 }
 
-bool MainWindow::rebuildExplorer(const BundleSpec& spec) {
-    if (!shared_)
-        return false;
-    Diagnostics diagnostics;
-    Exploration exploration;
-    if (!openBundle(shared_, spec, &exploration, diagnostics)) {
-        appendLog(tr("The bundle cannot be explored; using the full problem instead:"));
-        appendLog(QString::fromStdString(diagnostics.format()));
-        Diagnostics full;
-        if (!openBundle(shared_, shared_->fullBundle(), &exploration, full)) {
-            appendLog(QString::fromStdString(full.format()));
-            return false;
-        }
-    }
-    exploration.params = params_->params();  // the form's numbers, its resolution included
-    startExploration(exploration);
-    return true;
+void MainWindow::showBundleInForm(const std::string& name) {
+    const std::vector<BundleSpec>& bundles = scene().bundles;
+    for (size_t i = 0; i < bundles.size(); ++i)
+        if (bundles[i].name == name)
+            params_->setBundleIndex(static_cast<int>(i));
 }
 
-void MainWindow::startExploration(const Exploration& exploration) {
-    bundle_ = exploration.bundle;
-    spec_ = exploration.spec;
-    resolution_ = exploration.params.resolution;
-    worker_->setExplorer(shared_, bundle_, exploration.params);
+void MainWindow::onTreeReset() {
     clearExploration();
     treeView_->selectId(0);
     QStringList levels;
-    for (const Level& l : bundle_->levels())
-        levels << QString::fromStdString(l.describe(*shared_));
+    for (const Level& l : bundle()->levels())
+        levels << QString::fromStdString(l.describe(scene()));
     appendLog(
-        tr("Bundle '%1': %2").arg(QString::fromStdString(bundle_->name()), levels.join(" → ")));
+        tr("Bundle '%1': %2").arg(QString::fromStdString(bundle()->name()), levels.join(" → ")));
     view_->update();
     updateActions();
 }
@@ -122,17 +112,13 @@ void MainWindow::clearExploration() {
 }
 
 QString MainWindow::rootLabel() const {
-    const int levelCount = bundle_->size();
+    const int levelCount = bundle()->size();
     const QString levelsText = levelCount == 1 ? tr("1 level") : tr("%1 levels").arg(levelCount);
-    return tr("root — %1, %2").arg(QString::fromStdString(bundle_->name()), levelsText);
+    return tr("root — %1, %2").arg(QString::fromStdString(bundle()->name()), levelsText);
 }
 
 ExplorerParams MainWindow::explorationParams() const {
-    // The form's numbers, but the resolution the levels were built with: a
-    // new resolution is applied by rebuilding the explorer, after a question.
-    ExplorerParams p = params_->params();
-    p.resolution = resolution_;
-    return p;
+    return explorer_->requestParams(params_->params());
 }
 
 bool MainWindow::expandNode(int id) {
@@ -140,32 +126,32 @@ bool MainWindow::expandNode(int id) {
         statusBar()->showMessage(tr("Select a node to expand."), 5000);
         return false;
     }
-    if (!worker_->expand(id, explorationParams()))
+    if (!explorer_->expand(id, params_->params()))
         return false;
     updateActions();
     return true;
 }
 
 void MainWindow::cancelExpansion() {
-    if (!worker_->isBusy())
+    if (!explorer_->isBusy())
         return;
-    worker_->cancel();
+    explorer_->cancel();
     progressLabel_->setText(tr("Cancelling..."));
 }
 
 void MainWindow::onStarted(int id) {
     const int level = model_->record(id).level + 1;
+    const auto& explored = bundle();
     QString what = tr("Expanding %1").arg(model_->name(id));
-    if (bundle_ && level < bundle_->size())
+    if (explored && level < explored->size())
         what += tr(" on level %1 (%2)")
                     .arg(level + 1)
-                    .arg(QString::fromStdString(bundle_->levels()[level].describe(*shared_)));
+                    .arg(QString::fromStdString(explored->levels()[level].describe(scene())));
     appendLog(what);
-    if (bundle_ && level < bundle_->size())
-        chart_->beginExpansion(level, bundle_->levels()[level].dof());
+    if (explored && level < explored->size())
+        chart_->beginExpansion(level, explored->levels()[level].dof());
     progressLabel_->setText(what + "...");
     progressBar_->setValue(0);
-    autosaveTimer_->start();
     updateActions();
 }
 
@@ -224,7 +210,6 @@ void MainWindow::onFinished(int id, const ExpansionResult& result) {
                                         : " (" + QString::fromStdString(result.message) + ")");
     appendLog(line);
     chart_->endExpansion(result.seconds);
-    autosaveTimer_->stop();
     progressLabel_->clear();
     statusBar()->showMessage(line, 8000);
     updateActions();
@@ -244,19 +229,19 @@ void MainWindow::selectMinimum(int id) {
     selected_ = model_->hasNode(id) ? id : -1;
     const bool playing = playback_->isPlaying();
     const double at = playback_->position();
-    if (selected_ <= 0 || !bundle_) {
+    if (selected_ <= 0 || !bundle()) {
         played_ = PathInterpolator();
         playback_->setTrack(0.0);
         overlay_->clear();
     } else {
         const MinimumRecord& r = model_->record(selected_);
-        const Level& level = bundle_->levels()[r.level];
+        const Level& level = bundle()->levels()[r.level];
         std::vector<Path> siblings;
         for (int s : model_->children(r.parent))
             if (s != selected_)
                 siblings.push_back(model_->record(s).path);
         overlay_->showMinimum(level, r.path, siblings);
-        played_ = PathInterpolator(*shared_, level, r.path);
+        played_ = PathInterpolator(scene(), level, r.path);
         playback_->setTrack(played_.durationHint(), played_.waypointFractions());
         // Same place along the path, so flipping between siblings compares them.
         playback_->setPosition(at);
@@ -272,10 +257,11 @@ void MainWindow::showRoadmapOf(int id) {
     // The roadmap a minimum was found in: the one its parent's expansion grew.
     const int owner = id > 0 ? model_->record(id).parent : 0;
     const auto it = roadmaps_.find(owner);
-    if (!bundle_ || it == roadmaps_.end() || it->second.level >= bundle_->size()) {
+    const auto& explored = bundle();
+    if (!explored || it == roadmaps_.end() || it->second.level >= explored->size()) {
         overlay_->setRoadmap(Level(), RoadmapSnapshot());
     } else {
-        overlay_->setRoadmap(bundle_->levels()[it->second.level], it->second);
+        overlay_->setRoadmap(explored->levels()[it->second.level], it->second);
     }
     view_->update();
 }
@@ -289,7 +275,7 @@ void MainWindow::onPlayback(double fraction) {
 
 bool MainWindow::exportMinima(const QString& path, QString* error) {
     QString why;
-    const std::string json = worker_->treeJson(&why);
+    const std::string json = worker()->treeJson(&why);
     std::string writeError;
     if (json.empty() ||
         !writeFileAtomically(QFile::encodeName(path).toStdString(), json, &writeError)) {
@@ -302,21 +288,22 @@ bool MainWindow::exportMinima(const QString& path, QString* error) {
 }
 
 bool MainWindow::exportPath(int id, const QString& path, QString* error) {
-    if (id <= 0 || !model_->hasNode(id) || !bundle_) {
+    if (id <= 0 || !model_->hasNode(id) || !bundle()) {
         if (error)
             *error = tr("select a minimum first");
         return false;
     }
     const MinimumRecord& r = model_->record(id);
-    const Level& level = bundle_->levels()[r.level];
+    const Scene& scene = this->scene();
+    const Level& level = bundle()->levels()[r.level];
     std::ostringstream csv;
     csv.precision(10);
     csv << "t";
     for (const LevelComponent& c : level.components)
         for (int k = 0; k < c.space.reals(); ++k)
-            csv << "," << shared_->robots[c.robot].name << "." << k;
+            csv << "," << scene.robots[c.robot].name << "." << k;
     csv << "\n";
-    const std::vector<double> t = PathInterpolator(*shared_, level, r.path).waypointFractions();
+    const std::vector<double> t = PathInterpolator(scene, level, r.path).waypointFractions();
     for (size_t i = 0; i < r.path.size(); ++i) {
         csv << (i < t.size() ? t[i] : 0.0);
         for (double v : r.path[i])
@@ -359,7 +346,7 @@ QString saveName(QWidget* parent, const QString& title, const QString& name,
 
 void MainWindow::exportMinimaDialog() {
     const QString file =
-        saveName(this, tr("Export Minima"), QFileInfo(path_).baseName() + "_minima.json",
+        saveName(this, tr("Export Minima"), QFileInfo(scenePath()).baseName() + "_minima.json",
                  tr("JSON (*.json)"));
     QString error;
     if (!file.isEmpty() && !exportMinima(file, &error))
@@ -379,8 +366,9 @@ void MainWindow::exportPathDialog(int id) {
 }
 
 void MainWindow::screenshotDialog() {
-    const QString file = saveName(this, tr("Save Screenshot"), QFileInfo(path_).baseName() + ".png",
-                                  tr("PNG images (*.png)"));
+    const QString file =
+        saveName(this, tr("Save Screenshot"), QFileInfo(scenePath()).baseName() + ".png",
+                 tr("PNG images (*.png)"));
     if (!file.isEmpty() && !saveScreenshot(file))
         QMessageBox::warning(this, tr("Screenshot Failed"), tr("Cannot write %1").arg(file));
 }

@@ -63,9 +63,18 @@ LevelCommand::LevelCommand(Direction direction, BundleDocument* doc, int bundle,
 
 void LevelCommand::redo() {
     // Only touch the lists when there are some: an empty edit would still
-    // emit edited() and is not part of the state to restore.
+    // emit edited() and is not part of the state to restore. A removed level
+    // takes its entry along; an inserted one has none, which the loader does
+    // not allow (one entry per level), so then the lists are dropped.
+    const std::size_t levels = doc_->bundle(bundle_).levels.size();
+    const auto without = [&](std::vector<int> list) {
+        if (direction_ == Direction::Insert || list.size() != levels)
+            return std::vector<int>{};
+        list.erase(list.begin() + position_);
+        return list;
+    };
     if (!expected_.empty() || !samples_.empty())
-        doc_->setPerLevel(bundle_, {}, {});
+        doc_->setPerLevel(bundle_, without(expected_), without(samples_));
     if (direction_ == Direction::Insert)
         insertLevel();
     else

@@ -47,12 +47,13 @@ class RenameBundleCommand : public QUndoCommand {
 };
 
 /// Inserts or removes one level: what AddLevelCommand and RemoveLevelCommand
-/// share, since each is the other's undo. Either way the per-level `expected`
-/// counts and `samples` budgets no longer fit and are dropped (undo restores
-/// them).
+/// share, since each is the other's undo. A removed level takes its entry of
+/// the per-level `expected` counts and `samples` budgets along; an inserted
+/// level has none, so the lists no longer fit and are dropped (undo restores
+/// them either way).
 class LevelCommand : public QUndoCommand {
   public:
-    /// Does the edit: drops the per-level lists, then inserts or removes the level.
+    /// Does the edit: fits the per-level lists, then inserts or removes the level.
     void redo() override;
     /// Reverts the edit, then restores the per-level lists.
     void undo() override;

@@ -99,7 +99,7 @@ FiberBundleEditor::FiberBundleEditor(QWidget* parent)
     redoButton->setObjectName(QStringLiteral("redoButton"));
     redoButton->setDefaultAction(redoAction);
     applyButton_ = button(tr("Apply"), "applyButton", tr("Explore with this sequence"));
-    saveButton_ = button(tr("Save"), "saveButton", tr("Write every sequence into the scene file"));
+    saveButton_ = button(tr("Save"), "saveButton", tr("Write the edited sequences into the file"));
     status_ = new QLabel(this);
     status_->setObjectName(QStringLiteral("statusLabel"));
     status_->setWordWrap(true);
@@ -172,6 +172,7 @@ void FiberBundleEditor::setScene(const Scene& scene, const QString& scenePath) {
     level_ = 0;
     model_->setScene(scene_);
     showStatus(QString(), false);
+    inFile_ = bundles;
     doc_->reset(std::move(bundles));
     undo_->setClean();
 }
@@ -373,18 +374,17 @@ void FiberBundleEditor::save() {
     }
     const QByteArray bytes = file.readAll();
     file.close();
+    // Only the sequences that changed since the file was read are written,
+    // each in place of its own entry.
     std::string error;
     const std::string text =
-        replaceBundles(std::string(bytes.constData(), static_cast<std::size_t>(bytes.size())),
-                       doc_->bundles(), *scene_, &error);
-    if (text.empty()) {
+        writeBundleEdits(std::string(bytes.constData(), static_cast<std::size_t>(bytes.size())),
+                         inFile_, doc_->bundles(), *scene_, &error);
+    if (text.empty() || !writeFileAtomically(scenePath_.toStdString(), text, &error)) {
         showStatus(tr("not saved: %1").arg(QString::fromStdString(error)), true);
         return;
     }
-    if (!writeFileAtomically(scenePath_.toStdString(), text, &error)) {
-        showStatus(tr("not saved: %1").arg(QString::fromStdString(error)), true);
-        return;
-    }
+    inFile_ = doc_->bundles();
     undo_->setClean();
     showStatus(tr("saved to %1").arg(scenePath_), false);
     emit saved(scenePath_);

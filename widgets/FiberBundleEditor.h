@@ -8,6 +8,7 @@
 #include <QWidget>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "BundleDocument.h"
 #include "scene/Scene.h"
@@ -27,8 +28,9 @@ class LevelTableModel;
 /// Edits the fiber-bundle sequences of one scene. Every edit is a command on
 /// undoStack(). The sequence's last level is the full problem and is shown
 /// read-only; the levels before it are the simplifications. Apply hands the
-/// edited sequence on (only while it is admissible); Save writes every
-/// sequence into the scene file, keeping the rest of the file byte for byte.
+/// edited sequence on (only while it is admissible); Save writes the sequences
+/// that changed into the scene file, each in place of its own entry, keeping
+/// the rest of the file byte for byte (writeBundleEdits in io/SceneFileEdit.h).
 class FiberBundleEditor : public QWidget {
     Q_OBJECT
 
@@ -53,7 +55,7 @@ class FiberBundleEditor : public QWidget {
   signals:
     /// Apply was pressed while the sequence is admissible; \p bundle is currentBundle().
     void applyRequested(const mex::BundleSpec& bundle);
-    /// The sequences were written into the scene file \p path.
+    /// The edited sequences were written into the scene file \p path.
     void saved(const QString& path);
     /// The edited sequence changed (an edit, undo, redo or another sequence selected).
     void changed();
@@ -81,6 +83,9 @@ class FiberBundleEditor : public QWidget {
     /// editor's members are being destroyed.
     std::shared_ptr<const Scene> scene_ = std::make_shared<const Scene>();
     QString scenePath_;
+    /// The sequences as the scene file holds them: since setScene() or the last
+    /// save; inFile_[i] is what doc_'s sequence i was (sequences are only appended).
+    std::vector<BundleSpec> inFile_;
     BundleDocument* doc_;
     QUndoStack* undo_;
     LevelTableModel* model_;  ///< The robots of the shown level, for table_.

@@ -10,18 +10,24 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Loads \p path, keeping every message; nullptr on failure.
+/// Loads \p path and checks every bundle, keeping every message; nullptr on failure.
 std::shared_ptr<const Scene> load(const std::string& path, Diagnostics& diagnostics) {
+    std::shared_ptr<const Scene> scene = loadSceneFile(path, diagnostics);
+    if (!scene)
+        return nullptr;
+    // Every bundle of the file is checked when it is opened, so that a bad
+    // one is reported at once, not when a user first picks it.
+    bool admissible = true;
+    for (const BundleSpec& b : scene->bundles)
+        admissible = validateBundle(*scene, b, diagnostics) && admissible;
+    return admissible ? scene : nullptr;
+}
+
+}  // namespace
+
+std::shared_ptr<const Scene> loadSceneFile(const std::string& path, Diagnostics& diagnostics) {
     try {
-        auto scene = std::make_shared<const Scene>(loadScene(path, diagnostics));
-        // Every bundle of the file is checked when it is opened, so that a
-        // bad one is reported at once, not when a user first picks it.
-        Diagnostics admissibility;
-        for (const BundleSpec& b : scene->bundles)
-            validateBundle(*scene, b, admissibility);
-        for (const Diagnostic& m : admissibility.all())
-            diagnostics.error(m.where, m.message);
-        return admissibility.hasErrors() ? nullptr : scene;
+        return std::make_shared<const Scene>(loadScene(path, diagnostics));
     } catch (const LoadError& e) {
         for (const Diagnostic& m : e.diagnostics().all())
             (m.severity == Diagnostic::Severity::Error ? diagnostics.error(m.where, m.message)
@@ -31,8 +37,6 @@ std::shared_ptr<const Scene> load(const std::string& path, Diagnostics& diagnost
     }
     return nullptr;
 }
-
-}  // namespace
 
 std::unique_ptr<Explorer> Exploration::makeExplorer(std::string* error, int* invalid) const {
     auto explorer = std::make_unique<Explorer>(scene, bundle, params);

@@ -35,6 +35,11 @@ struct Exploration {
     std::unique_ptr<Explorer> makeExplorer(std::string* error, int* invalid = nullptr) const;
 };
 
+/// Loads scene file \p path without checking its bundles (a `check` of the
+/// scene reports each bundle itself); nullptr with the messages in
+/// \p diagnostics when it cannot be read. Never throws.
+std::shared_ptr<const Scene> loadSceneFile(const std::string& path, Diagnostics& diagnostics);
+
 /// Loads scene file \p path (every bundle checked for admissibility) and
 /// builds its bundle \p bundleName (the first when empty). False with the
 /// messages in \p diagnostics; warnings go there on success too.

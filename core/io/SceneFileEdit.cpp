@@ -2,106 +2,16 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cstdio>
-#include <cstdlib>
-#include <set>
+#include <algorithm>
+#include <optional>
+
+#include "io/BundleEntryText.h"
 
 namespace mex {
 
+using namespace bundletext;
+
 namespace {
-
-bool isReservedWord(const std::string& s) {
-    static const std::set<std::string> words = {"true", "false", "yes", "no",   "on",
-                                                "off",  "y",     "n",   "null", "~"};
-    std::string lower;
-    for (char c : s)
-        lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-    return words.count(lower) > 0;
-}
-
-/// \p s as a YAML scalar: plain when that reads back as the same string in
-/// flow and block context, quoted otherwise.
-std::string scalar(const std::string& s) {
-    bool plain = !s.empty() && !isReservedWord(s);
-    for (std::size_t i = 0; plain && i < s.size(); ++i) {
-        const char c = s[i];
-        const bool letter = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
-        const bool other = (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '/';
-        plain = letter || (i > 0 && other);
-    }
-    if (plain)
-        return s;
-    bool control = false;
-    for (char c : s)
-        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
-            control = true;
-    if (!control) {
-        std::string q = "'";
-        for (char c : s)
-            q += c == '\'' ? std::string("''") : std::string(1, c);
-        return q + "'";
-    }
-    std::string q = "\"";
-    for (char c : s) {
-        const auto u = static_cast<unsigned char>(c);
-        if (c == '"' || c == '\\') {
-            q += '\\';
-            q += c;
-        } else if (u < 0x20 || u == 0x7f) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\x%02x", u);
-            q += buf;
-        } else {
-            q += c;
-        }
-    }
-    return q + "\"";
-}
-
-/// The shortest decimal text that reads back as \p v.
-std::string number(double v) {
-    char buf[32];
-    for (int precision = 1; precision <= 17; ++precision) {
-        std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-        if (std::strtod(buf, nullptr) == v)
-            break;
-    }
-    return buf;
-}
-
-/// Whether \p level is the full problem of \p scene, as the loader decides it.
-bool isFullLevel(const LevelSpec& level, const Scene& scene) {
-    if (level.components.size() != scene.robots.size())
-        return false;
-    for (const ComponentSpec& c : level.components)
-        if (c.robot < 0 || c.robot >= static_cast<int>(scene.robots.size()) ||
-            c.geometry.kind != GeometrySpec::Kind::Full || c.space != scene.robots[c.robot].space)
-            return false;
-    return true;
-}
-
-std::string geometryText(const GeometrySpec& g) {
-    switch (g.kind) {
-        case GeometrySpec::Kind::Full:
-            return "full";
-        case GeometrySpec::Kind::Sphere:
-            return g.radius > 0 ? "{sphere: " + number(g.radius) + "}" : "sphere";
-        case GeometrySpec::Kind::Links:
-            return "{links: " + std::to_string(g.links) + "}";
-    }
-    return "full";
-}
-
-std::string componentText(const ComponentSpec& c, const Robot& robot) {
-    const bool full = c.geometry.kind == GeometrySpec::Kind::Full;
-    if (full && c.space == robot.space)
-        return scalar(robot.name);
-    std::string t = "{robot: " + scalar(robot.name);
-    if (!full)
-        t += ", geometry: " + geometryText(c.geometry);
-    t += ", space: " + c.space.name() + "}";
-    return t;
-}
 
 /// Sets \p error to \p message and returns the empty string that signals failure.
 std::string fail(std::string* error, const std::string& message) {
@@ -115,6 +25,107 @@ bool blankLine(const std::string& text, std::size_t from, std::size_t to) {
         if (text[i] != ' ' && text[i] != '\t' && text[i] != '\r')
             return false;
     return true;
+}
+
+/// One change to a file's bundles.
+struct Edit {
+    std::string oldName;       ///< The entry it replaces or removes; empty: a new entry.
+    const BundleSpec* bundle;  ///< What to write; null: remove the entry.
+};
+
+/// \p text with \p edits made, checked as replaceBundle() documents.
+std::string applyEdits(const std::string& text, const std::vector<Edit>& edits, const Scene& scene,
+                       std::string* error, bool* flow = nullptr) {
+    Entries e;
+    if (!locate(text, &e, error, flow))
+        return {};
+    const std::string eol = eolOf(text), indent(e.indent, ' ');
+    Diagnostics ignored;
+    const std::vector<std::optional<BundleSpec>> old = readEntries(e.nodes, scene, ignored);
+    // Entries in place go last to first, so that each edit leaves the bytes of
+    // the entries before it where they were; new ones are appended after.
+    std::vector<std::pair<int, const Edit*>> inPlace;
+    std::vector<const Edit*> appended;
+    for (const Edit& edit : edits) {
+        const int k = edit.oldName.empty() ? -1 : e.indexOf(edit.oldName);
+        if (k >= 0)
+            inPlace.emplace_back(k, &edit);
+        else if (edit.bundle)
+            appended.push_back(&edit);
+    }
+    std::sort(inPlace.begin(), inPlace.end(),
+              [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::string out = text;
+    std::size_t entries = e.first.size() + appended.size();
+    for (std::size_t i = 0; i < inPlace.size(); ++i) {
+        const auto [k, edit] = inPlace[i];
+        if (i > 0 && inPlace[i - 1].first == k)
+            return fail(error, "bundle '" + edit->oldName + "' is edited twice");
+        const std::size_t first = e.first[k], last = e.last[k];
+        std::string entry;
+        if (edit->bundle) {
+            entry = bundleToYaml(*edit->bundle, scene, error, eol, indent);
+            if (entry.empty())
+                return {};
+            std::string unused;
+            if (old[k] && bundleToYaml(*old[k], scene, &unused, eol, indent) == entry)
+                continue;  // the entry reads back as the bundle: its text stays
+            const std::vector<Line> block(e.lines.begin() + first, e.lines.begin() + last);
+            const std::string merged = old[k] ? mergeEntry(block, writtenLines(*old[k], scene),
+                                                           writtenLines(*edit->bundle, scene), eol)
+                                              : std::string();
+            if (!merged.empty())
+                entry = merged;
+        } else {
+            --entries;
+        }
+        std::size_t from = e.lines[first].begin;
+        if (!edit->bundle)  // a removed entry takes the comment and blank lines before it along
+            from = e.lines[k > 0 ? e.last[k - 1] : 1].begin;
+        out.replace(from, e.lines[last - 1].end - from, entry);
+    }
+    for (const Edit* edit : appended) {
+        const std::string entry = bundleToYaml(*edit->bundle, scene, error, eol, indent);
+        if (entry.empty())
+            return {};
+        const TextSection s = findBundlesSection(out);
+        const std::vector<Line> head =
+            s.found() ? linesOf(out, s.begin, s.end) : std::vector<Line>{};
+        if (!s.found()) {
+            out += (!out.empty() && out.back() != '\n' ? eol : "") + "bundles:" + eol + entry;
+        } else if (headValue(head[0].body) == "[]") {
+            const std::string& h = head[0].body;
+            out.replace(head[0].begin, head[0].end - head[0].begin,
+                        "bundles:" + h.substr(commentStart(h)) + eol + entry);
+        } else {
+            out.insert(s.end, (s.end == out.size() && out.back() != '\n' ? eol : "") + entry);
+        }
+    }
+    const TextSection s = findBundlesSection(out);
+    if (entries == 0 && s.found() && headValue(linesOf(out, s.begin, s.end)[0].body).empty())
+        out.replace(s.begin, std::string("bundles:").size(), "bundles: []");
+    // What the scene loader reads from the result: every entry, the edited ones as written.
+    Entries check;
+    std::string why;
+    if (!locate(out, &check, &why))
+        return fail(error, "the edited scene does not read back: " + why);
+    Diagnostics d;
+    const std::vector<std::optional<BundleSpec>> back = readEntries(check.nodes, scene, d);
+    if (d.hasErrors())
+        return fail(error, d.all().front().message);
+    if (check.first.size() != entries)
+        return fail(error, "the edited scene has " + std::to_string(check.first.size()) +
+                               " bundles instead of " + std::to_string(entries));
+    for (const Edit& edit : edits) {
+        if (!edit.bundle)
+            continue;
+        const int k = check.indexOf(edit.bundle->name);
+        std::string a, b;
+        if (k < 0 || !back[k] ||
+            bundleToYaml(*back[k], scene, &a) != bundleToYaml(*edit.bundle, scene, &b))
+            return fail(error, "bundle '" + edit.bundle->name + "' does not read back as written");
+    }
+    return out;
 }
 
 }  // namespace
@@ -154,74 +165,10 @@ TextSection findBundlesSection(const std::string& text) {
     return section;
 }
 
-std::string bundlesToYaml(const std::vector<BundleSpec>& bundles, const Scene& scene,
-                          std::string* error, const std::string& eol) {
-    if (bundles.empty())
-        return "bundles: []" + eol;
-    std::string out = "bundles:" + eol;
-    std::set<std::string> names;
-    const int robots = static_cast<int>(scene.robots.size());
-    for (const BundleSpec& b : bundles) {
-        const std::string who = "bundle '" + b.name + "'";
-        if (b.name.empty())
-            return fail(error, "a bundle has no name");
-        if (!names.insert(b.name).second)
-            return fail(error, "duplicate bundle name '" + b.name + "'");
-        std::vector<LevelSpec> levels = b.levels;
-        if (!levels.empty() && isFullLevel(levels.back(), scene))
-            levels.pop_back();
-        out += "  - name: " + scalar(b.name) + eol;
-        out += "    levels:";
-        out += levels.empty() ? " []" + eol : eol;
-        for (std::size_t k = 0; k < levels.size(); ++k) {
-            const std::string where = who + ", level " + std::to_string(k + 1);
-            if (levels[k].components.empty())
-                return fail(error, where + " has no robots");
-            out += "      - [";
-            for (std::size_t i = 0; i < levels[k].components.size(); ++i) {
-                const ComponentSpec& c = levels[k].components[i];
-                if (c.robot < 0 || c.robot >= robots)
-                    return fail(error, where + " names robot " + std::to_string(c.robot) +
-                                           ", which the scene does not have");
-                out += (i ? ", " : "") + componentText(c, scene.robots[c.robot]);
-            }
-            out += "]" + eol;
-        }
-        // The loader appends the full problem unless the last written level is it.
-        const bool appended = levels.empty() || !isFullLevel(levels.back(), scene);
-        const std::size_t loaded = levels.size() + (appended ? 1 : 0);
-        struct PerLevel {
-            const char* key;
-            const char* noun;
-            const std::vector<int>* values;
-        };
-        for (const PerLevel& list : {PerLevel{"expected", "counts", &b.expected},
-                                     PerLevel{"samples", "budgets", &b.samples}}) {
-            const std::vector<int>* values = list.values;
-            const std::string key = list.key;
-            if (values->empty())
-                continue;
-            if (values->size() != loaded)
-                return fail(error, who + ": '" + key + "' has " + std::to_string(values->size()) +
-                                       " " + list.noun + " for " + std::to_string(loaded) +
-                                       " levels");
-            out += "    " + key + ": [";
-            for (std::size_t i = 0; i < values->size(); ++i)
-                out += (i ? ", " : "") + std::to_string((*values)[i]);
-            out += "]" + eol;
-        }
-    }
-    return out;
-}
-
 std::string replaceBundles(const std::string& sceneText, const std::vector<BundleSpec>& bundles,
                            const Scene& scene, std::string* error) {
     const TextSection section = findBundlesSection(sceneText);
-    const std::size_t firstBreak = sceneText.find('\n');
-    const std::string eol =
-        firstBreak != std::string::npos && firstBreak > 0 && sceneText[firstBreak - 1] == '\r'
-            ? "\r\n"
-            : "\n";
+    const std::string eol = eolOf(sceneText);
     std::string result;
     if (section.found()) {
         const std::string yaml = bundlesToYaml(bundles, scene, error, eol);
@@ -257,6 +204,33 @@ std::string replaceBundles(const std::string& sceneText, const std::vector<Bundl
         return fail(error, std::string("the edited scene is not valid YAML: ") + e.what());
     }
     return result;
+}
+
+std::string replaceBundle(const std::string& sceneText, const std::string& oldName,
+                          const BundleSpec& bundle, const Scene& scene, std::string* error) {
+    return applyEdits(sceneText, {Edit{oldName, &bundle}}, scene, error);
+}
+
+std::string writeBundleEdits(const std::string& sceneText, const std::vector<BundleSpec>& before,
+                             const std::vector<BundleSpec>& after, const Scene& scene,
+                             std::string* error) {
+    std::vector<Edit> edits;
+    for (std::size_t i = 0; i < after.size(); ++i) {
+        const std::string now = bundleToYaml(after[i], scene, error);
+        if (now.empty())
+            return {};
+        std::string unused;
+        if (i < before.size() && bundleToYaml(before[i], scene, &unused) == now)
+            continue;
+        edits.push_back({i < before.size() ? before[i].name : std::string(), &after[i]});
+    }
+    for (std::size_t i = after.size(); i < before.size(); ++i)
+        edits.push_back({before[i].name, nullptr});
+    if (edits.empty())
+        return sceneText;
+    bool flow = false;
+    const std::string out = applyEdits(sceneText, edits, scene, error, &flow);
+    return out.empty() && flow ? replaceBundles(sceneText, after, scene, error) : out;
 }
 
 }  // namespace mex

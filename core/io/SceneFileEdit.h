@@ -1,11 +1,13 @@
 #pragma once
 /// \file SceneFileEdit.h
 /// Edits of a scene file's text that keep everything else in it byte for
-/// byte: comments, key order and formatting outside the edited section.
+/// byte: comments, key order and formatting outside the edited part. What is
+/// written comes from SceneWriter.h, so a bundle is written one way.
 
 #include <string>
 #include <vector>
 
+#include "io/SceneWriter.h"
 #include "scene/Scene.h"
 
 namespace mex {
@@ -25,15 +27,6 @@ struct TextSection {
 /// Locates the top-level `bundles:` section of \p sceneText (by text, no YAML parsing).
 TextSection findBundlesSection(const std::string& sceneText);
 
-/// The `bundles:` section for \p bundles as YAML text, one line per level, each
-/// line ended by \p eol. Every bundle lists its simplified levels only: its last
-/// level is dropped when it is the full problem of \p scene (the loader appends
-/// it); `expected:` is written when not empty. Returns an empty string and sets
-/// \p error when a bundle cannot be written (no name, duplicate name, a robot
-/// index outside \p scene, `expected` not counting every level).
-std::string bundlesToYaml(const std::vector<BundleSpec>& bundles, const Scene& scene,
-                          std::string* error, const std::string& eol = "\n");
-
 /// \p sceneText with only its top-level `bundles:` section replaced by
 /// bundlesToYaml(\p bundles), or with that section appended at the end when
 /// the file has none (and \p bundles is not empty). Everything outside the
@@ -41,5 +34,30 @@ std::string bundlesToYaml(const std::vector<BundleSpec>& bundles, const Scene& s
 /// the bundles in place; on any problem returns an empty string and sets \p error.
 std::string replaceBundles(const std::string& sceneText, const std::vector<BundleSpec>& bundles,
                            const Scene& scene, std::string* error);
+
+/// \p sceneText with only the entry of its top-level `bundles:` list named
+/// \p oldName replaced by \p bundle; appended at the end of the section when
+/// no entry has that name (the section is added when the file has none).
+/// Every other byte is kept: other entries, comments between and inside them.
+/// In the entry itself the comment lines, the trailing comments of its keys
+/// and the lines of levels that are still there stay as they are; changed
+/// lines are written by bundleToYaml(), `expected:` and `samples:` only when
+/// \p bundle has them. An entry that reads back as \p bundle is left byte for
+/// byte. The result is checked with the scene loader's own bundle reading; on
+/// any problem (a bundle that cannot be written, a name used twice, a
+/// `bundles:` section in flow form) returns an empty string and sets \p error.
+std::string replaceBundle(const std::string& sceneText, const std::string& oldName,
+                          const BundleSpec& bundle, const Scene& scene, std::string* error);
+
+/// \p sceneText with the bundle edits from \p before (what the file holds) to
+/// \p after written in, as replaceBundle() writes one: after[i] is the edited
+/// before[i] (a rename keeps its place), entries of \p after past the end of
+/// \p before are new and appended, entries of \p before past the end of
+/// \p after are removed. Bundles that did not change keep their text byte for
+/// byte. A `bundles:` section in flow form is rewritten whole, by
+/// replaceBundles(). On any problem returns an empty string and sets \p error.
+std::string writeBundleEdits(const std::string& sceneText, const std::vector<BundleSpec>& before,
+                             const std::vector<BundleSpec>& after, const Scene& scene,
+                             std::string* error);
 
 }  // namespace mex

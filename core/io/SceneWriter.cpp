@@ -4,6 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <set>
+#include <stdexcept>
 
 #include "params/ParameterTable.h"
 
@@ -79,6 +83,106 @@ std::vector<double> written(const Robot& r, const std::vector<double>& flat) {
     return w;
 }
 
+bool isReservedWord(const std::string& s) {
+    static const std::set<std::string> words = {"true", "false", "yes", "no",   "on",
+                                                "off",  "y",     "n",   "null", "~"};
+    std::string lower;
+    for (char c : s)
+        lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+    return words.count(lower) > 0;
+}
+
+/// \p s as a YAML scalar: plain when that reads back as the same string in
+/// flow and block context, quoted otherwise.
+std::string scalar(const std::string& s) {
+    bool plain = !s.empty() && !isReservedWord(s);
+    for (std::size_t i = 0; plain && i < s.size(); ++i) {
+        const char c = s[i];
+        const bool letter = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
+        const bool other = (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '/';
+        plain = letter || (i > 0 && other);
+    }
+    if (plain)
+        return s;
+    bool control = false;
+    for (char c : s)
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+            control = true;
+    if (!control) {
+        std::string q = "'";
+        for (char c : s)
+            q += c == '\'' ? std::string("''") : std::string(1, c);
+        return q + "'";
+    }
+    std::string q = "\"";
+    for (char c : s) {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '"' || c == '\\') {
+            q += '\\';
+            q += c;
+        } else if (u < 0x20 || u == 0x7f) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\x%02x", u);
+            q += buf;
+        } else {
+            q += c;
+        }
+    }
+    return q + "\"";
+}
+
+/// The shortest decimal text that reads back as \p v.
+std::string number(double v) {
+    char buf[32];
+    for (int precision = 1; precision <= 17; ++precision) {
+        std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+        if (std::strtod(buf, nullptr) == v)
+            break;
+    }
+    return buf;
+}
+
+/// Whether \p level is the full problem of \p scene, as the loader decides it.
+bool isFullLevel(const LevelSpec& level, const Scene& scene) {
+    if (level.components.size() != scene.robots.size())
+        return false;
+    for (const ComponentSpec& c : level.components)
+        if (c.robot < 0 || c.robot >= static_cast<int>(scene.robots.size()) ||
+            c.geometry.kind != GeometrySpec::Kind::Full || c.space != scene.robots[c.robot].space)
+            return false;
+    return true;
+}
+
+std::string geometryText(const GeometrySpec& g) {
+    switch (g.kind) {
+        case GeometrySpec::Kind::Full:
+            return "full";
+        case GeometrySpec::Kind::Sphere:
+            return g.radius > 0 ? "{sphere: " + number(g.radius) + "}" : "sphere";
+        case GeometrySpec::Kind::Links:
+            return "{links: " + std::to_string(g.links) + "}";
+    }
+    return "full";
+}
+
+std::string componentText(const ComponentSpec& c, const Robot& robot) {
+    const bool full = c.geometry.kind == GeometrySpec::Kind::Full;
+    if (full && c.space == robot.space)
+        return scalar(robot.name);
+    std::string t = "{robot: " + scalar(robot.name);
+    if (!full)
+        t += ", geometry: " + geometryText(c.geometry);
+    t += ", space: " + c.space.name() + "}";
+    return t;
+}
+
+/// Sets \p error to \p message and returns the empty string that signals failure.
+std::string fail(std::string* error, const std::string& message) {
+    if (error)
+        *error = message;
+    return {};
+}
+
 }  // namespace
 
 std::string sceneToYaml(const Scene& s) {
@@ -129,61 +233,94 @@ std::string sceneToYaml(const Scene& s) {
         }
         e << YAML::EndSeq;
     }
-    e << YAML::Key << "bundles" << YAML::Value << YAML::BeginSeq;
-    for (const BundleSpec& b : s.bundles) {
-        e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << b.name << YAML::Key << "levels"
-          << YAML::Value << YAML::BeginSeq;
-        for (const LevelSpec& l : b.levels) {
-            e << YAML::BeginSeq;
-            for (const ComponentSpec& c : l.components) {
-                e << YAML::Flow << YAML::BeginMap << YAML::Key << "robot" << YAML::Value
-                  << s.robots[c.robot].name;
-                e << YAML::Key << "geometry" << YAML::Value;
-                switch (c.geometry.kind) {
-                    case GeometrySpec::Kind::Full:
-                        e << "full";
-                        break;
-                    case GeometrySpec::Kind::Sphere:
-                        if (c.geometry.radius > 0)
-                            e << YAML::Flow << YAML::BeginMap << YAML::Key << "sphere"
-                              << YAML::Value << c.geometry.radius << YAML::EndMap;
-                        else
-                            e << "sphere";
-                        break;
-                    case GeometrySpec::Kind::Links:
-                        e << YAML::Flow << YAML::BeginMap << YAML::Key << "links" << YAML::Value
-                          << c.geometry.links << YAML::EndMap;
-                        break;
-                }
-                e << YAML::Key << "space" << YAML::Value << c.space.name() << YAML::EndMap;
-            }
-            e << YAML::EndSeq;
-        }
-        e << YAML::EndSeq;
-        for (const auto& [key, values] :
-             {std::pair{"expected", &b.expected}, std::pair{"samples", &b.samples}}) {
-            if (values->empty())
-                continue;
-            e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
-            for (int v : *values)
-                e << v;
-            e << YAML::EndSeq;
-        }
-        e << YAML::EndMap;
-    }
-    e << YAML::EndSeq;
-    e << YAML::Key << "explorer" << YAML::Value << YAML::BeginMap;
+    e << YAML::EndMap;
+    // The bundles are written as the bundle editor writes them into a file.
+    std::string error;
+    const std::string bundles = bundlesToYaml(s.bundles, s, &error);
+    if (bundles.empty())
+        throw std::invalid_argument("sceneToYaml: " + error);
+    YAML::Emitter tail;
+    tail.SetDoublePrecision(17);
+    tail << YAML::BeginMap;
+    tail << YAML::Key << "explorer" << YAML::Value << YAML::BeginMap;
     for (const ParameterSpec& spec : parameterTable()) {
-        e << YAML::Key << spec.key << YAML::Value;
+        tail << YAML::Key << spec.key << YAML::Value;
         const double v = spec.get(s.params);
         if (spec.type == ParameterSpec::Type::Flag)
-            e << (v != 0.0);
+            tail << (v != 0.0);
         else
-            e << spec.format(v);  // the shortest text that reads back the same
+            tail << spec.format(v);  // the shortest text that reads back the same
     }
-    e << YAML::EndMap;
-    e << YAML::EndMap;
-    return std::string(e.c_str()) + "\n";
+    tail << YAML::EndMap << YAML::EndMap;
+    return std::string(e.c_str()) + "\n" + bundles + tail.c_str() + "\n";
+}
+
+std::string bundleToYaml(const BundleSpec& b, const Scene& scene, std::string* error,
+                         const std::string& eol, const std::string& indent) {
+    const std::string who = "bundle '" + b.name + "'";
+    if (b.name.empty())
+        return fail(error, "a bundle has no name");
+    std::vector<LevelSpec> levels = b.levels;
+    const auto full = [&scene](const LevelSpec& l) { return isFullLevel(l, scene); };
+    if (!levels.empty() && full(levels.back()) &&
+        (levels.size() == 1 || !full(levels[levels.size() - 2])))
+        levels.pop_back();  // the loader appends it again
+    std::string out = indent + "- name: " + scalar(b.name) + eol;
+    out += indent + "  levels:" + (levels.empty() ? " []" : "") + eol;
+    const int robots = static_cast<int>(scene.robots.size());
+    for (std::size_t k = 0; k < levels.size(); ++k) {
+        const std::string where = who + ", level " + std::to_string(k + 1);
+        if (levels[k].components.empty())
+            return fail(error, where + " has no robots");
+        out += indent + "    - [";
+        for (std::size_t i = 0; i < levels[k].components.size(); ++i) {
+            const ComponentSpec& c = levels[k].components[i];
+            if (c.robot < 0 || c.robot >= robots)
+                return fail(error, where + " names robot " + std::to_string(c.robot) +
+                                       ", which the scene does not have");
+            out += (i ? ", " : "") + componentText(c, scene.robots[c.robot]);
+        }
+        out += "]" + eol;
+    }
+    // The loader appends the full problem unless the last written level is it.
+    const bool appended = levels.empty() || !full(levels.back());
+    const std::size_t loaded = levels.size() + (appended ? 1 : 0);
+    struct PerLevel {
+        const char* key;
+        const char* noun;
+        const std::vector<int>* values;
+    };
+    for (const PerLevel& list : {PerLevel{"expected", "counts", &b.expected},
+                                 PerLevel{"samples", "budgets", &b.samples}}) {
+        const std::vector<int>& values = *list.values;
+        if (values.empty())
+            continue;
+        if (values.size() != loaded)
+            return fail(error, who + ": '" + list.key + "' has " + std::to_string(values.size()) +
+                                   " " + list.noun + " for " + std::to_string(loaded) + " levels");
+        out += indent + "  " + list.key + ": [";
+        for (std::size_t i = 0; i < values.size(); ++i)
+            out += (i ? ", " : "") + std::to_string(values[i]);
+        out += "]" + eol;
+    }
+    return out;
+}
+
+std::string bundlesToYaml(const std::vector<BundleSpec>& bundles, const Scene& scene,
+                          std::string* error, const std::string& eol) {
+    if (bundles.empty())
+        return "bundles: []" + eol;
+    std::string out = "bundles:" + eol;
+    std::set<std::string> names;
+    for (const BundleSpec& b : bundles) {
+        if (!b.name.empty() && !names.insert(b.name).second)
+            return fail(error, "duplicate bundle name '" + b.name + "'");
+        const std::string entry = bundleToYaml(b, scene, error, eol);
+        if (entry.empty())
+            return {};
+        out += entry;
+    }
+    return out;
 }
 
 }  // namespace mex

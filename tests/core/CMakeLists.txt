@@ -1,4 +1,5 @@
 mex_add_test(test_scene_loader SOURCES test_scene_loader.cpp LIBS mex_core)
+mex_add_test(test_scene_file_edit SOURCES test_scene_file_edit.cpp LIBS mex_core)
 mex_add_test(test_robots SOURCES test_robots.cpp LIBS mex_core Qt5::Gui)
 mex_add_test(test_collision SOURCES test_collision.cpp LIBS mex_core)
 mex_add_test(test_bundle SOURCES test_bundle.cpp LIBS mex_core)
@@ -23,3 +24,5 @@ set_tests_properties(test_demonstrations PROPERTIES TIMEOUT ${demonstrations_tim
 mex_add_test(test_exploration SOURCES test_exploration.cpp LIBS mex_core)
 # The code's shape: layering, no Qt in core, file sizes.
 mex_add_test(test_architecture SOURCES test_architecture.cpp LIBS Qt5::Core)
+# The fidelity oracle and a fast subset of its cases over several seeds.
+mex_add_test(test_fidelity SOURCES test_fidelity.cpp LIBS mex_core)

@@ -3,6 +3,7 @@
 mex_add_test(test_scene_graph SOURCES test_scene_graph.cpp LIBS mex_widgets)
 mex_add_test(test_scene_view SOURCES test_scene_view.cpp LIBS mex_widgets XVFB)
 mex_add_test(test_bundle_editor SOURCES test_bundle_editor.cpp LIBS mex_widgets)
+mex_add_test(test_level_table SOURCES test_level_table.cpp LIBS mex_widgets)
 mex_add_test(test_convergence_chart SOURCES test_convergence_chart.cpp LIBS mex_widgets)
 mex_add_test(test_main_window SOURCES test_main_window.cpp LIBS mex_gui XVFB)
 mex_add_test(test_minima_tree SOURCES test_minima_tree.cpp LIBS mex_gui)

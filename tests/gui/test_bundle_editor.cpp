@@ -1,199 +1,39 @@
 // The fiber-bundle editor without a display: level edits and currentBundle(),
 // exact undo and redo, the core's admissibility message gating Apply, and
-// saving into the scene file with everything outside `bundles:` kept byte for
-// byte. Also replaceBundles() on its own.
+// saving into the scene file with everything outside the edited sequence kept
+// byte for byte. The text edits themselves: tests/core/test_scene_file_edit.cpp.
 #include <QtTest>
 
-#include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QFile>
-#include <QLabel>
-#include <QLineEdit>
-#include <QListWidget>
-#include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
-#include <QTableView>
 #include <QTemporaryDir>
 #include <QUndoStack>
 
 #include "BundleCommands.h"
-#include "ChoiceDelegate.h"
-#include "FiberBundleEditor.h"
+#include "BundleEditorTestUtil.h"
 #include "TestUtil.h"
 #include "io/SceneFileEdit.h"
-#include "scene/SceneLoader.h"
 
 using namespace mex;
+using namespace mex::test;
 
 Q_DECLARE_METATYPE(mex::BundleSpec)
-
-namespace {
-
-enum Column { PresentColumn = 1, GeometryColumn, RadiusColumn, LinksColumn, SpaceColumn };
-
-bool sameBundle(const BundleSpec& a, const BundleSpec& b) {
-    if (a.name != b.name || a.levels.size() != b.levels.size() || a.expected != b.expected ||
-        a.samples != b.samples)
-        return false;
-    for (std::size_t k = 0; k < a.levels.size(); ++k) {
-        const auto& ca = a.levels[k].components;
-        const auto& cb = b.levels[k].components;
-        if (ca.size() != cb.size())
-            return false;
-        for (std::size_t i = 0; i < ca.size(); ++i)
-            if (!sameComponent(ca[i], cb[i]))
-                return false;
-    }
-    return true;
-}
-
-/// Robot indices present on each level of \p b.
-std::vector<std::vector<int>> robotsPerLevel(const BundleSpec& b) {
-    std::vector<std::vector<int>> out;
-    for (const LevelSpec& l : b.levels) {
-        out.emplace_back();
-        for (const ComponentSpec& c : l.components)
-            out.back().push_back(c.robot);
-    }
-    return out;
-}
-
-LevelSpec levelOf(std::vector<ComponentSpec> components) {
-    LevelSpec l;
-    l.components = std::move(components);
-    return l;
-}
-
-std::string readText(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
-    const QByteArray bytes = f.readAll();
-    return std::string(bytes.constData(), static_cast<std::size_t>(bytes.size()));
-}
-
-bool writeText(const QString& path, const std::string& text) {
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate))
-        return false;
-    return f.write(text.data(), static_cast<qint64>(text.size())) ==
-           static_cast<qint64>(text.size());
-}
-
-const char* kRobots = R"(robots:
-  - {name: a, shape: {type: disk, radius: 0.1}, space: R2, start: [0, 0], goal: [1, 0]}
-  - {name: b, shape: {type: disk, radius: 0.1}, space: R2, start: [0, 1], goal: [1, 1]}
-)";
-
-/// A scene with comments everywhere, its bundles section in the middle.
-const char* kCommented = R"(# A scene with comments everywhere.
-name: commented
-workspace: {min: [-2, -2, -1], max: [2, 2, 1]}
-# the robots
-robots:
-  - {name: a, shape: {type: disk, radius: 0.1}, space: R2, start: [0, 0], goal: [1, 0]}
-  - {name: b, shape: {type: disk, radius: 0.1}, space: R2, start: [0, 1], goal: [1, 1]}
-bundles:   # the sequences
-  # the first one
-  - name: one
-# a column-0 comment inside the list
-    levels:
-      - [a]   # just a
-
-  - name: two
-    levels: [[b]]
-
-# explorer settings follow
-explorer: {minima: 3}
-# trailing comment
-)";
-
-/// An SE2xR2 mobile manipulator next to a disk, to check the spaces offered.
-const char* kMobile = R"(
-workspace: {min: [-5, -5, -1], max: [5, 5, 1]}
-robots:
-  - {name: disk, shape: {type: disk, radius: 0.1}, space: R2, start: [0, 1], goal: [1, 1]}
-  - {name: mobile, urdf: two_continuous.urdf, space: SE2xR2, start: [-3, 0, 0, 0, 0], goal: [-3, 1, 0, 1, 1]}
-)";
-
-struct Ui {
-    QComboBox* bundles;
-    QLineEdit* name;
-    QPushButton* newBundle;
-    QListWidget* levels;
-    QPushButton *add, *remove, *up, *down, *apply, *save;
-    QTableView* table;
-    QLabel* admissibility;
-
-    explicit Ui(FiberBundleEditor& e)
-        : bundles(e.findChild<QComboBox*>("bundleCombo")),
-          name(e.findChild<QLineEdit*>("nameEdit")),
-          newBundle(e.findChild<QPushButton*>("newBundleButton")),
-          levels(e.findChild<QListWidget*>("levelList")),
-          add(e.findChild<QPushButton*>("addLevelButton")),
-          remove(e.findChild<QPushButton*>("removeLevelButton")),
-          up(e.findChild<QPushButton*>("upButton")),
-          down(e.findChild<QPushButton*>("downButton")),
-          apply(e.findChild<QPushButton*>("applyButton")),
-          save(e.findChild<QPushButton*>("saveButton")),
-          table(e.findChild<QTableView*>("componentTable")),
-          admissibility(e.findChild<QLabel*>("admissibilityLabel")) {}
-
-    bool complete() const {
-        return bundles && name && newBundle && levels && add && remove && up && down && apply &&
-               save && table && admissibility;
-    }
-    QModelIndex cell(int robot, int column) const { return table->model()->index(robot, column); }
-    bool enabled(int robot, int column) const {
-        return table->model()->flags(cell(robot, column)) & Qt::ItemIsEnabled;
-    }
-    bool present(int robot) const {
-        return cell(robot, PresentColumn).data(Qt::CheckStateRole).toInt() == Qt::Checked;
-    }
-    /// Ticks or clears robot \p robot's Present box, as a click on it does.
-    bool setPresent(int robot, bool on) const {
-        return table->model()->setData(cell(robot, PresentColumn), on ? Qt::Checked : Qt::Unchecked,
-                                       Qt::CheckStateRole);
-    }
-    /// The texts a cell's combo box offers.
-    QStringList choices(int robot, int column) const {
-        return cell(robot, column).data(ChoiceDelegate::ChoicesRole).toStringList();
-    }
-    /// The delegate's editor of a cell, opened as a click on the cell opens it
-    /// (closing, and so committing, the one open before); null if the cell
-    /// cannot be edited.
-    template <typename W>
-    W* editor(int robot, int column) const {
-        const QModelIndex index = cell(robot, column);
-        table->setCurrentIndex(index);
-        if (!table->indexWidget(index))
-            table->edit(index);
-        return qobject_cast<W*>(table->indexWidget(index));
-    }
-    void click(QPushButton* b) const { QTest::mouseClick(b, Qt::LeftButton); }
-};
-
-Scene loadFile(const QString& path) {
-    Diagnostics d;
-    return loadScene(path.toStdString(), d);
-}
-
-}  // namespace
 
 class TestBundleEditor : public QObject {
     Q_OBJECT
 
     QTemporaryDir dir_;
 
-    /// A copy of scenes/three_spheres.yaml in the temporary folder.
-    QString threeSpheresCopy() {
-        const QString path = dir_.filePath("three_spheres.yaml");
+    /// A copy of scenes/\p name in the temporary folder.
+    QString sceneCopy(const QString& name) {
+        const QString path = dir_.filePath(name);
         QFile::remove(path);
-        if (!QFile::copy(QStringLiteral(MEX_SOURCE_DIR "/scenes/three_spheres.yaml"), path))
+        if (!QFile::copy(QStringLiteral(MEX_SOURCE_DIR "/scenes/") + name, path))
             return {};
         return path;
     }
+    QString threeSpheresCopy() { return sceneCopy(QStringLiteral("three_spheres.yaml")); }
 
   private slots:
     void initTestCase() {
@@ -216,126 +56,21 @@ class TestBundleEditor : public QObject {
         QCOMPARE(doc.bundle(0).expected, (std::vector<int>{3, 2}));
         QCOMPARE(doc.bundle(0).samples, (std::vector<int>{900, 400}));
         doc.moveLevel(0, 1, 0);
-        // Removing one drops both lists (they no longer fit); undo restores them.
+        // Removing one takes its count and its budget along; undo restores them.
         QUndoStack stack;
         stack.push(new RemoveLevelCommand(&doc, 0, 0));
         QCOMPARE(doc.bundle(0).levels.size(), std::size_t(1));
-        QVERIFY(doc.bundle(0).expected.empty() && doc.bundle(0).samples.empty());
+        QCOMPARE(doc.bundle(0).expected, std::vector<int>{3});
+        QCOMPARE(doc.bundle(0).samples, std::vector<int>{900});
         stack.undo();
         QCOMPARE(doc.bundle(0).levels.size(), std::size_t(2));
         QCOMPARE(doc.bundle(0).samples, (std::vector<int>{400, 900}));
         QCOMPARE(doc.bundle(0).expected, (std::vector<int>{2, 3}));
-    }
-
-    // --- replaceBundles ---
-
-    void replaceAppendsWhenAbsent() {
-        const std::string text = std::string("# no bundles here\nname: plain\n") + kRobots +
-                                 "explorer: {minima: 2}  # keep me\n";
-        const Scene scene = test::sceneFromText(text);
-        QVERIFY(!findBundlesSection(text).found());
-        BundleSpec b = scene.fullBundle();
-        b.name = "only-a";
-        b.levels.insert(b.levels.begin(), levelOf({scene.fullBundle().levels[0].components[0]}));
-        std::string error;
-        const std::string out = replaceBundles(text, {b}, scene, &error);
-        QVERIFY2(!out.empty(), error.c_str());
-        QCOMPARE(out.substr(0, text.size()), text);
-        QCOMPARE(out.substr(text.size()), bundlesToYaml({b}, scene, &error));
-        const Scene back = test::sceneFromText(out);
-        QCOMPARE(back.bundles.size(), std::size_t(1));
-        QVERIFY(sameBundle(back.bundles[0], b));
-        // A file without a final line break gets one before the section.
-        std::string unterminated = text;
-        unterminated.pop_back();
-        const std::string out2 = replaceBundles(unterminated, {b}, scene, &error);
-        QCOMPARE(out2, out);
-        // Nothing to write and nothing there: the text is unchanged.
-        QCOMPARE(replaceBundles(text, {}, scene, &error), text);
-    }
-
-    void replaceInTheMiddleWithComments() {
-        const std::string text = kCommented;
-        const Scene scene = test::sceneFromText(text);
-        QCOMPARE(scene.bundles.size(), std::size_t(2));
-        const TextSection s = findBundlesSection(text);
-        QVERIFY(s.found());
-        QCOMPARE(s.begin, text.find("bundles:"));
-        QCOMPARE(s.end, text.find("\n\n# explorer settings follow") + 1);
-        const std::string head = text.substr(0, s.begin);
-        const std::string tail = text.substr(s.end);
-        QVERIFY(head.find("# the robots\n") != std::string::npos);
-        QCOMPARE(tail, std::string("\n# explorer settings follow\nexplorer: {minima: 3}\n"
-                                   "# trailing comment\n"));
-
-        // Rewrite: drop "one", add a two-level one with a sphere proxy and expected counts.
-        BundleSpec proxy;
-        proxy.name = "a proxy";
-        ComponentSpec pa = scene.fullBundle().levels[0].components[0];
-        pa.geometry.kind = GeometrySpec::Kind::Sphere;
-        pa.geometry.radius = 0.04;
-        proxy.levels = {levelOf({pa}), scene.fullBundle().levels[0]};
-        proxy.expected = {1, 2};
-        proxy.samples = {300, 600};
-        std::string error;
-        const std::string out = replaceBundles(text, {scene.bundles[1], proxy}, scene, &error);
-        QVERIFY2(!out.empty(), error.c_str());
-        QCOMPARE(out, head + bundlesToYaml({scene.bundles[1], proxy}, scene, &error) + tail);
-        QVERIFY(out.find("# the first one") == std::string::npos);  // inside: replaced
-        QVERIFY(out.find("expected: [1, 2]") != std::string::npos);
-        QVERIFY(out.find("samples: [300, 600]") != std::string::npos);
-        QVERIFY(out.find("name: 'a proxy'") != std::string::npos);
-        const Scene back = test::sceneFromText(out);
-        QCOMPARE(back.bundles.size(), std::size_t(2));
-        QVERIFY(sameBundle(back.bundles[0], scene.bundles[1]));
-        QVERIFY(sameBundle(back.bundles[1], proxy));
-
-        // Writing the loaded bundles back round-trips them.
-        const std::string same = replaceBundles(text, scene.bundles, scene, &error);
-        const Scene again = test::sceneFromText(same);
-        for (int i = 0; i < 2; ++i)
-            QVERIFY(sameBundle(again.bundles[i], scene.bundles[i]));
-    }
-
-    void replaceRejectsWhatWouldNotLoad() {
-        const std::string text = kCommented;
-        const Scene scene = test::sceneFromText(text);
-        std::string error;
-        BundleSpec b = scene.bundles[0];
-        b.expected = {1, 2, 3};
-        QVERIFY(replaceBundles(text, {b}, scene, &error).empty());
-        QVERIFY2(error.find("'expected' has 3 counts for 2 levels") != std::string::npos,
-                 error.c_str());
-        b.expected.clear();
-        b.samples = {100};
-        QVERIFY(replaceBundles(text, {b}, scene, &error).empty());
-        QVERIFY2(error.find("'samples' has 1 budgets for 2 levels") != std::string::npos,
-                 error.c_str());
-        QVERIFY(replaceBundles(text, {scene.bundles[0], scene.bundles[0]}, scene, &error).empty());
-        QVERIFY(error.find("duplicate") != std::string::npos);
-        b = scene.bundles[0];
-        b.levels.insert(b.levels.begin(), LevelSpec{});
-        QVERIFY(replaceBundles(text, {b}, scene, &error).empty());
-        QVERIFY(error.find("level 1 has no robots") != std::string::npos);
-        // An empty list of bundles leaves an empty section, which loads (as "full").
-        const std::string none = replaceBundles(text, {}, scene, &error);
-        QVERIFY(none.find("bundles: []\n\n# explorer") != std::string::npos);
-        QCOMPARE(test::sceneFromText(none).bundles.size(), std::size_t(1));
-    }
-
-    void replaceKeepsCrLf() {
-        std::string text = kCommented;
-        std::string crlf;
-        for (char c : text)
-            crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
-        const Scene scene = test::sceneFromText(text);
-        std::string error;
-        const std::string out = replaceBundles(crlf, {scene.bundles[1]}, scene, &error);
-        QVERIFY2(!out.empty(), error.c_str());
-        for (std::size_t i = 0; i < out.size(); ++i)
-            if (out[i] == '\n')
-                QVERIFY(i > 0 && out[i - 1] == '\r');
-        QVERIFY(out.find("# explorer settings follow\r\nexplorer:") != std::string::npos);
+        // An inserted level has neither, and the loader wants one per level: both go.
+        stack.push(new AddLevelCommand(&doc, 0, 0, b.levels[0]));
+        QVERIFY(doc.bundle(0).expected.empty() && doc.bundle(0).samples.empty());
+        stack.undo();
+        QCOMPARE(doc.bundle(0).expected, (std::vector<int>{2, 3}));
     }
 
     // --- the editor ---
@@ -509,42 +244,6 @@ class TestBundleEditor : public QObject {
         QVERIFY(sameBundle(e.currentBundle(), scene.bundles[0]));
     }
 
-    void offersOnlyProjectionsOfTheRobotsSpace() {
-        const Scene scene = test::sceneFromText(kMobile);
-        FiberBundleEditor e;
-        Ui ui(e);
-        e.setScene(scene, QString());
-        QCOMPARE(e.currentBundle().levels.size(), std::size_t(1));  // only "full"
-        QVERIFY(!ui.save->isEnabled());                             // no file to save into
-        QCOMPARE(ui.choices(1, SpaceColumn), (QStringList{"SE2xR2", "SE2xR1", "SE2", "R2"}));
-        QCOMPARE(ui.choices(0, SpaceColumn), QStringList{"R2"});
-
-        // First links: the space follows the geometry's joints.
-        ui.levels->setCurrentRow(0);
-        ui.click(ui.add);
-        // The space editor offers exactly those choices.
-        QStringList offered;
-        auto* space = ui.editor<QComboBox>(1, SpaceColumn);
-        QVERIFY(space);
-        for (int i = 0; i < space->count(); ++i)
-            offered << space->itemText(i);
-        QCOMPARE(offered, ui.choices(1, SpaceColumn));
-        ui.editor<QComboBox>(1, GeometryColumn)->setCurrentIndex(2);
-        ComponentSpec m = e.currentBundle().levels[0].components[1];
-        QCOMPARE(m.geometry.kind, GeometrySpec::Kind::Links);
-        QCOMPARE(m.geometry.links, 0);
-        QCOMPARE(m.space.name(), std::string("SE2"));
-        ui.editor<QSpinBox>(1, LinksColumn)->setValue(1);
-        m = e.currentBundle().levels[0].components[1];
-        QCOMPARE(m.space.name(), std::string("SE2xR1"));
-        QVERIFY2(e.isAdmissible(), qPrintable(e.admissibilityMessage()));
-        // Picking a space the geometry does not fit: the core says why.
-        ui.editor<QComboBox>(1, SpaceColumn)->setCurrentText("SE2xR2");
-        QVERIFY(!e.isAdmissible());
-        QVERIFY2(e.admissibilityMessage().contains("has 2 joints but the geometry moves 1"),
-                 qPrintable(e.admissibilityMessage()));
-    }
-
     void newAndRenamedSequences() {
         const QString path = threeSpheresCopy();
         const Scene scene = loadFile(path);
@@ -612,6 +311,46 @@ class TestBundleEditor : public QObject {
         QVERIFY(sameBundle(back.bundles[0], edited));
         QCOMPARE(back.robots.size(), scene.robots.size());
         QCOMPARE(back.params.budgetSamples, scene.params.budgetSamples);
+    }
+
+    void soloveyTeeSavesOnlyTheEditedSequence() {
+        // As a user reported it: on a copy of the tee, sequence '321', remove level 2, Save.
+        const QString path = sceneCopy(QStringLiteral("solovey_tee.yaml"));
+        const std::string before = readText(path);
+        const Scene scene = loadFile(path);
+        FiberBundleEditor e;
+        Ui ui(e);
+        e.setScene(scene, path);
+        ui.bundles->setCurrentIndex(ui.bundles->findText("321"));
+        QCOMPARE(e.currentBundle().name, std::string("321"));
+        ui.levels->setCurrentRow(1);
+        ui.click(ui.remove);
+        QCOMPARE(robotsPerLevel(e.currentBundle()),
+                 (std::vector<std::vector<int>>{{0}, {0, 1, 2}}));
+        QCOMPARE(e.currentBundle().expected, (std::vector<int>{1, 2}));
+        QCOMPARE(e.currentBundle().samples, (std::vector<int>{5000, 40000}));
+        ui.click(ui.save);
+        const std::string after = readText(path);
+
+        // Outside '321' the file is as it was, '123' with its comment; '321'
+        // lost the level's line and its entries, not its comment.
+        const std::size_t begin = before.find("  - name: '321'\n"), end = before.find("explorer:");
+        QVERIFY(begin != std::string::npos && end != std::string::npos);
+        QCOMPARE(after.substr(0, begin), before.substr(0, begin));
+        QVERIFY(after.find("    expected: [1, 1, 1]   # paper: one minimum per level\n") < begin);
+        QCOMPARE(after.substr(begin),
+                 "  - name: '321'\n    levels:\n      - [disk1]\n"
+                 "    expected: [1, 2]   # paper: two on the full problem\n"
+                 "    samples: [5000, 40000]\n" +
+                     before.substr(end));
+        const Scene back = loadFile(path);
+        QVERIFY(sameBundle(*back.bundle("321"), e.currentBundle()));
+        QVERIFY(sameBundle(*back.bundle("123"), *scene.bundle("123")));
+
+        // Undo and save again: the file is the original, byte for byte.
+        e.undoStack()->undo();
+        ui.click(ui.save);
+        QCOMPARE(readText(path), before);
     }
 
     void refusesToSaveWhatWouldNotLoad() {

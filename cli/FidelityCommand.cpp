@@ -1,0 +1,99 @@
+// `motion-explorer-cli bench --fidelity`: the explorer's minima on problems
+// whose classes are known, judged by the winding oracle (core/bench/Fidelity).
+#include <algorithm>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "GitRevision.h"
+#include "bench/Fidelity.h"
+#include "cli/Commands.h"
+#include "cli/Options.h"
+
+namespace mex::cli {
+
+namespace {
+std::string seconds(double s) {
+    std::ostringstream o;
+    o << std::fixed << std::setprecision(2) << s << " s";
+    return o.str();
+}
+}  // namespace
+
+int benchFidelity(const std::vector<std::string>& args) {
+    Options opt(args, {"--fidelity"}, {"--seeds", "--json", "--markdown"});
+    int seeds = 20;
+    if (!opt.ok() || !opt.integer("--seeds", seeds, 1) || !opt.positional().empty()) {
+        std::cerr << opt.error()
+                  << "usage: motion-explorer-cli bench --fidelity [--seeds K] [--json FILE] "
+                     "[--markdown FILE]\n";
+        return 2;
+    }
+    nlohmann::json out = {{"revision", MEX_GIT_REVISION}, {"seeds", seeds}};
+    std::ostringstream md;
+    md << "| case | classes | full recall (runs) | mean recall | duplicates | cycling | "
+          "unknown | max minimality gap | time to full recall (median) |\n"
+       << "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+    for (const FidelityCase& c : fidelityCases()) {
+        int full = 0, duplicates = 0, cycling = 0, unknown = 0;
+        double recall = 0.0, gap = 0.0;
+        std::vector<double> toRecall;
+        nlohmann::json runs = nlohmann::json::array();
+        for (int k = 0; k < seeds; ++k) {
+            FidelityRun r;
+            try {
+                r = runFidelity(c, scenesDir(), static_cast<unsigned>(k + 1));
+            } catch (const LoadError& e) {
+                std::cerr << e.diagnostics().format();
+                return 1;
+            }
+            full += r.found == static_cast<int>(c.truth.size()) ? 1 : 0;
+            recall += static_cast<double>(r.found) / c.truth.size();
+            duplicates += r.duplicates;
+            cycling += r.cycling;
+            unknown += r.unknown;
+            gap = std::max(gap, r.minimalityGap);
+            if (r.timeToRecall >= 0)
+                toRecall.push_back(r.timeToRecall);
+            runs.push_back({{"seed", r.seed},
+                            {"listed", r.listed},
+                            {"found", r.found},
+                            {"duplicates", r.duplicates},
+                            {"cycling", r.cycling},
+                            {"unknown", r.unknown},
+                            {"minimality_gap", r.minimalityGap},
+                            {"time_to_recall", r.timeToRecall},
+                            {"seconds", r.seconds}});
+            std::cout << "  " << c.name << " seed " << r.seed << ": " << r.found << "/"
+                      << c.truth.size() << " classes, " << r.listed << " listed, " << r.duplicates
+                      << " duplicates, " << r.cycling << " cycling\n";
+        }
+        std::sort(toRecall.begin(), toRecall.end());
+        const double median = toRecall.empty() ? -1.0 : toRecall[toRecall.size() / 2];
+        out["cases"].push_back({{"name", c.name},
+                                {"scene", c.scene},
+                                {"classes", c.truth},
+                                {"full_recall_runs", full},
+                                {"mean_recall", recall / seeds},
+                                {"duplicates", duplicates},
+                                {"cycling", cycling},
+                                {"unknown", unknown},
+                                {"max_minimality_gap", gap},
+                                {"median_time_to_recall", median},
+                                {"runs", runs}});
+        md << "| " << c.name << " | " << c.truth.size() << " | " << full << " / " << seeds << " | "
+           << std::fixed << std::setprecision(2) << recall / seeds << " | " << duplicates << " | "
+           << cycling << " | " << unknown << " | " << std::setprecision(1) << 100.0 * gap << " % | "
+           << (median < 0 ? std::string("-") : seconds(median)) << " |\n";
+    }
+    std::cout << md.str();
+    if (opt.has("--json"))
+        std::ofstream(opt.value("--json")) << out.dump(1) << "\n";
+    if (opt.has("--markdown"))
+        std::ofstream(opt.value("--markdown")) << md.str();
+    return 0;
+}
+
+}  // namespace mex::cli

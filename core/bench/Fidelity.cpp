@@ -1,0 +1,159 @@
+#include "bench/Fidelity.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "exploration/Exploration.h"
+#include "minima/PathOptimizer.h"
+
+namespace mex {
+
+namespace {
+
+/// Planar position of every component at level configuration \p x.
+std::vector<Eigen::Vector2d> positions(const Scene& scene, const Level& level,
+                                       const std::vector<double>& x) {
+    std::vector<Eigen::Vector2d> out;
+    for (const LevelComponent& c : level.components)
+        out.push_back(c.rootPose(scene, x.data()).translation().head<2>());
+    return out;
+}
+
+/// Signed angle from \p a to \p b.
+double turn(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+}
+
+bool round(const Shape& s) {
+    return s.type == ShapeType::Cylinder || s.type == ShapeType::Sphere ||
+           s.type == ShapeType::Disk;
+}
+
+}  // namespace
+
+WindingClass windingClass(const Scene& scene, const Level& level, const Path& path) {
+    const size_t n = level.components.size();
+    std::vector<size_t> pillars;
+    for (size_t o = 0; o < scene.obstacles.size(); ++o)
+        if (round(scene.obstacles[o].shape))
+            pillars.push_back(o);
+    // Swept angles, accumulated over a straight-line densification fine enough
+    // that no step turns a relative vector by more than a fraction of pi.
+    std::vector<double> pair(n * n, 0.0), around(n * scene.obstacles.size(), 0.0);
+    auto relative = [&](const std::vector<Eigen::Vector2d>& p, size_t i, size_t j) {
+        return Eigen::Vector2d(p[j] - p[i]);
+    };
+    auto centre = [&](size_t o) {
+        return Eigen::Vector2d(scene.obstacles[o].shape.origin.translation().head<2>());
+    };
+    std::vector<Eigen::Vector2d> previous = positions(scene, level, path.front());
+    for (size_t k = 1; k < path.size(); ++k) {
+        const int steps = 64;
+        for (int s = 1; s <= steps; ++s) {
+            std::vector<double> x(path[k].size());
+            const double t = static_cast<double>(s) / steps;
+            for (size_t d = 0; d < x.size(); ++d)
+                x[d] = (1 - t) * path[k - 1][d] + t * path[k][d];
+            const std::vector<Eigen::Vector2d> now = positions(scene, level, x);
+            for (size_t i = 0; i < n; ++i) {
+                for (size_t j = i + 1; j < n; ++j)
+                    pair[i * n + j] += turn(relative(previous, i, j), relative(now, i, j));
+                for (size_t o : pillars)
+                    around[i * scene.obstacles.size() + o] +=
+                        turn(previous[i] - centre(o), now[i] - centre(o));
+            }
+            previous = now;
+        }
+    }
+    WindingClass w;
+    auto term = [&](const std::string& name, double angle, double loops) {
+        const long k = std::lround(angle / M_PI);
+        w.cycling = w.cycling || std::abs(angle) > loops * M_PI;
+        w.signature +=
+            (w.signature.empty() ? "" : " ") + name + ":" + (k > 0 ? "+" : "") + std::to_string(k);
+    };
+    for (size_t i = 0; i < n; ++i)
+        for (size_t j = i + 1; j < n; ++j)
+            term(scene.robots[level.components[i].robot].name + "-" +
+                     scene.robots[level.components[j].robot].name,
+                 pair[i * n + j], 2.0);
+    for (size_t i = 0; i < n; ++i)
+        for (size_t o : pillars)
+            term(scene.robots[level.components[i].robot].name + "@" + scene.obstacles[o].name,
+                 around[i * scene.obstacles.size() + o], 1.5);
+    return w;
+}
+
+const std::vector<FidelityCase>& fidelityCases() {
+    static const std::vector<FidelityCase> cases = {
+        {"crossing disks", "crossing_disks.yaml", {"disk1-disk2:+1", "disk1-disk2:-1"}},
+        {"two disks swapping",
+         "fidelity/two_disks_swap.yaml",
+         {"disk1-disk2:+1", "disk1-disk2:-1"}},
+        {"pillar beside the line",
+         "fidelity/pillar_beside.yaml",
+         {"disk@pillar:+1", "disk@pillar:-1"}},
+        {"between two pillars",
+         "fidelity/pillars_gap.yaml",
+         {"disk@north:+1 disk@south:-1", "disk@north:-1 disk@south:-1",
+          "disk@north:+1 disk@south:+1"}},
+    };
+    return cases;
+}
+
+FidelityRun runFidelity(const FidelityCase& c, const std::string& scenesDir, unsigned seed) {
+    Exploration e;
+    Diagnostics d;
+    if (!openScene(scenesDir + "/" + c.scene, {}, &e, d))
+        throw LoadError(d);
+    // The full problem on its own: the oracle judges the minima of one level.
+    if (!openBundle(e.scene, e.scene->fullBundle(), &e, d))
+        throw LoadError(d);
+    ExplorerParams params = e.scene->params;
+    params.seed = seed;
+    e.params = params;
+    std::string error;
+    auto explorer = e.makeExplorer(&error);
+    const ExpansionResult r = explorer->expand(0, params);
+    FidelityRun run;
+    run.seed = seed;
+    run.seconds = r.seconds;
+    const Level& level = e.bundle->levels().back();
+    const PathOptimizer optimizer(explorer->level(e.bundle->size() - 1));
+    const std::set<std::string> truth(c.truth.begin(), c.truth.end());
+    std::map<std::string, double> firstFound;
+    for (int id : explorer->tree().node(0).children) {
+        const MinimumNode& n = explorer->tree().node(id);
+        ++run.listed;
+        const WindingClass w = windingClass(*e.scene, level, n.path);
+        if (w.cycling)
+            ++run.cycling;
+        else if (!truth.count(w.signature))
+            ++run.unknown;
+        if (firstFound.count(w.signature))
+            ++run.duplicates;
+        else
+            firstFound[w.signature] = n.timeFound;
+        // A minimum is a fixed point of the optimizer: a long second run gains nothing.
+        const Path again =
+            optimizer.optimize(n.path, 7919, ompl::base::timedPlannerTerminationCondition(5.0));
+        if (!again.empty() && n.cost > 0) {
+            const double cost = explorer->level(level.index).length(again);
+            run.minimalityGap = std::max(run.minimalityGap, (n.cost - cost) / n.cost);
+        }
+    }
+    double last = 0.0;
+    for (const std::string& t : c.truth)
+        if (firstFound.count(t)) {
+            ++run.found;
+            last = std::max(last, firstFound[t]);
+        }
+    if (run.found == static_cast<int>(c.truth.size()))
+        run.timeToRecall = last;
+    return run;
+}
+
+}  // namespace mex

@@ -1,0 +1,61 @@
+#pragma once
+/// \file Fidelity.h
+/// Ground truth for the explorer: constructed planar problems whose solution
+/// classes are known and written down, and an oracle that names the class of
+/// a path from geometry alone — the winding of each pair of robots about
+/// each other and of each robot about each round obstacle. The oracle shares
+/// no code with the explorer's own equivalence test (minima/Deformation):
+/// it only reads robot positions along the path.
+
+#include <string>
+#include <vector>
+
+#include "bundle/Level.h"
+#include "scene/Scene.h"
+#include "spaces/Path.h"
+
+namespace mex {
+
+/// The class of a path as the oracle sees it.
+struct WindingClass {
+    /// "disk1-disk2:+1 disk@north:-1": per pair of robots and per round
+    /// obstacle, the swept angle in units of pi, rounded.
+    std::string signature;
+    /// Whether some pair winds 3 pi or more about each other, or a robot
+    /// loops an obstacle (|angle| > 1.5 pi): a real class, but a cycling one.
+    bool cycling = false;
+};
+
+/// The winding class of \p path on \p level of \p scene (robot positions from
+/// each component's root pose; round obstacles: cylinders, spheres, disks).
+WindingClass windingClass(const Scene& scene, const Level& level, const Path& path);
+
+/// A constructed problem with its classes written down.
+struct FidelityCase {
+    std::string name;                ///< Short name for tables.
+    std::string scene;               ///< Scene file, relative to the scenes folder.
+    std::vector<std::string> truth;  ///< Signatures of every non-cycling class.
+};
+
+/// The fidelity suite's cases (scenes under scenes/ and scenes/fidelity/).
+const std::vector<FidelityCase>& fidelityCases();
+
+/// What one exploration of a case's full problem gave.
+struct FidelityRun {
+    unsigned seed = 0;
+    int listed = 0;              ///< Minima listed.
+    int found = 0;               ///< Ground-truth classes among them.
+    int duplicates = 0;          ///< Minima listed beyond the first of their class.
+    int cycling = 0;             ///< Cycling minima listed.
+    int unknown = 0;             ///< Minima of no ground-truth class that do not cycle.
+    double minimalityGap = 0.0;  ///< Largest relative cost drop when re-optimized.
+    double timeToRecall = -1.0;  ///< Seconds until every class was listed; -1 if never.
+    double seconds = 0.0;        ///< The expansion's duration.
+};
+
+/// Opens \p c from \p scenesDir, expands the root of its full problem with
+/// the scene's parameters and \p seed, and judges the minima by the oracle.
+/// Throws LoadError when the scene cannot be opened.
+FidelityRun runFidelity(const FidelityCase& c, const std::string& scenesDir, unsigned seed);
+
+}  // namespace mex
