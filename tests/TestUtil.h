@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by the test suites.
 
+#include <QTemporaryDir>
 #include <QtTest>
 #include <string>
 #include <vector>
@@ -17,6 +18,18 @@ inline std::string sourcePath(const std::string& rel) {
 /// Absolute path of a file in tests/data.
 inline std::string dataPath(const std::string& rel) {
     return std::string(MEX_TEST_DATA) + "/" + rel;
+}
+
+/// A writable copy of the shipped scene \p shipped (relative to scenes/) as
+/// \p name in \p dir, replacing an older one; empty if it cannot be made.
+/// Tests that edit or save a scene work on such a copy.
+inline QString sceneCopy(const QTemporaryDir& dir, const QString& shipped, const QString& name) {
+    const QString to = dir.filePath(name);
+    QFile::remove(to);
+    if (!QFile::copy(QStringLiteral(MEX_SOURCE_DIR "/scenes/") + shipped, to))
+        return {};
+    QFile::setPermissions(to, QFile::permissions(to) | QFileDevice::WriteOwner);
+    return to;
 }
 
 /// Whether ../shared (third-party test robots) is present.

@@ -102,8 +102,8 @@ class TestExploration : public QObject {
 
     void sessionOpensWithItsTreeAndASceneRelativeToIt() {
         QTemporaryDir dir;
-        const QString scene = dir.filePath("crossing.yaml");
-        QFile::copy(QString::fromStdString(test::sourcePath("scenes/crossing_disks.yaml")), scene);
+        const QString scene = test::sceneCopy(dir, "crossing_disks.yaml", "crossing.yaml");
+        QVERIFY(!scene.isEmpty());
         Exploration e;
         Diagnostics d;
         QVERIFY(openScene(scene.toStdString(), {}, &e, d));

@@ -249,9 +249,8 @@ void TestSession::hashIsOfTheTextExplored() {
     // The file is edited while the explorer runs: the session keeps the hash
     // of what was explored, so opening it later reports the change.
     QTemporaryDir dir;
-    const QString path = dir.filePath("disks.yaml");
-    QVERIFY(
-        QFile::copy(QString::fromStdString(test::sourcePath("scenes/crossing_disks.yaml")), path));
+    const QString path = test::sceneCopy(dir, "crossing_disks.yaml", "disks.yaml");
+    QVERIFY(!path.isEmpty());
     auto ex = makeExplorer(path.toStdString());
     const std::string before = fileHash(path.toStdString());
     QFile f(path);

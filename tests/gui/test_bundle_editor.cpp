@@ -26,13 +26,7 @@ class TestBundleEditor : public QObject {
     QTemporaryDir dir_;
 
     /// A copy of scenes/\p name in the temporary folder.
-    QString sceneCopy(const QString& name) {
-        const QString path = dir_.filePath(name);
-        QFile::remove(path);
-        if (!QFile::copy(QStringLiteral(MEX_SOURCE_DIR "/scenes/") + name, path))
-            return {};
-        return path;
-    }
+    QString sceneCopy(const QString& name) { return test::sceneCopy(dir_, name, name); }
     QString threeSpheresCopy() { return sceneCopy(QStringLiteral("three_spheres.yaml")); }
 
   private slots:

@@ -18,6 +18,7 @@
 #include "IsolatedSettings.h"
 #include "MainWindow.h"
 #include "MinimaTreeModel.h"
+#include "TestUtil.h"
 #include "TimeScale.h"
 #include "io/Session.h"
 
@@ -30,11 +31,7 @@ class TestGuiSession : public QObject {
 
     /// A copy of crossing_disks.yaml in the temporary folder (so it can be edited).
     QString sceneCopy(const QString& name) {
-        const QString to = dir_.filePath(name);
-        QFile::remove(to);
-        if (!QFile::copy(MEX_SOURCE_DIR "/scenes/crossing_disks.yaml", to))
-            return {};
-        return to;
+        return test::sceneCopy(dir_, "crossing_disks.yaml", name);
     }
 
     /// Opens \p scene in \p w and expands the root until it is done.
