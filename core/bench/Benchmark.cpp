@@ -98,11 +98,7 @@ BaselineRun runRrtRestarts(std::shared_ptr<const Scene> scene, const ExplorerPar
     std::vector<Path> kept;
     const auto t0 = Clock::now();
     auto pdef = std::make_shared<ob::ProblemDefinition>(c.si());
-    ob::State* start = c.state(c.level().start);
-    ob::State* goal = c.state(c.level().goal);
-    pdef->setStartAndGoalStates(start, goal);
-    c.si()->freeState(start);
-    c.si()->freeState(goal);
+    pdef->setStartAndGoalStates(c.state(c.level().start).get(), c.state(c.level().goal).get());
     unsigned long attempt = 0;
     while (since(t0) < seconds) {
         og::RRTConnect planner(c.si());

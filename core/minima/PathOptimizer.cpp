@@ -29,11 +29,8 @@ class SeededSimplifier : public og::PathSimplifier {
 
 og::PathGeometric toOmpl(const LevelContext& c, const Path& p) {
     og::PathGeometric g(c.si());
-    for (const auto& x : p) {
-        ob::State* s = c.state(x);
-        g.append(s);
-        c.si()->freeState(s);
-    }
+    for (const auto& x : p)
+        g.append(c.state(x).get());  // append copies the state
     return g;
 }
 

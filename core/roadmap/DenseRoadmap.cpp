@@ -7,9 +7,7 @@ DenseRoadmap::DenseRoadmap(const LevelContext& context, int k) : graph_(context)
 int DenseRoadmap::add(const std::vector<double>& x) {
     std::vector<int> near;
     if (k_ > 0) {
-        ompl::base::State* s = graph_.context().state(x);
-        near = graph_.nearestK(s, static_cast<size_t>(k_));
-        graph_.context().si()->freeState(s);
+        near = graph_.nearestK(graph_.context().state(x).get(), static_cast<size_t>(k_));
     }
     const int id = graph_.addVertex(x);
     for (int v : near)

@@ -42,7 +42,7 @@ Roadmap::~Roadmap() {
 
 int Roadmap::addVertex(const std::vector<double>& x) {
     configs_.push_back(x);
-    states_.push_back(context_.state(x));
+    states_.push_back(context_.state(x).release());  // owned by states_, freed in ~Roadmap
     adjacency_.emplace_back();
     alive_.push_back(true);
     ++vertices_;

@@ -37,10 +37,8 @@ bool SparseRoadmap::solved() const {
 
 SparseRoadmap::Added SparseRoadmap::add(const std::vector<double>& x) {
     const LevelContext& c = graph_.context();
-    ompl::base::State* s = c.state(x);
     // Alive vertices within delta, nearest first.
-    const std::vector<int> near = graph_.nearestR(s, delta_);
-    c.si()->freeState(s);
+    const std::vector<int> near = graph_.nearestR(c.state(x).get(), delta_);
     std::vector<int> visible;
     for (int v : near)
         if (c.checkMotion(graph_.config(v), x))

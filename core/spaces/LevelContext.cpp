@@ -32,19 +32,11 @@ LevelContext::LevelContext(const Scene& scene, const Level& level, double resolu
 }
 
 bool LevelContext::isValid(const std::vector<double>& x) const {
-    ob::State* s = state(x);
-    const bool ok = si_->isValid(s);
-    si_->freeState(s);
-    return ok;
+    return si_->isValid(state(x).get());
 }
 
 double LevelContext::distance(const std::vector<double>& a, const std::vector<double>& b) const {
-    ob::State* sa = state(a);
-    ob::State* sb = state(b);
-    const double d = si_->distance(sa, sb);
-    si_->freeState(sa);
-    si_->freeState(sb);
-    return d;
+    return si_->distance(state(a).get(), state(b).get());
 }
 
 bool LevelContext::checkMotion(const std::vector<double>& a, const std::vector<double>& b) const {
@@ -53,23 +45,14 @@ bool LevelContext::checkMotion(const std::vector<double>& a, const std::vector<d
 
 bool LevelContext::checkMotion(const std::vector<double>& a, const std::vector<double>& b,
                                const ob::SpaceInformationPtr& si) const {
-    ob::State* sa = state(a);
-    ob::State* sb = state(b);
-    const bool ok = si->checkMotion(sa, sb);
-    si_->freeState(sa);
-    si_->freeState(sb);
-    return ok;
+    return si->checkMotion(state(a).get(), state(b).get());
 }
 
 std::vector<double> LevelContext::interpolate(const std::vector<double>& a,
                                               const std::vector<double>& b, double t) const {
-    ob::State* sa = state(a);
-    ob::State* sb = state(b);
-    si_->getStateSpace()->interpolate(sa, sb, t, sa);
-    std::vector<double> out = reals(sa);
-    si_->freeState(sa);
-    si_->freeState(sb);
-    return out;
+    const OwnedState sa = state(a), sb = state(b);
+    si_->getStateSpace()->interpolate(sa.get(), sb.get(), t, sa.get());
+    return reals(sa.get());
 }
 
 double LevelContext::length(const Path& path) const {
@@ -82,20 +65,18 @@ double LevelContext::length(const Path& path) const {
 bool LevelContext::pathValid(const Path& path, const ob::SpaceInformationPtr& si) const {
     if (path.empty())
         return false;
-    std::vector<ob::State*> states;
+    std::vector<OwnedState> states;
     for (const auto& x : path)
         states.push_back(state(x));
-    bool ok = si->isValid(states.front());
+    bool ok = si->isValid(states.front().get());
     for (size_t i = 1; ok && i < states.size(); ++i)
-        ok = si->checkMotion(states[i - 1], states[i]);
-    for (ob::State* s : states)
-        si_->freeState(s);
+        ok = si->checkMotion(states[i - 1].get(), states[i].get());
     return ok;
 }
 
-ob::State* LevelContext::state(const std::vector<double>& x) const {
-    ob::State* s = si_->allocState();
-    si_->getStateSpace()->copyFromReals(s, x);
+LevelContext::OwnedState LevelContext::state(const std::vector<double>& x) const {
+    OwnedState s(si_->allocState(), StateDeleter{si_.get()});
+    si_->getStateSpace()->copyFromReals(s.get(), x);
     return s;
 }
 

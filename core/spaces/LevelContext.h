@@ -57,8 +57,18 @@ class LevelContext {
     /// Whether every motion of \p path is valid in \p si (si() or fineSi()).
     bool pathValid(const Path& path, const ompl::base::SpaceInformationPtr& si) const;
 
-    /// Allocates an OMPL state holding \p x (free it with si()->freeState()).
-    ompl::base::State* state(const std::vector<double>& x) const;
+    /// Frees a state of the level's space when its owner goes.
+    struct StateDeleter {
+        const ompl::base::SpaceInformation* si;
+        /// Frees \p s.
+        void operator()(ompl::base::State* s) const { si->freeState(s); }
+    };
+    /// An OMPL state owned the RAII way (OMPL's ScopedState without its typed
+    /// accessors: this code reads states through their reals only).
+    using OwnedState = std::unique_ptr<ompl::base::State, StateDeleter>;
+
+    /// A new OMPL state holding \p x.
+    OwnedState state(const std::vector<double>& x) const;
     /// The flat form of \p s.
     std::vector<double> reals(const ompl::base::State* s) const;
 
