@@ -24,11 +24,14 @@ add_library(mex_core
   spaces/PathInterpolator.cpp
   explorer/ExpansionResult.cpp
   explorer/Explorer.cpp
+  explorer/ExplorerMinima.cpp
   explorer/Snapshots.cpp
   roadmap/Roadmap.cpp
+  roadmap/AlternativePaths.cpp
   roadmap/KShortestPaths.cpp
   roadmap/SparseRoadmap.cpp
   roadmap/DenseRoadmap.cpp
+  minima/Cycling.cpp
   minima/Deformation.cpp
   minima/PathOptimizer.cpp
   minima/LocalMinimaTree.cpp

@@ -113,7 +113,7 @@ QVariant MinimaTreeModel::data(const QModelIndex& index, int role) const {
     const bool root = r.parent < 0;
     if (role == Qt::TextAlignmentRole && index.column() >= CostColumn)
         return int(Qt::AlignRight | Qt::AlignVCenter);
-    if (role == Qt::ForegroundRole && r.invalid)
+    if (role == Qt::ForegroundRole && (r.invalid || r.cycling))
         return QColor(Qt::gray);
     if (role == Qt::ToolTipRole) {
         if (root)
@@ -121,6 +121,10 @@ QVariant MinimaTreeModel::data(const QModelIndex& index, int role) const {
         if (r.invalid)
             return tr("%1 collides in the scene as it is now (the scene changed since it was "
                       "found)")
+                .arg(nodes_[id].name);
+        if (r.cycling)
+            return tr("%1 is a cycling minimum: robots loop about each other or about an "
+                      "obstacle in it (shown because 'Show cycling minima' is on)")
                 .arg(nodes_[id].name);
         return tr("%1: level %2 (%3 dof), cost %4, found after %5 s, %6 waypoints, %7 children")
             .arg(nodes_[id].name)
@@ -135,7 +139,9 @@ QVariant MinimaTreeModel::data(const QModelIndex& index, int role) const {
         return {};
     switch (index.column()) {
         case NameColumn:
-            return r.invalid ? tr("%1 (invalid)").arg(nodes_[id].name) : nodes_[id].name;
+            return r.invalid   ? tr("%1 (invalid)").arg(nodes_[id].name)
+                   : r.cycling ? tr("%1 (cycling)").arg(nodes_[id].name)
+                               : nodes_[id].name;
         case LevelColumn:
             return root ? QString() : tr("%1 (%2 dof)").arg(r.level + 1).arg(r.dof);
         case CostColumn:

@@ -39,6 +39,7 @@ struct ExpansionResult {
     std::vector<int> added;             ///< Ids of the new minima.
     long samples = 0;                   ///< Samples drawn.
     int candidates = 0;                 ///< Paths optimized.
+    int cyclingHidden = 0;              ///< Cycling minima found and not listed.
     double seconds = 0.0;               ///< Wall time.
     double samplingSeconds = 0.0;       ///< Of which growing the roadmaps.
     std::uint64_t collisionChecks = 0;  ///< Collision checks made.

@@ -1,29 +1,15 @@
 #include "explorer/Explorer.h"
+#include "explorer/Expansion.h"
 
-#include <future>
 #include <random>
 
 #include "minima/Deformation.h"
-#include "minima/PathOptimizer.h"
 #include "roadmap/DenseRoadmap.h"
-#include "roadmap/KShortestPaths.h"
 #include "roadmap/SparseRoadmap.h"
 
 namespace ob = ompl::base;
 
 namespace mex {
-
-/// The roadmaps grown on level (node level + 1) for one node, kept across
-/// re-expansions so that expanding again only adds.
-struct Explorer::Expansion {
-    Expansion(const LevelContext& c, double delta, unsigned long seed)
-        : sparse(c, delta), dense(c), rng(seed) {}
-    SparseRoadmap sparse;
-    DenseRoadmap dense;
-    Rng rng;
-    long samples = 0;
-    int candidatesTried = 0;
-};
 
 Explorer::Explorer(std::shared_ptr<const Scene> scene, std::shared_ptr<const FiberBundle> bundle,
                    ExplorerParams params)
@@ -296,91 +282,6 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
     }
     report("done");
     return result;
-}
-
-void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCondition& cancel,
-                          ExpansionResult& result, const MinimumCallback& onMinimum) {
-    const int k = tree_.node(id).level + 1;
-    const LevelContext& c = *contexts_[k];
-    const PathOptimizer optimizer(c);
-    KShortestPaths paths(e.sparse.graph(), e.sparse.start(), e.sparse.goal());
-    const int wanted = params_.minimaPerExpansion;
-    const int maxCandidates = 4 * wanted;
-    // Known minima of this parent: new ones must not deform into them.
-    std::vector<Path> known;
-    for (int child : tree_.node(id).children)
-        known.push_back(tree_.node(child).path);
-    const double tube = params_.biasFactor * c.measure();
-    auto isKnown = [&](const Path& p) {
-        for (const Path& q : known)
-            if (deformable(c, p, q, 48, tube))
-                return true;
-        return false;
-    };
-    // Projection test: the minimum, projected, must deform into the parent.
-    auto projectsOntoParent = [&](const Path& p) {
-        if (k == 0)
-            return true;
-        const LevelContext& base = *contexts_[k - 1];
-        Path proj;
-        for (const auto& x : p) {
-            std::vector<double> y(base.level().reals());
-            bundle_->project(k - 1, x.data(), y.data());
-            proj.push_back(std::move(y));
-        }
-        return deformable(base, proj, tree_.node(id).path, 48, params_.biasFactor * base.measure());
-    };
-    // Optimizes one candidate; empty when it is rejected.
-    auto process = [&](const Path& raw, unsigned long seed) -> Path {
-        if (isKnown(raw))
-            return {};
-        Path opt = optimizer.optimize(raw, seed, cancel);
-        if (opt.empty() || !projectsOntoParent(opt))
-            return {};
-        return opt;
-    };
-    int added = 0;
-    bool exhausted = false;
-    while (added < wanted && result.candidates < maxCandidates && !exhausted && !cancel) {
-        // Two candidates at a time, one per core; results are used in order,
-        // so the tree does not depend on which thread finished first.
-        std::vector<Path> raws;
-        while (raws.size() < 2) {
-            const auto v = paths.next();
-            if (v.empty()) {
-                exhausted = true;
-                break;
-            }
-            raws.push_back(e.sparse.graph().toPath(v));
-        }
-        if (raws.empty())
-            break;
-        std::vector<std::future<Path>> jobs;
-        for (size_t i = 0; i < raws.size(); ++i) {
-            const unsigned long seed =
-                1000003ul * static_cast<unsigned long>(e.candidatesTried + 1) + id;
-            ++e.candidatesTried;
-            ++result.candidates;
-            jobs.push_back(std::async(i == 0 ? std::launch::deferred : std::launch::async, process,
-                                      raws[i], seed));
-        }
-        std::vector<Path> done;
-        for (auto& job : jobs)
-            done.push_back(job.get());  // all finished before `known` changes
-        for (const Path& opt : done) {
-            if (opt.empty() || added >= wanted || isKnown(opt))
-                continue;
-            const double cost = c.length(opt);
-            const double t =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-            const int nid = tree_.add(id, k, opt, cost, t, e.samples);
-            known.push_back(opt);
-            result.added.push_back(nid);
-            ++added;
-            if (onMinimum)
-                onMinimum(nid);
-        }
-    }
 }
 
 }  // namespace mex

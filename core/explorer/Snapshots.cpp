@@ -20,6 +20,7 @@ MinimumRecord recordOf(const Explorer& explorer, int id) {
     r.expansions = n.expansions;
     r.path = n.path;
     r.invalid = n.invalid;
+    r.cycling = n.cycling;
     return r;
 }
 
@@ -34,6 +35,7 @@ MinimumNode nodeOf(const MinimumRecord& r) {
     n.expansions = r.expansions;
     n.path = r.path;
     n.invalid = r.invalid;
+    n.cycling = r.cycling;
     return n;
 }
 

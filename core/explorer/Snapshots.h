@@ -27,6 +27,7 @@ struct MinimumRecord {
     int expansions = 0;         ///< How often the node was expanded.
     Path path;                  ///< The minimum, start to goal.
     bool invalid = false;       ///< Collides in the current scene (restored after a scene change).
+    bool cycling = false;       ///< Robots loop in it (minima/Cycling.h).
 };
 
 /// A copy of a sparse roadmap for drawing.

@@ -124,6 +124,7 @@ Session sessionFromJson(const std::string& text, const std::string& name) {
             n.timeFound = jn.value("time_found", 0.0);
             n.samplesWhenFound = jn.value("samples_when_found", 0L);
             n.expansions = jn.value("expansions", 0);
+            n.cycling = jn.value("cycling", false);
             n.path = jn.at("waypoints").get<Path>();
             const std::string where = "node " + std::to_string(i) + ": ";
             if (n.id != static_cast<int>(i))

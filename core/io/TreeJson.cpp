@@ -47,15 +47,18 @@ ExplorerParams parametersFromJson(const json& j, const SourceLocation& where,
 }
 
 json nodeToJson(const MinimumNode& n) {
-    return {{"id", n.id},
-            {"parent", n.parent},
-            {"level", n.level},
-            {"cost", n.cost},
-            {"time_found", n.timeFound},
-            {"samples_when_found", n.samplesWhenFound},
-            {"children", n.children},
-            {"expansions", n.expansions},
-            {"waypoints", n.path}};
+    json j = {{"id", n.id},
+              {"parent", n.parent},
+              {"level", n.level},
+              {"cost", n.cost},
+              {"time_found", n.timeFound},
+              {"samples_when_found", n.samplesWhenFound},
+              {"children", n.children},
+              {"expansions", n.expansions},
+              {"waypoints", n.path}};
+    if (n.cycling)
+        j["cycling"] = true;
+    return j;
 }
 
 }  // namespace mex

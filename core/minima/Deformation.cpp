@@ -36,6 +36,21 @@ int deformationRungs(const LevelContext& context, const Path& a, const Path& b) 
     return std::clamp(static_cast<int>(std::ceil(len / step)) + 1, 8, 512);
 }
 
+bool sweepsFree(const LevelContext& context, const Path& a, const Path& b, int points,
+                const ompl::base::SpaceInformationPtr& si) {
+    const int n = std::max(points, 2);
+    const Path ra = resample(context, a, n);
+    const Path rb = resample(context, b, n);
+    // The end rungs join equal points when a and b share their ends; the
+    // middle rungs are the likeliest to cross an obstacle, so go from there.
+    for (int k = 0; k < n; ++k) {
+        const int i = (n / 2 + (k % 2 == 0 ? k / 2 : -(k + 1) / 2) + n) % n;
+        if (!context.checkMotion(ra[i], rb[i], si))
+            return false;
+    }
+    return true;
+}
+
 double frechetDistance(const LevelContext& context, const Path& a, const Path& b) {
     const size_t n = a.size(), m = b.size();
     if (n == 0 || m == 0)

@@ -30,6 +30,15 @@ int deformationRungs(const LevelContext& context, const Path& a, const Path& b);
 bool deformable(const LevelContext& context, const Path& a, const Path& b, int maxPoints = 48,
                 double tube = 0.0);
 
+/// Whether \p a sweeps into \p b through free space along one fixed
+/// matching: \p points rungs between the points at equal fractions of their
+/// arc lengths, each a valid motion in \p si. Conservative (a re-timing that
+/// would succeed is not searched) and cheap: the optimizer's test that a
+/// local change keeps a path in its class, where a valid straight shortcut
+/// alone may jump across an obstacle into another class.
+bool sweepsFree(const LevelContext& context, const Path& a, const Path& b, int points,
+                const ompl::base::SpaceInformationPtr& si);
+
 /// Discrete Frechet distance between two paths of equal point counts.
 double frechetDistance(const LevelContext& context, const Path& a, const Path& b);
 

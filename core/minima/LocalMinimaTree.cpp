@@ -66,8 +66,9 @@ std::string LocalMinimaTree::format() const {
                 std::snprintf(line, sizeof line, "root (%zu minima on level 1)\n",
                               n.children.size());
             else
-                std::snprintf(line, sizeof line, "%sp%s  level %d  cost %.4f  found %.3f s\n",
-                              indent.c_str(), label.c_str(), n.level + 1, n.cost, n.timeFound);
+                std::snprintf(line, sizeof line, "%sp%s  level %d  cost %.4f  found %.3f s%s\n",
+                              indent.c_str(), label.c_str(), n.level + 1, n.cost, n.timeFound,
+                              n.cycling ? "  (cycling)" : "");
             out += line;
             for (size_t i = 0; i < n.children.size(); ++i)
                 visit(n.children[i], indent + "  ",

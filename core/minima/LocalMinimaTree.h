@@ -23,6 +23,7 @@ struct MinimumNode {
     std::vector<int> children;  ///< Child ids in the order found.
     int expansions = 0;         ///< How often this node was expanded.
     bool invalid = false;       ///< Collides in the current scene (restored after a scene change).
+    bool cycling = false;       ///< Robots loop in it (listed only when asked for).
 };
 
 /// The tree; node ids are indices and never change.

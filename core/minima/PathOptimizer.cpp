@@ -1,51 +1,62 @@
 #include "minima/PathOptimizer.h"
 
-#include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/PathSimplifier.h>
-
 #include <algorithm>
 #include <cmath>
-#include <random>
 
 #include "minima/Deformation.h"
 
 namespace ob = ompl::base;
-namespace og = ompl::geometric;
 
 namespace mex {
 
 namespace {
 
-/// OMPL's simplifier with its random generator seeded by us: OMPL seeds each
-/// generator from a process-wide sequence, which would make results depend
-/// on how many generators were made before.
-class SeededSimplifier : public og::PathSimplifier {
-  public:
-    SeededSimplifier(const ob::SpaceInformationPtr& si, unsigned long seed)
-        : og::PathSimplifier(si) {
-        rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed));
-    }
-};
-
-og::PathGeometric toOmpl(const LevelContext& c, const Path& p) {
-    og::PathGeometric g(c.si());
-    for (const auto& x : p)
-        g.append(c.state(x).get());  // append copies the state
-    return g;
+/// Sum of the motion lengths of path[i..j].
+double stretchLength(const LevelContext& c, const Path& path, size_t i, size_t j) {
+    double sum = 0.0;
+    for (size_t k = i + 1; k <= j; ++k)
+        sum += c.distance(path[k - 1], path[k]);
+    return sum;
 }
 
-Path fromOmpl(const LevelContext& c, const og::PathGeometric& g) {
-    Path p;
-    for (size_t i = 0; i < g.getStateCount(); ++i)
-        p.push_back(c.reals(g.getState(i)));
-    return p;
+Path stretch(const Path& path, size_t i, size_t j) {
+    return Path(path.begin() + static_cast<long>(i), path.begin() + static_cast<long>(j) + 1);
 }
 
 }  // namespace
 
 PathOptimizer::PathOptimizer(const LevelContext& context) : context_(context) {}
 
-bool PathOptimizer::partialShortcut(Path& path, std::mt19937_64& rng) const {
+int PathOptimizer::sweepRungs(const Path& sub) const {
+    const double step = 4.0 * context_.si()->getStateSpace()->getLongestValidSegmentLength();
+    return std::clamp(static_cast<int>(std::ceil(context_.length(sub) / step)) + 1, 4, 32);
+}
+
+bool PathOptimizer::shortcut(Path& path, std::mt19937_64& rng,
+                             const ob::SpaceInformationPtr& si) const {
+    if (path.size() < 3)
+        return false;
+    const size_t range = std::max<size_t>(2, path.size() / 3);
+    const size_t i = std::uniform_int_distribution<size_t>(0, path.size() - 3)(rng);
+    const size_t j =
+        std::min(path.size() - 1, i + 2 + std::uniform_int_distribution<size_t>(0, range - 2)(rng));
+    const double before = stretchLength(context_, path, i, j);
+    if (context_.distance(path[i], path[j]) >= before - 1e-9 * before)
+        return false;
+    if (!context_.checkMotion(path[i], path[j], si))
+        return false;
+    // A valid straight line can still jump across an obstacle (the free line
+    // through a gap is a shortcut of the route around a pillar): the old
+    // stretch must sweep onto the new one through free space.
+    const Path old = stretch(path, i, j);
+    if (!sweepsFree(context_, old, {path[i], path[j]}, sweepRungs(old), si))
+        return false;
+    path.erase(path.begin() + static_cast<long>(i) + 1, path.begin() + static_cast<long>(j));
+    return true;
+}
+
+bool PathOptimizer::partialShortcut(Path& path, std::mt19937_64& rng,
+                                    const ob::SpaceInformationPtr& si) const {
     const auto& comps = context_.level().components;
     if (path.size() < 3 || comps.size() < 2)
         return false;
@@ -65,22 +76,78 @@ bool PathOptimizer::partialShortcut(Path& path, std::mt19937_64& rng) const {
         for (int r = lo; r < hi; ++r)
             candidate[k][r] = line[r];
     }
-    double before = 0.0, after = 0.0;
-    for (size_t k = i + 1; k <= j; ++k) {
-        before += context_.distance(path[k - 1], path[k]);
-        after += context_.distance(candidate[k - 1], candidate[k]);
-    }
-    if (after >= before - 1e-9)
+    // The robot's straight motion may pass another robot on its other side:
+    // the sweep test sees to that.
+    return replaceStretch(path, std::move(candidate), i, j, si);
+}
+
+bool PathOptimizer::replaceStretch(Path& path, Path candidate, size_t i, size_t j,
+                                   const ob::SpaceInformationPtr& si) const {
+    const double before = stretchLength(context_, path, i, j);
+    if (stretchLength(context_, candidate, i, j) >= before - 1e-9 * before)
         return false;
-    for (size_t k = i + 1; k <= j; ++k)
-        if (!context_.checkMotion(candidate[k - 1], candidate[k]))
+    for (size_t k = i + 1; k <= j; ++k)  // checkMotion checks the end state too
+        if (!context_.checkMotion(candidate[k - 1], candidate[k], si))
             return false;
+    const Path was = stretch(path, i, j);
+    if (!sweepsFree(context_, was, stretch(candidate, i, j), sweepRungs(was), si))
+        return false;
     path = std::move(candidate);
     return true;
 }
 
+bool PathOptimizer::bend(Path& path, std::mt19937_64& rng,
+                         const ob::SpaceInformationPtr& si) const {
+    if (path.size() < 4)
+        return false;
+    const size_t span =
+        std::uniform_int_distribution<size_t>(2, std::max<size_t>(2, path.size() / 2))(rng);
+    const size_t i = std::uniform_int_distribution<size_t>(
+        0, path.size() - 1 - std::min(span, path.size() - 1))(rng);
+    const size_t j = std::min(path.size() - 1, i + span);
+    const double before = stretchLength(context_, path, i, j);
+    static const double scales[3] = {0.02, 0.06, 0.18};
+    const double sigma = before * scales[std::uniform_int_distribution<int>(0, 2)(rng)] /
+                         std::sqrt(double(path[i].size()));
+    std::normal_distribution<double> gauss(0.0, sigma);
+    std::vector<double> d(path[i].size(), 0.0);
+    // Every robot at once, or (every other bend, with two robots or more)
+    // one robot alone: it slides past another without the rest moving.
+    const auto& comps = context_.level().components;
+    const int pick = comps.size() > 1 ? std::uniform_int_distribution<int>(
+                                            -static_cast<int>(comps.size()),
+                                            static_cast<int>(comps.size()) - 1)(rng)
+                                      : -1;
+    const int lo = pick < 0 ? 0 : comps[pick].offset;
+    const int hi = pick < 0 ? static_cast<int>(d.size()) : lo + comps[pick].space.reals();
+    for (int r = lo; r < hi; ++r)
+        d[r] = gauss(rng);
+    Path candidate = path;
+    for (size_t k = i + 1; k < j; ++k) {
+        const double w = std::sin(M_PI * double(k - i) / double(j - i));
+        for (size_t r = 0; r < d.size(); ++r)
+            candidate[k][r] += w * d[r];
+        context_.sampler().normalize(candidate[k].data());
+    }
+    return replaceStretch(path, std::move(candidate), i, j, si);
+}
+
+void PathOptimizer::dropRedundant(Path& path, const ob::SpaceInformationPtr& si) const {
+    // Waypoints a fine step from both neighbours whose removal keeps the path
+    // valid: the sweep is a thin triangle, too small to hold an obstacle.
+    const double step = 2.0 * context_.si()->getStateSpace()->getLongestValidSegmentLength();
+    for (size_t i = 1; i + 1 < path.size();) {
+        if (context_.distance(path[i - 1], path[i + 1]) < step &&
+            context_.checkMotion(path[i - 1], path[i + 1], si))
+            path.erase(path.begin() + static_cast<long>(i));
+        else
+            ++i;
+    }
+}
+
 void PathOptimizer::tighten(Path& path, const ob::SpaceInformationPtr& si,
-                            const ob::PlannerTerminationCondition& ptc, int maxPasses) const {
+                            const ob::PlannerTerminationCondition& ptc, int maxPasses,
+                            std::mt19937_64& rng) const {
     const double length = context_.length(path);
     if (path.size() < 2 || length <= 0.0)
         return;
@@ -90,24 +157,60 @@ void PathOptimizer::tighten(Path& path, const ob::SpaceInformationPtr& si,
     for (size_t i = 1; i < path.size(); ++i) {
         const int n = std::max(
             1, static_cast<int>(std::ceil(context_.distance(path[i - 1], path[i]) / step)));
-        for (int k = 1; k <= n; ++k)
-            fine.push_back(k == n ? path[i]
-                                  : context_.interpolate(path[i - 1], path[i], double(k) / n));
+        // A motion that grazes an obstacle passes its check at the points the
+        // check looks at; its pieces are looked at elsewhere and may not
+        // pass. Such a motion stays whole.
+        Path pieces;
+        bool valid = true;
+        for (int k = 1; k <= n && valid; ++k) {
+            pieces.push_back(k == n ? path[i]
+                                    : context_.interpolate(path[i - 1], path[i], double(k) / n));
+            valid = n == 1 ||
+                    context_.checkMotion(k == 1 ? path[i - 1] : pieces[k - 2], pieces.back(), si);
+        }
+        if (valid)
+            fine.insert(fine.end(), pieces.begin(), pieces.end());
+        else
+            fine.push_back(path[i]);
     }
+    std::normal_distribution<double> gauss(0.0, 1.0);
     for (int pass = 0; pass < maxPasses && !ptc; ++pass) {
         bool moved = false;
         for (size_t i = 1; i + 1 < fine.size(); ++i) {
-            const auto mid = context_.interpolate(fine[i - 1], fine[i + 1], 0.5);
             const double before =
                 context_.distance(fine[i - 1], fine[i]) + context_.distance(fine[i], fine[i + 1]);
-            for (double blend : {1.0, 0.5, 0.25}) {
-                auto cand = blend == 1.0 ? mid : context_.interpolate(fine[i], mid, blend);
+            if (before - context_.distance(fine[i - 1], fine[i + 1]) <= 1e-9 * length)
+                continue;  // straight already
+            const auto mid = context_.interpolate(fine[i - 1], fine[i + 1], 0.5);
+            const auto half = context_.interpolate(fine[i], mid, 0.5);
+            const double spread =
+                context_.distance(fine[i], mid) / std::sqrt(double(fine[i].size()));
+            // The midpoint, then part way, then three random moves about the
+            // half-way point: where a contact blocks the way to the midpoint,
+            // those slide the corner along it.
+            for (int attempt = 0; attempt < 6; ++attempt) {
+                std::vector<double> cand;
+                if (attempt == 0)
+                    cand = mid;
+                else if (attempt == 1)
+                    cand = half;
+                else if (attempt == 2)
+                    cand = context_.interpolate(fine[i], mid, 0.25);
+                else {
+                    cand = half;
+                    for (double& v : cand)
+                        v += spread * gauss(rng);
+                    context_.sampler().normalize(cand.data());
+                }
                 const double after =
                     context_.distance(fine[i - 1], cand) + context_.distance(cand, fine[i + 1]);
                 if (after >= before - 1e-9 * length)
-                    break;
-                if (context_.checkMotion(fine[i - 1], cand, si) &&
-                    context_.checkMotion(cand, fine[i + 1], si)) {
+                    continue;
+                // The move itself must be free too, or a thin obstacle could
+                // pass between the old and the new corner.
+                if (context_.isValid(cand) && context_.checkMotion(fine[i - 1], cand, si) &&
+                    context_.checkMotion(cand, fine[i + 1], si) &&
+                    context_.checkMotion(fine[i], cand, si)) {
                     fine[i] = std::move(cand);
                     // Only a real gain earns another pass: creeping moves cost
                     // checks and change nothing that matters.
@@ -122,59 +225,73 @@ void PathOptimizer::tighten(Path& path, const ob::SpaceInformationPtr& si,
     path = std::move(fine);
 }
 
-Path PathOptimizer::optimize(const Path& input, unsigned long seed,
-                             const ob::PlannerTerminationCondition& ptc) const {
-    if (input.size() < 2)
-        return input;
-    SeededSimplifier simplifier(context_.si(), seed);
-    std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ull);
-    og::PathGeometric path = toOmpl(context_, input);
-    double length = path.length();
-    for (int round = 0; round < 30 && !ptc; ++round) {
-        simplifier.reduceVertices(path, 0, 0, 0.33);
-        simplifier.shortcutPath(path, 0, 0, 0.33, 0.005);
-        Path flat = fromOmpl(context_, path);
+void PathOptimizer::descend(Path& path, const ob::SpaceInformationPtr& si, std::mt19937_64& rng,
+                            int maxRounds, const ob::PlannerTerminationCondition& ptc,
+                            Path* lastFine) const {
+    double length = context_.length(path);
+    for (int round = 0; round < maxRounds && !ptc; ++round) {
+        const int attempts = std::clamp(3 * static_cast<int>(path.size()), 30, 300);
+        for (int k = 0; k < attempts && !ptc; ++k)
+            shortcut(path, rng, si);
         for (int k = 0; k < 40 && !ptc; ++k)
-            partialShortcut(flat, rng);
-        tighten(flat, context_.si(), ptc);
-        path = toOmpl(context_, flat);
-        simplifier.collapseCloseVertices(path);
-        const double now = path.length();
+            partialShortcut(path, rng, si);
+        tighten(path, si, ptc, 25, rng);
+        // Bends after tightening: it leaves a dense path whose stretches a
+        // smooth bump moves as one.
+        for (int k = 0; k < 400 && !ptc; ++k)
+            bend(path, rng, si);
+        dropRedundant(path, si);
+        if (lastFine && context_.pathValid(path, context_.fineSi()))
+            *lastFine = path;
+        const double now = context_.length(path);
         const bool converged = length - now < kConverged * length;
         length = now;
         if (converged && round >= 2)
             break;
     }
-    return certify(input, fromOmpl(context_, path), ptc);
 }
 
-Path PathOptimizer::certify(const Path& input, Path path,
-                            const ob::PlannerTerminationCondition& ptc) const {
-    const auto& fine = context_.fineSi();
-    if (context_.pathValid(path, fine))
-        return path;
-    // Tightened paths touch obstacles at the coarse resolution. Back off
-    // toward the input (same class) until the fine resolution accepts it,
-    // then tighten again with fine checks only.
-    if (!context_.pathValid(input, fine))
-        return {};
+Path PathOptimizer::backOff(const Path& input, const Path& path) const {
+    // Points of the optimized path moved a little toward the matching points
+    // of the input leave the contacts that the fine check refuses; the
+    // input is of the same class, so the blend is too for small steps.
     const int n = std::max<int>(static_cast<int>(path.size()), 32);
     const Path a = resample(context_, path, n);
     const Path b = resample(context_, input, n);
-    for (double lambda : {0.01, 0.02, 0.04, 0.08, 0.16, 0.32, 0.64}) {
+    for (double lambda : {0.01, 0.02, 0.04, 0.08, 0.16, 0.32}) {
         Path blend;
         for (int i = 0; i < n; ++i)
             blend.push_back(context_.interpolate(a[i], b[i], lambda));
-        if (!context_.pathValid(blend, fine))
-            continue;
-        tighten(blend, fine, ptc, 8);
-        return blend;
+        if (context_.pathValid(blend, context_.fineSi()))
+            return blend;
     }
-    // Resampling may move points of a grazing path into contact; the input
-    // itself passed the fine check.
-    Path kept = input;
-    tighten(kept, fine, ptc, 8);
-    return kept;
+    return {};
+}
+
+Path PathOptimizer::optimize(const Path& input, unsigned long seed,
+                             const ob::PlannerTerminationCondition& ptc) const {
+    if (input.size() < 2)
+        return input;
+    const auto& fine = context_.fineSi();
+    std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ull);
+    // Descend with coarse checks, which is cheap; a tightened path grazes
+    // obstacles, so if the fine resolution rejects the result, descend
+    // again with fine checks from the last path that the fine check passed.
+    Path path = input;
+    Path lastFine = context_.pathValid(input, fine) ? input : Path{};
+    descend(path, context_.si(), rng, 30, ptc, &lastFine);
+    if (context_.pathValid(path, fine))
+        return path;
+    if (lastFine.empty())
+        lastFine = backOff(input, path);
+    if (lastFine.empty()) {
+        // Fine checks from here on: moves that replace the motions the fine
+        // check refuses can still repair the path.
+        descend(path, fine, rng, 10, ptc, nullptr);
+        return context_.pathValid(path, fine) ? path : Path{};
+    }
+    descend(lastFine, fine, rng, 10, ptc, nullptr);
+    return lastFine;
 }
 
 }  // namespace mex

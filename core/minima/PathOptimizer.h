@@ -1,10 +1,15 @@
 #pragma once
 /// \file PathOptimizer.h
 /// The path optimizer Phi of the paper: minimal length by repeated
-/// shortcutting (OMPL's PathSimplifier plus per-robot partial shortcuts),
-/// run until it stops improving, so its result is (nearly) a fixed point.
+/// shortcutting (whole and per robot) and string tightening, run until it
+/// stops improving, so its result is (nearly) a fixed point. Every change is
+/// local — the old stretch sweeps onto the new one through free space — so a
+/// path keeps its class: a minimum is the shortest path of the class its
+/// candidate came from, not of whichever class a long shortcut jumps into.
 
 #include <ompl/base/PlannerTerminationCondition.h>
+
+#include <random>
 
 #include "spaces/LevelContext.h"
 
@@ -16,10 +21,12 @@ class PathOptimizer {
     /// Optimizer for paths on \p context's level.
     explicit PathOptimizer(const LevelContext& context);
 
-    /// Optimizes \p path (valid, start to goal) and returns a path with the
-    /// same end points that is valid at ten times the checker's resolution,
-    /// or an empty path if the input itself is not. \p seed fixes the
-    /// random choices; \p ptc stops early (the result is still valid).
+    /// Optimizes \p path (valid, start to goal) and returns a path of the
+    /// same class with the same end points that is valid at ten times the
+    /// checker's resolution, or an empty path if neither the input nor any
+    /// of its optimization rounds is.
+    /// \p seed fixes the random choices; \p ptc stops early (the result is
+    /// still valid).
     Path optimize(const Path& path, unsigned long seed,
                   const ompl::base::PlannerTerminationCondition& ptc =
                       ompl::base::plannerNonTerminatingCondition()) const;
@@ -28,20 +35,45 @@ class PathOptimizer {
     static constexpr double kConverged = 1e-3;
 
   private:
+    /// One descent: rounds of shortcuts, partial shortcuts and tightening,
+    /// every motion checked in \p si, until a round gains less than
+    /// kConverged. \p lastFine, when given, keeps the latest round's path
+    /// that is valid at the fine resolution too.
+    void descend(Path& path, const ompl::base::SpaceInformationPtr& si, std::mt19937_64& rng,
+                 int maxRounds, const ompl::base::PlannerTerminationCondition& ptc,
+                 Path* lastFine) const;
+    /// Replaces a random stretch of \p path by a straight line when that is
+    /// shorter, valid, and swept onto freely; returns whether it did.
+    bool shortcut(Path& path, std::mt19937_64& rng,
+                  const ompl::base::SpaceInformationPtr& si) const;
     /// Shortcuts one robot's motion between two waypoints, the others keeping
     /// their timing; returns whether the path got shorter.
-    bool partialShortcut(Path& path, std::mt19937_64& rng) const;
-
+    bool partialShortcut(Path& path, std::mt19937_64& rng,
+                         const ompl::base::SpaceInformationPtr& si) const;
     /// String tightening: subdivides the path, then moves every waypoint
     /// toward the midpoint of its neighbours while that stays valid and
-    /// shortens the path. Deterministic; converges to a locally shortest path
-    /// where random shortcuts stall near the optimum.
+    /// shortens the path; where that is blocked, random moves around the
+    /// half-way point slide the waypoint along the contact, as a projected
+    /// gradient would, without needing distances from the checker.
     void tighten(Path& path, const ompl::base::SpaceInformationPtr& si,
-                 const ompl::base::PlannerTerminationCondition& ptc, int maxPasses = 25) const;
-    /// Makes \p path valid at ten times the checker's resolution (backing off
-    /// toward \p input where it grazes an obstacle); empty if that fails.
-    Path certify(const Path& input, Path path,
-                 const ompl::base::PlannerTerminationCondition& ptc) const;
+                 const ompl::base::PlannerTerminationCondition& ptc, int maxPasses,
+                 std::mt19937_64& rng) const;
+    /// Moves a random stretch of \p path by a smooth random bump when that
+    /// shortens it, stays valid and sweeps freely: a coordinated move of many
+    /// waypoints (two robots in contact sliding together) that tightening,
+    /// one waypoint at a time, makes only in tiny steps.
+    bool bend(Path& path, std::mt19937_64& rng, const ompl::base::SpaceInformationPtr& si) const;
+    /// Puts \p candidate's stretch i..j (the rest equal to \p path's) in
+    /// place when it is shorter, valid in \p si and swept onto freely.
+    bool replaceStretch(Path& path, Path candidate, size_t i, size_t j,
+                        const ompl::base::SpaceInformationPtr& si) const;
+    /// Removes waypoints whose neighbours are closer than two check steps.
+    void dropRedundant(Path& path, const ompl::base::SpaceInformationPtr& si) const;
+    /// \p path blended a little toward \p input until the fine check passes
+    /// it; empty if no blend up to a third of the way does.
+    Path backOff(const Path& input, const Path& path) const;
+    /// Rungs for the sweep test of stretch \p sub (one per four check steps).
+    int sweepRungs(const Path& sub) const;
 
     const LevelContext& context_;
 };

@@ -21,6 +21,9 @@ struct ExplorerParams {
     /// Whether a bundle's per-level budgets (BundleSpec::samples) replace
     /// budgetSamples on their levels; false makes budgetSamples apply to all.
     bool levelSamples = true;
+    /// Whether cycling minima (robots looping about each other or an
+    /// obstacle, minima/Cycling.h) are listed, marked; false hides them.
+    bool showCycling = false;
 };
 
 }  // namespace mex

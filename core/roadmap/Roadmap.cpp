@@ -99,13 +99,14 @@ double Roadmap::distance(int v, const ompl::base::State* s) const {
     return context_.si()->distance(states_[v], s);
 }
 
-std::vector<int> Roadmap::shortestPath(int s, int t, const std::set<int>& bannedVertices,
-                                       const std::set<std::pair<int, int>>& bannedEdges) const {
+void Roadmap::search(int s, int t, const std::set<int>& bannedVertices,
+                     const std::set<std::pair<int, int>>& bannedEdges, std::vector<double>& dist,
+                     std::vector<int>& prev) const {
     const int n = capacity();
-    if (!alive(s) || !alive(t) || bannedVertices.count(s) || bannedVertices.count(t))
-        return {};
-    std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-    std::vector<int> prev(n, -1);
+    dist.assign(n, std::numeric_limits<double>::infinity());
+    prev.assign(n, -1);
+    if (!alive(s) || bannedVertices.count(s))
+        return;
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
     dist[s] = 0.0;
@@ -128,6 +129,19 @@ std::vector<int> Roadmap::shortestPath(int s, int t, const std::set<int>& banned
             }
         }
     }
+}
+
+void Roadmap::shortestPathTree(int s, std::vector<double>* dist, std::vector<int>* prev) const {
+    search(s, -1, {}, {}, *dist, *prev);
+}
+
+std::vector<int> Roadmap::shortestPath(int s, int t, const std::set<int>& bannedVertices,
+                                       const std::set<std::pair<int, int>>& bannedEdges) const {
+    if (!alive(s) || !alive(t) || bannedVertices.count(s) || bannedVertices.count(t))
+        return {};
+    std::vector<double> dist;
+    std::vector<int> prev;
+    search(s, t, bannedVertices, bannedEdges, dist, prev);
     if (prev[t] < 0 && s != t)
         return {};
     std::vector<int> path;

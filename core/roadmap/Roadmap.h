@@ -69,12 +69,21 @@ class Roadmap {
     /// id, so the result is deterministic.
     std::vector<int> shortestPath(int s, int t, const std::set<int>& bannedVertices = {},
                                   const std::set<std::pair<int, int>>& bannedEdges = {}) const;
+    /// Shortest distances from \p s to every vertex (infinity where
+    /// unreachable) and each vertex's predecessor on its shortest path (-1
+    /// for \p s and unreachable ones); ties broken by vertex id.
+    void shortestPathTree(int s, std::vector<double>* dist, std::vector<int>* prev) const;
     /// The configurations along a vertex path.
     Path toPath(const std::vector<int>& vertices) const;
     /// The level context.
     const LevelContext& context() const { return context_; }
 
   private:
+    /// Dijkstra from \p s, stopping at \p t (-1: runs to completion).
+    void search(int s, int t, const std::set<int>& bannedVertices,
+                const std::set<std::pair<int, int>>& bannedEdges, std::vector<double>& dist,
+                std::vector<int>& prev) const;
+
     const LevelContext& context_;
     std::vector<std::vector<double>> configs_;
     std::vector<ompl::base::State*> states_;

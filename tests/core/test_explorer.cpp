@@ -53,7 +53,7 @@ void verifyMinimum(const Explorer& ex, int id) {
     // Phi leaves a minimum (nearly) unchanged: a fixed point of the optimizer.
     const Path again = PathOptimizer(c).optimize(n.path, 99);
     QVERIFY(!again.empty());
-    QVERIFY2(c.length(again) > n.cost * 0.98,
+    QVERIFY2(c.length(again) > n.cost * 0.995,
              qPrintable(QString("%1 -> %2").arg(n.cost).arg(c.length(again))));
     QVERIFY(deformable(c, again, n.path));
 }

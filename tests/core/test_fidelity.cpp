@@ -6,6 +6,8 @@
 #include "TestUtil.h"
 #include "bench/Fidelity.h"
 #include "exploration/Exploration.h"
+#include "minima/Cycling.h"
+#include "minima/PathOptimizer.h"
 
 using namespace mex;
 
@@ -70,6 +72,104 @@ class TestFidelity : public QObject {
         QVERIFY(b.signature == "disk1-disk2:+1" || b.signature == "disk1-disk2:-1");
         QVERIFY(!a.cycling && !b.cycling);
         QVERIFY(windingClass(s, p.level(), around).cycling);
+    }
+
+    void optimizerKeepsTheClassAndConverges() {
+        // The free straight line through the gap is a valid shortcut of the
+        // routes over and under the pillars; an optimizer that takes it
+        // turns every candidate into the gap route and the tree loses two
+        // of its three minima.
+        Problem p = open("fidelity/pillars_gap.yaml");
+        auto explorer = p.e.makeExplorer(nullptr);
+        const LevelContext& c = explorer->level(0);
+        const PathOptimizer optimizer(c);
+        const Path over = {{-0.8, 0.0}, {-0.3, 0.7}, {0.3, 0.7}, {0.8, 0.0}};
+        const Path under = {{-0.8, 0.0}, {-0.3, -0.7}, {0.3, -0.7}, {0.8, 0.0}};
+        double lengths[2];
+        int i = 0;
+        for (const Path& raw : {over, under}) {
+            const Path opt = optimizer.optimize(raw, 5);
+            QVERIFY(!opt.empty());
+            QCOMPARE(windingClass(*p.e.scene, p.level(), opt).signature,
+                     windingClass(*p.e.scene, p.level(), raw).signature);
+            lengths[i++] = c.length(opt);
+            // A fixed point: optimizing again gains less than 0.5 %.
+            const Path again = optimizer.optimize(opt, 11);
+            QVERIFY(c.length(again) > 0.995 * c.length(opt));
+        }
+        // Mirror images: the two routes end within 1 % of each other.
+        QVERIFY2(std::abs(lengths[0] - lengths[1]) < 0.01 * lengths[0],
+                 qPrintable(QString("%1 vs %2").arg(lengths[0]).arg(lengths[1])));
+    }
+
+    void cyclingIsToldFromPassing() {
+        Problem p = open("fidelity/two_disks_swap.yaml");
+        auto explorer = p.e.makeExplorer(nullptr);
+        const LevelContext& c = explorer->level(0);
+        const Path above = {{-0.6, 0, 0.6, 0}, {0, -0.25, 0, 0.25}, {0.6, 0, -0.6, 0}};
+        const Path around = {{-0.6, 0, 0.6, 0},   {0, -0.25, 0, 0.25}, {0.25, 0, -0.25, 0},
+                             {0, 0.25, 0, -0.25}, {-0.25, 0, 0.25, 0}, {0, -0.25, 0, 0.25},
+                             {0.6, 0, -0.6, 0}};
+        QVERIFY(!cycles(*p.e.scene, c, above));
+        QVERIFY(cycles(*p.e.scene, c, around));
+        // Once around a pillar is a loop too.
+        Problem q = open("fidelity/pillars_gap.yaml");
+        auto pillars = q.e.makeExplorer(nullptr);
+        const Path loop = {{-0.8, 0.0},  {0.0, 0.0},  {0.4, 0.35}, {0.0, 0.75},
+                           {-0.4, 0.35}, {0.0, 0.05}, {0.8, 0.0}};
+        QVERIFY(cycles(*q.e.scene, pillars->level(0), loop));
+        QVERIFY(!cycles(*q.e.scene, pillars->level(0), {{-0.8, 0.0}, {0.8, 0.0}}));
+    }
+
+    void cyclingMinimaShownOnlyWhenAsked() {
+        // Two disks in the open also have minima that wind 3 pi: hidden by
+        // default, listed and marked with show_cycling, and the oracle
+        // agrees with every mark.
+        int shown = 0;
+        for (unsigned seed : {1u, 2u, 3u}) {
+            Problem p = open("fidelity/two_disks_swap.yaml");
+            ExplorerParams params = p.e.scene->params;
+            params.seed = seed;
+            params.showCycling = true;
+            p.e.params = params;
+            auto explorer = p.e.makeExplorer(nullptr);
+            explorer->expand(0, params);
+            for (int id : explorer->tree().node(0).children) {
+                const MinimumNode& n = explorer->tree().node(id);
+                QCOMPARE(n.cycling, windingClass(*p.e.scene, p.level(), n.path).cycling);
+                shown += n.cycling ? 1 : 0;
+            }
+        }
+        QVERIFY(shown > 0);
+    }
+
+    void everyClassOnceOverThreeSeeds_data() {
+        QTest::addColumn<QString>("scene");
+        QTest::addColumn<double>("gap");
+        QTest::newRow("two pillars") << "fidelity/pillars_gap.yaml" << 0.005;
+        QTest::newRow("pillar beside") << "fidelity/pillar_beside.yaml" << 0.005;
+        // Two disks in contact converge more slowly (issue #14: < 0.5 % is
+        // the goal; today's worst over 20 seeds is 1.7 %).
+        QTest::newRow("disks swapping") << "fidelity/two_disks_swap.yaml" << 0.03;
+    }
+
+    void everyClassOnceOverThreeSeeds() {
+        QFETCH(QString, scene);
+        QFETCH(double, gap);
+        const FidelityCase* c = nullptr;
+        for (const FidelityCase& f : fidelityCases())
+            if (f.scene == scene.toStdString())
+                c = &f;
+        QVERIFY(c);
+        for (unsigned seed : {1u, 2u, 3u}) {
+            const FidelityRun r = runFidelity(*c, test::sourcePath("scenes"), seed);
+            const QString what = QString("seed %1").arg(seed);
+            QVERIFY2(r.found == static_cast<int>(c->truth.size()), qPrintable(what));
+            QVERIFY2(r.duplicates == 0, qPrintable(what));
+            QVERIFY2(r.cycling == 0, qPrintable(what));
+            QVERIFY2(r.minimalityGap < gap,
+                     qPrintable(what + QString(": gap %1").arg(r.minimalityGap)));
+        }
     }
 
     void crossingDisksFullRecallOverThreeSeeds() {

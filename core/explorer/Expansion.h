@@ -1,0 +1,23 @@
+#pragma once
+/// \file Expansion.h
+/// What the explorer keeps per expanded node (private to explorer/).
+
+#include "explorer/Explorer.h"
+#include "roadmap/DenseRoadmap.h"
+#include "roadmap/SparseRoadmap.h"
+
+namespace mex {
+
+/// The roadmaps grown on level (node level + 1) for one node, kept across
+/// re-expansions so that expanding again only adds.
+struct Explorer::Expansion {
+    Expansion(const LevelContext& c, double delta, unsigned long seed)
+        : sparse(c, delta), dense(c), rng(seed) {}
+    SparseRoadmap sparse;
+    DenseRoadmap dense;
+    Rng rng;
+    long samples = 0;
+    int candidatesTried = 0;
+};
+
+}  // namespace mex

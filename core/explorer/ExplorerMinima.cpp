@@ -1,0 +1,128 @@
+/// \file ExplorerMinima.cpp
+/// Explorer::findMinima (paper Alg. 1 line 7): candidate routes through the
+/// sparse roadmap, optimized two at a time, kept when they are new minima
+/// that project onto the expanded one. Apart from Explorer.cpp, which grows
+/// the roadmaps, because it is the other half of an expansion.
+#include <future>
+
+#include "explorer/Expansion.h"
+#include "explorer/Explorer.h"
+#include "minima/Cycling.h"
+#include "minima/Deformation.h"
+#include "minima/PathOptimizer.h"
+#include "roadmap/AlternativePaths.h"
+
+namespace ob = ompl::base;
+
+namespace mex {
+
+namespace {
+/// Frechet distance (fraction of mu) under which two minima are one.
+constexpr double kSameMinimumTube = 0.015;
+}  // namespace
+
+void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCondition& cancel,
+                          ExpansionResult& result, const MinimumCallback& onMinimum) {
+    const int k = tree_.node(id).level + 1;
+    const LevelContext& c = *contexts_[k];
+    const PathOptimizer optimizer(c);
+    AlternativePaths paths(e.sparse.graph(), e.sparse.start(), e.sparse.goal());
+    const int wanted = params_.minimaPerExpansion;
+    const int maxCandidates = 4 * wanted;
+    // Known minima of this parent: new ones must not deform into them.
+    std::vector<Path> known;
+    for (int child : tree_.node(id).children)
+        known.push_back(tree_.node(child).path);
+    // Minima of one class converge to nearly one path (the optimizer keeps
+    // classes and runs to a fixed point), so the tube only absorbs what its
+    // tolerance leaves: wider, it merged an arm passing in front of the other
+    // with one passing behind it.
+    const double tube = kSameMinimumTube * c.measure();
+    auto isKnown = [&](const Path& p) {
+        for (const Path& q : known)
+            if (deformable(c, p, q, 48, tube))
+                return true;
+        return false;
+    };
+    // Projection test: the minimum, projected, must deform into the parent.
+    auto projectsOntoParent = [&](const Path& p) {
+        if (k == 0)
+            return true;
+        const LevelContext& base = *contexts_[k - 1];
+        Path proj;
+        for (const auto& x : p) {
+            std::vector<double> y(base.level().reals());
+            bundle_->project(k - 1, x.data(), y.data());
+            proj.push_back(std::move(y));
+        }
+        return deformable(base, proj, tree_.node(id).path, 48, params_.biasFactor * base.measure());
+    };
+    // Optimizes one candidate; empty when it is rejected.
+    auto process = [&](const Path& raw, unsigned long seed) -> Path {
+        Path opt = optimizer.optimize(raw, seed, cancel);
+        if (opt.empty() || !projectsOntoParent(opt))
+            return {};
+        return opt;
+    };
+    // Routes that deform into a known minimum are skipped before
+    // optimizing: they are cheap to test and would only come back as that
+    // minimum. Only optimized candidates count against the cap, so a roadmap
+    // with many variants of one route still reaches its other routes.
+    const int maxRoutes = 50 * wanted;
+    int routes = 0;
+    int added = 0;
+    bool exhausted = false;
+    while (added < wanted && result.candidates < maxCandidates && !exhausted && !cancel) {
+        // Two candidates at a time, one per core; results are used in order,
+        // so the tree does not depend on which thread finished first.
+        std::vector<Path> raws;
+        while (raws.size() < 2 && !cancel) {
+            const auto v = routes < maxRoutes ? paths.next() : std::vector<int>{};
+            if (v.empty()) {
+                exhausted = true;
+                break;
+            }
+            ++routes;
+            Path raw = e.sparse.graph().toPath(v);
+            if (!isKnown(raw))
+                raws.push_back(std::move(raw));
+        }
+        if (raws.empty())
+            break;
+        std::vector<std::future<Path>> jobs;
+        for (size_t i = 0; i < raws.size(); ++i) {
+            const unsigned long seed =
+                1000003ul * static_cast<unsigned long>(e.candidatesTried + 1) + id;
+            ++e.candidatesTried;
+            ++result.candidates;
+            jobs.push_back(std::async(i == 0 ? std::launch::deferred : std::launch::async, process,
+                                      raws[i], seed));
+        }
+        std::vector<Path> done;
+        for (auto& job : jobs)
+            done.push_back(job.get());  // all finished before `known` changes
+        for (size_t i = 0; i < done.size(); ++i) {
+            const Path& opt = done[i];
+            if (opt.empty() || added >= wanted || isKnown(opt))
+                continue;
+            const bool loops = cycles(*scene_, c, opt);
+            if (loops && !params_.showCycling) {
+                known.push_back(opt);  // hidden, but its variants need no optimizing
+                ++result.cyclingHidden;
+                continue;
+            }
+            const double cost = c.length(opt);
+            const double t =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+            const int nid = tree_.add(id, k, opt, cost, t, e.samples);
+            tree_.node(nid).cycling = loops;
+            known.push_back(opt);
+            result.added.push_back(nid);
+            ++added;
+            if (onMinimum)
+                onMinimum(nid);
+        }
+    }
+}
+
+}  // namespace mex
