@@ -189,6 +189,8 @@ bool MainWindow::reload() {
 }
 
 void MainWindow::openDialog() {
+    if (!mayDiscardWork(tr("Open another scene?")))
+        return;
     QSettings settings;
     QString dir = scenePath().isEmpty() ? settings.value(QStringLiteral("files/lastDir")).toString()
                                         : QFileInfo(scenePath()).absolutePath();
@@ -219,7 +221,7 @@ void MainWindow::rebuildRecentMenu() {
         const QString path = recent[i];
         QAction* a = recentMenu_->addAction(
             QStringLiteral("&%1  %2").arg(i + 1).arg(QFileInfo(path).fileName()), this,
-            [this, path] { openScene(path); });
+            [this, path] { openSceneAsked(path); });
         a->setToolTip(path);
         a->setEnabled(QFileInfo::exists(path));
     }
@@ -242,7 +244,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
     for (const QUrl& url : event->mimeData()->urls())
         if (url.isLocalFile()) {
             event->acceptProposedAction();
-            openScene(url.toLocalFile());
+            openSceneAsked(url.toLocalFile());
             return;
         }
 }
@@ -282,7 +284,8 @@ void MainWindow::updateTitleAndStatus() {
         return;
     }
     const Scene& shown = scene();
-    setWindowTitle(tr("%1 — Motion Explorer").arg(QString::fromStdString(shown.name)));
+    setWindowTitle(tr("%1[*] — Motion Explorer").arg(QString::fromStdString(shown.name)));
+    setWindowModified(hasUnsavedWork());
     int dof = 0;
     for (const Robot& r : shown.robots)
         dof += r.space.dof();
@@ -317,6 +320,10 @@ void MainWindow::saveSettings() const {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!mayDiscardWork(tr("Quit Motion Explorer?"))) {
+        event->ignore();
+        return;
+    }
     saveSettings();
     explorer_->cancel();
     QMainWindow::closeEvent(event);

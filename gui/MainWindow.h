@@ -10,6 +10,8 @@
 #include <QMainWindow>
 #include <QString>
 
+#include <functional>
+
 #include <map>
 #include <memory>
 #include <vector>
@@ -83,9 +85,7 @@ class MainWindow : public QMainWindow {
     /// Writes the exploration (scene path and hash, bundle, parameters, the
     /// whole tree, selection, camera) to \p path atomically; false with
     /// \p error. Safe while an expansion runs (uses the window's snapshot).
-    bool writeSession(const QString& path, QString* error = nullptr) {
-        return sessions_->write(path, error);
-    }
+    bool writeSession(const QString& path, QString* error = nullptr);
     /// Opens the session file \p path: its scene, bundle, parameters, tree,
     /// selection and camera. A file that cannot be read (truncated, corrupt,
     /// newer version) or whose tree does not fit the scene is reported in a
@@ -147,6 +147,21 @@ class MainWindow : public QMainWindow {
     /// gets the messages either way).
     void setErrorDialogsEnabled(bool enabled) { errorDialogs_ = enabled; }
 
+    /// What the user chose where work would be lost.
+    enum class UnsavedChoice { Save, Discard, Cancel };
+    /// Answers the unsaved-work question in place of a message box (tests);
+    /// it gets the question's text.
+    void setUnsavedWorkQuestion(std::function<UnsavedChoice(const QString&)> question) {
+        unsavedQuestion_ = std::move(question);
+    }
+    /// Whether minima were found that no session file holds, or the bundle
+    /// editor has edits not saved to the scene file (the title's [*]).
+    bool hasUnsavedWork() const;
+    /// Opens \p path as the user asked for it (File > Open, a recent file, a
+    /// drop): asks first what to do with unsaved work. False if declined or
+    /// the scene cannot be opened.
+    bool openSceneAsked(const QString& path);
+
     /// Appends a line to the log panel.
     void appendLog(const QString& line);
 
@@ -201,6 +216,11 @@ class MainWindow : public QMainWindow {
     /// The Scene Changed question, for SessionController.
     SceneChangedChoice askSceneChanged(const QString& warning, int minima);
     void showSessionError(const QString& path, const QString& messages);
+    /// True when \p action may go ahead: nothing unsaved, or the user saved
+    /// the session or chose to discard. Asks with \p action as the question.
+    bool mayDiscardWork(const QString& action);
+    /// Marks the tree as held by a session file (or not) and updates the title.
+    void setTreeSaved(bool saved);
     void saveSessionDialog();
     void openSessionDialog();
 
@@ -233,6 +253,8 @@ class MainWindow : public QMainWindow {
     QDockWidget* editorDock_ = nullptr;
     int selected_ = -1;
     bool errorDialogs_ = true;
+    bool treeUnsaved_ = false;  ///< Minima found since the last session write or open.
+    std::function<UnsavedChoice(const QString&)> unsavedQuestion_;
 };
 
 }  // namespace mex

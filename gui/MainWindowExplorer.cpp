@@ -103,6 +103,7 @@ void MainWindow::onTreeReset() {
 }
 
 void MainWindow::clearExploration() {
+    setTreeSaved(true);  // an empty tree has nothing to lose
     roadmaps_.clear();
     played_ = PathInterpolator();
     playback_->setTrack(0.0);
@@ -181,6 +182,7 @@ void MainWindow::onProgress(const ExplorerProgress& p) {
 void MainWindow::onMinimum(const MinimumRecord& record) {
     if (!model_->addMinimum(record))
         return;
+    setTreeSaved(false);
     chart_->addMinimum(record.cost);
     appendLog(tr("  found %1: level %2, cost %3 at %4 s")
                   .arg(model_->name(record.id))

@@ -10,6 +10,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
+#include <QUndoStack>
 
 #include <osgGA/TrackballManipulator>
 
@@ -37,6 +38,9 @@ void MainWindow::setCamera(const std::vector<double>& c) {
 }
 
 void MainWindow::connectSessions() {
+    // The title's [*] follows the bundle editor's unsaved edits too.
+    connect(editor_->undoStack(), &QUndoStack::cleanChanged, this,
+            [this] { setWindowModified(hasUnsavedWork()); });
     sessions_->setViewState([this] {
         return SessionController::ViewState{params_->params(), selected_, camera()};
     });
@@ -96,6 +100,7 @@ void MainWindow::onSessionOpened(const Exploration& exploration, const QString& 
     for (size_t i = 1; i < records.size(); ++i)
         model_->addMinimum(records[i]);
     treeView_->expandAll();
+    setTreeSaved(true);
     selected_ = -1;
     treeView_->selectId(exploration.selected >= 0 ? exploration.selected : 0);
     setCamera(exploration.camera);
@@ -156,6 +161,61 @@ bool MainWindow::offerRecovery() {
     return openSession(file);
 }
 
+bool MainWindow::writeSession(const QString& path, QString* error) {
+    if (!sessions_->write(path, error))
+        return false;
+    setTreeSaved(true);
+    return true;
+}
+
+bool MainWindow::hasUnsavedWork() const {
+    return (treeUnsaved_ && model_->nodeCount() > 1) || !editor_->undoStack()->isClean();
+}
+
+void MainWindow::setTreeSaved(bool saved) {
+    treeUnsaved_ = !saved;
+    setWindowModified(hasUnsavedWork());
+}
+
+bool MainWindow::mayDiscardWork(const QString& action) {
+    const int minima = model_->nodeCount() - 1;
+    const bool tree = treeUnsaved_ && minima > 0;
+    const bool edits = !editor_->undoStack()->isClean();
+    if (!tree && !edits)
+        return true;
+    QStringList lost;
+    if (tree)
+        lost << tr("%n minima that no session holds", "", minima);
+    if (edits)
+        lost << tr("the bundle editor's edits, not saved to the scene file");
+    const QString text = action + "\n\n" + tr("Unsaved: %1.").arg(lost.join(tr("; ")));
+    UnsavedChoice choice = UnsavedChoice::Cancel;
+    if (unsavedQuestion_) {
+        choice = unsavedQuestion_(text);
+    } else {
+        QMessageBox box(QMessageBox::Warning, tr("Unsaved Work"), text, QMessageBox::Cancel, this);
+        QAbstractButton* save =
+            tree ? box.addButton(tr("Save Session..."), QMessageBox::AcceptRole) : nullptr;
+        QAbstractButton* discard = box.addButton(tr("Discard"), QMessageBox::DestructiveRole);
+        box.setDefaultButton(QMessageBox::Cancel);
+        box.exec();
+        choice = box.clickedButton() == discard        ? UnsavedChoice::Discard
+                 : save && box.clickedButton() == save ? UnsavedChoice::Save
+                                                       : UnsavedChoice::Cancel;
+    }
+    if (choice == UnsavedChoice::Save) {
+        saveSessionDialog();
+        return !treeUnsaved_;  // went ahead only if the session was written
+    }
+    return choice == UnsavedChoice::Discard;
+}
+
+bool MainWindow::openSceneAsked(const QString& path) {
+    if (!mayDiscardWork(tr("Open '%1'?").arg(QFileInfo(path).fileName())))
+        return false;
+    return openScene(path);
+}
+
 void MainWindow::saveSessionDialog() {
     QSettings settings;
     const QString dir = settings.value(QStringLiteral("files/sessionDir")).toString();
@@ -172,6 +232,8 @@ void MainWindow::saveSessionDialog() {
 }
 
 void MainWindow::openSessionDialog() {
+    if (!mayDiscardWork(tr("Open a session?")))
+        return;
     QSettings settings;
     const QString file = QFileDialog::getOpenFileName(
         this, tr("Open Session"), settings.value(QStringLiteral("files/sessionDir")).toString(),

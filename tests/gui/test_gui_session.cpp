@@ -8,6 +8,7 @@
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QProcess>
+#include <QPushButton>
 #include <QSpinBox>
 #include <QTemporaryDir>
 
@@ -355,6 +356,77 @@ class TestGuiSession : public QObject {
         }
         QCOMPARE(idle.nodes[0].expansions, 2);
         QVERIFY(idle.nodes[1].samplesWhenFound > 0);
+    }
+
+    void unsavedWorkIsNeverLostWithoutAQuestion() {
+        // Opening another scene or quitting with minima that no session holds
+        // asks first; Cancel keeps everything, Discard goes ahead, and a
+        // written session needs no question.
+        const QString scene = sceneCopy("unsaved.yaml");
+        const QString other = sceneCopy("other.yaml");
+        MainWindow w;
+        w.setErrorDialogsEnabled(false);
+        QStringList asked;
+        MainWindow::UnsavedChoice answer = MainWindow::UnsavedChoice::Cancel;
+        w.setUnsavedWorkQuestion([&](const QString& text) {
+            asked << text;
+            return answer;
+        });
+        QVERIFY(!w.hasUnsavedWork());
+        QVERIFY(explore(w, scene));
+        const int nodes = w.minimaModel()->nodeCount();
+        QVERIFY(w.hasUnsavedWork());
+        QVERIFY(w.isWindowModified());
+        QVERIFY(w.windowTitle().contains("[*]"));
+
+        QVERIFY(!w.openSceneAsked(other));  // Cancel
+        QCOMPARE(asked.size(), 1);
+        QVERIFY2(asked.front().contains(QString("%1 minima").arg(nodes - 1)),
+                 qPrintable(asked.front()));
+        QCOMPARE(w.minimaModel()->nodeCount(), nodes);
+        QCOMPARE(QFileInfo(w.scenePath()).fileName(), QString("unsaved.yaml"));
+
+        w.show();
+        QVERIFY(!w.close());  // Cancel: the window stays, with its tree
+        QCOMPARE(asked.size(), 2);
+        QVERIFY(w.isVisible());
+        QCOMPARE(w.minimaModel()->nodeCount(), nodes);
+
+        // Saved in a session: nothing to lose, no question.
+        QVERIFY(w.writeSession(dir_.filePath("unsaved.session.json")));
+        QVERIFY(!w.hasUnsavedWork());
+        QVERIFY(!w.isWindowModified());
+        QVERIFY(w.openSceneAsked(other));
+        QCOMPARE(asked.size(), 2);
+        QCOMPARE(QFileInfo(w.scenePath()).fileName(), QString("other.yaml"));
+
+        // New minima again; Discard opens the other scene and quits.
+        QVERIFY(explore(w, scene) || w.minimaModel()->nodeCount() > 1);
+        answer = MainWindow::UnsavedChoice::Discard;
+        QVERIFY(w.openSceneAsked(other));
+        QCOMPARE(asked.size(), 3);
+        QCOMPARE(w.minimaModel()->nodeCount(), 1);
+        QVERIFY(w.close());
+        QVERIFY(!w.isVisible());
+
+        // Bundle edits not saved to the scene file count as unsaved work too.
+        MainWindow e;
+        e.setErrorDialogsEnabled(false);
+        asked.clear();
+        answer = MainWindow::UnsavedChoice::Cancel;
+        e.setUnsavedWorkQuestion([&](const QString& text) {
+            asked << text;
+            return answer;
+        });
+        QVERIFY(e.openScene(scene));
+        auto* add = e.bundleEditor()->findChild<QPushButton*>("addLevelButton");
+        QVERIFY(add);
+        add->click();
+        QVERIFY(e.hasUnsavedWork());
+        QVERIFY(e.isWindowModified());
+        QVERIFY(!e.openSceneAsked(other));
+        QCOMPARE(asked.size(), 1);
+        QVERIFY2(asked.front().contains("bundle editor"), qPrintable(asked.front()));
     }
 
     void editedBundleNotSavedInTheSceneComesBack() {
