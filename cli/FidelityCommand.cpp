@@ -23,28 +23,31 @@ std::string seconds(double s) {
 }  // namespace
 
 int benchFidelity(const std::vector<std::string>& args) {
-    Options opt(args, {"--fidelity"}, {"--seeds", "--json", "--markdown"});
+    Options opt(args, {"--fidelity"}, {"--seeds", "--watchdog", "--json", "--markdown"});
     int seeds = 20;
-    if (!opt.ok() || !opt.integer("--seeds", seeds, 1) || !opt.positional().empty()) {
+    int watchdog = 60;
+    if (!opt.ok() || !opt.integer("--seeds", seeds, 1) || !opt.integer("--watchdog", watchdog, 1) ||
+        !opt.positional().empty()) {
         std::cerr << opt.error()
-                  << "usage: motion-explorer-cli bench --fidelity [--seeds K] [--json FILE] "
-                     "[--markdown FILE]\n";
+                  << "usage: motion-explorer-cli bench --fidelity [--seeds K] [--watchdog S] "
+                     "[--json FILE] [--markdown FILE]\n";
         return 2;
     }
-    nlohmann::json out = {{"revision", MEX_GIT_REVISION}, {"seeds", seeds}};
+    nlohmann::json out = {
+        {"revision", MEX_GIT_REVISION}, {"seeds", seeds}, {"watchdog_seconds", watchdog}};
     std::ostringstream md;
     md << "| case | classes | full recall (runs) | mean recall | duplicates | cycling | "
-          "unknown | max minimality gap | time to full recall (median) |\n"
-       << "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+          "unknown | max minimality gap | time to full recall (median) | hangs |\n"
+       << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const FidelityCase& c : fidelityCases()) {
-        int full = 0, duplicates = 0, cycling = 0, unknown = 0;
+        int full = 0, duplicates = 0, cycling = 0, unknown = 0, hangs = 0;
         double recall = 0.0, gap = 0.0;
         std::vector<double> toRecall;
         nlohmann::json runs = nlohmann::json::array();
         for (int k = 0; k < seeds; ++k) {
             FidelityRun r;
             try {
-                r = runFidelity(c, scenesDir(), static_cast<unsigned>(k + 1));
+                r = runFidelity(c, scenesDir(), static_cast<unsigned>(k + 1), watchdog);
             } catch (const LoadError& e) {
                 std::cerr << e.diagnostics().format();
                 return 1;
@@ -54,6 +57,7 @@ int benchFidelity(const std::vector<std::string>& args) {
             duplicates += r.duplicates;
             cycling += r.cycling;
             unknown += r.unknown;
+            hangs += r.hung ? 1 : 0;
             gap = std::max(gap, r.minimalityGap);
             if (r.timeToRecall >= 0)
                 toRecall.push_back(r.timeToRecall);
@@ -65,10 +69,12 @@ int benchFidelity(const std::vector<std::string>& args) {
                             {"unknown", r.unknown},
                             {"minimality_gap", r.minimalityGap},
                             {"time_to_recall", r.timeToRecall},
-                            {"seconds", r.seconds}});
+                            {"seconds", r.seconds},
+                            {"hung", r.hung}});
             std::cout << "  " << c.name << " seed " << r.seed << ": " << r.found << "/"
                       << c.truth.size() << " classes, " << r.listed << " listed, " << r.duplicates
-                      << " duplicates, " << r.cycling << " cycling\n";
+                      << " duplicates, " << r.cycling << " cycling"
+                      << (r.hung ? ", stopped by the watchdog" : "") << "\n";
         }
         std::sort(toRecall.begin(), toRecall.end());
         const double median = toRecall.empty() ? -1.0 : toRecall[toRecall.size() / 2];
@@ -82,11 +88,12 @@ int benchFidelity(const std::vector<std::string>& args) {
                                 {"unknown", unknown},
                                 {"max_minimality_gap", gap},
                                 {"median_time_to_recall", median},
+                                {"hangs", hangs},
                                 {"runs", runs}});
         md << "| " << c.name << " | " << c.truth.size() << " | " << full << " / " << seeds << " | "
            << std::fixed << std::setprecision(2) << recall / seeds << " | " << duplicates << " | "
            << cycling << " | " << unknown << " | " << std::setprecision(1) << 100.0 * gap << " % | "
-           << (median < 0 ? std::string("-") : seconds(median)) << " |\n";
+           << (median < 0 ? std::string("-") : seconds(median)) << " | " << hangs << " |\n";
     }
     std::cout << md.str();
     if (opt.has("--json"))

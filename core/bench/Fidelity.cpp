@@ -104,7 +104,8 @@ const std::vector<FidelityCase>& fidelityCases() {
     return cases;
 }
 
-FidelityRun runFidelity(const FidelityCase& c, const std::string& scenesDir, unsigned seed) {
+FidelityRun runFidelity(const FidelityCase& c, const std::string& scenesDir, unsigned seed,
+                        double watchdogSeconds) {
     Exploration e;
     Diagnostics d;
     if (!openScene(scenesDir + "/" + c.scene, {}, &e, d))
@@ -117,10 +118,12 @@ FidelityRun runFidelity(const FidelityCase& c, const std::string& scenesDir, uns
     e.params = params;
     std::string error;
     auto explorer = e.makeExplorer(&error);
-    const ExpansionResult r = explorer->expand(0, params);
+    const ExpansionResult r =
+        explorer->expand(0, params, ompl::base::timedPlannerTerminationCondition(watchdogSeconds));
     FidelityRun run;
     run.seed = seed;
     run.seconds = r.seconds;
+    run.hung = r.status == ExpansionResult::Status::Cancelled;
     const Level& level = e.bundle->levels().back();
     const PathOptimizer optimizer(explorer->level(e.bundle->size() - 1));
     const std::set<std::string> truth(c.truth.begin(), c.truth.end());

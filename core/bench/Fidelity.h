@@ -51,11 +51,14 @@ struct FidelityRun {
     double minimalityGap = 0.0;  ///< Largest relative cost drop when re-optimized.
     double timeToRecall = -1.0;  ///< Seconds until every class was listed; -1 if never.
     double seconds = 0.0;        ///< The expansion's duration.
+    bool hung = false;           ///< The watchdog stopped the expansion.
 };
 
 /// Opens \p c from \p scenesDir, expands the root of its full problem with
 /// the scene's parameters and \p seed, and judges the minima by the oracle.
-/// Throws LoadError when the scene cannot be opened.
-FidelityRun runFidelity(const FidelityCase& c, const std::string& scenesDir, unsigned seed);
+/// A watchdog cancels an expansion still running after \p watchdogSeconds
+/// (FidelityRun::hung). Throws LoadError when the scene cannot be opened.
+FidelityRun runFidelity(const FidelityCase& c, const std::string& scenesDir, unsigned seed,
+                        double watchdogSeconds = 60.0);
 
 }  // namespace mex

@@ -172,6 +172,16 @@ class TestFidelity : public QObject {
         }
     }
 
+    void noExplorationHangsOverAHundredSeeds() {
+        // Every run under a watchdog: the crossing disks take a tenth of a
+        // second; one still running after 30 s counts as a hang.
+        const FidelityCase& c = fidelityCases().front();
+        int hangs = 0;
+        for (unsigned seed = 1; seed <= 100; ++seed)
+            hangs += runFidelity(c, test::sourcePath("scenes"), seed, 30.0).hung ? 1 : 0;
+        QCOMPARE(hangs, 0);
+    }
+
     void crossingDisksFullRecallOverThreeSeeds() {
         // The paper's crossing disks: both passing orders, each once, every seed.
         const FidelityCase& c = fidelityCases().front();
