@@ -300,7 +300,14 @@ void MainWindow::updateTitleAndStatus() {
 void MainWindow::updateActions() {
     const bool busy = explorer_->isBusy();
     reloadAction_->setEnabled(!scenePath().isEmpty());
-    expandAction_->setEnabled(!busy && selected_ >= 0);
+    // A minimum of the full problem has no level above it to expand onto.
+    const bool expandable = selected_ >= 0 && model_->hasNode(selected_) && bundle() &&
+                            model_->record(selected_).level + 1 < bundle()->size();
+    expandAction_->setEnabled(!busy && expandable);
+    expandAction_->setToolTip(expandable || selected_ < 0
+                                  ? tr("Expand the selected minimum onto the next level")
+                                  : tr("The selected minimum solves the full problem: there is "
+                                       "no level above it"));
     cancelAction_->setEnabled(busy);
     const bool open = bundle() != nullptr;
     restartAction_->setEnabled(open);

@@ -54,6 +54,7 @@ void MainWindow::createActions() {
     expandAction_ =
         explore->addAction(tr("&Expand Selected"), this, [this] { expandNode(selected_); });
     expandAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Return));
+    expandAction_->setObjectName(QStringLiteral("expandAction"));
     cancelAction_ = explore->addAction(tr("&Cancel Expansion"), this, &MainWindow::cancelExpansion);
     cancelAction_->setShortcut(QKeySequence(Qt::Key_Escape));
     explore->addSeparator();

@@ -4,6 +4,7 @@
 // run killed with SIGKILL. The windows are never shown: nothing is rendered.
 #include <QtTest>
 
+#include <QAction>
 #include <QDoubleSpinBox>
 #include <QMessageBox>
 #include <QPlainTextEdit>
@@ -427,6 +428,22 @@ class TestGuiSession : public QObject {
         QVERIFY(!e.openSceneAsked(other));
         QCOMPARE(asked.size(), 1);
         QVERIFY2(asked.front().contains("bundle editor"), qPrintable(asked.front()));
+    }
+
+    void expandIsOffOnMinimaOfTheFullProblem() {
+        // Crossing disks' bundle has one level: its minima solve the full
+        // problem and there is nothing above them to expand onto.
+        MainWindow w;
+        w.setErrorDialogsEnabled(false);
+        w.setUnsavedWorkQuestion([](const QString&) { return MainWindow::UnsavedChoice::Discard; });
+        QVERIFY(explore(w, sceneCopy("expand.yaml")));
+        auto* expand = w.findChild<QAction*>("expandAction");
+        QVERIFY(expand);
+        w.selectMinimum(0);
+        QVERIFY(expand->isEnabled());
+        w.selectMinimum(1);
+        QVERIFY(!expand->isEnabled());
+        QVERIFY(expand->toolTip().contains("full problem"));
     }
 
     void editedBundleNotSavedInTheSceneComesBack() {
