@@ -141,6 +141,7 @@ void MainWindow::cancelExpansion() {
 }
 
 void MainWindow::onStarted(int id) {
+    model_->setExpanding(id);
     const int level = model_->record(id).level + 1;
     const auto& explored = bundle();
     QString what = tr("Expanding %1").arg(model_->name(id));
@@ -201,6 +202,7 @@ void MainWindow::onRoadmap(const RoadmapSnapshot& roadmap) {
 }
 
 void MainWindow::onFinished(int id, const ExpansionResult& result) {
+    model_->setExpanding(-1);
     const QString line =
         tr("%1: %2 — %3 new, %4 samples, %5 candidates, %6 s%7")
             .arg(model_->name(id), QString::fromLatin1(statusName(result.status)))

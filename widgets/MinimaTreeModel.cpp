@@ -1,6 +1,7 @@
 #include "MinimaTreeModel.h"
 
 #include <QColor>
+#include <QFont>
 
 namespace mex {
 
@@ -9,6 +10,7 @@ MinimaTreeModel::MinimaTreeModel(QObject* parent) : QAbstractItemModel(parent) {
 void MinimaTreeModel::reset(const QString& rootLabel) {
     beginResetModel();
     nodes_.clear();
+    expanding_ = -1;
     Node root;
     root.name = rootLabel;
     nodes_.push_back(std::move(root));
@@ -18,6 +20,7 @@ void MinimaTreeModel::reset(const QString& rootLabel) {
 void MinimaTreeModel::clear() {
     beginResetModel();
     nodes_.clear();
+    expanding_ = -1;
     endResetModel();
 }
 
@@ -115,6 +118,11 @@ QVariant MinimaTreeModel::data(const QModelIndex& index, int role) const {
         return int(Qt::AlignRight | Qt::AlignVCenter);
     if (role == Qt::ForegroundRole && (r.invalid || r.cycling))
         return QColor(Qt::gray);
+    if (role == Qt::FontRole && id == expanding_) {
+        QFont bold;
+        bold.setBold(true);
+        return bold;
+    }
     if (role == Qt::ToolTipRole) {
         if (root)
             return tr("The root: expand it to find the minima of level 1");
@@ -143,6 +151,8 @@ QVariant MinimaTreeModel::data(const QModelIndex& index, int role) const {
                    : r.cycling ? tr("%1 (cycling)").arg(nodes_[id].name)
                                : nodes_[id].name;
         case LevelColumn:
+            if (id == expanding_)
+                return tr("expanding…");
             return root ? QString() : tr("%1 (%2 dof)").arg(r.level + 1).arg(r.dof);
         case CostColumn:
             return root ? QString() : QString::number(r.cost, 'f', 3);
@@ -151,6 +161,14 @@ QVariant MinimaTreeModel::data(const QModelIndex& index, int role) const {
         default:
             return {};
     }
+}
+
+void MinimaTreeModel::setExpanding(int id) {
+    const int before = expanding_;
+    expanding_ = hasNode(id) ? id : -1;
+    for (int n : {before, expanding_})
+        if (hasNode(n))
+            emit dataChanged(indexOf(n, 0), indexOf(n, columnCount() - 1));
 }
 
 QVariant MinimaTreeModel::headerData(int section, Qt::Orientation orientation, int role) const {

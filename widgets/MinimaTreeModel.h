@@ -56,6 +56,11 @@ class MinimaTreeModel : public QAbstractItemModel {
     QModelIndex indexOf(int id, int column = 0) const;
     /// The node id of \p index, or -1 if invalid.
     int idOf(const QModelIndex& index) const;
+    /// Marks node \p id as being expanded (bold, "expanding" in its level
+    /// column); -1 marks none.
+    void setExpanding(int id);
+    /// The node being expanded, or -1.
+    int expanding() const { return expanding_; }
 
     QModelIndex index(int row, int column, const QModelIndex& parent = {}) const override;
     QModelIndex parent(const QModelIndex& child) const override;
@@ -73,6 +78,7 @@ class MinimaTreeModel : public QAbstractItemModel {
         QString name;
     };
     std::vector<Node> nodes_;
+    int expanding_ = -1;
 };
 
 }  // namespace mex

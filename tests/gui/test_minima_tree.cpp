@@ -3,6 +3,8 @@
 // asks for an expansion on Enter and double-click.
 #include <QtTest>
 
+#include <QFont>
+
 #include <QAbstractItemModelTester>
 #include <QSignalSpy>
 
@@ -54,6 +56,21 @@ class TestMinimaTree : public QObject {
                  QString("2.500"));
         QCOMPARE(model.idOf(model.index(0, 0, p1)), 3);
         QCOMPARE(model.parent(model.indexOf(3)), p1);
+
+        // The node being expanded is bold and says so; -1 marks none.
+        QSignalSpy changed(&model, &QAbstractItemModel::dataChanged);
+        model.setExpanding(2);
+        QCOMPARE(model.expanding(), 2);
+        QVERIFY(!changed.isEmpty());
+        QVERIFY(model.data(model.indexOf(2), Qt::FontRole).value<QFont>().bold());
+        QCOMPARE(model.data(model.indexOf(2, MinimaTreeModel::LevelColumn)).toString(),
+                 QString("expanding…"));
+        QVERIFY(!model.data(model.indexOf(1), Qt::FontRole).isValid());
+        model.setExpanding(-1);
+        QCOMPARE(model.expanding(), -1);
+        QVERIFY(!model.data(model.indexOf(2), Qt::FontRole).isValid());
+        QCOMPARE(model.data(model.indexOf(2, MinimaTreeModel::LevelColumn)).toString(),
+                 QString("1 (1 dof)"));
     }
 
     void testerHoldsWhileTheWorkerAddsMinima() {
