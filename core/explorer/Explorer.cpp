@@ -279,6 +279,9 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
                                              : ExpansionResult::Status::Found;
         result.message =
             std::to_string(result.added.size()) + " new minima on level " + std::to_string(k + 1);
+        if (result.cyclingHidden > 0)  // say so: hidden is not the same as absent
+            result.message += " (" + std::to_string(result.cyclingHidden) +
+                              " cycling hidden; show_cycling lists them)";
     }
     report("done");
     return result;

@@ -141,6 +141,22 @@ class TestFidelity : public QObject {
             }
         }
         QVERIFY(shown > 0);
+        // By default the same seeds hide them, and the result says so.
+        int hidden = 0;
+        for (unsigned seed : {1u, 2u, 3u}) {
+            Problem p = open("fidelity/two_disks_swap.yaml");
+            ExplorerParams params = p.e.scene->params;
+            params.seed = seed;
+            p.e.params = params;
+            auto explorer = p.e.makeExplorer(nullptr);
+            const ExpansionResult r = explorer->expand(0, params);
+            for (int id : explorer->tree().node(0).children)
+                QVERIFY(!explorer->tree().node(id).cycling);
+            if (r.cyclingHidden > 0)
+                QVERIFY2(r.message.find("cycling hidden") != std::string::npos, r.message.c_str());
+            hidden += r.cyclingHidden;
+        }
+        QVERIFY(hidden > 0);
     }
 
     void everyClassOnceOverThreeSeeds_data() {
