@@ -172,7 +172,24 @@ void MinimaTreeModel::setExpanding(int id) {
 }
 
 QVariant MinimaTreeModel::headerData(int section, Qt::Orientation orientation, int role) const {
-    if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
+    if (orientation != Qt::Horizontal)
+        return {};
+    if (role == Qt::ToolTipRole) {
+        switch (section) {
+            case CostColumn:
+                return tr(
+                    "Path length in the level's configuration space (the metric of its "
+                    "state space): comparable among minima of one level, not across "
+                    "levels");
+            case FoundColumn:
+                return tr(
+                    "Seconds since this tree was started (exploring and idle time alike) "
+                    "when the minimum was found");
+            default:
+                return {};
+        }
+    }
+    if (role != Qt::DisplayRole)
         return {};
     switch (section) {
         case NameColumn:

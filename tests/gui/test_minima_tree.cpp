@@ -54,6 +54,13 @@ class TestMinimaTree : public QObject {
                  QString("2 (2 dof)"));
         QCOMPARE(model.data(model.index(0, MinimaTreeModel::CostColumn, root)).toString(),
                  QString("2.500"));
+        // Headers say what cost and time mean.
+        QVERIFY(model.headerData(MinimaTreeModel::CostColumn, Qt::Horizontal, Qt::ToolTipRole)
+                    .toString()
+                    .contains("not across levels"));
+        QVERIFY(model.headerData(MinimaTreeModel::FoundColumn, Qt::Horizontal, Qt::ToolTipRole)
+                    .toString()
+                    .contains("since this tree was started"));
         QCOMPARE(model.idOf(model.index(0, 0, p1)), 3);
         QCOMPARE(model.parent(model.indexOf(3)), p1);
 
