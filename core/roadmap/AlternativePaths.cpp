@@ -50,11 +50,14 @@ AlternativePaths::AlternativePaths(const Roadmap& graph, int s, int t, double sh
         via_.push_back(std::move(r.second));
 }
 
-double AlternativePaths::sharedFraction(const std::vector<int>& p,
-                                        const std::vector<int>& q) const {
-    std::set<std::pair<int, int>> edges;
-    for (size_t i = 1; i < q.size(); ++i)
-        edges.insert({std::min(q[i - 1], q[i]), std::max(q[i - 1], q[i])});
+AlternativePaths::EdgeSet AlternativePaths::edgesOf(const std::vector<int>& route) {
+    EdgeSet edges;
+    for (size_t i = 1; i < route.size(); ++i)
+        edges.insert({std::min(route[i - 1], route[i]), std::max(route[i - 1], route[i])});
+    return edges;
+}
+
+double AlternativePaths::sharedFraction(const std::vector<int>& p, const EdgeSet& edges) const {
     double shared = 0.0, total = 0.0;
     for (size_t i = 1; i < p.size(); ++i) {
         const double w = g_.distance(p[i - 1], p[i]);
@@ -71,7 +74,7 @@ std::vector<int> AlternativePaths::next() {
         if (seen_.count(route))
             continue;
         bool fresh = true;
-        for (const auto& q : given_)
+        for (const EdgeSet& q : given_)
             if (sharedFraction(route, q) > sharing_) {
                 fresh = false;
                 break;
@@ -79,17 +82,15 @@ std::vector<int> AlternativePaths::next() {
         if (!fresh)
             continue;
         seen_.insert(route);
-        given_.push_back(route);
+        given_.push_back(edgesOf(route));
         return route;
     }
     for (;;) {
         std::vector<int> route = yen_.next();
         if (route.empty())
             return route;
-        if (seen_.insert(route).second) {
-            given_.push_back(route);
-            return route;
-        }
+        if (seen_.insert(route).second)
+            return route;  // past the via-edge routes, sharing no longer matters
     }
 }
 

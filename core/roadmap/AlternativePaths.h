@@ -31,14 +31,18 @@ class AlternativePaths {
     std::vector<int> next();
 
   private:
-    double sharedFraction(const std::vector<int>& p, const std::vector<int>& q) const;
+    using EdgeSet = std::set<std::pair<int, int>>;
+    /// The edges of \p route, each as (smaller id, larger id).
+    static EdgeSet edgesOf(const std::vector<int>& route);
+    /// Fraction of \p p's length on edges in \p edges.
+    double sharedFraction(const std::vector<int>& p, const EdgeSet& edges) const;
 
     const Roadmap& g_;
     std::vector<std::vector<int>> via_;  ///< Via-edge routes, cheapest first.
     size_t nextVia_ = 0;
     double sharing_;
     KShortestPaths yen_;
-    std::vector<std::vector<int>> given_;
+    std::vector<EdgeSet> given_;  ///< Edges of the via-edge routes given so far.
     std::set<std::vector<int>> seen_;
 };
 
