@@ -20,9 +20,12 @@ std::string usage() {
            "                                  [--quiet]\n"
            "  expands the root (or the node reached by --select, child indices from the root);\n"
            "  --auto expands the cheapest minimum level by level up to the full problem.\n"
-           "  --samples N spends N samples on every expansion, in place of the scene's budgets\n"
-           "  (its explorer 'samples' and the bundle's per-level 'samples') unless\n"
-           "  --level-samples on is given too; --budget alone runs by time.\n"
+           "  By default an expansion samples until the stopping rule says more stops paying\n"
+           "  (--saturation quiet samples; capped by --sample-cap and --budget seconds).\n"
+           "  --samples N spends N samples on every expansion, in place of the rule and of the\n"
+           "  scene's budgets (its explorer 'samples' and the bundle's per-level 'samples')\n"
+           "  unless --level-samples on is given too; --budget alone (without --saturation)\n"
+           "  runs by time.\n"
            "  --session FILE continues the session in FILE (SCENE may then be left out) and saves\n"
            "  it back after every new minimum; a missing FILE starts a new session.\n"
            "parameter options (defaults from the scene's 'explorer' section or the session):\n" +
@@ -75,13 +78,17 @@ int explore(const std::vector<std::string>& args) {
         std::cerr << opt.error() << usage();
         return 2;
     }
-    if (opt.has("--budget") && !opt.has("--samples"))
+    if (opt.has("--budget") && !opt.has("--samples")) {
         params.budgetSamples = 0;  // seconds asked for
+        if (!opt.has("--saturation"))
+            params.saturation = 0;  // as the budget, not as the stopping rule's cap
+    }
     if (opt.has("--samples") && !opt.has("--level-samples"))
         params.levelSamples = false;  // the budget asked for, on every level
-    if (params.budgetSamples == 0 && params.budgetSeconds <= 0.0) {
-        std::cerr << "motion-explorer-cli: a headless run needs a budget: --budget SECONDS > 0 or "
-                     "--samples N > 0\n";
+    if (params.budgetSamples == 0 && params.budgetSeconds <= 0.0 &&
+        (params.saturation == 0 || params.sampleCap == 0)) {
+        std::cerr << "motion-explorer-cli: a headless run needs an end: --budget SECONDS > 0, "
+                     "--samples N > 0, or --saturation M > 0 with a --sample-cap\n";
         return 2;
     }
     // The levels are built at the resolution the run asks for.
@@ -114,9 +121,10 @@ int explore(const std::vector<std::string>& args) {
         if (!quiet)
             std::cout << "expand node " << node << " (level "
                       << explorer.tree().node(node).level + 2 << "): " << statusName(r.status)
-                      << ", " << r.message << ", " << r.samples << " samples, " << r.candidates
-                      << " paths optimized, " << r.collisionChecks << " collision checks, "
-                      << r.seconds << " s (sampling " << r.samplingSeconds << " s)\n";
+                      << ", " << r.message << ", " << r.samples << " samples (" << stopName(r.stop)
+                      << "), " << r.candidates << " paths optimized, " << r.collisionChecks
+                      << " collision checks, " << r.seconds << " s (sampling " << r.samplingSeconds
+                      << " s)\n";
     };
     auto run = [&](int node) {
         // Saved after every new minimum: a crash loses at most the expansion in flight.

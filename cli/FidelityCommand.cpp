@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "GitRevision.h"
@@ -23,31 +24,43 @@ std::string seconds(double s) {
 }  // namespace
 
 int benchFidelity(const std::vector<std::string>& args) {
-    Options opt(args, {"--fidelity"}, {"--seeds", "--watchdog", "--json", "--markdown"});
+    std::set<std::string> valued = Options::parameterFlags();
+    valued.insert({"--seeds", "--watchdog", "--json", "--markdown"});
+    Options opt(args, {"--fidelity"}, valued);
     int seeds = 20;
     int watchdog = 60;
+    ExplorerParams probe;  // the parameter options are checked once, here
     if (!opt.ok() || !opt.integer("--seeds", seeds, 1) || !opt.integer("--watchdog", watchdog, 1) ||
-        !opt.positional().empty()) {
+        !opt.positional().empty() || !opt.parameters(probe)) {
         std::cerr << opt.error()
                   << "usage: motion-explorer-cli bench --fidelity [--seeds K] [--watchdog S] "
-                     "[--json FILE] [--markdown FILE]\n";
+                     "[PARAMETER OPTIONS] [--json FILE] [--markdown FILE]\n"
+                     "  parameter options override every case's scene parameters (seed aside)\n";
         return 2;
     }
+    // Overrides the scenes' parameters; the seed is the run's.
+    auto adjust = [&opt](ExplorerParams& p) {
+        const unsigned seed = p.seed;
+        opt.parameters(p);
+        p.seed = seed;
+    };
     nlohmann::json out = {
         {"revision", MEX_GIT_REVISION}, {"seeds", seeds}, {"watchdog_seconds", watchdog}};
     std::ostringstream md;
     md << "| case | classes | full recall (runs) | mean recall | duplicates | cycling | "
-          "unknown | max minimality gap | time to full recall (median) | hangs |\n"
-       << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+          "unknown | max minimality gap | samples (median) | time to full recall (median) | "
+          "hangs |\n"
+       << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const FidelityCase& c : fidelityCases()) {
         int full = 0, duplicates = 0, cycling = 0, unknown = 0, hangs = 0;
         double recall = 0.0, gap = 0.0;
         std::vector<double> toRecall;
+        std::vector<long> samples;
         nlohmann::json runs = nlohmann::json::array();
         for (int k = 0; k < seeds; ++k) {
             FidelityRun r;
             try {
-                r = runFidelity(c, scenesDir(), static_cast<unsigned>(k + 1), watchdog);
+                r = runFidelity(c, scenesDir(), static_cast<unsigned>(k + 1), watchdog, adjust);
             } catch (const LoadError& e) {
                 std::cerr << e.diagnostics().format();
                 return 1;
@@ -58,6 +71,7 @@ int benchFidelity(const std::vector<std::string>& args) {
             cycling += r.cycling;
             unknown += r.unknown;
             hangs += r.hung ? 1 : 0;
+            samples.push_back(r.samples);
             gap = std::max(gap, r.minimalityGap);
             if (r.timeToRecall >= 0)
                 toRecall.push_back(r.timeToRecall);
@@ -70,14 +84,18 @@ int benchFidelity(const std::vector<std::string>& args) {
                             {"minimality_gap", r.minimalityGap},
                             {"time_to_recall", r.timeToRecall},
                             {"seconds", r.seconds},
+                            {"samples", r.samples},
+                            {"stop", r.stop},
                             {"hung", r.hung}});
             std::cout << "  " << c.name << " seed " << r.seed << ": " << r.found << "/"
                       << c.truth.size() << " classes, " << r.listed << " listed, " << r.duplicates
-                      << " duplicates, " << r.cycling << " cycling"
-                      << (r.hung ? ", stopped by the watchdog" : "") << "\n";
+                      << " duplicates, " << r.cycling << " cycling, " << r.samples << " samples ("
+                      << r.stop << ")" << (r.hung ? ", stopped by the watchdog" : "") << "\n";
         }
         std::sort(toRecall.begin(), toRecall.end());
         const double median = toRecall.empty() ? -1.0 : toRecall[toRecall.size() / 2];
+        std::sort(samples.begin(), samples.end());
+        const long medianSamples = samples[samples.size() / 2];
         out["cases"].push_back({{"name", c.name},
                                 {"scene", c.scene},
                                 {"classes", c.truth},
@@ -88,12 +106,14 @@ int benchFidelity(const std::vector<std::string>& args) {
                                 {"unknown", unknown},
                                 {"max_minimality_gap", gap},
                                 {"median_time_to_recall", median},
+                                {"median_samples", medianSamples},
                                 {"hangs", hangs},
                                 {"runs", runs}});
         md << "| " << c.name << " | " << c.truth.size() << " | " << full << " / " << seeds << " | "
            << std::fixed << std::setprecision(2) << recall / seeds << " | " << duplicates << " | "
            << cycling << " | " << unknown << " | " << std::setprecision(1) << 100.0 * gap << " % | "
-           << (median < 0 ? std::string("-") : seconds(median)) << " | " << hangs << " |\n";
+           << medianSamples << " | " << (median < 0 ? std::string("-") : seconds(median)) << " | "
+           << hangs << " |\n";
     }
     std::cout << md.str();
     if (opt.has("--json"))

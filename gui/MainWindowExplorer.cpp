@@ -163,6 +163,21 @@ void MainWindow::onProgress(const ExplorerProgress& p) {
     if (p.sampleBudget > 0) {
         budget = tr("%1 / %2 samples").arg(p.samples).arg(p.sampleBudget);
         fraction = static_cast<double>(p.samples) / p.sampleBudget;
+    } else if (p.saturation > 0) {
+        // The stopping rule: whichever of its ends is nearest fills the bar.
+        budget = tr("%1 samples · quiet %2 / %3 · idle rounds %4 / %5")
+                     .arg(p.samples)
+                     .arg(p.quietSamples)
+                     .arg(p.saturation)
+                     .arg(p.idleRounds)
+                     .arg(p.settleRounds);
+        fraction = static_cast<double>(p.quietSamples) / p.saturation;
+        if (p.settleRounds > 0)
+            fraction = std::max(fraction, static_cast<double>(p.idleRounds) / p.settleRounds);
+        if (p.sampleCap > 0)
+            fraction = std::max(fraction, static_cast<double>(p.samples) / p.sampleCap);
+        if (p.budget > 0)
+            fraction = std::max(fraction, p.elapsed / p.budget);
     } else {
         budget = tr("%1 samples").arg(p.samples);
         fraction = p.budget > 0 ? p.elapsed / p.budget : 0.0;

@@ -50,9 +50,12 @@ bundles:
     levels:
       - [disk1, disk2]
     expected: [2, 4]   # paper: 1 first / 2 first; disk 3 before/after 1 and 2
+# A sample budget overrides the stopping rule here: under the rule the bundle
+# level fills its N minima with variants of two or three classes before the
+# fourth appears (all four in 1 of seeds 1-10 with N = 5), since the
+# deformation test does not merge them yet (issue #14 item 4).
 explorer:
   minima: 8
-  budget: 0.3
   samples: 10000
   seed: 1
   resolution: 0.01

@@ -21,7 +21,5 @@ bundles:
     expected: [2]       # the paper's count: disk 1 first, disk 2 first
 explorer:
   minima: 5
-  budget: 0.1
-  samples: 300
   seed: 1
   resolution: 0.01

@@ -45,18 +45,12 @@ bundles:
       - [arm1, arm2]
       - [arm1, arm2, {robot: drone, geometry: sphere, space: R3}]
     expected: [5, 2, 4]   # paper: 5 arm minima, drone above/below, 4 rotations
-    # Samples per expansion on each level: the arm level is cheap to sample but
-    # needs 2000 for its roadmap to close the cycles of all five minima (700
-    # give three); the 17- and 20-dof levels cost 10-20x more per sample.
-    samples: [2000, 700, 700]
 # Level 1 samples 14 joint values uniformly: with the paper's visibility radius
 # (0.15 of the extent) its sparse roadmap stays disconnected for thousands of
-# samples, so this scene widens it to 0.25. 'samples' below is the budget of
-# levels without one of their own (none in 'arms-first').
+# samples, so this scene widens it to 0.25. No sample budget: the stopping
+# rule ends every expansion.
 explorer:
   minima: 5
-  budget: 1
-  samples: 700
   seed: 1
   visibility: 0.25
   resolution: 0.01

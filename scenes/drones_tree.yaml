@@ -81,9 +81,12 @@ bundles:
       - [{robot: drone1, geometry: sphere, space: R3}]
       - [{robot: drone1, geometry: sphere, space: R3}, {robot: drone2, geometry: sphere, space: R3}]
     expected: [5, 3, 1]   # paper: 5 around the tree, 3 for drone 2, 1 full
+# A sample budget overrides the stopping rule: on the 18-dof full level
+# every round of samples still brings a new minimum and the sparse roadmap
+# takes almost every sample, so the rule runs into its 60 s cap (measured:
+# 3725 samples, 67 s, 4 minima).
 explorer:
   minima: 5
-  budget: 0.1
   samples: 1000
   seed: 1
   visibility: 0.25

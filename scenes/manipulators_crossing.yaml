@@ -66,10 +66,13 @@ bundles:
     expected: [2, 3]   # paper: who goes first; 3 arm rotations
 # The full level samples the arms uniformly in a 14-dimensional fiber; the
 # paper's visibility radius (0.15 of the extent) leaves the sparse roadmap
-# disconnected there, so this scene widens it to 0.25.
+# disconnected there, so this scene widens it to 0.25. A sample budget
+# overrides the stopping rule here: on the 18-dof full level the sparse
+# roadmap takes almost every sample and each round of samples still brings a
+# new minimum, so the rule runs into its 60 s cap (measured: 4922 samples,
+# 71 s, 3 minima); 1500 samples give the paper's 3 in a few seconds.
 explorer:
   minima: 5
-  budget: 0.3
   samples: 1500
   seed: 1
   visibility: 0.25

@@ -32,11 +32,9 @@ bundles:
     levels:
       - [{robot: torso, geometry: {links: 7}, space: R7}]
 # Uniform samples in R14 are rarely within the paper's visibility radius (0.15
-# of the extent) of each other; 0.25 lets 2000 samples connect start and goal.
+# of the extent) of each other; 0.25 lets a few thousand connect start and goal.
 explorer:
   minima: 5
-  budget: 10
-  samples: 2000
   seed: 1
   visibility: 0.25
   resolution: 0.01

@@ -93,6 +93,12 @@ const std::vector<FidelityCase>& fidelityCases() {
         {"two disks swapping",
          "fidelity/two_disks_swap.yaml",
          {"disk1-disk2:+1", "disk1-disk2:-1"}},
+        {"corridor, one pocket",
+         "fidelity/corridor_pocket.yaml",
+         {"disk1-disk2:+1", "disk1-disk2:-1"}},
+        {"corridor, two pockets",
+         "fidelity/corridor_two_pockets.yaml",
+         {"disk1-disk2:+1", "disk1-disk2:-1"}},
         {"pillar beside the line",
          "fidelity/pillar_beside.yaml",
          {"disk@pillar:+1", "disk@pillar:-1"}},
@@ -105,7 +111,8 @@ const std::vector<FidelityCase>& fidelityCases() {
 }
 
 FidelityRun runFidelity(const FidelityCase& c, const std::string& scenesDir, unsigned seed,
-                        double watchdogSeconds) {
+                        double watchdogSeconds,
+                        const std::function<void(ExplorerParams&)>& adjust) {
     Exploration e;
     Diagnostics d;
     if (!openScene(scenesDir + "/" + c.scene, {}, &e, d))
@@ -115,6 +122,8 @@ FidelityRun runFidelity(const FidelityCase& c, const std::string& scenesDir, uns
         throw LoadError(d);
     ExplorerParams params = e.scene->params;
     params.seed = seed;
+    if (adjust)
+        adjust(params);
     e.params = params;
     std::string error;
     auto explorer = e.makeExplorer(&error);
@@ -124,6 +133,8 @@ FidelityRun runFidelity(const FidelityCase& c, const std::string& scenesDir, uns
     run.seed = seed;
     run.seconds = r.seconds;
     run.hung = r.status == ExpansionResult::Status::Cancelled;
+    run.samples = r.samples;
+    run.stop = stopName(r.stop);
     const Level& level = e.bundle->levels().back();
     const PathOptimizer optimizer(explorer->level(e.bundle->size() - 1));
     const std::set<std::string> truth(c.truth.begin(), c.truth.end());

@@ -7,10 +7,12 @@
 /// no code with the explorer's own equivalence test (minima/Deformation):
 /// it only reads robot positions along the path.
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "bundle/Level.h"
+#include "params/ExplorerParams.h"
 #include "scene/Scene.h"
 #include "spaces/Path.h"
 
@@ -51,14 +53,19 @@ struct FidelityRun {
     double minimalityGap = 0.0;  ///< Largest relative cost drop when re-optimized.
     double timeToRecall = -1.0;  ///< Seconds until every class was listed; -1 if never.
     double seconds = 0.0;        ///< The expansion's duration.
+    long samples = 0;            ///< Samples the expansion drew.
+    std::string stop;            ///< Why its sampling ended (stopName()).
     bool hung = false;           ///< The watchdog stopped the expansion.
 };
 
 /// Opens \p c from \p scenesDir, expands the root of its full problem with
 /// the scene's parameters and \p seed, and judges the minima by the oracle.
 /// A watchdog cancels an expansion still running after \p watchdogSeconds
-/// (FidelityRun::hung). Throws LoadError when the scene cannot be opened.
+/// (FidelityRun::hung). \p adjust, when given, changes the scene's
+/// parameters before the run (the command line's overrides). Throws
+/// LoadError when the scene cannot be opened.
 FidelityRun runFidelity(const FidelityCase& c, const std::string& scenesDir, unsigned seed,
-                        double watchdogSeconds = 60.0);
+                        double watchdogSeconds = 60.0,
+                        const std::function<void(ExplorerParams&)>& adjust = {});
 
 }  // namespace mex

@@ -17,7 +17,10 @@ struct Explorer::Expansion {
     DenseRoadmap dense;
     Rng rng;
     long samples = 0;
+    long valid = 0;  ///< Samples that were free.
+    long taken = 0;  ///< Free samples the sparse roadmap took (guard, connector, cycle).
     int candidatesTried = 0;
+    std::vector<Path> hidden;  ///< Cycling minima found and not listed.
 };
 
 }  // namespace mex

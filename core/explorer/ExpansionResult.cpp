@@ -20,4 +20,24 @@ const char* statusName(ExpansionResult::Status s) {
     return "?";
 }
 
+const char* stopName(ExpansionResult::Stop s) {
+    switch (s) {
+        case ExpansionResult::Stop::Budget:
+            return "budget";
+        case ExpansionResult::Stop::Saturated:
+            return "saturated";
+        case ExpansionResult::Stop::Settled:
+            return "settled";
+        case ExpansionResult::Stop::Enough:
+            return "enough minima";
+        case ExpansionResult::Stop::SampleCap:
+            return "sample cap";
+        case ExpansionResult::Stop::TimeCap:
+            return "time cap";
+        case ExpansionResult::Stop::Cancelled:
+            return "cancelled";
+    }
+    return "?";
+}
+
 }  // namespace mex

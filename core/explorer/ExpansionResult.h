@@ -22,6 +22,11 @@ struct ExplorerProgress {
     double elapsed = 0.0;    ///< Seconds in this expansion.
     double budget = 0.0;     ///< Time budget (0 when the budget is in samples).
     long sampleBudget = 0;   ///< Sample budget (0 when the budget is in seconds).
+    long quietSamples = 0;   ///< Consecutive valid samples the sparse roadmap did not take.
+    long saturation = 0;     ///< Quiet samples that end sampling (0: no stopping rule).
+    long sampleCap = 0;      ///< Most samples under the stopping rule (0: none).
+    int idleRounds = 0;      ///< Rounds in a row that gave no new minima.
+    int settleRounds = 0;    ///< Idle rounds that end sampling (0: no stopping rule).
     std::string phase;       ///< "sampling", "simplifying", "minima".
 };
 
@@ -35,7 +40,18 @@ struct ExpansionResult {
         TopLevel,    ///< The node lies on the last level: nothing to expand.
         Invalid,     ///< Start or goal is in collision on the level, or a bad node id.
     };
+    /// Why sampling ended.
+    enum class Stop {
+        Budget,     ///< The sample or time budget was spent (no stopping rule).
+        Saturated,  ///< The stopping rule: the sparse roadmap stopped growing.
+        Settled,    ///< The stopping rule: rounds of new samples gave no new minima.
+        Enough,     ///< The stopping rule: N new minima were found.
+        SampleCap,  ///< The stopping rule's sample cap.
+        TimeCap,    ///< The stopping rule's time cap.
+        Cancelled,  ///< The caller stopped it.
+    };
     Status status = Status::NoneNew;
+    Stop stop = Stop::Budget;           ///< Why sampling ended.
     std::vector<int> added;             ///< Ids of the new minima.
     long samples = 0;                   ///< Samples drawn.
     int candidates = 0;                 ///< Paths optimized.
@@ -48,5 +64,7 @@ struct ExpansionResult {
 
 /// Name of a status ("found", "infeasible so far", ...).
 const char* statusName(ExpansionResult::Status status);
+/// Name of a stop reason ("budget", "saturated", "sample cap", ...).
+const char* stopName(ExpansionResult::Stop stop);
 
 }  // namespace mex

@@ -1,6 +1,7 @@
 #include "explorer/Explorer.h"
 #include "explorer/Expansion.h"
 
+#include <optional>
 #include <random>
 
 #include "minima/Deformation.h"
@@ -107,7 +108,7 @@ bool Explorer::sampleBundle(Expansion& e, int id, std::vector<double>& x) {
     x.resize(top.level().reals());
     if (node.parent < 0 && k == 0) {  // the root: uniform on level 1
         top.sampler().sample(e.rng, x.data());
-        return top.isValid(x);
+        return top.isValid(x) || bridge(e, top, x);
     }
     // Component restriction sampling (paper Alg. 3): a base sample near the
     // selected minimum, a uniform fiber, lifted component by component.
@@ -145,7 +146,77 @@ bool Explorer::sampleBundle(Expansion& e, int id, std::vector<double>& x) {
     top.sampler().sample(e.rng, any.data());
     bundle_->fiber(k - 1, any.data(), fiber.data());
     bundle_->lift(k - 1, b.data(), fiber.data(), x.data());
-    return top.isValid(x);
+    return top.isValid(x) || bridge(e, top, x);
+}
+
+std::optional<ExpansionResult::Stop> Explorer::grow(Expansion& e, int id, long samplesWanted,
+                                                    long roundEnd,
+                                                    std::chrono::steady_clock::time_point since,
+                                                    const ob::PlannerTerminationCondition& cancel,
+                                                    ExpansionResult& result, ExplorerProgress& pr,
+                                                    const Reporter& report) {
+    using Stop = ExpansionResult::Stop;
+    auto elapsed = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+    };
+    const bool bySamples = samplesWanted > 0;
+    const bool byRule = !bySamples && params_.saturation > 0;
+    long quiet = pr.quietSamples;  // consecutive valid samples the sparse roadmap did not take
+    std::vector<double> x;
+    for (;;) {
+        if (cancel)
+            return Stop::Cancelled;
+        const bool timeUp = params_.budgetSeconds > 0.0 && elapsed() >= params_.budgetSeconds;
+        if (bySamples) {
+            if (result.samples >= samplesWanted)
+                return Stop::Budget;
+        } else if (!byRule) {
+            // With neither budget set the expansion runs until cancelled (the GUI's "until I stop
+            // it").
+            if (timeUp)
+                return Stop::Budget;
+        } else if (quiet >= params_.saturation && e.sparse.solved()) {
+            return Stop::Saturated;
+        } else if (params_.sampleCap > 0 && result.samples >= params_.sampleCap) {
+            return Stop::SampleCap;
+        } else if (timeUp) {
+            return Stop::TimeCap;
+        } else if (result.samples >= roundEnd) {
+            return std::nullopt;  // the round is over
+        }
+        ++result.samples;
+        ++e.samples;
+        if (sampleBundle(e, id, x)) {
+            e.dense.add(x);
+            const bool took = e.sparse.add(x) != SparseRoadmap::Added::Nothing;
+            quiet = took ? 0 : quiet + 1;
+            pr.quietSamples = quiet;
+            ++e.valid;
+            e.taken += took ? 1 : 0;
+        }
+        if (result.samples % 64 == 0)
+            report("sampling");
+    }
+}
+
+bool Explorer::bridge(Expansion& e, const LevelContext& c, std::vector<double>& x) {
+    // Bridge test (Hsu et al. 2003): two colliding ends a short step apart
+    // with a free midpoint mark a narrow passage, where uniform samples are rare.
+    if (params_.bridgeFactor <= 0.0)
+        return false;
+    std::normal_distribution<double> n(0.0,
+                                       params_.bridgeFactor * c.measure() / std::sqrt(x.size()));
+    std::vector<double> y = x;
+    for (double& v : y)
+        v += n(e.rng);
+    c.sampler().normalize(y.data());
+    if (c.isValid(y))
+        return false;
+    std::vector<double> m = c.interpolate(x, y, 0.5);
+    if (!c.isValid(m))
+        return false;
+    x = std::move(m);
+    return true;
 }
 
 bool Explorer::setParams(const ExplorerParams& p) {
@@ -215,9 +286,13 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
     pr.node = id;
     pr.level = k;
     const int samplesWanted = sampleBudget(k);
+    const bool byRule = samplesWanted <= 0 && params_.saturation > 0;
     pr.budget = samplesWanted > 0 ? 0.0 : params_.budgetSeconds;
     pr.sampleBudget = samplesWanted;
-    auto report = [&](const char* phase) {
+    pr.saturation = byRule ? params_.saturation : 0;
+    pr.sampleCap = byRule ? params_.sampleCap : 0;
+    pr.settleRounds = byRule ? kSettleRounds : 0;
+    const Reporter report = [&](const char* phase) {
         if (!progress)
             return;
         pr.samples = result.samples;
@@ -231,45 +306,70 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
         progress(pr);
     };
 
-    // 1. Grow the roadmaps (Alg. 1 lines 4-5) until the budget is spent.
-    const bool bySamples = samplesWanted > 0;
-    std::vector<double> x;
+    // 1. Grow the roadmaps (Alg. 1 lines 4-5) until the budget is spent or,
+    // under the stopping rule, until more sampling stops paying: the sparse
+    // roadmap saturates, or rounds of doubling size give no new minimum
+    // (their minima are found as they end, steps 2-3 below).
+    bool minimaDone = false;
+    long roundEnd = byRule ? kFirstRound : -1;
     for (;;) {
-        if (cancel)
+        const double before = elapsed();
+        const long valid0 = e.valid, taken0 = e.taken;
+        const auto stop = grow(e, id, samplesWanted, roundEnd, t0, cancel, result, pr, report);
+        result.samplingSeconds += elapsed() - before;
+        minimaDone = false;
+        if (stop) {
+            result.stop = *stop;
             break;
-        // With neither budget set the expansion runs until cancelled (the GUI's "until I stop it").
-        if (bySamples ? result.samples >= samplesWanted
-                      : params_.budgetSeconds > 0.0 && elapsed() >= params_.budgetSeconds)
-            break;
-        ++result.samples;
-        ++e.samples;
-        if (sampleBundle(e, id, x)) {
-            e.dense.add(x);
-            e.sparse.add(x);
         }
-        if (result.samples % 64 == 0)
-            report("sampling");
+        roundEnd = 2 * result.samples;
+        // Rounds decide only while the roadmap still takes many of its
+        // samples: in high dimension it never saturates, and rounds without
+        // a new minimum are the only end. Where it nears saturation,
+        // saturation decides (the tee's second level finds its second
+        // minimum at 5x the samples of its first) and minima wait for it.
+        const long valid = e.valid - valid0;
+        const bool farFromSaturation =
+            valid > 0 && static_cast<double>(e.taken - taken0) >= kSettleTakeRate * valid;
+        if (!e.sparse.solved() || !farFromSaturation)
+            continue;
+        report("minima");
+        e.sparse.removeReducibleFaces(cancel);
+        const size_t known = result.added.size();
+        findMinima(e, id, cancel, result, onMinimum);
+        minimaDone = true;
+        pr.idleRounds = result.added.size() > known ? 0 : pr.idleRounds + 1;
+        if (static_cast<int>(result.added.size()) >= params_.minimaPerExpansion) {
+            result.stop = ExpansionResult::Stop::Enough;
+            break;
+        }
+        if (pr.idleRounds >= kSettleRounds) {
+            result.stop = ExpansionResult::Stop::Settled;
+            break;
+        }
     }
-    if (cancel) {
+    if (cancel && result.added.empty()) {
         result.status = ExpansionResult::Status::Cancelled;
         result.seconds = elapsed();
         result.message = "cancelled after " + std::to_string(result.samples) + " samples";
         return result;
     }
-    result.samplingSeconds = elapsed();
-    report("simplifying");
-    // 2. Remove reducible faces (line 6).
-    e.sparse.removeReducibleFaces(cancel);
-    if (!e.sparse.solved()) {
-        result.status = ExpansionResult::Status::Infeasible;
-        result.seconds = elapsed();
-        result.message = "no path from start to goal on level " + std::to_string(k + 1) +
-                         " after " + std::to_string(e.samples) + " samples (infeasible so far)";
-        return result;
+    if (!minimaDone) {
+        report("simplifying");
+        // 2. Remove reducible faces (line 6).
+        e.sparse.removeReducibleFaces(cancel);
+        if (!e.sparse.solved()) {
+            result.status = ExpansionResult::Status::Infeasible;
+            result.seconds = elapsed();
+            result.message = "no path from start to goal on level " + std::to_string(k + 1) +
+                             " after " + std::to_string(e.samples) + " samples (infeasible so far)";
+            return result;
+        }
+        // 3. Update the tree (line 7).
+        report("minima");
+        findMinima(e, id, cancel, result, onMinimum);
     }
     // 3. Update the tree (line 7).
-    report("minima");
-    findMinima(e, id, cancel, result, onMinimum);
     result.seconds = elapsed();
     if (cancel && result.added.empty()) {
         result.status = ExpansionResult::Status::Cancelled;

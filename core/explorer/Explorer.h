@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,26 @@ class Explorer {
     struct Expansion;
     Expansion& expansionOf(int id);
     bool sampleBundle(Expansion& e, int id, std::vector<double>& out);
+    bool bridge(Expansion& e, const LevelContext& c, std::vector<double>& x);
+    /// Reports progress in a phase ("sampling", "minima", ...).
+    using Reporter = std::function<void(const char*)>;
+    /// Samples until the budget or the stopping rule ends sampling (its
+    /// reason) or, under the rule, until \p roundEnd samples (nullopt). Time
+    /// budgets count from \p since, the expansion's start.
+    std::optional<ExpansionResult::Stop> grow(Expansion& e, int id, long samplesWanted,
+                                              long roundEnd,
+                                              std::chrono::steady_clock::time_point since,
+                                              const ompl::base::PlannerTerminationCondition& cancel,
+                                              ExpansionResult& result, ExplorerProgress& pr,
+                                              const Reporter& report);
+    /// Samples in the stopping rule's first round; each next round doubles.
+    static constexpr long kFirstRound = 1000;
+    /// Rounds in a row without a new minimum that end sampling.
+    static constexpr int kSettleRounds = 2;
+    /// Share of a round's free samples the sparse roadmap must take for the
+    /// round's minima to be sought and, if none is new, for it to count as
+    /// idle (below it, saturation is near and decides).
+    static constexpr double kSettleTakeRate = 0.2;
     void findMinima(Expansion& e, int id, const ompl::base::PlannerTerminationCondition& cancel,
                     ExpansionResult& result, const MinimumCallback& onMinimum);
 

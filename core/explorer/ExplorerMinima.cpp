@@ -27,10 +27,14 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     const LevelContext& c = *contexts_[k];
     const PathOptimizer optimizer(c);
     AlternativePaths paths(e.sparse.graph(), e.sparse.start(), e.sparse.goal());
-    const int wanted = params_.minimaPerExpansion;
-    const int maxCandidates = 4 * wanted;
-    // Known minima of this parent: new ones must not deform into them.
-    std::vector<Path> known;
+    // An expansion that runs in rounds calls this once per round: N holds
+    // for the expansion as a whole, the candidate cap for each round.
+    const int wanted = params_.minimaPerExpansion - static_cast<int>(result.added.size());
+    const int maxCandidates = 4 * params_.minimaPerExpansion;
+    int optimized = 0;
+    // Known minima of this parent, and the cycling ones hidden: new ones
+    // must not deform into them.
+    std::vector<Path> known = e.hidden;
     for (int child : tree_.node(id).children)
         known.push_back(tree_.node(child).path);
     // Minima of one class converge to nearly one path (the optimizer keeps
@@ -68,11 +72,11 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     // optimizing: they are cheap to test and would only come back as that
     // minimum. Only optimized candidates count against the cap, so a roadmap
     // with many variants of one route still reaches its other routes.
-    const int maxRoutes = 50 * wanted;
+    const int maxRoutes = 50 * params_.minimaPerExpansion;
     int routes = 0;
     int added = 0;
     bool exhausted = false;
-    while (added < wanted && result.candidates < maxCandidates && !exhausted && !cancel) {
+    while (added < wanted && optimized < maxCandidates && !exhausted && !cancel) {
         // Two candidates at a time, one per core; results are used in order,
         // so the tree does not depend on which thread finished first.
         std::vector<Path> raws;
@@ -95,6 +99,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
                 1000003ul * static_cast<unsigned long>(e.candidatesTried + 1) + id;
             ++e.candidatesTried;
             ++result.candidates;
+            ++optimized;
             jobs.push_back(std::async(i == 0 ? std::launch::deferred : std::launch::async, process,
                                       raws[i], seed));
         }
@@ -108,6 +113,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
             const bool loops = cycles(*scene_, c, opt);
             if (loops && !params_.showCycling) {
                 known.push_back(opt);  // hidden, but its variants need no optimizing
+                e.hidden.push_back(opt);
                 ++result.cyclingHidden;
                 continue;
             }

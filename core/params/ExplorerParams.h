@@ -8,13 +8,26 @@ namespace mex {
 /// Explorer parameters. Factors multiply the measure mu of the level's space,
 /// as the paper defines them.
 struct ExplorerParams {
-    int minimaPerExpansion = 5;        ///< N.
-    double budgetSeconds = 1.0;        ///< t_b; 0 (with no sample budget) = until cancelled.
-    int budgetSamples = 0;             ///< Sample budget per expansion; 0 = none.
+    int minimaPerExpansion = 5;  ///< N.
+    /// t_b in seconds. With a stopping rule it caps an expansion; without
+    /// one (and no sample budget) it is the budget; 0 = no cap / until cancelled.
+    double budgetSeconds = 60.0;
+    int budgetSamples = 0;  ///< Fixed sample budget per expansion; 0 = none.
+    /// Stopping rule (SPARS's): sampling ends once start and goal are joined
+    /// and the sparse roadmap took no guard, connector or useful cycle for
+    /// this many consecutive valid samples. 0 = off. A sample budget overrides it.
+    int saturation = 1000;
+    /// Most samples an expansion draws under the stopping rule; 0 = no cap.
+    int sampleCap = 200000;
     double visibilityFactor = 0.15;    ///< delta_S = factor * mu.
     double biasFactor = 0.05;          ///< rho = factor * mu.
     double perturbationFactor = 1e-3;  ///< epsilon = factor * mu.
-    unsigned seed = 1;                 ///< Random seed of an exploration.
+    /// Bridge test for narrow passages: a sample in collision gets a partner
+    /// at distance ~ factor * mu; if that collides too, their free midpoint
+    /// is taken. 0 = off, the default: in the corridor cases it added few
+    /// free samples (914 against 854 in 200000 draws, factor 0.02).
+    double bridgeFactor = 0.0;
+    unsigned seed = 1;  ///< Random seed of an exploration.
     /// Motion check step, fraction of the space's extent. Fixed when an
     /// explorer builds its levels: changing it means a new explorer.
     double resolution = 0.01;

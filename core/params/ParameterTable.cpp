@@ -17,10 +17,9 @@ const std::vector<ParameterSpec> kTable = {
      "N: at most this many new minima per expansion.", false,
      [](const ExplorerParams& p) { return double(p.minimaPerExpansion); },
      [](ExplorerParams& p, double v) { p.minimaPerExpansion = int(std::lround(v)); }},
-    {"budget", "budget_seconds", "--budget", "Budget", Type::Real, 0, 1e6, 0.1, "s",
-     "until cancelled",
-     "t_b: time budget of one expansion in seconds, used when no sample budget is set; 0 runs "
-     "until cancelled.",
+    {"budget", "budget_seconds", "--budget", "Budget", Type::Real, 0, 1e6, 0.1, "s", "none",
+     "t_b: seconds of one expansion: a cap under the stopping rule, the budget without it (when "
+     "no sample budget is set); 0 sets no cap, or runs until cancelled.",
      false, [](const ExplorerParams& p) { return p.budgetSeconds; },
      [](ExplorerParams& p, double v) { p.budgetSeconds = v; }},
     {"samples", "budget_samples", "--samples", "Samples", Type::Integer, 0, 1e9, 100, "samples",
@@ -28,6 +27,17 @@ const std::vector<ParameterSpec> kTable = {
      "Samples per expansion, reproducible on any machine; 0 uses the time budget.", false,
      [](const ExplorerParams& p) { return double(p.budgetSamples); },
      [](ExplorerParams& p, double v) { p.budgetSamples = int(std::lround(v)); }},
+    {"saturation", "saturation", "--saturation", "Stop after quiet samples", Type::Integer, 0, 1e9,
+     100, "samples", "off",
+     "Stopping rule: sampling ends once start and goal are joined and the sparse roadmap took "
+     "nothing new (guard, connector, useful cycle) for this many consecutive valid samples. A "
+     "sample budget overrides it; 0 turns it off.",
+     false, [](const ExplorerParams& p) { return double(p.saturation); },
+     [](ExplorerParams& p, double v) { p.saturation = int(std::lround(v)); }},
+    {"sample_cap", "sample_cap", "--sample-cap", "Sample cap", Type::Integer, 0, 1e9, 1000,
+     "samples", "none", "Most samples one expansion draws under the stopping rule; 0 sets no cap.",
+     false, [](const ExplorerParams& p) { return double(p.sampleCap); },
+     [](ExplorerParams& p, double v) { p.sampleCap = int(std::lround(v)); }},
     {"level_samples", "level_samples", "--level-samples", "Bundle's budget per level", Type::Flag,
      0, 1, 1, "", "",
      "Where the bundle lists samples per level, use those in place of 'samples' (when a sample "
@@ -55,6 +65,12 @@ const std::vector<ParameterSpec> kTable = {
      1e-12, 1, 1e-4, "\u00d7 \u03bc", "", "epsilon = factor * mu: perturbation of base samples.",
      false, [](const ExplorerParams& p) { return p.perturbationFactor; },
      [](ExplorerParams& p, double v) { p.perturbationFactor = v; }},
+    {"bridge", "bridge", "--bridge", "Bridge test \u03c3/\u03bc", Type::Real, 0, 1, 0.005,
+     "\u00d7 \u03bc", "off",
+     "Narrow passages: a sample in collision gets a partner about factor * mu away; when that "
+     "collides too, their free midpoint is sampled (the bridge test). 0 turns it off.",
+     false, [](const ExplorerParams& p) { return p.bridgeFactor; },
+     [](ExplorerParams& p, double v) { p.bridgeFactor = v; }},
     {"resolution", "resolution", "--resolution", "Resolution", Type::Real, 1e-6, 0.5, 0.001,
      "\u00d7 extent", "",
      "Motion check step as a fraction of the space's extent; a change starts a new tree.", true,

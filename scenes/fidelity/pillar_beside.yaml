@@ -14,5 +14,3 @@ obstacles:
   - name: pillar
     shape: {type: cylinder, radius: 0.15, length: 0.2}
     pose: {xyz: [0.0, 0.3, 0.0]}
-explorer:
-  samples: 1000

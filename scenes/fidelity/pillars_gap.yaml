@@ -18,5 +18,3 @@ obstacles:
   - name: south
     shape: {type: cylinder, radius: 0.2, length: 0.2}
     pose: {xyz: [0.0, -0.35, 0.0]}
-explorer:
-  samples: 1000

@@ -16,5 +16,3 @@ robots:
     space: R2
     start: [0.6, 0.0]
     goal: [-0.6, 0.0]
-explorer:
-  samples: 1000

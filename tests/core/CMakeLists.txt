@@ -26,3 +26,5 @@ mex_add_test(test_exploration SOURCES test_exploration.cpp LIBS mex_core)
 mex_add_test(test_architecture SOURCES test_architecture.cpp LIBS Qt5::Core)
 # The fidelity oracle and a fast subset of its cases over several seeds.
 mex_add_test(test_fidelity SOURCES test_fidelity.cpp LIBS mex_core)
+# The stopping rule: expansions that end by themselves, caps, overrides.
+mex_add_test(test_stopping_rule SOURCES test_stopping_rule.cpp LIBS mex_core)

@@ -192,9 +192,11 @@ void TestCli::benchBookkeeping() {
     QCOMPARE(scene["scene"].toString(), QString("Crossing disks"));
     const QJsonObject level = scene["levels"].toArray().at(0).toObject();
     QCOMPARE(level["expected"].toInt(), 2);
-    // The sample budget makes the explorer's counts exact on any machine.
+    // The stopping rule makes the explorer's counts exact on any machine.
     QCOMPARE(level["minima"].toArray(), QJsonArray({2, 2}));
-    QCOMPARE(level["samples"].toArray(), QJsonArray({300, 300}));
+    QCOMPARE(level["samples"].toArray().size(), 2);
+    for (const auto& n : level["samples"].toArray())
+        QVERIFY(n.toInt() > 0);
     for (const auto& t : level["time_to_expected"].toArray())
         QVERIFY(t.toDouble() > 0);
     QCOMPARE(scene["baseline_a"].toArray().size(), 2);

@@ -289,10 +289,9 @@ void TestDemonstrations::droneThroughManipulators() {
             previous = dz;
         }
     }
-    // Known gap (issue #14): since the optimizer keeps each candidate in its
-    // class, the five arm minima of seed 1 all pass in front; the way behind
-    // is not reached at the scene's budget.
-    QEXPECT_FAIL("", "issue #14: arm 1 passing behind arm 2 is not found (seed 1)", Continue);
+    // Under the stopping rule the arm level samples until its minima are
+    // found (2000 samples with seed 1); the old budget of 2000 reached only
+    // the way in front.
     QVERIFY2(arms.size() == 2, qPrintable(QString("arm 1 passes %1 way(s)").arg(arms.size())));
     // Drone sphere: where it reaches x = 0.3 (over the arms' crossing), it is
     // above every arm link or under the highest one.

@@ -130,6 +130,7 @@ class TestFidelity : public QObject {
             Problem p = open("fidelity/two_disks_swap.yaml");
             ExplorerParams params = p.e.scene->params;
             params.seed = seed;
+            params.budgetSamples = 1000;  // the switch is tested, not the rule
             params.showCycling = true;
             p.e.params = params;
             auto explorer = p.e.makeExplorer(nullptr);
@@ -147,6 +148,7 @@ class TestFidelity : public QObject {
             Problem p = open("fidelity/two_disks_swap.yaml");
             ExplorerParams params = p.e.scene->params;
             params.seed = seed;
+            params.budgetSamples = 1000;
             p.e.params = params;
             auto explorer = p.e.makeExplorer(nullptr);
             const ExpansionResult r = explorer->expand(0, params);

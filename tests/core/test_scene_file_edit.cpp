@@ -246,7 +246,17 @@ class TestSceneFileEdit : public QObject {
 
     void commentAboutADroppedListGoesWithIt() {
         const std::string path = test::sourcePath("scenes/drone_manipulators.yaml");
-        const std::string text = readFile(path);
+        // The shipped scene with a commented per-level budget, as it had one
+        // before the stopping rule.
+        std::string text = readFile(path);
+        const std::string expected =
+            "    expected: [5, 2, 4]   # paper: 5 arm minima, drone "
+            "above/below, 4 rotations\n";
+        QVERIFY(text.find(expected) != std::string::npos);
+        text.insert(text.find(expected) + expected.size(),
+                    "    # Samples per expansion on each level: the arm level is cheap to\n"
+                    "    # sample; the 17- and 20-dof levels cost 10-20x more per sample.\n"
+                    "    samples: [2000, 700, 700]\n");
         const Scene scene = loadAs(text, path);
         BundleSpec b = scene.bundles[0];
         b.levels.insert(b.levels.begin(), b.levels.front());

@@ -46,7 +46,10 @@ void TestSceneLoader::crossingDisksLoads() {
     QCOMPARE(s.robots[1].lineTo.y(), 0.8);
     QCOMPARE(s.bundles.size(), size_t(1));
     QCOMPARE(s.bundles[0].name, std::string("full"));
-    QCOMPARE(s.params.budgetSamples, 300);
+    // No sample budget: the stopping rule ends its expansions.
+    QCOMPARE(s.params.budgetSamples, 0);
+    QCOMPARE(s.params.saturation, ExplorerParams().saturation);
+    QVERIFY(s.params.saturation > 0);
     QVERIFY(d.all().empty());
 }
 

@@ -129,13 +129,14 @@ class TestParameters : public QObject {
                                         .arg(spec.get(panel.params()))));
             }
         }
-        // budget 0 means "until cancelled", and the box says so.
+        // budget 0 means no time cap (or "until cancelled" without the
+        // stopping rule), and the box says so.
         ExplorerParams p;
         p.budgetSeconds = 0.0;
         panel.setParams(p);
         auto* budget = panel.findChild<QDoubleSpinBox*>("budgetSecondsBox");
         QVERIFY(budget);
-        QCOMPARE(budget->text(), QStringLiteral("until cancelled"));
+        QCOMPARE(budget->text(), QStringLiteral("none"));
         QCOMPARE(panel.params().budgetSeconds, 0.0);
     }
 
