@@ -90,7 +90,10 @@ bool deformable(const LevelContext& context, const Path& a, const Path& b, int m
     // paths deform into each other by straight lines under some re-timing of
     // one against the other. Strict same-time rungs would call two paths of
     // one class different just because robots move in another rhythm.
-    // Depth first, diagonal first: similar paths cost about n rung checks.
+    // Depth first, diagonal first, each rung checked only when the search
+    // reaches it: similar paths cost about n rung checks, not the 3n of
+    // checking every neighbour on discovery. The answer is reachability in
+    // the diagram, so the order changes the cost only.
     const int band = std::max(2, n / 4);
     std::vector<signed char> cell(static_cast<size_t>(n) * n, -1);  // -1 unknown, 0 blocked, 1 free
     auto freeRung = [&](int i, int j) {
@@ -105,6 +108,8 @@ bool deformable(const LevelContext& context, const Path& a, const Path& b, int m
     while (!stack.empty()) {
         const auto [i, j] = stack.back();
         stack.pop_back();
+        if ((i > 0 || j > 0) && !freeRung(i, j))
+            continue;
         if (i == n - 1 && j == n - 1)
             return true;
         // Pushed in reverse preference: the diagonal is explored first.
@@ -115,10 +120,6 @@ bool deformable(const LevelContext& context, const Path& a, const Path& b, int m
             const size_t k = static_cast<size_t>(u) * n + v;
             if (seen[k])
                 continue;
-            if (!freeRung(u, v)) {
-                seen[k] = true;
-                continue;
-            }
             seen[k] = true;
             stack.emplace_back(u, v);
         }

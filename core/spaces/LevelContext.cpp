@@ -1,5 +1,8 @@
 #include "spaces/LevelContext.h"
 
+#include <array>
+#include <atomic>
+
 #include "spaces/LevelSpace.h"
 #include "spaces/MotionValidator.h"
 
@@ -19,6 +22,51 @@ ob::SpaceInformationPtr makeSi(const Scene& scene, const Level& level,
     return si;
 }
 
+/// Numbers the contexts, so that scratch states are never reused for another
+/// context's space (an address can come back after a context is gone).
+std::atomic<std::uint64_t> nextContextId{1};
+
+/// Two OMPL states of one context's space that a thread reuses: distance and
+/// interpolation run millions of times (path lengths, resampling, the
+/// optimizer), and allocating their states was a fifth of an expansion.
+struct Scratch {
+    std::uint64_t owner = 0;
+    ob::StateSpacePtr space;  ///< Kept alive to free the states.
+    ob::State* a = nullptr;
+    ob::State* b = nullptr;
+    void reset(std::uint64_t id, const ob::StateSpacePtr& s) {
+        release();
+        owner = id;
+        space = s;
+        a = space->allocState();
+        b = space->allocState();
+    }
+    void release() {
+        if (space) {
+            space->freeState(a);
+            space->freeState(b);
+        }
+        space.reset();
+    }
+    ~Scratch() { release(); }
+    Scratch() = default;
+    Scratch(const Scratch&) = delete;
+    Scratch& operator=(const Scratch&) = delete;
+};
+
+/// This thread's scratch states for context \p id (a few contexts at once:
+/// an expansion works on its level and the one below).
+Scratch& scratch(std::uint64_t id, const ob::StateSpacePtr& space) {
+    thread_local std::array<Scratch, 4> cache;
+    thread_local unsigned next = 0;
+    for (Scratch& s : cache)
+        if (s.owner == id)
+            return s;
+    Scratch& s = cache[next++ % cache.size()];
+    s.reset(id, space);
+    return s;
+}
+
 }  // namespace
 
 LevelContext::LevelContext(const Scene& scene, const Level& level, double resolution)
@@ -29,6 +77,7 @@ LevelContext::LevelContext(const Scene& scene, const Level& level, double resolu
       fineSi_(makeSi(scene, level, checker_, resolution / 10.0)),
       sampler_(scene, level) {
     measure_ = si_->getMaximumExtent();
+    id_ = nextContextId.fetch_add(1);
 }
 
 bool LevelContext::isValid(const std::vector<double>& x) const {
@@ -36,7 +85,11 @@ bool LevelContext::isValid(const std::vector<double>& x) const {
 }
 
 double LevelContext::distance(const std::vector<double>& a, const std::vector<double>& b) const {
-    return si_->distance(state(a).get(), state(b).get());
+    const ob::StateSpacePtr& space = si_->getStateSpace();
+    Scratch& s = scratch(id_, space);
+    space->copyFromReals(s.a, a);
+    space->copyFromReals(s.b, b);
+    return space->distance(s.a, s.b);
 }
 
 bool LevelContext::checkMotion(const std::vector<double>& a, const std::vector<double>& b) const {
@@ -50,9 +103,12 @@ bool LevelContext::checkMotion(const std::vector<double>& a, const std::vector<d
 
 std::vector<double> LevelContext::interpolate(const std::vector<double>& a,
                                               const std::vector<double>& b, double t) const {
-    const OwnedState sa = state(a), sb = state(b);
-    si_->getStateSpace()->interpolate(sa.get(), sb.get(), t, sa.get());
-    return reals(sa.get());
+    const ob::StateSpacePtr& space = si_->getStateSpace();
+    Scratch& s = scratch(id_, space);
+    space->copyFromReals(s.a, a);
+    space->copyFromReals(s.b, b);
+    space->interpolate(s.a, s.b, t, s.a);
+    return reals(s.a);
 }
 
 double LevelContext::length(const Path& path) const {

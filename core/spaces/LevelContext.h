@@ -6,6 +6,7 @@
 
 #include <ompl/base/SpaceInformation.h>
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -79,6 +80,7 @@ class LevelContext {
     ompl::base::SpaceInformationPtr si_, fineSi_;
     ConfigurationSampler sampler_;
     double measure_ = 1.0;
+    std::uint64_t id_ = 0;  ///< Unique over the process: keys the scratch states.
 };
 
 }  // namespace mex
