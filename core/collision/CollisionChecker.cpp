@@ -18,20 +18,27 @@ struct CollisionChecker::Body {
     const Robot* robot = nullptr;
     std::vector<Placed> shapes;
     std::vector<std::pair<int, int>> selfPairs;  ///< Indices into shapes.
+    /// Rigid bodies of several shapes only: radius of a sphere about the root
+    /// that holds every shape, so that one test can spare all of a body's
+    /// shape pairs with an obstacle or another body far away. 0 for chains
+    /// and single shapes (their own bounding sphere does the same).
+    double radius = 0.0;
 
-    /// World pose of every shape for level configuration x.
-    void place(const double* x, std::vector<Eigen::Isometry3d>& links,
-               std::vector<Eigen::Isometry3d>& out) const {
+    /// World pose of every shape for level configuration x; returns the
+    /// root's position.
+    Eigen::Vector3d place(const double* x, std::vector<Eigen::Isometry3d>& links,
+                          std::vector<Eigen::Isometry3d>& out) const {
         out.resize(shapes.size());
         if (component->model->links().size() == 1) {  // rigid body: no kinematics to run
             const Eigen::Isometry3d b = component->rootPose(*scene, x);
             for (size_t i = 0; i < shapes.size(); ++i)
                 out[i] = shapes[i].atLinkOrigin ? b : b * shapes[i].geometry->shape.origin;
-            return;
+            return b.translation();
         }
-        component->linkPoses(*scene, x, links);
+        const Eigen::Isometry3d root = component->linkPoses(*scene, x, links);
         for (size_t i = 0; i < shapes.size(); ++i)
             out[i] = links[shapes[i].link] * shapes[i].geometry->shape.origin;
+        return root.translation();
     }
 };
 
@@ -67,6 +74,11 @@ CollisionChecker::CollisionChecker(const Scene& scene, const Level& level) : sce
                     continue;
                 body->selfPairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
             }
+        if (m.links().size() == 1 && body->shapes.size() > 1)
+            for (const Placed& p : body->shapes)
+                body->radius =
+                    std::max(body->radius, p.geometry->shape.origin.translation().norm() +
+                                               p.geometry->boundingRadius);
         bodies_.push_back(std::move(body));
     }
 }
@@ -95,8 +107,12 @@ bool CollisionChecker::collide(const double* x, std::string* who) const {
     // Per-thread scratch space: no allocation after the first call.
     thread_local std::vector<std::vector<Eigen::Isometry3d>> poses;
     thread_local std::vector<Eigen::Isometry3d> links;
+    thread_local std::vector<Eigen::Vector3d> roots;
+    thread_local std::vector<char> near;
     if (poses.size() < bodies_.size())
         poses.resize(bodies_.size());
+    roots.resize(bodies_.size());
+    near.resize(obstacles_.size());
     auto linkName = [&](const Body& b, int shape) {
         const auto& m = *b.component->model;
         return b.robot->name +
@@ -104,12 +120,18 @@ bool CollisionChecker::collide(const double* x, std::string* who) const {
     };
     for (size_t bi = 0; bi < bodies_.size(); ++bi) {
         const Body& b = *bodies_[bi];
-        b.place(x, links, poses[bi]);
+        roots[bi] = b.place(x, links, poses[bi]);
         const auto& P = poses[bi];
+        // Broad phase for rigid bodies: obstacles out of the body's sphere
+        // need none of its shape pairs tested.
+        const bool rigid = b.radius > 0.0;
+        for (size_t o = 0; o < obstacles_.size(); ++o)
+            near[o] = !rigid || sphereMayTouch(roots[bi], b.radius, *obstacles_[o],
+                                               obstacles_[o]->shape.origin);
         for (size_t s = 0; s < b.shapes.size(); ++s)
             for (size_t o = 0; o < obstacles_.size(); ++o)
-                if (shapesCollide(*b.shapes[s].geometry, P[s], *obstacles_[o],
-                                  obstacles_[o]->shape.origin)) {
+                if (near[o] && shapesCollide(*b.shapes[s].geometry, P[s], *obstacles_[o],
+                                             obstacles_[o]->shape.origin)) {
                     if (who)
                         *who = linkName(b, static_cast<int>(s)) + " / " + scene_.obstacles[o].name;
                     return true;
@@ -122,6 +144,10 @@ bool CollisionChecker::collide(const double* x, std::string* who) const {
             }
         for (size_t ci = 0; ci < bi; ++ci) {
             const Body& c = *bodies_[ci];
+            if (rigid && c.radius > 0.0 &&
+                (roots[bi] - roots[ci]).squaredNorm() >
+                    (b.radius + c.radius) * (b.radius + c.radius))
+                continue;
             const auto& Q = poses[ci];
             for (size_t s = 0; s < b.shapes.size(); ++s)
                 for (size_t t = 0; t < c.shapes.size(); ++t)

@@ -1,5 +1,6 @@
 #include "collision/CollisionGeometry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -153,6 +154,37 @@ std::shared_ptr<const CollisionGeometry> CollisionGeometry::make(const Shape& sh
     return g;
 }
 
+bool sphereMayTouch(const Eigen::Vector3d& centre, double radius, const CollisionGeometry& g,
+                    const Eigen::Isometry3d& pose) {
+    const double r2 = radius * radius;
+    switch (g.shape.type) {
+        case ShapeType::Box: {
+            const Eigen::Vector3d p = toLocal(pose, centre);
+            const Eigen::Vector3d h = 0.5 * g.shape.size;
+            return (p - p.cwiseMax(-h).cwiseMin(h)).squaredNorm() <= r2;
+        }
+        case ShapeType::Cylinder:
+        case ShapeType::Disk: {
+            const Eigen::Vector3d p = toLocal(pose, centre);
+            const double dr = std::max(p.head<2>().norm() - g.shape.radius, 0.0);
+            const double dz = std::max(std::abs(p.z()) - 0.5 * g.shape.length, 0.0);
+            return dr * dr + dz * dz <= r2;
+        }
+        case ShapeType::Capsule: {
+            const Eigen::Vector3d p = toLocal(pose, centre);
+            const double half = 0.5 * g.shape.length;
+            const Eigen::Vector3d axis(0.0, 0.0, std::clamp(p.z(), -half, half));
+            const double d = std::max((p - axis).norm() - g.shape.radius, 0.0);
+            return d * d <= r2;
+        }
+        case ShapeType::Sphere:
+        case ShapeType::Mesh:
+            break;
+    }
+    const double r = radius + g.boundingRadius;
+    return (centre - pose.translation()).squaredNorm() <= r * r;
+}
+
 bool shapesCollide(const CollisionGeometry& a, const Eigen::Isometry3d& ta,
                    const CollisionGeometry& b, const Eigen::Isometry3d& tb) {
     const double r = a.boundingRadius + b.boundingRadius;
@@ -161,6 +193,12 @@ bool shapesCollide(const CollisionGeometry& a, const Eigen::Isometry3d& ta,
     const int fast = analytic(a, ta, b, tb);
     if (fast >= 0)
         return fast == 1;
+    // Each shape's bounding sphere against the other shape itself: spares
+    // the separating axes and FCL where a long or flat shape's own sphere is much
+    // larger than the shape (the ground, a trunk, a link).
+    if (!sphereMayTouch(ta.translation(), a.boundingRadius, b, tb) ||
+        !sphereMayTouch(tb.translation(), b.boundingRadius, a, ta))
+        return false;
     const bool apart = boxesSeparated(a.boxCenter, a.boxHalf, ta, b.boxCenter, b.boxHalf, tb);
     if (apart || (a.shape.type == ShapeType::Box && b.shape.type == ShapeType::Box))
         return !apart;  // two boxes: the separating axes decide exactly

@@ -34,6 +34,13 @@ bool boxesSeparated(const Eigen::Vector3d& ca, const Eigen::Vector3d& ha,
                     const Eigen::Isometry3d& ta, const Eigen::Vector3d& cb,
                     const Eigen::Vector3d& hb, const Eigen::Isometry3d& tb);
 
+/// Whether a sphere (\p centre, \p radius) may touch \p g at \p pose: false
+/// only when it surely does not. Exact distances for boxes, cylinders, disks,
+/// capsules and spheres; bounding spheres for meshes. The broad phase of the
+/// checker and the first test of shapesCollide().
+bool sphereMayTouch(const Eigen::Vector3d& centre, double radius, const CollisionGeometry& g,
+                    const Eigen::Isometry3d& pose);
+
 /// Whether \p a at pose \p ta and \p b at pose \p tb overlap.
 bool shapesCollide(const CollisionGeometry& a, const Eigen::Isometry3d& ta,
                    const CollisionGeometry& b, const Eigen::Isometry3d& tb);
