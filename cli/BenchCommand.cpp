@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "GitRevision.h"
+#include "bench/BenchReport.h"
 #include "bench/Benchmark.h"
 #include "cli/BenchPlot.h"
 #include "cli/Commands.h"
@@ -27,41 +28,18 @@ namespace {
 const char* kUsage =
     "usage: motion-explorer-cli bench [SCENE...] [--bundle NAME] [--seeds K] [--budget S]\n"
     "                                [--json FILE] [--markdown FILE] [--csv DIR] [--plot DIR]\n"
+    "                                [--shard I/N]\n"
+    "       motion-explorer-cli bench --merge FILE... [--json FILE] [--markdown FILE]\n"
     "       motion-explorer-cli bench --collision SCENE [--configs N]\n"
     "       motion-explorer-cli bench --fidelity [--seeds K] [--json FILE] [--markdown FILE]\n"
     "  runs the explorer (auto-expansion) and the baselines on each scene (default: every\n"
     "  scene in the scenes folder) for K seeds (default 1, so that all scenes take under 15\n"
     "  minutes on 2 cores) and reports medians with min-max. --plot writes one convergence\n"
     "  chart (PNG) per scene for the first seed. --fidelity judges the minima of constructed\n"
-    "  problems against their known classes (default 20 seeds).\n";
-
-struct Summary {
-    double median = 0, lo = 0, hi = 0;
-    int n = 0;  ///< Values that were defined (>= 0).
-};
-
-Summary summarize(std::vector<double> v) {
-    v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return x < 0; }), v.end());
-    Summary s;
-    s.n = static_cast<int>(v.size());
-    if (v.empty())
-        return s;
-    std::sort(v.begin(), v.end());
-    s.lo = v.front();
-    s.hi = v.back();
-    s.median = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-    return s;
-}
-
-std::string fmt(const Summary& s, int prec = 2, const char* unit = "") {
-    if (s.n == 0)
-        return "-";
-    std::ostringstream o;
-    o << std::fixed << std::setprecision(prec) << s.median << unit;
-    if (s.hi > s.lo)
-        o << " (" << s.lo << "–" << s.hi << ")";
-    return o.str();
-}
+    "  problems against their known classes (default 20 seeds).\n"
+    "  --shard I/N runs only the I-th of N slices of the (scene, seed) runs and writes\n"
+    "  their records with --json; --merge makes the tables from such files (or from\n"
+    "  whole runs' --json), the same tables as one run over all of them.\n";
 
 std::string cpuModel() {
     std::ifstream in("/proc/cpuinfo");
@@ -70,6 +48,64 @@ std::string cpuModel() {
         if (line.rfind("model name", 0) == 0)
             return line.substr(line.find(':') + 2);
     return "unknown CPU";
+}
+
+/// Prints \p t's table and writes it to the files given (empty: none).
+bool writeTables(const BenchTables& t, const std::string& json, const std::string& markdown) {
+    std::cout << "\n" << t.markdown;
+    std::string error;
+    if (!json.empty() && !writeFileAtomically(json, t.summary.dump(1) + "\n", &error)) {
+        std::cerr << error << "\n";
+        return false;
+    }
+    if (!markdown.empty() && !writeFileAtomically(markdown, t.markdown, &error)) {
+        std::cerr << error << "\n";
+        return false;
+    }
+    return true;
+}
+
+/// `bench --merge FILE...`: the tables of the records in bench JSON files.
+int mergeBench(const std::vector<std::string>& args) {
+    Options opt(args, {"--merge"}, {"--json", "--markdown"});
+    if (!opt.ok() || opt.positional().empty()) {
+        std::cerr << (opt.ok() ? "motion-explorer-cli: --merge needs bench JSON files\n"
+                               : opt.error())
+                  << kUsage;
+        return 2;
+    }
+    std::vector<nlohmann::json> records;
+    std::vector<std::string> headers;
+    for (const std::string& file : opt.positional()) {
+        std::ifstream in(file);
+        nlohmann::json doc;
+        try {
+            if (!in)
+                throw std::runtime_error("cannot be read");
+            doc = nlohmann::json::parse(in);
+            if (!doc.contains("records") || !doc["records"].is_array())
+                throw std::runtime_error("has no 'records' (not written by bench --json)");
+            for (const auto& r : doc["records"]) {
+                for (const char* key : {"file", "bundle", "seed", "explorer", "baseline_a"})
+                    if (!r.contains(key))
+                        throw std::runtime_error(std::string("a record lacks '") + key + "'");
+                records.push_back(r);
+                const std::string h = r.value("header", std::string());
+                if (std::find(headers.begin(), headers.end(), h) == headers.end())
+                    headers.push_back(h);
+            }
+        } catch (const std::exception& e) {
+            std::cerr << "motion-explorer-cli: " << file << ": " << e.what() << "\n";
+            return 1;
+        }
+    }
+    std::string header;
+    for (const std::string& h : headers)
+        header += (header.empty() ? "" : "; ") + h;
+    std::cout << records.size() << " runs from " << opt.positional().size() << " files\n";
+    BenchTables tables = benchTables(records, header);
+    tables.summary["records"] = records;
+    return writeTables(tables, opt.value("--json"), opt.value("--markdown")) ? 0 : 1;
 }
 
 }  // namespace
@@ -86,14 +122,26 @@ std::string scenesDir() {
 int bench(const std::vector<std::string>& args) {
     if (std::find(args.begin(), args.end(), "--fidelity") != args.end())
         return benchFidelity(args);
+    if (std::find(args.begin(), args.end(), "--merge") != args.end())
+        return mergeBench(args);
     Options opt(args, {},
                 {"--bundle", "--seeds", "--budget", "--json", "--markdown", "--csv", "--plot",
-                 "--collision", "--configs"});
-    int seeds = 1, configs = 200000;
+                 "--collision", "--configs", "--shard"});
+    int seeds = 1, configs = 200000, shard = 1, shards = 1;
     double budget = -1;
     if (!opt.ok() || !opt.integer("--seeds", seeds, 1) || !opt.number("--budget", budget, 0.0) ||
         !opt.integer("--configs", configs, 1)) {
         std::cerr << opt.error() << kUsage;
+        return 2;
+    }
+    if (opt.has("--shard") && !parseShard(opt.value("--shard"), &shard, &shards)) {
+        std::cerr << "motion-explorer-cli: --shard needs I/N with 1 <= I <= N, not '"
+                  << opt.value("--shard") << "'\n"
+                  << kUsage;
+        return 2;
+    }
+    if (opt.has("--shard") && !opt.has("--json")) {
+        std::cerr << "motion-explorer-cli: --shard writes its records with --json FILE\n";
         return 2;
     }
     if (opt.has("--plot") && !canPlot()) {
@@ -131,18 +179,11 @@ int bench(const std::vector<std::string>& args) {
                 files.push_back(e.path().string());
         std::sort(files.begin(), files.end());
     }
-    nlohmann::json out;
-    out["header"] = header;
-    out["seeds"] = seeds;
-    std::ostringstream md;
-    md << "<!-- " << header << " -->\n"
-       << "| scene | bundle | level (dof) | minima found | expected | time to first | time to "
-          "expected | samples | "
-          "baseline A minima | baseline B minima | A: time to expected | ratio minima (ours/A) |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    std::vector<nlohmann::json> records;
     std::cout << header << "\n";
     int failures = 0;
-    for (const std::string& file : files) {
+    for (size_t fileIndex = 0; fileIndex < files.size(); ++fileIndex) {
+        const std::string& file = files[fileIndex];
         Diagnostics d;
         Exploration opened;
         const bool ok = openScene(file, {}, &opened, d);
@@ -164,6 +205,9 @@ int bench(const std::vector<std::string>& args) {
         std::vector<ExplorerRun> runs;
         std::vector<BaselineRun> as, bs;
         for (int k = 0; k < seeds; ++k) {
+            if (!inShard(fileIndex * static_cast<size_t>(seeds) + static_cast<size_t>(k), shard,
+                         shards))
+                continue;
             const unsigned seed = params.seed + static_cast<unsigned>(k);
             runs.push_back(runExplorer(scene, *spec, params, seed));
             const double t = runs.back().seconds;
@@ -175,72 +219,11 @@ int bench(const std::vector<std::string>& args) {
                 std::cout << " " << l.minima;
             std::cout << "; baseline A " << as.back().distinctMinima << ", B "
                       << bs.back().distinctMinima << "\n";
+            records.push_back(
+                benchRecord(file, *scene, *spec, runs.back(), as.back(), bs.back(), header));
         }
-        nlohmann::json js;
-        js["scene"] = scene->name;
-        js["file"] = file;
-        js["bundle"] = spec->name;
-        const size_t levels = runs.front().levels.size();
-        for (size_t l = 0; l < levels; ++l) {
-            std::vector<double> minima, first, toExp, samples, checks, cps;
-            for (const auto& r : runs) {
-                if (l >= r.levels.size())
-                    continue;
-                const auto& s = r.levels[l];
-                minima.push_back(s.minima);
-                first.push_back(s.timeToFirst);
-                toExp.push_back(s.timeToExpected);
-                samples.push_back(s.samples);
-                checks.push_back(double(s.collisionChecks));
-                cps.push_back(s.seconds > 0 ? s.collisionChecks / s.seconds : 0);
-            }
-            const auto& s0 = runs.front().levels[l];
-            const bool top = l + 1 == levels;
-            std::vector<double> aMin, bMin, aExp;
-            for (const auto& a : as) {
-                aMin.push_back(a.distinctMinima);
-                aExp.push_back(a.timeToExpected);
-            }
-            for (const auto& b : bs)
-                bMin.push_back(b.distinctMinima);
-            const Summary sm = summarize(minima), sa = summarize(aMin);
-            md << "| " << scene->name << " | " << spec->name << " | " << s0.level + 1 << " ("
-               << s0.dof << ") | " << fmt(sm, 1) << " | "
-               << (s0.expected >= 0 ? std::to_string(s0.expected) : "-") << " | "
-               << fmt(summarize(first), 3, " s") << " | " << fmt(summarize(toExp), 3, " s") << " | "
-               << fmt(summarize(samples), 0) << " | " << (top ? fmt(sa, 1) : "") << " | "
-               << (top ? fmt(summarize(bMin), 1) : "") << " | "
-               << (top ? fmt(summarize(aExp), 3, " s") : "") << " | ";
-            if (top && sa.median > 0)
-                md << std::fixed << std::setprecision(2) << sm.median / sa.median;
-            else if (top)
-                md << (sm.median > 0 ? "∞" : "-");
-            md << " |\n";
-            nlohmann::json jl = {{"level", l},
-                                 {"dof", s0.dof},
-                                 {"expected", s0.expected},
-                                 {"minima", minima},
-                                 {"time_to_first", first},
-                                 {"time_to_expected", toExp},
-                                 {"samples", samples},
-                                 {"collision_checks", checks},
-                                 {"checks_per_second", cps}};
-            js["levels"].push_back(jl);
-        }
-        for (const auto& a : as)
-            js["baseline_a"].push_back({{"seed", a.seed},
-                                        {"minima", a.distinctMinima},
-                                        {"solutions", a.solutions},
-                                        {"time_to_expected", a.timeToExpected},
-                                        {"seconds", a.seconds}});
-        for (const auto& b : bs)
-            js["baseline_b"].push_back({{"seed", b.seed},
-                                        {"minima", b.distinctMinima},
-                                        {"time_to_expected", b.timeToExpected},
-                                        {"seconds", b.seconds}});
-        for (const auto& r : runs)
-            js["explorer_seconds"].push_back(r.seconds);
-        out["scenes"].push_back(js);
+        if (runs.empty())
+            continue;
         if (opt.has("--csv")) {
             std::error_code ec;
             fs::create_directories(opt.value("--csv"), ec);
@@ -269,18 +252,11 @@ int bench(const std::vector<std::string>& args) {
             }
         }
     }
-    std::cout << "\n" << md.str();
-    std::string error;
-    if (opt.has("--json") &&
-        !writeFileAtomically(opt.value("--json"), out.dump(1) + "\n", &error)) {
-        std::cerr << error << "\n";
-        return 1;
-    }
-    if (opt.has("--markdown") && !writeFileAtomically(opt.value("--markdown"), md.str(), &error)) {
-        std::cerr << error << "\n";
-        return 1;
-    }
-    return failures ? 1 : 0;
+    BenchTables tables = benchTables(records, header);
+    if (opt.has("--shard"))
+        tables.summary["shard"] = opt.value("--shard");
+    tables.summary["records"] = records;
+    return writeTables(tables, opt.value("--json"), opt.value("--markdown")) && !failures ? 0 : 1;
 }
 
 }  // namespace mex::cli

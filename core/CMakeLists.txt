@@ -42,6 +42,7 @@ add_library(mex_core
   io/SceneFileEdit.cpp
   io/BundleEntryText.cpp
   exploration/Exploration.cpp
+  bench/BenchReport.cpp
   bench/Benchmark.cpp
   bench/Fidelity.cpp
 )

@@ -5,6 +5,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
 #include <chrono>
+#include <ctime>
 
 #include "collision/CollisionChecker.h"
 #include "collision/CollisionGeometry.h"
@@ -37,6 +38,12 @@ std::shared_ptr<const FiberBundle> buildOrThrow(const Scene& scene, const Bundle
 
 }  // namespace
 
+double processCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& spec,
                         ExplorerParams params, unsigned seed) {
     params.seed = seed;
@@ -52,6 +59,7 @@ ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& sp
         st.expected =
             st.level < static_cast<int>(spec.expected.size()) ? spec.expected[st.level] : -1;
         const auto tl = Clock::now();
+        const double cpu0 = processCpuSeconds();
         double best = 0.0;
         auto onMinimum = [&](int id) {
             const double t = since(tl);
@@ -67,6 +75,7 @@ ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& sp
         };
         const auto r = ex.expand(node, ob::plannerNonTerminatingCondition(), {}, onMinimum);
         st.seconds = since(tl);
+        st.cpuSeconds = processCpuSeconds() - cpu0;
         st.status = statusName(r.status);
         st.samples = r.samples;
         st.collisionChecks = r.collisionChecks;

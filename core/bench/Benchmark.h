@@ -21,6 +21,7 @@ struct LevelStats {
     double timeToFirst = -1.0;     ///< Seconds from the expansion's start; -1 if none found.
     double timeToExpected = -1.0;  ///< Seconds until `expected` minima; -1 if not reached.
     double seconds = 0.0;          ///< Duration of the expansion.
+    double cpuSeconds = 0.0;       ///< Process CPU time during it (all threads).
     long samples = 0;              ///< Samples drawn.
     int denseVertices = 0, sparseVertices = 0, sparseEdges = 0;
     std::uint64_t collisionChecks = 0;
@@ -61,6 +62,9 @@ BaselineRun runRrtRestarts(std::shared_ptr<const Scene> scene, const ExplorerPar
 /// the root expanded again and again for \p seconds.
 BaselineRun runSingleLevel(std::shared_ptr<const Scene> scene, ExplorerParams params, unsigned seed,
                            double seconds, int expected);
+
+/// Process CPU time so far (all threads), seconds.
+double processCpuSeconds();
 
 /// Validity checks per second through our checker, against the same
 /// configurations checked as raw FCL calls, for the full level of \p scene.

@@ -25,6 +25,7 @@ class TestCli : public QObject {
     void exploreSelect();
     void badOptions();
     void benchBookkeeping();
+    void benchShardsMerge();
 
   private:
     struct Result {
@@ -218,6 +219,49 @@ void TestCli::benchBookkeeping() {
              "--configs", "20000"});
     QVERIFY2(c.code == 0, qPrintable(c.out + c.err));
     QVERIFY(c.out.contains("ratio ours/FCL"));
+}
+
+void TestCli::benchShardsMerge() {
+    QTemporaryDir dir;
+    const QString scene = QString(MEX_SOURCE_DIR) + "/scenes/crossing_disks.yaml";
+    const QString a = dir.filePath("a.json"), b = dir.filePath("b.json");
+    const QString merged = dir.filePath("m.json"), md = dir.filePath("m.md");
+    // Two slices of the (scene, seed) runs, one seed each.
+    for (const auto& [shard, file] : {std::pair{"1/2", a}, std::pair{"2/2", b}}) {
+        const Result r = run({"bench", scene, "--seeds", "2", "--shard", shard, "--json", file});
+        QVERIFY2(r.code == 0, qPrintable(r.out + r.err));
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject doc = QJsonDocument::fromJson(f.readAll()).object();
+        QCOMPARE(doc["records"].toArray().size(), 1);
+        QCOMPARE(doc["shard"].toString(), QString(shard));
+    }
+    const Result m = run({"bench", "--merge", a, b, "--json", merged, "--markdown", md});
+    QVERIFY2(m.code == 0, qPrintable(m.out + m.err));
+    QVERIFY(m.out.startsWith("2 runs from 2 files"));
+    QFile f(merged);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QJsonObject doc = QJsonDocument::fromJson(f.readAll()).object();
+    QCOMPARE(doc["seeds"].toInt(), 2);
+    const QJsonObject s = doc["scenes"].toArray().at(0).toObject();
+    QCOMPARE(s["seeds"].toArray(), QJsonArray({1, 2}));
+    const QJsonObject level = s["levels"].toArray().at(0).toObject();
+    QCOMPARE(level["minima"].toArray(), QJsonArray({2, 2}));
+    // Every ratio the table shows is in the JSON too.
+    QCOMPARE(level["ratio_minima_ours_to_a"].toDouble(), 1.0);
+    QVERIFY(level["median"].toObject()["time_to_first"].toObject()["median"].toDouble() > 0);
+    for (const auto& load : level["cpu_per_wall"].toArray())
+        QVERIFY(load.toDouble() > 0.5);
+    QFile mf(md);
+    QVERIFY(mf.open(QIODevice::ReadOnly));
+    QVERIFY(mf.readAll().contains("| Crossing disks | full | 1 (2) | 2.0 | 2 |"));
+    // Bad input: a slice that does not exist, a shard without a file, a
+    // file that is not a bench record.
+    QCOMPARE(run({"bench", scene, "--shard", "3/2", "--json", a}).code, 2);
+    QCOMPARE(run({"bench", scene, "--shard", "1/2"}).code, 2);
+    const Result bad = run({"bench", "--merge", a, dir.filePath("missing.json")});
+    QCOMPARE(bad.code, 1);
+    QVERIFY(bad.err.contains("missing.json"));
 }
 
 QTEST_GUILESS_MAIN(TestCli)

@@ -1,0 +1,240 @@
+#include "bench/BenchReport.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <iomanip>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace mex {
+
+namespace {
+
+using nlohmann::json;
+
+/// Median and range of the defined values (>= 0) of a sample.
+struct Summary {
+    double median = 0, lo = 0, hi = 0;
+    int n = 0;  ///< Values that were defined.
+};
+
+Summary summarize(std::vector<double> v) {
+    v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return x < 0; }), v.end());
+    Summary s;
+    s.n = static_cast<int>(v.size());
+    if (v.empty())
+        return s;
+    std::sort(v.begin(), v.end());
+    s.lo = v.front();
+    s.hi = v.back();
+    s.median = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+    return s;
+}
+
+json toJson(const Summary& s) {
+    if (s.n == 0)
+        return nullptr;
+    return {{"median", s.median}, {"min", s.lo}, {"max", s.hi}, {"n", s.n}};
+}
+
+std::string fmt(const Summary& s, int prec = 2, const char* unit = "") {
+    if (s.n == 0)
+        return "-";
+    std::ostringstream o;
+    o << std::fixed << std::setprecision(prec) << s.median << unit;
+    if (s.hi > s.lo)
+        o << " (" << s.lo << "–" << s.hi << ")";
+    return o.str();
+}
+
+json levelJson(const LevelStats& s) {
+    return {{"level", s.level},
+            {"dof", s.dof},
+            {"expected", s.expected},
+            {"minima", s.minima},
+            {"time_to_first", s.timeToFirst},
+            {"time_to_expected", s.timeToExpected},
+            {"seconds", s.seconds},
+            {"cpu_seconds", s.cpuSeconds},
+            {"samples", s.samples},
+            {"collision_checks", s.collisionChecks},
+            {"status", s.status}};
+}
+
+json baselineJson(const BaselineRun& b) {
+    return {{"seed", b.seed},
+            {"minima", b.distinctMinima},
+            {"solutions", b.solutions},
+            {"time_to_expected", b.timeToExpected},
+            {"seconds", b.seconds}};
+}
+
+/// Column of \p key over the records' level \p l (records without it skipped).
+std::vector<double> column(const std::vector<const json*>& runs, size_t l, const char* key) {
+    std::vector<double> v;
+    for (const json* r : runs) {
+        const json& levels = (*r)["explorer"]["levels"];
+        if (l < levels.size())
+            v.push_back(levels[l][key].get<double>());
+    }
+    return v;
+}
+
+}  // namespace
+
+json benchRecord(const std::string& file, const Scene& scene, const BundleSpec& bundle,
+                 const ExplorerRun& run, const BaselineRun& a, const BaselineRun& b,
+                 const std::string& header) {
+    json levels = json::array();
+    for (const auto& l : run.levels)
+        levels.push_back(levelJson(l));
+    return {{"file", file},
+            {"scene", scene.name},
+            {"bundle", bundle.name},
+            {"seed", run.seed},
+            {"header", header},
+            {"explorer", {{"seconds", run.seconds}, {"levels", levels}}},
+            {"baseline_a", baselineJson(a)},
+            {"baseline_b", baselineJson(b)}};
+}
+
+BenchTables benchTables(std::vector<json> records, const std::string& header) {
+    // Scene-major by file name (not path: shards may run from other folders), then seed.
+    auto stem = [](const json& r) {
+        return std::filesystem::path(r["file"].get<std::string>()).stem().string();
+    };
+    std::stable_sort(records.begin(), records.end(), [&](const json& x, const json& y) {
+        return std::make_tuple(stem(x), x["bundle"].get<std::string>(), x["seed"].get<unsigned>()) <
+               std::make_tuple(stem(y), y["bundle"].get<std::string>(), y["seed"].get<unsigned>());
+    });
+    std::vector<std::vector<const json*>> groups;
+    for (const json& r : records) {
+        if (groups.empty() || stem(*groups.back().front()) != stem(r) ||
+            (*groups.back().front())["bundle"] != r["bundle"])
+            groups.emplace_back();
+        groups.back().push_back(&r);
+    }
+    BenchTables t;
+    std::set<unsigned> seeds;
+    std::ostringstream md;
+    md << "<!-- " << header << " -->\n"
+       << "| scene | bundle | level (dof) | minima found | expected | time to first | time to "
+          "expected | samples | CPU/wall | baseline A minima | baseline B minima | A: time to "
+          "expected | ratio minima (ours/A) |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    t.summary["header"] = header;
+    t.summary["scenes"] = json::array();
+    for (const auto& runs : groups) {
+        const json& first = *runs.front();
+        json js = {{"scene", first["scene"]}, {"file", first["file"]}, {"bundle", first["bundle"]}};
+        std::vector<double> aMin, aExp, bMin, bExp, total;
+        for (const json* r : runs) {
+            seeds.insert((*r)["seed"].get<unsigned>());
+            js["seeds"].push_back((*r)["seed"]);
+            js["baseline_a"].push_back((*r)["baseline_a"]);
+            js["baseline_b"].push_back((*r)["baseline_b"]);
+            aMin.push_back((*r)["baseline_a"]["minima"].get<double>());
+            aExp.push_back((*r)["baseline_a"]["time_to_expected"].get<double>());
+            bMin.push_back((*r)["baseline_b"]["minima"].get<double>());
+            bExp.push_back((*r)["baseline_b"]["time_to_expected"].get<double>());
+            total.push_back((*r)["explorer"]["seconds"].get<double>());
+        }
+        js["explorer_seconds"] = total;
+        const size_t levels = first["explorer"]["levels"].size();
+        for (size_t l = 0; l < levels; ++l) {
+            const json& l0 = first["explorer"]["levels"][l];
+            const bool top = l + 1 == levels;
+            const auto minima = column(runs, l, "minima");
+            const auto seconds = column(runs, l, "seconds");
+            const auto cpu = column(runs, l, "cpu_seconds");
+            std::vector<double> cpuPerWall;
+            for (size_t k = 0; k < seconds.size(); ++k)
+                cpuPerWall.push_back(seconds[k] > 0 ? cpu[k] / seconds[k] : -1.0);
+            std::vector<double> cps;
+            const auto checks = column(runs, l, "collision_checks");
+            for (size_t k = 0; k < seconds.size(); ++k)
+                cps.push_back(seconds[k] > 0 ? checks[k] / seconds[k] : 0.0);
+            const Summary sm = summarize(minima), sa = summarize(aMin);
+            const Summary first_ = summarize(column(runs, l, "time_to_first"));
+            const Summary toExp = summarize(column(runs, l, "time_to_expected"));
+            const Summary samples = summarize(column(runs, l, "samples"));
+            const Summary load = summarize(cpuPerWall);
+            // Ours over A: minima found on the full level, and A's time to
+            // the expected count over ours (> 1: we are sooner).
+            json ratioMinima = nullptr, ratioTime = nullptr;
+            const Summary sExp = summarize(aExp);
+            if (top && sa.median > 0)
+                ratioMinima = sm.median / sa.median;
+            if (top && sExp.n > 0 && toExp.n > 0 && toExp.median > 0)
+                ratioTime = sExp.median / toExp.median;
+            md << "| " << first["scene"].get<std::string>() << " | "
+               << first["bundle"].get<std::string>() << " | " << l0["level"].get<int>() + 1 << " ("
+               << l0["dof"].get<int>() << ") | " << fmt(sm, 1) << " | "
+               << (l0["expected"].get<int>() >= 0 ? std::to_string(l0["expected"].get<int>()) : "-")
+               << " | " << fmt(first_, 3, " s") << " | " << fmt(toExp, 3, " s") << " | "
+               << fmt(samples, 0) << " | " << fmt(load, 2) << " | " << (top ? fmt(sa, 1) : "")
+               << " | " << (top ? fmt(summarize(bMin), 1) : "") << " | "
+               << (top ? fmt(sExp, 3, " s") : "") << " | ";
+            if (!ratioMinima.is_null())
+                md << std::fixed << std::setprecision(2) << ratioMinima.get<double>();
+            else if (top)
+                md << (sm.median > 0 ? "∞" : "-");
+            md << " |\n";
+            json jl = {{"level", l},
+                       {"dof", l0["dof"]},
+                       {"expected", l0["expected"]},
+                       {"minima", minima},
+                       {"time_to_first", column(runs, l, "time_to_first")},
+                       {"time_to_expected", column(runs, l, "time_to_expected")},
+                       {"samples", column(runs, l, "samples")},
+                       {"collision_checks", checks},
+                       {"checks_per_second", cps},
+                       {"cpu_per_wall", cpuPerWall},
+                       {"median",
+                        {{"minima", toJson(sm)},
+                         {"time_to_first", toJson(first_)},
+                         {"time_to_expected", toJson(toExp)},
+                         {"samples", toJson(samples)},
+                         {"cpu_per_wall", toJson(load)}}}};
+            if (top) {
+                jl["baseline_a_minima"] = toJson(sa);
+                jl["baseline_b_minima"] = toJson(summarize(bMin));
+                jl["baseline_a_time_to_expected"] = toJson(sExp);
+                jl["ratio_minima_ours_to_a"] = ratioMinima;
+                jl["ratio_time_to_expected_a_to_ours"] = ratioTime;
+            }
+            js["levels"].push_back(jl);
+        }
+        t.summary["scenes"].push_back(js);
+    }
+    t.summary["seeds"] = static_cast<int>(seeds.size());
+    t.markdown = md.str();
+    return t;
+}
+
+bool inShard(size_t index, int shard, int shards) {
+    return shards <= 1 || static_cast<int>(index % static_cast<size_t>(shards)) == shard - 1;
+}
+
+bool parseShard(const std::string& text, int* shard, int* shards) {
+    const size_t slash = text.find('/');
+    if (slash == std::string::npos || slash == 0 || slash + 1 >= text.size())
+        return false;
+    try {
+        size_t used = 0;
+        const int i = std::stoi(text.substr(0, slash), &used);
+        if (used != slash)
+            return false;
+        const int n = std::stoi(text.substr(slash + 1), &used);
+        if (used != text.size() - slash - 1 || n < 1 || i < 1 || i > n)
+            return false;
+        *shard = i;
+        *shards = n;
+        return true;
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+
+}  // namespace mex
