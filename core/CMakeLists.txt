@@ -25,6 +25,7 @@ add_library(mex_core
   explorer/ExpansionResult.cpp
   explorer/Explorer.cpp
   explorer/ExplorerMinima.cpp
+  explorer/ExplorerSampling.cpp
   explorer/Snapshots.cpp
   roadmap/Roadmap.cpp
   roadmap/AlternativePaths.cpp

@@ -92,8 +92,17 @@ int CollisionChecker::selfPairs(int robot) const {
     return 0;
 }
 
+std::uint64_t CollisionChecker::checks() const {
+    std::uint64_t total = 0;
+    for (const Slot& s : checks_)
+        total += s.n.load(std::memory_order_relaxed);
+    return total;
+}
+
 bool CollisionChecker::isValid(const double* x) const {
-    checks_.fetch_add(1, std::memory_order_relaxed);
+    static std::atomic<unsigned> threads{0};
+    thread_local const unsigned slot = threads.fetch_add(1) % kSlots;
+    checks_[slot].n.fetch_add(1, std::memory_order_relaxed);
     return !collide(x, nullptr);
 }
 

@@ -3,6 +3,7 @@
 /// Collision checking of one level's configurations: every present robot
 /// against the obstacles, against each other, and against itself.
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -33,7 +34,7 @@ class CollisionChecker {
     /// Names of the first colliding pair at \p x ("disk1 / wall"), empty if free.
     std::string firstCollision(const double* x) const;
     /// Number of isValid() calls so far.
-    std::uint64_t checks() const { return checks_.load(std::memory_order_relaxed); }
+    std::uint64_t checks() const;
     /// Self-collision link pairs checked for the component of robot \p robot.
     int selfPairs(int robot) const;
 
@@ -45,7 +46,14 @@ class CollisionChecker {
     const Scene& scene_;
     std::vector<std::unique_ptr<Body>> bodies_;
     std::vector<std::shared_ptr<const CollisionGeometry>> obstacles_;
-    mutable std::atomic<std::uint64_t> checks_{0};
+    /// isValid() calls, counted in slots on separate cache lines: threads
+    /// checking at once each bump their own slot (one shared counter cost
+    /// more than a disk check, the line bouncing between the cores).
+    struct alignas(64) Slot {
+        std::atomic<std::uint64_t> n{0};
+    };
+    static constexpr size_t kSlots = 8;
+    mutable std::array<Slot, kSlots> checks_;
 };
 
 }  // namespace mex

@@ -2,6 +2,9 @@
 /// \file Expansion.h
 /// What the explorer keeps per expanded node (private to explorer/).
 
+#include <array>
+#include <deque>
+
 #include "explorer/Explorer.h"
 #include "roadmap/DenseRoadmap.h"
 #include "roadmap/SparseRoadmap.h"
@@ -21,6 +24,18 @@ struct Explorer::Expansion {
     long taken = 0;  ///< Free samples the sparse roadmap took (guard, connector, cycle).
     int candidatesTried = 0;
     std::vector<Path> hidden;  ///< Cycling minima found and not listed.
+    /// A sample drawn ahead of its turn, with the roadmap's checks for it.
+    struct Drawn {
+        std::vector<double> x;
+        bool valid = false;
+        SparseRoadmap::Probe probe;
+    };
+    /// Samples drawn and not offered yet, in the order drawn: the roadmaps
+    /// take them one by one in that order, as if drawn one at a time.
+    std::deque<Drawn> drawn;
+    /// The sampling parameters (bias, perturbation, bridge) they were drawn
+    /// with: other parameters drop them.
+    std::array<double, 3> drawnWith{};
 };
 
 }  // namespace mex

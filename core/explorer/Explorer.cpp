@@ -1,10 +1,9 @@
 #include "explorer/Explorer.h"
-#include "explorer/Expansion.h"
 
+#include <algorithm>
 #include <optional>
-#include <random>
 
-#include "minima/Deformation.h"
+#include "explorer/Expansion.h"
 #include "roadmap/DenseRoadmap.h"
 #include "roadmap/SparseRoadmap.h"
 
@@ -99,124 +98,6 @@ Explorer::Expansion& Explorer::expansionOf(int id) {
         slot->dense.add(c.level().goal);
     }
     return *slot;
-}
-
-bool Explorer::sampleBundle(Expansion& e, int id, std::vector<double>& x) {
-    const MinimumNode& node = tree_.node(id);
-    const int k = node.level + 1;
-    const LevelContext& top = *contexts_[k];
-    x.resize(top.level().reals());
-    if (node.parent < 0 && k == 0) {  // the root: uniform on level 1
-        top.sampler().sample(e.rng, x.data());
-        return top.isValid(x) || bridge(e, top, x);
-    }
-    // Component restriction sampling (paper Alg. 3): a base sample near the
-    // selected minimum, a uniform fiber, lifted component by component.
-    const LevelContext& base = *contexts_[k - 1];
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    std::vector<double> b;
-    const DenseRoadmap* baseGraph = denseRoadmap(node.parent);
-    const double graphShare = 0.2;
-    if (baseGraph && baseGraph->graph().vertexCount() > 2 && u(e.rng) < graphShare) {
-        // Graph sampling: any known free base configuration.
-        std::uniform_int_distribution<int> pick(0, baseGraph->graph().capacity() - 1);
-        b = baseGraph->graph().config(pick(e.rng));
-    } else {
-        // Towards the minimum: a point along it, spread by rho.
-        const Path& p = node.path;
-        const Path one = resample(base, p, 65);
-        const double s = u(e.rng) * 64.0;
-        const int i = std::min(63, static_cast<int>(s));
-        b = base.interpolate(one[i], one[i + 1], s - i);
-        // Spread by rho: wider spreads reach classes whose projections still
-        // deform into the minimum but that loop around the other robots.
-        std::normal_distribution<double> n(
-            0.0, params_.biasFactor * base.measure() / std::sqrt(double(b.size())));
-        for (double& v : b)
-            v += n(e.rng);
-    }
-    // The epsilon-neighbourhood perturbation helps through narrow passages.
-    const double eps = params_.perturbationFactor * base.measure();
-    for (double& v : b)
-        v += (2.0 * u(e.rng) - 1.0) * eps;
-    base.sampler().normalize(b.data());
-    if (!base.isValid(b))
-        return false;  // admissible: its lifts would all collide
-    std::vector<double> any(x.size()), fiber(bundle_->fiberReals(k - 1));
-    top.sampler().sample(e.rng, any.data());
-    bundle_->fiber(k - 1, any.data(), fiber.data());
-    bundle_->lift(k - 1, b.data(), fiber.data(), x.data());
-    return top.isValid(x) || bridge(e, top, x);
-}
-
-std::optional<ExpansionResult::Stop> Explorer::grow(Expansion& e, int id, long samplesWanted,
-                                                    long roundEnd,
-                                                    std::chrono::steady_clock::time_point since,
-                                                    const ob::PlannerTerminationCondition& cancel,
-                                                    ExpansionResult& result, ExplorerProgress& pr,
-                                                    const Reporter& report) {
-    using Stop = ExpansionResult::Stop;
-    auto elapsed = [&] {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-    };
-    const bool bySamples = samplesWanted > 0;
-    const bool byRule = !bySamples && params_.saturation > 0;
-    long quiet = pr.quietSamples;  // consecutive valid samples the sparse roadmap did not take
-    std::vector<double> x;
-    for (;;) {
-        if (cancel)
-            return Stop::Cancelled;
-        const bool timeUp = params_.budgetSeconds > 0.0 && elapsed() >= params_.budgetSeconds;
-        if (bySamples) {
-            if (result.samples >= samplesWanted)
-                return Stop::Budget;
-        } else if (!byRule) {
-            // With neither budget set the expansion runs until cancelled (the GUI's "until I stop
-            // it").
-            if (timeUp)
-                return Stop::Budget;
-        } else if (quiet >= params_.saturation && e.sparse.solved()) {
-            return Stop::Saturated;
-        } else if (params_.sampleCap > 0 && result.samples >= params_.sampleCap) {
-            return Stop::SampleCap;
-        } else if (timeUp) {
-            return Stop::TimeCap;
-        } else if (result.samples >= roundEnd) {
-            return std::nullopt;  // the round is over
-        }
-        ++result.samples;
-        ++e.samples;
-        if (sampleBundle(e, id, x)) {
-            e.dense.add(x);
-            const bool took = e.sparse.add(x) != SparseRoadmap::Added::Nothing;
-            quiet = took ? 0 : quiet + 1;
-            pr.quietSamples = quiet;
-            ++e.valid;
-            e.taken += took ? 1 : 0;
-        }
-        if (result.samples % 64 == 0)
-            report("sampling");
-    }
-}
-
-bool Explorer::bridge(Expansion& e, const LevelContext& c, std::vector<double>& x) {
-    // Bridge test (Hsu et al. 2003): two colliding ends a short step apart
-    // with a free midpoint mark a narrow passage, where uniform samples are rare.
-    if (params_.bridgeFactor <= 0.0)
-        return false;
-    std::normal_distribution<double> n(0.0,
-                                       params_.bridgeFactor * c.measure() / std::sqrt(x.size()));
-    std::vector<double> y = x;
-    for (double& v : y)
-        v += n(e.rng);
-    c.sampler().normalize(y.data());
-    if (c.isValid(y))
-        return false;
-    std::vector<double> m = c.interpolate(x, y, 0.5);
-    if (!c.isValid(m))
-        return false;
-    x = std::move(m);
-    return true;
 }
 
 bool Explorer::setParams(const ExplorerParams& p) {

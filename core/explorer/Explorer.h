@@ -89,6 +89,11 @@ class Explorer {
     struct Expansion;
     Expansion& expansionOf(int id);
     bool sampleBundle(Expansion& e, int id, std::vector<double>& out);
+    /// Draws the next kBatch samples of node \p id's expansion into
+    /// Expansion::drawn and probes the sparse roadmap for them on every core.
+    void drawBatch(Expansion& e, int id);
+    /// Samples drawn, and probed in parallel, at a time.
+    static constexpr int kBatch = 64;
     bool bridge(Expansion& e, const LevelContext& c, std::vector<double>& x);
     /// Reports progress in a phase ("sampling", "minima", ...).
     using Reporter = std::function<void(const char*)>;

@@ -16,6 +16,12 @@ int SparseRoadmap::find(int v) const {
     return v;
 }
 
+int SparseRoadmap::root(int v) const {
+    while (component_[v] != v)
+        v = component_[v];
+    return v;
+}
+
 void SparseRoadmap::unite(int a, int b) {
     component_[find(a)] = find(b);
 }
@@ -35,14 +41,78 @@ bool SparseRoadmap::solved() const {
     return graph_.capacity() >= 2 && find(0) == find(1);
 }
 
-SparseRoadmap::Added SparseRoadmap::add(const std::vector<double>& x) {
+namespace {
+/// Cycles tested per sample: the nearest pairs of visible vertices.
+constexpr int kMaxCyclePairs = 3;
+}  // namespace
+
+template <typename F>
+void SparseRoadmap::forCyclePairs(const std::vector<int>& visible, F&& f) const {
+    // The nearest visible, non-adjacent pairs; f returns true to stop.
+    int pairs = 0;
+    for (size_t i = 0; i < visible.size() && pairs < kMaxCyclePairs; ++i)
+        for (size_t j = i + 1; j < visible.size() && pairs < kMaxCyclePairs; ++j) {
+            const int a = visible[i], b = visible[j];
+            if (graph_.hasEdge(a, b))
+                continue;
+            ++pairs;
+            if (f(a, b))
+                return;
+        }
+}
+
+std::vector<int> SparseRoadmap::near(const std::vector<double>& x) const {
+    return graph_.nearestR(graph_.context().state(x).get(), delta_);
+}
+
+SparseRoadmap::Probe SparseRoadmap::probe(const std::vector<double>& x,
+                                          std::vector<int> near) const {
     const LevelContext& c = graph_.context();
-    // Alive vertices within delta, nearest first.
-    const std::vector<int> near = graph_.nearestR(c.state(x).get(), delta_);
+    Probe p;
+    p.near = std::move(near);
     std::vector<int> visible;
-    for (int v : near)
-        if (c.checkMotion(graph_.config(v), x))
+    for (int v : p.near) {
+        p.visible.push_back(c.checkMotion(graph_.config(v), x) ? 1 : 0);
+        if (p.visible.back())
             visible.push_back(v);
+    }
+    // A guard or a connector as things stand tests no cycle.
+    std::vector<int> reps;
+    for (int v : visible)
+        if (std::find(reps.begin(), reps.end(), root(v)) == reps.end())
+            reps.push_back(root(v));
+    if (reps.size() != 1)
+        return p;
+    forCyclePairs(visible, [&](int a, int b) {
+        Probe::Cycle cycle{a, b, graph_.shortestPath(a, b), false};
+        if (cycle.route.empty())
+            return false;
+        cycle.deforms =
+            deformable(c, graph_.toPath(cycle.route), {graph_.config(a), x, graph_.config(b)}, 16);
+        const bool useful = !cycle.deforms;
+        p.cycles.push_back(std::move(cycle));
+        return useful;
+    });
+    return p;
+}
+
+SparseRoadmap::Added SparseRoadmap::add(const std::vector<double>& x, const Probe* probe) {
+    const LevelContext& c = graph_.context();
+    // Alive vertices within delta, nearest first; motions the probe checked
+    // are not checked again (vertices never move).
+    const std::vector<int> candidates = near(x);
+    std::vector<int> visible;
+    for (int v : candidates) {
+        int known = -1;
+        if (probe)
+            for (size_t k = 0; k < probe->near.size() && known < 0; ++k)
+                if (probe->near[k] == v)
+                    known = probe->visible[k];
+        if (known < 0)
+            known = c.checkMotion(graph_.config(v), x) ? 1 : 0;
+        if (known)
+            visible.push_back(v);
+    }
 
     auto insert = [&](const std::vector<int>& to) {
         const int id = graph_.addVertex(x);
@@ -73,26 +143,37 @@ SparseRoadmap::Added SparseRoadmap::add(const std::vector<double>& x) {
     }
     // Useful cycle: the two nearest visible, non-adjacent vertices whose graph
     // route does not deform into the detour through x.
-    const int maxPairs = 3;
-    int pairs = 0;
-    for (size_t i = 0; i < visible.size() && pairs < maxPairs; ++i)
-        for (size_t j = i + 1; j < visible.size() && pairs < maxPairs; ++j) {
-            const int a = visible[i], b = visible[j];
-            if (graph_.hasEdge(a, b))
-                continue;
-            ++pairs;
-            const auto route = graph_.shortestPath(a, b);
-            if (route.empty())
-                continue;
-            const Path existing = graph_.toPath(route);
-            const Path detour{graph_.config(a), x, graph_.config(b)};
+    bool useful = false;
+    int a = -1, b = -1;
+    forCyclePairs(visible, [&](int u, int v) {
+        const auto route = graph_.shortestPath(u, v);
+        if (route.empty())
+            return false;
+        bool deforms = false;
+        const Probe::Cycle* known = nullptr;
+        if (probe)
+            for (const auto& cycle : probe->cycles)
+                if (cycle.a == u && cycle.b == v && cycle.route == route)
+                    known = &cycle;
+        if (known) {
+            deforms = known->deforms;
+        } else {
             // A coarse test suffices here: a cycle kept in doubt costs one more
             // candidate path later, which the careful test then sorts out.
-            if (!deformable(c, existing, detour, 16)) {
-                insert({a, b});
-                return Added::Cycle;
-            }
+            deforms =
+                deformable(c, graph_.toPath(route), {graph_.config(u), x, graph_.config(v)}, 16);
         }
+        if (!deforms) {
+            useful = true;
+            a = u;
+            b = v;
+        }
+        return useful;
+    });
+    if (useful) {
+        insert({a, b});
+        return Added::Cycle;
+    }
     return Added::Nothing;
 }
 

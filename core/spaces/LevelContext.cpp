@@ -26,17 +26,20 @@ ob::SpaceInformationPtr makeSi(const Scene& scene, const Level& level,
 /// context's space (an address can come back after a context is gone).
 std::atomic<std::uint64_t> nextContextId{1};
 
-/// Two OMPL states of one context's space that a thread reuses: distance and
-/// interpolation run millions of times (path lengths, resampling, the
-/// optimizer), and allocating their states was a fifth of an expansion.
+/// Two OMPL states of one context's space that a thread reuses: distance,
+/// interpolation and the checks run millions of times (path lengths,
+/// resampling, the optimizer, the roadmaps), and allocating their states was
+/// a fifth of an expansion.
 struct Scratch {
     std::uint64_t owner = 0;
-    ob::StateSpacePtr space;  ///< Kept alive to free the states.
+    const ob::StateSpace* key = nullptr;  ///< si() and fineSi() have spaces of their own.
+    ob::StateSpacePtr space;              ///< Kept alive to free the states.
     ob::State* a = nullptr;
     ob::State* b = nullptr;
     void reset(std::uint64_t id, const ob::StateSpacePtr& s) {
         release();
         owner = id;
+        key = s.get();
         space = s;
         a = space->allocState();
         b = space->allocState();
@@ -54,13 +57,14 @@ struct Scratch {
     Scratch& operator=(const Scratch&) = delete;
 };
 
-/// This thread's scratch states for context \p id (a few contexts at once:
-/// an expansion works on its level and the one below).
+/// This thread's scratch states for context \p id and \p space (a few at
+/// once: an expansion works on its level, finely and coarsely, and the one
+/// below). A caller holds them only while it makes no other call here.
 Scratch& scratch(std::uint64_t id, const ob::StateSpacePtr& space) {
-    thread_local std::array<Scratch, 4> cache;
+    thread_local std::array<Scratch, 8> cache;
     thread_local unsigned next = 0;
     for (Scratch& s : cache)
-        if (s.owner == id)
+        if (s.owner == id && s.key == space.get())
             return s;
     Scratch& s = cache[next++ % cache.size()];
     s.reset(id, space);
@@ -81,7 +85,10 @@ LevelContext::LevelContext(const Scene& scene, const Level& level, double resolu
 }
 
 bool LevelContext::isValid(const std::vector<double>& x) const {
-    return si_->isValid(state(x).get());
+    const ob::StateSpacePtr& space = si_->getStateSpace();
+    Scratch& s = scratch(id_, space);
+    space->copyFromReals(s.a, x);
+    return si_->isValid(s.a);
 }
 
 double LevelContext::distance(const std::vector<double>& a, const std::vector<double>& b) const {
@@ -98,7 +105,11 @@ bool LevelContext::checkMotion(const std::vector<double>& a, const std::vector<d
 
 bool LevelContext::checkMotion(const std::vector<double>& a, const std::vector<double>& b,
                                const ob::SpaceInformationPtr& si) const {
-    return si->checkMotion(state(a).get(), state(b).get());
+    const ob::StateSpacePtr& space = si->getStateSpace();
+    Scratch& s = scratch(id_, space);
+    space->copyFromReals(s.a, a);
+    space->copyFromReals(s.b, b);
+    return si->checkMotion(s.a, s.b);
 }
 
 std::vector<double> LevelContext::interpolate(const std::vector<double>& a,

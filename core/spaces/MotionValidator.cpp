@@ -2,13 +2,47 @@
 
 #include <ompl/base/SpaceInformation.h>
 
-#include <queue>
+#include <array>
+#include <atomic>
+#include <vector>
 
 namespace ob = ompl::base;
 
 namespace mex {
 
-MotionValidator::MotionValidator(ob::SpaceInformation* si) : ob::MotionValidator(si) {}
+namespace {
+std::atomic<std::uint64_t> nextValidatorId{1};
+
+/// The state a thread's checks of one validator interpolate into, reused:
+/// allocating one per motion checked cost as much as checking a disk.
+struct Probe {
+    std::uint64_t owner = 0;
+    ob::StateSpacePtr space;
+    ob::State* state = nullptr;
+    ~Probe() {
+        if (space)
+            space->freeState(state);
+    }
+};
+
+ob::State* probeState(std::uint64_t id, const ob::StateSpacePtr& space) {
+    thread_local std::array<Probe, 4> cache;
+    thread_local unsigned next = 0;
+    for (Probe& p : cache)
+        if (p.owner == id)
+            return p.state;
+    Probe& p = cache[next++ % cache.size()];
+    if (p.space)
+        p.space->freeState(p.state);
+    p.owner = id;
+    p.space = space;
+    p.state = space->allocState();
+    return p.state;
+}
+}  // namespace
+
+MotionValidator::MotionValidator(ob::SpaceInformation* si)
+    : ob::MotionValidator(si), id_(nextValidatorId.fetch_add(1)) {}
 
 bool MotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
     if (!si_->isValid(s2))
@@ -16,23 +50,24 @@ bool MotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) cons
     const unsigned n = si_->getStateSpace()->validSegmentCount(s1, s2);
     if (n < 2)
         return true;
-    ob::State* s = si_->allocState();
-    // Bisection order over the n-1 interior points: ranges [lo, hi] of indices.
-    std::queue<std::pair<unsigned, unsigned>> ranges;
-    ranges.emplace(1, n - 1);
+    ob::State* s = probeState(id_, si_->getStateSpace());
+    // Bisection order over the n-1 interior points: ranges [lo, hi] of
+    // indices, first in first out (a vector kept by the thread: no
+    // allocation per motion).
+    thread_local std::vector<std::pair<unsigned, unsigned>> ranges;
+    ranges.clear();
+    ranges.emplace_back(1, n - 1);
     bool ok = true;
-    while (ok && !ranges.empty()) {
-        const auto [lo, hi] = ranges.front();
-        ranges.pop();
+    for (size_t head = 0; ok && head < ranges.size(); ++head) {
+        const auto [lo, hi] = ranges[head];
         const unsigned mid = (lo + hi) / 2;
         si_->getStateSpace()->interpolate(s1, s2, double(mid) / n, s);
         ok = si_->isValid(s);
         if (lo < mid)
-            ranges.emplace(lo, mid - 1);
+            ranges.emplace_back(lo, mid - 1);
         if (mid < hi)
-            ranges.emplace(mid + 1, hi);
+            ranges.emplace_back(mid + 1, hi);
     }
-    si_->freeState(s);
     return ok;
 }
 

@@ -7,6 +7,8 @@
 
 #include <ompl/base/MotionValidator.h>
 
+#include <cstdint>
+
 namespace mex {
 
 /// Checks segments at the space's longest valid segment length.
@@ -17,6 +19,9 @@ class MotionValidator : public ompl::base::MotionValidator {
     bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
     bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                      std::pair<ompl::base::State*, double>& lastValid) const override;
+
+  private:
+    std::uint64_t id_;  ///< Unique over the process: keys the per-thread scratch state.
 };
 
 }  // namespace mex
