@@ -90,8 +90,9 @@ class Explorer {
     Expansion& expansionOf(int id);
     bool sampleBundle(Expansion& e, int id, std::vector<double>& out);
     /// Draws the next kBatch samples of node \p id's expansion into
-    /// Expansion::drawn and probes the sparse roadmap for them on every core.
-    void drawBatch(Expansion& e, int id);
+    /// Expansion::drawn and probes the sparse roadmap for them on every core
+    /// (probing stops at \p cancel).
+    void drawBatch(Expansion& e, int id, const ompl::base::PlannerTerminationCondition& cancel);
     /// Samples drawn, and probed in parallel, at a time.
     static constexpr int kBatch = 64;
     bool bridge(Expansion& e, const LevelContext& c, std::vector<double>& x);

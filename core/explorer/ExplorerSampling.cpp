@@ -107,7 +107,7 @@ std::optional<ExpansionResult::Stop> Explorer::grow(Expansion& e, int id, long s
             return std::nullopt;  // the round is over
         }
         if (e.drawn.empty())
-            drawBatch(e, id);
+            drawBatch(e, id, cancel);
         const Expansion::Drawn d = std::move(e.drawn.front());
         e.drawn.pop_front();
         ++result.samples;
@@ -125,7 +125,7 @@ std::optional<ExpansionResult::Stop> Explorer::grow(Expansion& e, int id, long s
     }
 }
 
-void Explorer::drawBatch(Expansion& e, int id) {
+void Explorer::drawBatch(Expansion& e, int id, const ob::PlannerTerminationCondition& cancel) {
     // Drawn in order with the expansion's generator, so the samples are those
     // of drawing one at a time; the probes are checks only, split over the
     // cores in fixed slices, so neither the machine nor the thread count
@@ -144,7 +144,8 @@ void Explorer::drawBatch(Expansion& e, int id) {
             near.push_back(e.sparse.near(e.drawn[k].x));  // the index is not thread-safe
         }
     auto work = [&](size_t from, size_t to) {
-        for (size_t k = from; k < to; ++k)
+        // A probe left out on cancel only means that add() checks it all.
+        for (size_t k = from; k < to && !cancel; ++k)
             probed[k]->probe = e.sparse.probe(probed[k]->x, std::move(near[k]));
     };
     const size_t threads = std::clamp<size_t>(std::thread::hardware_concurrency(), 1, 8);
