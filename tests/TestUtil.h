@@ -62,4 +62,18 @@ inline bool passesFirst(const std::vector<std::vector<double>>& p, int i, double
     return false;
 }
 
+/// Two disks that must swap places in a corridor too narrow for them to
+/// pass each other: a level whose roadmap never joins start and goal.
+inline Scene corridorTooNarrow() {
+    return sceneFromText(R"(
+workspace: {min: [-1, -0.2, -1], max: [1, 0.2, 1]}
+robots:
+  - {name: a, shape: {type: disk, radius: 0.15}, space: R2, start: [-0.7, 0], goal: [0.7, 0]}
+  - {name: b, shape: {type: disk, radius: 0.15}, space: R2, start: [0.7, 0], goal: [-0.7, 0]}
+obstacles:
+  - {name: top, shape: {type: box, size: [3, 0.2, 1]}, pose: {xyz: [0, 0.28, 0]}}
+  - {name: bottom, shape: {type: box, size: [3, 0.2, 1]}, pose: {xyz: [0, -0.28, 0]}}
+)");
+}
+
 }  // namespace mex::test

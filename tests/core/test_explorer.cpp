@@ -276,15 +276,7 @@ void TestExplorer::cancelStopsQuickly() {
 
 void TestExplorer::infeasibleLevelEnds() {
     // Two disks must swap places in a corridor too narrow to pass each other.
-    const Scene s = test::sceneFromText(R"(
-workspace: {min: [-1, -0.2, -1], max: [1, 0.2, 1]}
-robots:
-  - {name: a, shape: {type: disk, radius: 0.15}, space: R2, start: [-0.7, 0], goal: [0.7, 0]}
-  - {name: b, shape: {type: disk, radius: 0.15}, space: R2, start: [0.7, 0], goal: [-0.7, 0]}
-obstacles:
-  - {name: top, shape: {type: box, size: [3, 0.2, 1]}, pose: {xyz: [0, 0.28, 0]}}
-  - {name: bottom, shape: {type: box, size: [3, 0.2, 1]}, pose: {xyz: [0, -0.28, 0]}}
-)");
+    const Scene s = test::corridorTooNarrow();
     Run r = makeRun(s, "", 500, 1);
     const auto res = r.explorer->expand(0);
     QCOMPARE(res.status, ExpansionResult::Status::Infeasible);

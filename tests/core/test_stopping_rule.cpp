@@ -73,15 +73,7 @@ class TestStoppingRule : public QObject {
     void capsEndALevelThatNeverConnects() {
         // Two disks that cannot pass each other: the roadmap never joins
         // start and goal, so only the sample cap ends the expansion.
-        const Scene s = test::sceneFromText(R"(
-workspace: {min: [-1, -0.2, -1], max: [1, 0.2, 1]}
-robots:
-  - {name: a, shape: {type: disk, radius: 0.15}, space: R2, start: [-0.7, 0], goal: [0.7, 0]}
-  - {name: b, shape: {type: disk, radius: 0.15}, space: R2, start: [0.7, 0], goal: [-0.7, 0]}
-obstacles:
-  - {name: top, shape: {type: box, size: [3, 0.2, 1]}, pose: {xyz: [0, 0.28, 0]}}
-  - {name: bottom, shape: {type: box, size: [3, 0.2, 1]}, pose: {xyz: [0, -0.28, 0]}}
-)");
+        const Scene s = test::corridorTooNarrow();
         auto scene = std::make_shared<Scene>(s);
         Diagnostics d;
         auto bundle = FiberBundle::build(*scene, *scene->bundle(""), d);
