@@ -53,6 +53,7 @@ json levelJson(const LevelStats& s) {
             {"dof", s.dof},
             {"expected", s.expected},
             {"minima", s.minima},
+            {"classes", s.classes},
             {"time_to_first", s.timeToFirst},
             {"time_to_expected", s.timeToExpected},
             {"seconds", s.seconds},
@@ -63,11 +64,9 @@ json levelJson(const LevelStats& s) {
 }
 
 json baselineJson(const BaselineRun& b) {
-    return {{"seed", b.seed},
-            {"minima", b.distinctMinima},
-            {"solutions", b.solutions},
-            {"time_to_expected", b.timeToExpected},
-            {"seconds", b.seconds}};
+    return {
+        {"seed", b.seed},           {"minima", b.distinctMinima},           {"classes", b.classes},
+        {"solutions", b.solutions}, {"time_to_expected", b.timeToExpected}, {"seconds", b.seconds}};
 }
 
 /// Column of \p key over the records' level \p l (records without it skipped).
@@ -120,21 +119,23 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
     std::ostringstream md;
     md << "<!-- " << header << " -->\n"
        << "| scene | bundle | level (dof) | minima found | expected | time to first | time to "
-          "expected | samples | CPU/wall | baseline A minima | baseline B minima | A: time to "
-          "expected | ratio minima (ours/A) |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+          "expected | samples | CPU/wall | oracle classes | baseline A minima | A: oracle classes "
+          "| "
+          "baseline B minima | A: time to expected | ratio minima (ours/A) |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     t.summary["header"] = header;
     t.summary["scenes"] = json::array();
     for (const auto& runs : groups) {
         const json& first = *runs.front();
         json js = {{"scene", first["scene"]}, {"file", first["file"]}, {"bundle", first["bundle"]}};
-        std::vector<double> aMin, aExp, bMin, bExp, total;
+        std::vector<double> aMin, aClasses, aExp, bMin, bExp, total;
         for (const json* r : runs) {
             seeds.insert((*r)["seed"].get<unsigned>());
             js["seeds"].push_back((*r)["seed"]);
             js["baseline_a"].push_back((*r)["baseline_a"]);
             js["baseline_b"].push_back((*r)["baseline_b"]);
             aMin.push_back((*r)["baseline_a"]["minima"].get<double>());
+            aClasses.push_back((*r)["baseline_a"].value("classes", -1.0));
             aExp.push_back((*r)["baseline_a"]["time_to_expected"].get<double>());
             bMin.push_back((*r)["baseline_b"]["minima"].get<double>());
             bExp.push_back((*r)["baseline_b"]["time_to_expected"].get<double>());
@@ -160,6 +161,13 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
             const Summary toExp = summarize(column(runs, l, "time_to_expected"));
             const Summary samples = summarize(column(runs, l, "samples"));
             const Summary load = summarize(cpuPerWall);
+            std::vector<double> classes;
+            for (const json* r : runs) {
+                const json& ls = (*r)["explorer"]["levels"];
+                if (l < ls.size())
+                    classes.push_back(ls[l].value("classes", -1.0));
+            }
+            const Summary sc = summarize(classes), sac = summarize(aClasses);
             // Ours over A: minima found on the full level, and A's time to
             // the expected count over ours (> 1: we are sooner).
             json ratioMinima = nullptr, ratioTime = nullptr;
@@ -173,7 +181,8 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
                << l0["dof"].get<int>() << ") | " << fmt(sm, 1) << " | "
                << (l0["expected"].get<int>() >= 0 ? std::to_string(l0["expected"].get<int>()) : "-")
                << " | " << fmt(first_, 3, " s") << " | " << fmt(toExp, 3, " s") << " | "
-               << fmt(samples, 0) << " | " << fmt(load, 2) << " | " << (top ? fmt(sa, 1) : "")
+               << fmt(samples, 0) << " | " << fmt(load, 2) << " | " << (sc.n ? fmt(sc, 1) : "")
+               << " | " << (top ? fmt(sa, 1) : "") << " | " << (top && sac.n ? fmt(sac, 1) : "")
                << " | " << (top ? fmt(summarize(bMin), 1) : "") << " | "
                << (top ? fmt(sExp, 3, " s") : "") << " | ";
             if (!ratioMinima.is_null())
@@ -185,6 +194,7 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
                        {"dof", l0["dof"]},
                        {"expected", l0["expected"]},
                        {"minima", minima},
+                       {"classes", classes},
                        {"time_to_first", column(runs, l, "time_to_first")},
                        {"time_to_expected", column(runs, l, "time_to_expected")},
                        {"samples", column(runs, l, "samples")},
@@ -193,12 +203,14 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
                        {"cpu_per_wall", cpuPerWall},
                        {"median",
                         {{"minima", toJson(sm)},
+                         {"classes", toJson(sc)},
                          {"time_to_first", toJson(first_)},
                          {"time_to_expected", toJson(toExp)},
                          {"samples", toJson(samples)},
                          {"cpu_per_wall", toJson(load)}}}};
             if (top) {
                 jl["baseline_a_minima"] = toJson(sa);
+                jl["baseline_a_classes"] = toJson(sac);
                 jl["baseline_b_minima"] = toJson(summarize(bMin));
                 jl["baseline_a_time_to_expected"] = toJson(sExp);
                 jl["ratio_minima_ours_to_a"] = ratioMinima;

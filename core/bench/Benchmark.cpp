@@ -7,6 +7,9 @@
 #include <chrono>
 #include <ctime>
 
+#include <set>
+
+#include "bench/Fidelity.h"
 #include "collision/CollisionChecker.h"
 #include "collision/CollisionGeometry.h"
 #include "explorer/Explorer.h"
@@ -37,6 +40,31 @@ std::shared_ptr<const FiberBundle> buildOrThrow(const Scene& scene, const Bundle
 }
 
 }  // namespace
+
+bool oracleApplies(const Scene& scene, const Level& level) {
+    for (const LevelComponent& c : level.components) {
+        const SpaceKind k = c.space.kind;
+        if (k != SpaceKind::Line && k != SpaceKind::R2 && k != SpaceKind::SE2)
+            return false;
+        const double z0 = c.rootPose(scene, level.start.data()).translation().z();
+        const double z1 = c.rootPose(scene, level.goal.data()).translation().z();
+        if (std::abs(z0 - z1) > 1e-9)
+            return false;
+    }
+    return true;
+}
+
+int oracleClasses(const Scene& scene, const Level& level, const std::vector<Path>& paths) {
+    if (!oracleApplies(scene, level))
+        return -1;
+    std::set<std::string> classes;
+    for (const Path& p : paths) {
+        const WindingClass w = windingClass(scene, level, p);
+        if (!w.cycling)
+            classes.insert(w.signature);
+    }
+    return static_cast<int>(classes.size());
+}
 
 double processCpuSeconds() {
     timespec t{};
@@ -80,6 +108,10 @@ ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& sp
         st.samples = r.samples;
         st.collisionChecks = r.collisionChecks;
         st.minima = static_cast<int>(ex.tree().node(node).children.size());
+        std::vector<Path> found;
+        for (int child : ex.tree().node(node).children)
+            found.push_back(ex.tree().node(child).path);
+        st.classes = oracleClasses(*scene, ex.bundle().levels()[st.level], found);
         st.bestCost = best;
         if (const auto* s = ex.sparseRoadmap(node)) {
             st.sparseVertices = s->graph().vertexCount();
@@ -139,6 +171,7 @@ BaselineRun runRrtRestarts(std::shared_ptr<const Scene> scene, const ExplorerPar
             run.timeToExpected = t;
     }
     run.distinctMinima = static_cast<int>(kept.size());
+    run.classes = oracleClasses(*scene, c.level(), kept);
     run.seconds = since(t0);
     return run;
 }

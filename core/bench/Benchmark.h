@@ -9,14 +9,18 @@
 
 #include "bundle/FiberBundle.h"
 #include "scene/Scene.h"
+#include "spaces/Path.h"
 
 namespace mex {
 
 /// What one level contributed to an automatic exploration.
 struct LevelStats {
-    int level = 0;                 ///< 0-based level index.
-    int dof = 0;                   ///< Its degrees of freedom.
-    int minima = 0;                ///< Minima found under the expanded node.
+    int level = 0;   ///< 0-based level index.
+    int dof = 0;     ///< Its degrees of freedom.
+    int minima = 0;  ///< Minima found under the expanded node.
+    /// Distinct non-cycling classes among them as the fidelity oracle names
+    /// them (windingClass()); -1 where the level is not planar.
+    int classes = -1;
     int expected = -1;             ///< Count the scene declares; -1 if none.
     double timeToFirst = -1.0;     ///< Seconds from the expansion's start; -1 if none found.
     double timeToExpected = -1.0;  ///< Seconds until `expected` minima; -1 if not reached.
@@ -42,6 +46,7 @@ struct ExplorerRun {
 struct BaselineRun {
     unsigned seed = 0;
     int distinctMinima = 0;        ///< Distinct minima kept.
+    int classes = -1;              ///< Their oracle classes, as LevelStats::classes.
     int solutions = 0;             ///< Solutions found before de-duplication.
     double timeToExpected = -1.0;  ///< Seconds until the expected count; -1 if not reached.
     double seconds = 0.0;          ///< Time spent.
@@ -62,6 +67,13 @@ BaselineRun runRrtRestarts(std::shared_ptr<const Scene> scene, const ExplorerPar
 /// the root expanded again and again for \p seconds.
 BaselineRun runSingleLevel(std::shared_ptr<const Scene> scene, ExplorerParams params, unsigned seed,
                            double seconds, int expected);
+
+/// Whether the fidelity oracle can name the classes of \p level: every robot
+/// moves in one horizontal plane (R2, SE2, or a segment at one height).
+bool oracleApplies(const Scene& scene, const Level& level);
+
+/// Distinct non-cycling oracle classes among \p paths on \p level.
+int oracleClasses(const Scene& scene, const Level& level, const std::vector<Path>& paths);
 
 /// Process CPU time so far (all threads), seconds.
 double processCpuSeconds();

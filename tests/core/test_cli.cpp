@@ -195,6 +195,11 @@ void TestCli::benchBookkeeping() {
     QCOMPARE(level["expected"].toInt(), 2);
     // The stopping rule makes the explorer's counts exact on any machine.
     QCOMPARE(level["minima"].toArray(), QJsonArray({2, 2}));
+    // The fidelity oracle names both classes: the disks are planar.
+    QCOMPARE(level["classes"].toArray(), QJsonArray({2, 2}));
+    // Baseline A runs for the explorer's time, so how much it finds depends
+    // on the machine: only that its classes are counted is checked.
+    QVERIFY(level.contains("baseline_a_classes"));
     QCOMPARE(level["samples"].toArray().size(), 2);
     for (const auto& n : level["samples"].toArray())
         QVERIFY(n.toInt() > 0);
@@ -247,11 +252,15 @@ void TestCli::benchShardsMerge() {
     QCOMPARE(s["seeds"].toArray(), QJsonArray({1, 2}));
     const QJsonObject level = s["levels"].toArray().at(0).toObject();
     QCOMPARE(level["minima"].toArray(), QJsonArray({2, 2}));
-    // Every ratio the table shows is in the JSON too.
-    QCOMPARE(level["ratio_minima_ours_to_a"].toDouble(), 1.0);
+    // Every ratio the table shows is in the JSON too (its value depends on
+    // what baseline A finds in the explorer's time, so on the machine).
+    QVERIFY(level.contains("ratio_minima_ours_to_a"));
+    QVERIFY(level.contains("ratio_time_to_expected_a_to_ours"));
     QVERIFY(level["median"].toObject()["time_to_first"].toObject()["median"].toDouble() > 0);
+    // CPU over wall time depends on the machine's load: present and positive.
+    QCOMPARE(level["cpu_per_wall"].toArray().size(), 2);
     for (const auto& load : level["cpu_per_wall"].toArray())
-        QVERIFY(load.toDouble() > 0.5);
+        QVERIFY(load.toDouble() > 0.0);
     QFile mf(md);
     QVERIFY(mf.open(QIODevice::ReadOnly));
     QVERIFY(mf.readAll().contains("| Crossing disks | full | 1 (2) | 2.0 | 2 |"));
