@@ -3,6 +3,7 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QProxyStyle>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QStyle>
@@ -19,6 +20,18 @@ const double kSpeeds[] = {0.25, 0.5, 1.0, 2.0, 4.0, 8.0};
 QString clockText(double seconds) {
     return QString::number(std::max(0.0, seconds), 'f', 2);
 }
+
+/// A slider style under which a click on the groove jumps there, as in a
+/// video player, instead of paging by a tenth.
+class SeekOnClickStyle : public QProxyStyle {
+  public:
+    int styleHint(StyleHint hint, const QStyleOption* option, const QWidget* widget,
+                  QStyleHintReturn* returned) const override {
+        if (hint == QStyle::SH_Slider_AbsoluteSetButtons)
+            return Qt::LeftButton | Qt::MiddleButton;
+        return QProxyStyle::styleHint(hint, option, widget, returned);
+    }
+};
 }  // namespace
 
 PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
@@ -41,7 +54,12 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
     slider_->setObjectName(QStringLiteral("playbackSlider"));
     slider_->setRange(0, kSliderSteps);
     slider_->setPageStep(kSliderSteps / 10);
-    slider_->setToolTip(tr("Drag to scrub through the path"));
+    slider_->setToolTip(tr("Click or drag to scrub through the path"));
+    // The default-constructed proxy follows the application's style without
+    // owning it; the slider's parent owns the proxy.
+    auto* seek = new SeekOnClickStyle;
+    seek->setParent(slider_);
+    slider_->setStyle(seek);
 
     speedBox_ = new QComboBox(this);
     speedBox_->setObjectName(QStringLiteral("speedBox"));

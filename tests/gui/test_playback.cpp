@@ -101,6 +101,21 @@ class TestPlayback : public QObject {
         QVERIFY(!bar.isPlaying());
     }
 
+    void aClickOnTheGrooveSeeksThere() {
+        PlaybackBar bar;
+        bar.resize(600, 40);
+        bar.setTrack(1.0, {0.0, 1.0});
+        bar.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&bar));
+        QSlider* s = bar.slider();
+        // Three quarters along the groove: the position jumps there, not one
+        // page (a tenth) towards it.
+        const QPoint at(s->width() * 3 / 4, s->height() / 2);
+        QTest::mouseClick(s, Qt::LeftButton, Qt::NoModifier, at);
+        QVERIFY2(std::abs(bar.position() - 0.75) < 0.05,
+                 qPrintable(QString("position %1").arg(bar.position())));
+    }
+
     void robotsStandWhereThePathIsAtTheSlider() {
         MainWindow w;
         w.setErrorDialogsEnabled(false);
