@@ -82,6 +82,17 @@ void MainWindow::createActions() {
 void MainWindow::createViewActions(QMenu* menu) {
     QAction* fit = menu->addAction(tr("&Fit to Workspace"), view_, &SceneView::fitCamera);
     fit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
+    // Presets along the axes, on the keys CAD tools put them (7 top, 8 front, 9 side).
+    const std::pair<QString, SceneView::ViewPreset> presets[] = {
+        {tr("&Top View"), SceneView::ViewPreset::Top},
+        {tr("F&ront View"), SceneView::ViewPreset::Front},
+        {tr("&Side View"), SceneView::ViewPreset::Side}};
+    int key = Qt::Key_7;
+    for (const auto& [text, preset] : presets) {
+        QAction* a = menu->addAction(text, view_, [this, p = preset] { view_->viewFrom(p); });
+        a->setObjectName(QStringLiteral("viewPreset%1Action").arg(key - Qt::Key_7));
+        a->setShortcut(QKeySequence(Qt::CTRL | key++));
+    }
     playAction_ = menu->addAction(tr("&Play / Pause"), playback_, &PlaybackBar::togglePlay);
     playAction_->setShortcut(QKeySequence(Qt::Key_Space));
     menu->addSeparator();

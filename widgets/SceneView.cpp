@@ -140,15 +140,35 @@ bool SceneView::setScene(const Scene& scene, std::string* error) {
 }
 
 void SceneView::fitCamera() {
+    viewFrom(ViewPreset::Default);
+}
+
+void SceneView::viewFrom(ViewPreset preset) {
     const osg::BoundingBox& frame = builder_.frameBounds();
     Eigen::AlignedBox3d box(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1, 1, 1));
     if (frame.valid())
         box = Eigen::AlignedBox3d(Eigen::Vector3d(frame.xMin(), frame.yMin(), frame.zMin()),
                                   Eigen::Vector3d(frame.xMax(), frame.yMax(), frame.zMax()));
-    // From the front and a little to the right, 45 degrees above the floor:
-    // depth is readable and no robot hides straight behind another.
-    const Eigen::Vector3d back = Eigen::Vector3d(0.35, -1.0, 1.05).normalized();
-    const Eigen::Vector3d right = Eigen::Vector3d::UnitZ().cross(back).normalized();
+    // By default from the front and a little to the right, 45 degrees above
+    // the floor: depth is readable and no robot hides straight behind
+    // another. The presets look along the axes, as CAD tools and RViz do.
+    Eigen::Vector3d back = Eigen::Vector3d(0.35, -1.0, 1.05).normalized();
+    Eigen::Vector3d upHint = Eigen::Vector3d::UnitZ();
+    switch (preset) {
+        case ViewPreset::Default:
+            break;
+        case ViewPreset::Top:
+            back = Eigen::Vector3d::UnitZ();
+            upHint = Eigen::Vector3d::UnitY();
+            break;
+        case ViewPreset::Front:
+            back = -Eigen::Vector3d::UnitY();
+            break;
+        case ViewPreset::Side:
+            back = Eigen::Vector3d::UnitX();
+            break;
+    }
+    const Eigen::Vector3d right = upHint.cross(back).normalized();
     const Eigen::Vector3d up = back.cross(right);
     const double aspect = height() > 0 ? static_cast<double>(width()) / height() : 4.0 / 3.0;
     const double tanY = std::tan(osg::DegreesToRadians(kFovY) / 2.0);
@@ -183,7 +203,7 @@ void SceneView::fitCamera() {
         dist *= std::max(0.5 * (x1 - x0), 0.5 * (y1 - y0)) / fill;
     }
     const Eigen::Vector3d eye = target + dist * back;
-    manipulator_->setHomePosition(toOsg(eye), toOsg(target), osg::Vec3d(0, 0, 1));
+    manipulator_->setHomePosition(toOsg(eye), toOsg(target), toOsg(up));
     manipulator_->home(0.0);
     update();
 }

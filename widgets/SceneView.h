@@ -40,8 +40,18 @@ class SceneView : public QOpenGLWidget {
     /// The builder of the shown graph.
     const SceneGraphBuilder& builder() const { return builder_; }
 
+    /// Directions the camera can look from (View menu presets).
+    enum class ViewPreset {
+        Default,  ///< From the front right, 45 degrees above the floor.
+        Top,      ///< Straight down, +y up on the screen (a plan view).
+        Front,    ///< From -y towards +y, level with the floor.
+        Side,     ///< From +x towards -x, level with the floor.
+    };
     /// Puts the camera back to the view fitted to the workspace.
     void fitCamera();
+    /// Looks from \p preset's direction with the workspace fitted to the
+    /// view; it becomes the view that fitCamera()'s home is until the next.
+    void viewFrom(ViewPreset preset);
     /// The OSG camera (view, projection and viewport of the last frame).
     osg::Camera* camera() const { return viewer_->getCamera(); }
     /// The camera manipulator.

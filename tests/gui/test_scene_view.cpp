@@ -196,6 +196,42 @@ class TestSceneView : public QObject {
         QVERIFY(!render().isNull());
         QVERIFY((view_->camera()->getInverseViewMatrix().getTrans() - eye0).length() < 1e-6);
     }
+
+    void presetsLookAlongTheAxesWithTheWorkspaceInView() {
+        using P = SceneView::ViewPreset;
+        const std::pair<P, osg::Vec3d> cases[] = {
+            {P::Top, {0, 0, 1}}, {P::Front, {0, -1, 0}}, {P::Side, {1, 0, 0}}};
+        const osg::BoundingBox& box = view_->builder().frameBounds();
+        QVERIFY(box.valid());
+        for (const auto& [preset, from] : cases) {
+            view_->viewFrom(preset);
+            const QImage img = render();
+            QVERIFY(!img.isNull());
+            osg::Vec3d eye, centre, up;
+            view_->camera()->getViewMatrixAsLookAt(eye, centre, up);
+            osg::Vec3d dir = eye - centre;
+            dir.normalize();
+            QVERIFY2(
+                (dir - from).length() < 1e-6,
+                qPrintable(
+                    QString("looks from (%1, %2, %3)").arg(dir.x()).arg(dir.y()).arg(dir.z())));
+            // Fitted: every corner of the workspace projects into the picture.
+            for (int i = 0; i < 8; ++i) {
+                const QPointF p = project(*view_, box.corner(static_cast<unsigned>(i)));
+                QVERIFY2(p.x() >= -0.5 && p.y() >= -0.5 && p.x() <= img.width() + 0.5 &&
+                             p.y() <= img.height() + 0.5,
+                         qPrintable(QString("corner %1 at (%2, %3)").arg(i).arg(p.x()).arg(p.y())));
+            }
+        }
+        // From the top, +y points up on the screen (a plan view).
+        view_->viewFrom(P::Top);
+        QVERIFY(!render().isNull());
+        const QPointF low = project(*view_, osg::Vec3d(0, box.yMin(), 0));
+        const QPointF high = project(*view_, osg::Vec3d(0, box.yMax(), 0));
+        QVERIFY(high.y() < low.y());
+        view_->fitCamera();  // the default view again for the tests after
+        QVERIFY(!render().isNull());
+    }
 };
 
 QTEST_MAIN(TestSceneView)
