@@ -122,6 +122,8 @@ void MainWindow::createViewActions(QMenu* menu) {
            [this](bool v) { view_->builder().setGhostsVisible(v); });
     toggle(tr("Ground &Grid"), "grid", true, QKeySequence(Qt::CTRL | Qt::Key_5),
            [this](bool v) { view_->builder().setGridVisible(v); });
+    toggle(tr("&Orthographic"), "orthographic", false, QKeySequence(Qt::CTRL | Qt::Key_6),
+           [this](bool v) { view_->setOrthographic(v); });
 }
 
 }  // namespace mex

@@ -243,11 +243,33 @@ void SceneView::resizeViewport() {
     events()->windowResize(0, 0, w, h);
     osg::Camera* cam = viewer_->getCamera();
     cam->setViewport(0, 0, w, h);
-    cam->setProjectionMatrixAsPerspective(kFovY, static_cast<double>(w) / h, 0.01, 100.0);
+    updateProjection();
+}
+
+void SceneView::setOrthographic(bool on) {
+    orthographic_ = on;
+    updateProjection();
+    update();
+}
+
+void SceneView::updateProjection() {
+    osg::Camera* cam = viewer_->getCamera();
+    const osg::Viewport* vp = cam->getViewport();
+    const double aspect = vp && vp->height() > 0 ? vp->width() / vp->height() : 4.0 / 3.0;
+    if (!orthographic_) {
+        cam->setProjectionMatrixAsPerspective(kFovY, aspect, 0.01, 100.0);
+        return;
+    }
+    // The parallel view shows what the perspective shows at the orbit
+    // centre's distance, so toggling keeps the picture's scale there.
+    const double half = manipulator_->getDistance() * std::tan(osg::DegreesToRadians(kFovY) / 2.0);
+    cam->setProjectionMatrixAsOrtho(-half * aspect, half * aspect, -half, half, -100.0, 100.0);
 }
 
 void SceneView::paintGL() {
     resizeViewport();
+    if (orthographic_)
+        updateProjection();  // the orbit distance changes with every zoom
     // Qt draws into its own framebuffer object, not into framebuffer 0.
     window_->setDefaultFboId(defaultFramebufferObject());
     viewer_->frame();

@@ -52,6 +52,12 @@ class SceneView : public QOpenGLWidget {
     /// Looks from \p preset's direction with the workspace fitted to the
     /// view; it becomes the view that fitCamera()'s home is until the next.
     void viewFrom(ViewPreset preset);
+    /// Parallel projection instead of perspective: sizes along a view preset
+    /// can be compared. Its extent follows the orbit distance, so zooming
+    /// works as in perspective.
+    void setOrthographic(bool on);
+    /// Whether the projection is parallel.
+    bool orthographic() const { return orthographic_; }
     /// The OSG camera (view, projection and viewport of the last frame).
     osg::Camera* camera() const { return viewer_->getCamera(); }
     /// The camera manipulator.
@@ -89,6 +95,8 @@ class SceneView : public QOpenGLWidget {
     void createViewer();
     void releaseGL();
     void resizeViewport();
+    /// Sets the camera's projection for the viewport and the orbit distance.
+    void updateProjection();
     void setMouseModifiers(Qt::KeyboardModifiers modifiers);
     osgGA::EventQueue* events() const;
 
@@ -97,6 +105,7 @@ class SceneView : public QOpenGLWidget {
     osg::ref_ptr<osgViewer::GraphicsWindowEmbedded> window_;
     osg::ref_ptr<osgGA::TrackballManipulator> manipulator_;
     int frames_ = 0;
+    bool orthographic_ = false;
     int leftAs_ = 1;  ///< OSG button the left button was pressed as.
 };
 

@@ -232,6 +232,33 @@ class TestSceneView : public QObject {
         view_->fitCamera();  // the default view again for the tests after
         QVERIFY(!render().isNull());
     }
+
+    void orthographicKeepsDepthOutOfThePicture() {
+        const osg::BoundingBox& box = view_->builder().frameBounds();
+        // From the front, two points that differ only in depth (y).
+        const osg::Vec3d nearPoint(box.xMax(), box.yMin(), box.zMax());
+        const osg::Vec3d farPoint(box.xMax(), box.yMax(), box.zMax());
+        view_->viewFrom(SceneView::ViewPreset::Front);
+        QVERIFY(!render().isNull());
+        QCOMPARE(view_->camera()->getProjectionMatrix()(3, 3), 0.0);  // perspective
+        QVERIFY((project(*view_, nearPoint) - project(*view_, farPoint)).manhattanLength() > 2.0);
+        view_->setOrthographic(true);
+        const QImage img = render();
+        QVERIFY(!img.isNull());
+        QCOMPARE(view_->camera()->getProjectionMatrix()(3, 3), 1.0);  // parallel
+        QVERIFY((project(*view_, nearPoint) - project(*view_, farPoint)).manhattanLength() < 0.5);
+        // Still something drawn: not every pixel is the background.
+        const QRgb bg = img.pixel(1, 1);
+        int other = 0;
+        for (int y = 0; y < img.height(); y += 4)
+            for (int x = 0; x < img.width(); x += 4)
+                other += img.pixel(x, y) != bg;
+        QVERIFY(other > 50);
+        view_->setOrthographic(false);
+        view_->fitCamera();
+        QVERIFY(!render().isNull());
+        QCOMPARE(view_->camera()->getProjectionMatrix()(3, 3), 0.0);
+    }
 };
 
 QTEST_MAIN(TestSceneView)
