@@ -256,11 +256,21 @@ void TestCli::benchShardsMerge() {
     // what baseline A finds in the explorer's time, so on the machine).
     QVERIFY(level.contains("ratio_minima_ours_to_a"));
     QVERIFY(level.contains("ratio_time_to_expected_a_to_ours"));
-    QVERIFY(level["median"].toObject()["time_to_first"].toObject()["median"].toDouble() > 0);
-    // CPU over wall time depends on the machine's load: present and positive.
-    QCOMPARE(level["cpu_per_wall"].toArray().size(), 2);
-    for (const auto& load : level["cpu_per_wall"].toArray())
-        QVERIFY(load.toDouble() > 0.0);
+    // The summary is made from the records: the median of two seeds is
+    // their mean, and CPU/wall is each record's CPU time over its wall time.
+    const QJsonArray first = level["time_to_first"].toArray();
+    QCOMPARE(first.size(), 2);
+    QCOMPARE(level["median"].toObject()["time_to_first"].toObject()["median"].toDouble(),
+             0.5 * (first[0].toDouble() + first[1].toDouble()));
+    const QJsonArray records = doc["records"].toArray();
+    QCOMPARE(records.size(), 2);
+    const QJsonArray load = level["cpu_per_wall"].toArray();
+    QCOMPARE(load.size(), 2);
+    for (int k = 0; k < 2; ++k) {
+        const QJsonObject l0 =
+            records[k].toObject()["explorer"].toObject()["levels"].toArray().at(0).toObject();
+        QCOMPARE(load[k].toDouble(), l0["cpu_seconds"].toDouble() / l0["seconds"].toDouble());
+    }
     QFile mf(md);
     QVERIFY(mf.open(QIODevice::ReadOnly));
     QVERIFY(mf.readAll().contains("| Crossing disks | full | 1 (2) | 2.0 | 2 |"));
