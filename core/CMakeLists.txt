@@ -11,6 +11,9 @@ add_library(mex_core
   scene/SceneSections.cpp
   scene/BundleSections.cpp
   scene/SceneLoader.cpp
+  scene/IniFile.cpp
+  scene/OmplAppProblem.cpp
+  scene/OmplAppPath.cpp
   kinematics/RobotModel.cpp
   scene/SpaceSpec.cpp
   spaces/LevelSpace.cpp

@@ -197,7 +197,8 @@ void MainWindow::openDialog() {
     if (dir.isEmpty())
         dir = scenesDirectory();
     const QString file = QFileDialog::getOpenFileName(
-        this, tr("Open Scene"), dir, tr("Scene files (*.yaml *.yml);;All files (*)"));
+        this, tr("Open Scene"), dir,
+        tr("Scenes and OMPL.app problems (*.yaml *.yml *.cfg);;All files (*)"));
     if (file.isEmpty())
         return;
     settings.setValue(QStringLiteral("files/lastDir"), QFileInfo(file).absolutePath());

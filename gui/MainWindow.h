@@ -73,6 +73,10 @@ class MainWindow : public QMainWindow {
     int selectedMinimum() const { return selected_; }
     /// Writes the tree as JSON to \p path; false with \p error on failure.
     bool exportMinima(const QString& path, QString* error = nullptr);
+    /// Writes the open scene as a scene file (YAML) at \p path, file paths
+    /// relative to its folder: how an imported OMPL.app problem gets robots
+    /// and fiber-bundle sequences added. False with the reason in \p error.
+    bool saveSceneAs(const QString& path, QString* error = nullptr);
     /// Writes node \p id's path as CSV (t, then every real of its level, one
     /// row per waypoint; t is the arc-length fraction); false with \p error.
     bool exportPath(int id, const QString& path, QString* error = nullptr);
@@ -185,6 +189,7 @@ class MainWindow : public QMainWindow {
     void updateActions();
     void saveSettings() const;
     void exportMinimaDialog();
+    void saveSceneAsDialog();
     void exportPathDialog(int id);
     void screenshotDialog();
 

@@ -22,6 +22,8 @@ void MainWindow::createActions() {
     connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
     reloadAction_ = file->addAction(tr("&Reload"), this, [this] { reload(); });
     reloadAction_->setShortcuts({QKeySequence(Qt::Key_F5), QKeySequence::Refresh});
+    file->addAction(tr("Save &As Scene..."), this, &MainWindow::saveSceneAsDialog)
+        ->setShortcut(QKeySequence::SaveAs);
     file->addSeparator();
     file->addAction(tr("Open Sess&ion..."), this, &MainWindow::openSessionDialog)
         ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));

@@ -20,6 +20,8 @@
 #include "MinimaTreeView.h"
 #include "ParameterPanel.h"
 #include "SceneView.h"
+#include "io/JsonExport.h"
+#include "io/SceneWriter.h"
 
 namespace mex {
 
@@ -242,6 +244,35 @@ void MainWindow::openSessionDialog() {
         return;
     settings.setValue(QStringLiteral("files/sessionDir"), QFileInfo(file).absolutePath());
     openSession(file);
+}
+
+bool MainWindow::saveSceneAs(const QString& path, QString* error) {
+    std::string text, why;
+    try {
+        // Paths relative to the new file's folder, so that it moves with its meshes.
+        text =
+            sceneToYaml(scene(), QFile::encodeName(QFileInfo(path).absolutePath()).toStdString());
+    } catch (const std::exception& e) {
+        why = e.what();
+    }
+    if (text.empty() || !writeFileAtomically(QFile::encodeName(path).toStdString(), text, &why)) {
+        if (error)
+            *error = QString::fromStdString(why);
+        return false;
+    }
+    addRecent(QFileInfo(path).absoluteFilePath());
+    appendLog(tr("Saved the scene as %1; open it to give it fiber-bundle sequences").arg(path));
+    return true;
+}
+
+void MainWindow::saveSceneAsDialog() {
+    const QFileInfo current(scenePath());
+    const QString file = QFileDialog::getSaveFileName(
+        this, tr("Save As Scene"), current.absolutePath() + "/" + current.baseName() + ".yaml",
+        tr("Scene files (*.yaml)"));
+    QString error;
+    if (!file.isEmpty() && !saveSceneAs(file, &error))
+        QMessageBox::warning(this, tr("Save Failed"), tr("Cannot save the scene: %1").arg(error));
 }
 
 }  // namespace mex

@@ -24,6 +24,7 @@
 #include "SpinBoxDelegate.h"
 #include "io/JsonExport.h"
 #include "io/SceneFileEdit.h"
+#include "scene/OmplAppProblem.h"
 
 namespace mex {
 
@@ -354,10 +355,11 @@ void FiberBundleEditor::apply() {
 }
 
 void FiberBundleEditor::save() {
-    if (scenePath_.isEmpty()) {
-        showStatus(tr("no scene file to save into"), true);
-        return;
-    }
+    if (scenePath_.isEmpty() || isOmplAppProblem(scenePath_.toStdString()))
+        return showStatus(scenePath_.isEmpty() ? tr("no scene file to save into")
+                                               : tr("not saved: OMPL.app problems hold no "
+                                                    "sequences; use File > Save As Scene"),
+                          true);
     for (const BundleSpec& b : doc_->bundles()) {
         QString message;
         if (!checkBundle(*scene_, b, &message)) {

@@ -23,6 +23,20 @@ const char* shapeTypeName(ShapeType type) {
     return "?";
 }
 
+bool parseMeshAxes(const std::string& text, MeshAxes& out) {
+    if (text == "file")
+        out = MeshAxes::File;
+    else if (text == "assimp")
+        out = MeshAxes::Assimp;
+    else
+        return false;
+    return true;
+}
+
+const char* meshAxesName(MeshAxes axes) {
+    return axes == MeshAxes::Assimp ? "assimp" : "file";
+}
+
 double Shape::boundingRadius() const {
     const double t = origin.translation().norm();
     switch (type) {

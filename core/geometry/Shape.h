@@ -16,12 +16,31 @@ struct Color {
     float r = 0.7f, g = 0.7f, b = 0.7f, a = 1.0f;
 };
 
+/// How a mesh file's coordinates become the mesh's own frame.
+enum class MeshAxes {
+    /// As written in the file, the convention of URDF meshes (z up): a COLLADA
+    /// file's <up_axis> is ignored, its <unit> applied.
+    File,
+    /// As assimp imports a file by default, which is how OMPL.app reads its
+    /// problems: a COLLADA file's <up_axis> is turned to +y and its <unit>
+    /// applied (OMPL.app's Z_UP files are authored with the plane in x-z so
+    /// that the turn lays them in x-y).
+    Assimp,
+};
+
 /// A triangle mesh in its own frame, loaded once and shared by every user.
 struct TriangleMesh {
     std::string path;                                 ///< File it was loaded from.
+    Eigen::Vector3d scale = Eigen::Vector3d::Ones();  ///< Scale it was loaded with.
+    MeshAxes axes = MeshAxes::File;                   ///< Axes it was loaded with.
     std::vector<Eigen::Vector3d> vertices;            ///< Vertex positions (scaled).
     std::vector<std::array<std::uint32_t, 3>> faces;  ///< Vertex indices per triangle.
 };
+
+/// Parses a `mesh_axes` value of a scene file ("file" or "assimp"); false if it is neither.
+bool parseMeshAxes(const std::string& text, MeshAxes& out);
+/// The `mesh_axes` value naming \p axes.
+const char* meshAxesName(MeshAxes axes);
 
 /// Kinds of geometry. A disk is a vertical cylinder that planar robots use.
 enum class ShapeType { Sphere, Box, Cylinder, Capsule, Disk, Mesh };

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <set>
 #include <stdexcept>
 
@@ -69,6 +70,28 @@ void shape(YAML::Emitter& e, const Shape& s) {
             break;
     }
     e << YAML::EndMap;
+}
+
+/// \p file as written into a scene file in \p folder: relative to it when
+/// \p folder is given, as it is otherwise.
+std::string filePath(const std::string& file, const std::string& folder) {
+    if (folder.empty())
+        return file;
+    namespace fs = std::filesystem;
+    const fs::path rel = fs::absolute(file).lexically_normal().lexically_relative(
+        fs::absolute(folder).lexically_normal());
+    return rel.empty() ? file : rel.generic_string();
+}
+
+/// `mesh:` and, where they differ from the defaults, `scale:` and `mesh_axes:`.
+void meshKeys(YAML::Emitter& e, const TriangleMesh& m, const std::string& folder) {
+    e << YAML::Key << "mesh" << YAML::Value << filePath(m.path, folder);
+    if (m.scale != Eigen::Vector3d::Ones()) {
+        e << YAML::Key << "scale";
+        seq(e, {m.scale.x(), m.scale.y(), m.scale.z()});
+    }
+    if (m.axes != MeshAxes::File)
+        e << YAML::Key << "mesh_axes" << YAML::Value << meshAxesName(m.axes);
 }
 
 /// A configuration in the written form (SE3 rotations as roll, pitch, yaw).
@@ -185,7 +208,7 @@ std::string fail(std::string* error, const std::string& message) {
 
 }  // namespace
 
-std::string sceneToYaml(const Scene& s) {
+std::string sceneToYaml(const Scene& s, const std::string& folder) {
     YAML::Emitter e;
     e.SetDoublePrecision(17);
     e << YAML::BeginMap;
@@ -199,10 +222,16 @@ std::string sceneToYaml(const Scene& s) {
     e << YAML::Key << "robots" << YAML::Value << YAML::BeginSeq;
     for (const Robot& r : s.robots) {
         e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << r.name;
-        if (r.urdfPath.empty())
-            shape(e, r.model->links()[0].collisions.front());
-        else
-            e << YAML::Key << "urdf" << YAML::Value << r.urdfPath;
+        const Shape& body = r.model->links()[0].collisions.front();
+        if (!r.urdfPath.empty()) {
+            e << YAML::Key << "urdf" << YAML::Value << filePath(r.urdfPath, folder);
+        } else if (body.type == ShapeType::Mesh && body.mesh) {
+            meshKeys(e, *body.mesh, folder);
+            if (!body.origin.isApprox(Eigen::Isometry3d::Identity()))
+                pose(e, "mesh_pose", body.origin);
+        } else {
+            shape(e, body);
+        }
         color(e, r.color);
         e << YAML::Key << "space" << YAML::Value << r.space.name();
         pose(e, "base", r.base);
@@ -223,8 +252,8 @@ std::string sceneToYaml(const Scene& s) {
         e << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
         for (const Obstacle& o : s.obstacles) {
             e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << o.name;
-            if (o.shape.type == ShapeType::Mesh)
-                e << YAML::Key << "mesh" << YAML::Value << o.shape.mesh->path;
+            if (o.shape.type == ShapeType::Mesh && o.shape.mesh)
+                meshKeys(e, *o.shape.mesh, folder);
             else
                 shape(e, o.shape);
             pose(e, "pose", o.shape.origin);

@@ -13,11 +13,13 @@
 namespace mex {
 
 /// YAML text of \p scene. URDF and mesh paths are written as given in the
-/// scene (absolute after loading), so the text loads from any folder. Its
+/// scene (absolute after loading), so the text loads from any folder, or,
+/// when \p folder is given, relative to that folder (where the text will be
+/// saved), so that the file moves with its meshes. Its
 /// `bundles:` section is bundlesToYaml(scene.bundles); throws
 /// std::invalid_argument with that function's message when a bundle cannot be
 /// written (never for a scene that was loaded).
-std::string sceneToYaml(const Scene& scene);
+std::string sceneToYaml(const Scene& scene, const std::string& folder = "");
 
 /// One entry of `bundles:` for \p bundle: a `- name:` line at \p indent, then
 /// `levels:` with one flow list per level, then `expected:` and `samples:` when

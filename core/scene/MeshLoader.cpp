@@ -39,11 +39,12 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
 }  // namespace
 
 std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path, const Eigen::Vector3d& scale,
-                                             std::string* error) {
+                                             std::string* error, MeshAxes axes) {
     static std::mutex mutex;
     static std::map<std::string, std::shared_ptr<const TriangleMesh>> cache;
     std::ostringstream key;
-    key << path << '|' << scale.x() << ',' << scale.y() << ',' << scale.z();
+    key << path << '|' << scale.x() << ',' << scale.y() << ',' << scale.z() << '|'
+        << meshAxesName(axes);
     std::lock_guard<std::mutex> lock(mutex);
     if (auto it = cache.find(key.str()); it != cache.end())
         return it->second;
@@ -55,10 +56,17 @@ std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path, const Eige
         return nullptr;
     }
     Assimp::Importer importer;
-    // URDF meshes are Z-up in metres; keep assimp from rotating Collada files to Y-up.
-    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-    const aiScene* scene = importer.ReadFile(
-        path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+    // URDF meshes are Z-up in metres; keep assimp from rotating Collada files to Y-up
+    // unless the file is meant to be read as assimp (and OMPL.app) reads it.
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, axes == MeshAxes::File);
+    // Read as OMPL.app reads, its post-processing included: which vertices are
+    // joined decides their mean, the point OMPL.app moves its robots by.
+    const unsigned steps =
+        axes == MeshAxes::Assimp
+            ? aiProcess_GenNormals | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                  aiProcess_SortByPType | aiProcess_OptimizeGraph
+            : aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType;
+    const aiScene* scene = importer.ReadFile(path, steps);
     if (!scene || !scene->mRootNode) {
         if (error)
             *error = "cannot read mesh " + path + ": " + importer.GetErrorString();
@@ -66,6 +74,8 @@ std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path, const Eige
     }
     auto mesh = std::make_shared<TriangleMesh>();
     mesh->path = path;
+    mesh->scale = scale;
+    mesh->axes = axes;
     collect(scene, scene->mRootNode, aiMatrix4x4(), scale, *mesh);
     if (mesh->faces.empty()) {
         if (error)

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "scene/BundleSections.h"
+#include "scene/OmplAppProblem.h"
 #include "scene/SceneSections.h"
 #include "scene/YamlReader.h"
 
@@ -106,6 +107,8 @@ Scene loadScene(const std::string& path, Diagnostics& diagnostics) {
     std::stringstream ss;
     ss << in.rdbuf();
     const fs::path dir = fs::absolute(path).parent_path();
+    if (isOmplAppProblem(path))
+        return loadOmplAppProblemFromString(ss.str(), path, dir.string(), diagnostics);
     return loadSceneFromString(ss.str(), path, dir.string(), diagnostics);
 }
 

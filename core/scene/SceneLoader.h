@@ -9,7 +9,8 @@
 
 namespace mex {
 
-/// Loads the scene file at \p path. Relative paths inside it (URDF files,
+/// Loads the scene file at \p path: our YAML, or an OMPL.app problem when the
+/// name ends in `.cfg` (OmplAppProblem.h). Relative paths inside it (URDF files,
 /// meshes) are resolved against the file's folder. Fiber-bundle sequences are
 /// read, not judged: whether one is admissible needs the bundle layer above
 /// scene/, so callers run validateBundle (bundle/FiberBundle.h) on each.

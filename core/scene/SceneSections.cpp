@@ -97,7 +97,8 @@ bool SceneSections::uniqueName(const YAML::Node& n, const std::string& name) {
 
 void SceneSections::robot(const YAML::Node& n) {
     if (!r_.checkMap(n, "robot",
-                     {"name", "shape", "urdf", "space", "base", "start", "goal", "color"}))
+                     {"name", "shape", "urdf", "mesh", "scale", "mesh_axes", "mesh_pose", "space",
+                      "base", "start", "goal", "color"}))
         return;
     Robot rb;
     rb.where = r_.at(n);
@@ -112,11 +113,31 @@ void SceneSections::robot(const YAML::Node& n) {
         readColor(r_, n["color"], rb.color);
     if (n["base"])
         readPose(r_, n["base"], "base of " + what, rb.base);
-    if (n["shape"] && n["urdf"]) {
-        r_.error(n["urdf"], what + " has both 'shape' and 'urdf'; give one");
+    std::vector<std::string> bodies;
+    for (const char* key : {"shape", "urdf", "mesh"})
+        if (n[key])
+            bodies.push_back(key);
+    if (bodies.size() > 1) {
+        r_.error(n[bodies[1]],
+                 what + " has both '" + bodies[0] + "' and '" + bodies[1] + "'; give one");
         return;
     }
-    if (n["shape"]) {
+    for (const char* key : {"scale", "mesh_axes", "mesh_pose"})
+        if (n[key] && !n["mesh"]) {
+            r_.error(n[key], what + ": '" + key + "' belongs to a 'mesh'");
+            return;
+        }
+    if (n["mesh"]) {
+        // A rigid mesh body, the robot of OMPL.app's problems; `mesh_pose` is
+        // the mesh's pose in the robot's frame, which the configuration moves.
+        Shape shape;
+        if (!mesh(n, what, shape))
+            return;
+        if (n["mesh_pose"] && !readPose(r_, n["mesh_pose"], "mesh_pose of " + what, shape.origin))
+            return;
+        shape.color = rb.color;
+        rb.model = std::make_shared<RobotModel>(RobotModel::singleBody(rb.name, shape));
+    } else if (n["shape"]) {
         Shape shape;
         if (!readShape(r_, n["shape"], "shape of " + what, shape))
             return;
@@ -133,7 +154,7 @@ void SceneSections::robot(const YAML::Node& n) {
             return;
         }
     } else {
-        r_.error(n, what + " needs a 'shape' or a 'urdf'");
+        r_.error(n, what + " needs a 'shape', a 'urdf' or a 'mesh'");
         return;
     }
     if (!n["space"]) {
@@ -229,8 +250,35 @@ bool SceneSections::configuration(const YAML::Node& n, const std::string& field,
     return true;
 }
 
+bool SceneSections::mesh(const YAML::Node& n, const std::string& what, Shape& out) {
+    std::string file;
+    if (!r_.string(n["mesh"], "mesh", file))
+        return false;
+    std::vector<double> scale{1, 1, 1};
+    if (n["scale"] && !r_.vector(n["scale"], "scale", scale, {3}))
+        return false;
+    MeshAxes axes = MeshAxes::File;
+    if (n["mesh_axes"] &&
+        (!n["mesh_axes"].IsScalar() || !parseMeshAxes(n["mesh_axes"].Scalar(), axes))) {
+        r_.error(n["mesh_axes"],
+                 "'mesh_axes' must be 'file' (as written, z up) or 'assimp' "
+                 "(the file's up axis turned to +y, as OMPL.app reads it)");
+        return false;
+    }
+    std::string err;
+    out.type = ShapeType::Mesh;
+    out.mesh =
+        loadMesh(r_.resolve(file), Eigen::Vector3d(scale[0], scale[1], scale[2]), &err, axes);
+    if (!out.mesh) {
+        r_.error(n["mesh"], what + ": " + err);
+        return false;
+    }
+    return true;
+}
+
 void SceneSections::obstacle(const YAML::Node& n) {
-    if (!r_.checkMap(n, "obstacle", {"name", "shape", "mesh", "scale", "pose", "color"}))
+    if (!r_.checkMap(n, "obstacle",
+                     {"name", "shape", "mesh", "scale", "mesh_axes", "pose", "color"}))
         return;
     Obstacle o;
     o.where = r_.at(n);
@@ -250,20 +298,8 @@ void SceneSections::obstacle(const YAML::Node& n) {
         if (!readShape(r_, n["shape"], "shape of " + what, o.shape))
             return;
     } else if (n["mesh"]) {
-        std::string file;
-        if (!r_.string(n["mesh"], "mesh", file))
+        if (!mesh(n, what, o.shape))
             return;
-        std::vector<double> scale{1, 1, 1};
-        if (n["scale"] && !r_.vector(n["scale"], "scale", scale, {3}))
-            return;
-        std::string err;
-        o.shape.type = ShapeType::Mesh;
-        o.shape.mesh =
-            loadMesh(r_.resolve(file), Eigen::Vector3d(scale[0], scale[1], scale[2]), &err);
-        if (!o.shape.mesh) {
-            r_.error(n["mesh"], what + ": " + err);
-            return;
-        }
     } else {
         r_.error(n, what + " needs a 'shape' or a 'mesh'");
         return;

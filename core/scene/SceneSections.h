@@ -32,6 +32,8 @@ class SceneSections {
   private:
     /// Robots and obstacles share one namespace: the GUI and messages name both alike.
     bool uniqueName(const YAML::Node& n, const std::string& name);
+    /// Reads `mesh:` with its `scale:` and `mesh_axes:` from the map \p n into \p out.
+    bool mesh(const YAML::Node& n, const std::string& what, Shape& out);
     /// Reads a start or goal and checks it against the workspace and joint limits.
     bool configuration(const YAML::Node& n, const std::string& field, Robot& rb,
                        std::vector<double>& out);

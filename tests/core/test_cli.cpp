@@ -20,6 +20,7 @@ class TestCli : public QObject {
     void checkSharedRobots_data();
     void checkSharedRobots();
     void checkReportsErrors();
+    void checkOmplAppProblemAndPath();
     void exploreAutoEveryScene_data();
     void exploreAutoEveryScene();
     void exploreSelect();
@@ -118,6 +119,34 @@ void TestCli::checkReportsErrors() {
     const Result c = run({"check", path});
     QCOMPARE(c.code, 1);
     QVERIFY2(c.err.contains("start in collision: a / rock"), qPrintable(c.err));
+}
+
+// OMPL.app problems and their solution paths: `check --path` accepts the
+// shipped paths and names the first state in collision of a path that is not free.
+void TestCli::checkOmplAppProblemAndPath() {
+    const QString dir = QStringLiteral(MEX_SOURCE_DIR "/scenes/omplapp/");
+    for (const QString name : {"pillars_planar", "windows"}) {
+        const Result r = run({"check", dir + name + ".cfg", "--path", dir + name + ".path"});
+        QVERIFY2(r.code == 0, qPrintable(r.out + r.err));
+        QVERIFY(r.out.contains("path collision-free"));
+        QVERIFY(r.out.trimmed().endsWith("ok"));
+    }
+    QTemporaryDir tmp;
+    const QString bad = tmp.filePath("through_pillar.path");
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("-7 0 0\n0 3 0\n7 0 0\n");
+    f.close();
+    const Result c = run({"check", dir + "pillars_planar.cfg", "--path", bad});
+    QCOMPARE(c.code, 1);
+    QVERIFY2(c.err.contains("state 2 of 3 is in collision (robot / world)"), qPrintable(c.err));
+    QVERIFY(c.out.contains("NOT FREE"));
+    // A path of another problem's size is an error naming the file and line.
+    const Result w = run({"check", dir + "windows.cfg", "--path", dir + "pillars_planar.path"});
+    QCOMPARE(w.code, 1);
+    QVERIFY2(w.err.contains("pillars_planar.path:1:1: error: a state of the path has 3 numbers"),
+             qPrintable(w.err));
+    QCOMPARE(run({"check", dir + "windows.cfg", "--path"}).code, 2);
 }
 
 void TestCli::exploreAutoEveryScene_data() {

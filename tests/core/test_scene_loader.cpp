@@ -213,6 +213,14 @@ void TestSceneLoader::malformed_data() {
                                      "    space: R2\n    start: [0, 0]\n"
                                   << 2 << "needs 'start' and 'goal'";
     QTest::newRow("duplicate robot") << robot + robot.mid(8) << 7 << "duplicate name 'a'";
+    QTest::newRow("scale without mesh")
+        << "robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n    scale: [1, 1, 1]\n"
+        << 4 << "'scale' belongs to a 'mesh'";
+    QTest::newRow("bad mesh_axes") << "robots:\n  - name: a\n    mesh: m.dae\n    mesh_axes: y_up\n"
+                                   << 4 << "'mesh_axes' must be 'file'";
+    QTest::newRow("shape and mesh")
+        << "robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n    mesh: m.dae\n"
+        << 4 << "both 'shape' and 'mesh'";
     QTest::newRow("shape and urdf")
         << "robots:\n  - name: a\n    shape: {type: disk, radius: 0.1}\n"
            "    urdf: x.urdf\n"

@@ -6,9 +6,11 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPlainTextEdit>
+#include <QPushButton>
 #include <QStatusBar>
 #include <QTemporaryDir>
 
+#include "FiberBundleEditor.h"
 #include "IsolatedSettings.h"
 #include "MainWindow.h"
 #include "SceneView.h"
@@ -122,6 +124,49 @@ class TestMainWindow : public QObject {
         QApplication::sendEvent(&w, &drop);
         QVERIFY(w.scenePath().endsWith("crossing_disks.yaml"));
         QVERIFY(w.windowTitle().contains("Crossing disks"));
+    }
+
+    // An OMPL.app problem opens by drag and drop like a scene, draws its
+    // meshes, and becomes a scene file through File > Save As Scene; its
+    // sequences cannot be saved into the .cfg itself.
+    void omplAppProblemOpensAndSavesAsScene() {
+        MainWindow w;
+        w.setErrorDialogsEnabled(false);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QMimeData data;
+        data.setUrls({QUrl::fromLocalFile(MEX_SOURCE_DIR "/scenes/omplapp/pillars_planar.cfg")});
+        const QPoint at = w.rect().center();
+        QDragEnterEvent enter(at, Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(&w, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(at, Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(&w, &drop);
+        QVERIFY2(w.scenePath().endsWith("pillars_planar.cfg"),
+                 qPrintable(w.logView()->toPlainText()));
+        QVERIFY(w.windowTitle().contains("Pillars (OMPL.app format)"));
+        QCOMPARE(w.scene().robots[0].space.kind, SpaceKind::SE2);
+        QVERIFY(w.sceneView()->builder().robotNode(0) != nullptr);
+        QTRY_VERIFY(w.sceneView()->framesDrawn() > 0);
+
+        auto* save = w.bundleEditor()->findChild<QPushButton*>("saveButton");
+        QVERIFY(save);
+        save->click();
+        auto* status = w.bundleEditor()->findChild<QLabel*>("statusLabel");
+        QVERIFY(status && status->text().contains("Save As Scene"));
+
+        const QString yaml = dir_.filePath("converted/pillars.yaml");
+        QVERIFY(QDir(dir_.path()).mkpath("converted"));
+        QString error;
+        QVERIFY2(w.saveSceneAs(yaml, &error), qPrintable(error));
+        QFile f(yaml);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(f.readAll());
+        QVERIFY2(text.contains("mesh: ../"), qPrintable(text));
+        QVERIFY(w.openScene(yaml));
+        QCOMPARE(w.scene().robots.size(), size_t(1));
+        QCOMPARE(w.scene().obstacles.size(), size_t(1));
+        QCOMPARE(w.scene().robots[0].start, (std::vector<double>{-7, 0, 0}));
     }
 
     void layoutIsPersisted() {
