@@ -99,6 +99,17 @@ void TestPackage::installedCliChecksEveryScene() {
                              QDir::tempPath());
         QVERIFY2(r.code == 0, qPrintable(f + ":\n" + r.out));
     }
+    // OMPL.app problems find their meshes under the installed assets/.
+    const QDir omplApp(scenes.filePath("omplapp"));
+    const QStringList problems = omplApp.entryList({"*.cfg"}, QDir::Files);
+    QVERIFY(problems.size() >= 2);
+    for (const QString& f : problems) {
+        const QString path = omplApp.filePath(QFileInfo(f).completeBaseName() + ".path");
+        const Result r = run(usr() + "/bin/motion-explorer-cli",
+                             {"check", omplApp.filePath(f), "--path", path}, QDir::tempPath());
+        QVERIFY2(r.code == 0 && r.out.contains("path collision-free"),
+                 qPrintable(f + ":\n" + r.out));
+    }
 }
 
 void TestPackage::installedGuiRendersDefaultScene() {
