@@ -2,7 +2,7 @@ include(GNUInstallDirs)
 # The headless front end: core only, plus the chart painter (plot/, mex_plot) for `bench --plot`
 # when the Qt parts are built.
 add_executable(motion-explorer-cli main.cpp Options.cpp CheckCommand.cpp ExploreCommand.cpp
-               BenchCommand.cpp FidelityCommand.cpp BenchPlot.cpp)
+               BenchCommand.cpp FidelityCommand.cpp SuggestCommand.cpp BenchPlot.cpp)
 target_include_directories(motion-explorer-cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(motion-explorer-cli PRIVATE mex_core nlohmann_json::nlohmann_json)
 if(TARGET mex_plot)

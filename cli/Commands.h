@@ -20,6 +20,10 @@ int bench(const std::vector<std::string>& args);
 /// explorer's minima on constructed problems against their known classes.
 int benchFidelity(const std::vector<std::string>& args);
 
+/// `suggest SCENE [--top K] [--samples N] [--seed N]`: fiber-bundle
+/// sequences proposed from the scene's structure, ranked by trial explorations.
+int suggest(const std::vector<std::string>& args);
+
 /// The shipped scenes folder (installed, or the source tree's).
 std::string scenesDir();
 

@@ -18,6 +18,7 @@ void usage(std::ostream& out) {
            "problem\n"
            "                  (SCENE: our YAML or an OMPL.app problem, .cfg)\n"
            "  explore SCENE   expand local minima (see explore --help)\n"
+           "  suggest SCENE   propose fiber-bundle sequences, ranked by trial explorations\n"
            "  bench [SCENE]   compare the explorer with OMPL restarts; --collision SCENE for "
            "checks/s\n"
            "\n"
@@ -48,6 +49,8 @@ int main(int argc, char** argv) {
     }
     if (cmd == "check")
         return mex::cli::check(args);
+    if (cmd == "suggest")
+        return mex::cli::suggest(args);
     if (cmd == "explore")
         return mex::cli::explore(args);
     if (cmd == "bench")

@@ -19,6 +19,7 @@ add_library(mex_core
   spaces/LevelSpace.cpp
   bundle/Level.cpp
   bundle/FiberBundle.cpp
+  bundle/BundleCandidates.cpp
   collision/CollisionGeometry.cpp
   collision/CollisionChecker.cpp
   spaces/ConfigurationSampler.cpp
@@ -48,6 +49,7 @@ add_library(mex_core
   exploration/Exploration.cpp
   bench/BenchReport.cpp
   bench/Benchmark.cpp
+  bench/BundleRanking.cpp
   bench/Fidelity.cpp
 )
 target_include_directories(mex_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -198,13 +198,18 @@ void ProblemReader::read(Scene& s) {
     if (!robotMesh || !startOk || !goalOk || !boxOk)
         return;
 
-    // OMPL.app moves the robot by the mean of its vertices; planar robots keep their height.
+    // OMPL.app moves the robot by the mean of its vertices; planar robots keep
+    // their height. Ours is the robot's frame at that mean, raised by the
+    // height of it for planar ones: the same placement (a turn about z leaves
+    // heights alone), and the root's origin inside the robot, where the
+    // inscribed disk of a bundle's proxy is centred.
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     for (const Eigen::Vector3d& v : robotMesh->vertices)
         centre += v;
     centre /= static_cast<double>(robotMesh->vertices.size());
+    Eigen::Isometry3d mounting = Eigen::Isometry3d::Identity();
     if (!spatial)
-        centre.z() = 0.0;
+        mounting.translation().z() = centre.z();
     Shape body;
     body.type = ShapeType::Mesh;
     body.mesh = robotMesh;
@@ -214,7 +219,7 @@ void ProblemReader::read(Scene& s) {
         // The plane's bounds come from the file; the height holds robot and world.
         Eigen::AlignedBox3d height;
         for (const Eigen::Vector3d& v : robotMesh->vertices)
-            height.extend(v - centre);
+            height.extend(mounting * (v - centre));
         if (worldMesh)
             for (const Eigen::Vector3d& v : worldMesh->vertices)
                 height.extend(v);
@@ -244,6 +249,7 @@ void ProblemReader::read(Scene& s) {
     body.color = robot.color;
     robot.model = std::make_shared<RobotModel>(RobotModel::singleBody(robot.name, body));
     robot.space = SpaceSpec{spatial ? SpaceKind::SE3 : SpaceKind::SE2, 0};
+    robot.base = mounting;
     robot.start = start;
     robot.goal = goal;
     robot.where = at(entry("robot")->line);

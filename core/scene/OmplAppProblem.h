@@ -11,7 +11,8 @@
 /// from the world's bounding box when absent, as OMPL.app does). Meshes are
 /// read as assimp reads them by default (MeshAxes::Assimp), and the robot is
 /// moved by the mean of its vertices (its z kept for planar problems), as
-/// OMPL.app's geometry does. `[benchmark]` and `[planner]` are ignored; other
+/// OMPL.app's geometry does: the robot's frame is that mean, and a planar
+/// robot's `base` lifts it back to the mean's height. `[benchmark]` and `[planner]` are ignored; other
 /// sections and unknown keys are warnings.
 
 #include <string>

@@ -1,6 +1,8 @@
 mex_add_test(test_scene_loader SOURCES test_scene_loader.cpp LIBS mex_core)
 # OMPL.app problem files and paths: placement, errors, written back as YAML.
 mex_add_test(test_omplapp SOURCES test_omplapp.cpp LIBS mex_core)
+# Fiber-bundle suggestion: admissible candidates, reproducible ranking.
+mex_add_test(test_suggest SOURCES test_suggest.cpp LIBS mex_core)
 mex_add_test(test_scene_file_edit SOURCES test_scene_file_edit.cpp LIBS mex_core)
 mex_add_test(test_robots SOURCES test_robots.cpp LIBS mex_core Qt5::Gui)
 mex_add_test(test_collision SOURCES test_collision.cpp LIBS mex_core)

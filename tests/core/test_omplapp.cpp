@@ -116,12 +116,14 @@ void TestOmplApp::planarPlacedAsOmplApp() {
         bounds(*s.obstacles[0].shape.mesh, s.obstacles[0].shape.origin);
     QVERIFY(near(world.min(), {-1.5, -4.5, 0.0}));
     QVERIFY(near(world.max(), {1.5, 4.5, 2.0}));
-    // The robot (authored about (5, 5)) is moved by the mean of its vertices in
-    // the plane; its height stays.
+    // The robot (authored about (5, 5, 0.5)) is moved by the mean of its
+    // vertices in the plane; its height stays: its frame is the mean, lifted
+    // back by its base, so that the frame's origin is inside it.
     const Shape& body = s.robots[0].model->links()[0].collisions.front();
     QCOMPARE(body.type, ShapeType::Mesh);
-    QVERIFY(near(body.origin.translation(), {-5.0, -5.0, 0.0}));
-    const Eigen::AlignedBox3d car = bounds(*body.mesh, body.origin);
+    QVERIFY(near(body.origin.translation(), {-5.0, -5.0, -0.5}));
+    QVERIFY(near(s.robots[0].base.translation(), {0, 0, 0.5}));
+    const Eigen::AlignedBox3d car = bounds(*body.mesh, s.robots[0].base * body.origin);
     QVERIFY(near(car.min(), {-0.8, -0.4, 0.0}));
     QVERIFY(near(car.max(), {0.8, 0.4, 1.0}));
     QVERIFY(near(s.workspace.min(), {-10, -10, 0}));
