@@ -12,6 +12,8 @@ add_library(mex_gui STATIC
   ExplorerWorker.cpp
   ExplorationController.cpp
   SessionController.cpp
+  SuggestionThread.cpp
+  SuggestionDialog.cpp
 )
 target_include_directories(mex_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mex_gui PUBLIC mex_widgets)

@@ -30,6 +30,7 @@
 #include "PlaybackBar.h"
 #include "ScenePaths.h"
 #include "SceneView.h"
+#include "SuggestionDialog.h"
 
 namespace mex {
 
@@ -53,6 +54,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     sessions_ = new SessionController(explorer_, model_, this);
     connectControllers();
     connectSessions();
+    connect(editor_, &FiberBundleEditor::suggestRequested, this, &MainWindow::suggestDialog);
     resize(1280, 820);
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
@@ -180,6 +182,18 @@ void MainWindow::onSceneOpened(const Exploration& exploration, const QString& wa
     params_->setScene(opened);
     editor_->setScene(opened, scenePath());
     updateTitleAndStatus();
+}
+
+SuggestionDialog* MainWindow::suggestDialog() {
+    if (!explorer_->isOpen())
+        return nullptr;
+    auto* dialog = new SuggestionDialog(explorer_->sharedScene(), this);
+    dialog->setObjectName(QStringLiteral("suggestionDialog"));
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &SuggestionDialog::chosen, editor_, &FiberBundleEditor::addSequence);
+    dialog->show();
+    dialog->start(1000, 1);
+    return dialog;
 }
 
 bool MainWindow::reload() {

@@ -35,6 +35,7 @@ class QToolButton;
 namespace mex {
 
 class ConvergenceChart;
+class SuggestionDialog;
 class ExplorerWorker;
 class FiberBundleEditor;
 class MinimaTreeModel;
@@ -77,6 +78,10 @@ class MainWindow : public QMainWindow {
     /// relative to its folder: how an imported OMPL.app problem gets robots
     /// and fiber-bundle sequences added. False with the reason in \p error.
     bool saveSceneAs(const QString& path, QString* error = nullptr);
+    /// Opens the bundle editor's Suggest dialog on the open scene and starts
+    /// its trials; the sequence chosen there is added to the editor. nullptr
+    /// when no scene is open.
+    SuggestionDialog* suggestDialog();
     /// Writes node \p id's path as CSV (t, then every real of its level, one
     /// row per waypoint; t is the arc-length fraction); false with \p error.
     bool exportPath(int id, const QString& path, QString* error = nullptr);

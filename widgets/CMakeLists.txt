@@ -13,6 +13,7 @@ add_library(mex_widgets
   SpinBoxDelegate.cpp
   LevelTableModel.cpp
   FiberBundleEditor.cpp
+  FiberBundleEditorSave.cpp
   MinimaTreeModel.cpp
   MinimaTreeView.cpp
   PlaybackBar.cpp

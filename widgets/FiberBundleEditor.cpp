@@ -22,9 +22,6 @@
 #include "ChoiceDelegate.h"
 #include "LevelTableModel.h"
 #include "SpinBoxDelegate.h"
-#include "io/JsonExport.h"
-#include "io/SceneFileEdit.h"
-#include "scene/OmplAppProblem.h"
 
 namespace mex {
 
@@ -48,6 +45,8 @@ FiberBundleEditor::FiberBundleEditor(QWidget* parent)
     nameEdit_->setToolTip(tr("Name of the sequence (Enter renames it)"));
     newButton_ =
         button(tr("New"), "newBundleButton", tr("A new sequence holding only the full problem"));
+    suggestButton_ = button(tr("Suggest..."), "suggestButton",
+                            tr("Sequences proposed from the scene, ranked by trial explorations"));
 
     levelList_ = new QListWidget(this);
     levelList_->setObjectName(QStringLiteral("levelList"));
@@ -110,6 +109,7 @@ FiberBundleEditor::FiberBundleEditor(QWidget* parent)
     top->addWidget(bundleCombo_, 1);
     top->addWidget(nameEdit_, 1);
     top->addWidget(newButton_);
+    top->addWidget(suggestButton_);
     auto* levelButtons = new QVBoxLayout;
     for (QPushButton* b : {addButton_, removeButton_, upButton_, downButton_})
         levelButtons->addWidget(b);
@@ -135,6 +135,7 @@ FiberBundleEditor::FiberBundleEditor(QWidget* parent)
             &FiberBundleEditor::selectBundle);
     connect(nameEdit_, &QLineEdit::editingFinished, this, &FiberBundleEditor::renameBundle);
     connect(newButton_, &QPushButton::clicked, this, &FiberBundleEditor::newBundle);
+    connect(suggestButton_, &QPushButton::clicked, this, &FiberBundleEditor::suggestRequested);
     connect(levelList_, &QListWidget::currentRowChanged, this, [this](int row) {
         if (row < 0)
             return;
@@ -308,6 +309,13 @@ void FiberBundleEditor::newBundle() {
     nameEdit_->selectAll();
 }
 
+void FiberBundleEditor::addSequence(const BundleSpec& proposed) {
+    BundleSpec spec = proposed;
+    for (int n = 2; doc_->indexOf(spec.name) >= 0; ++n)
+        spec.name = proposed.name + " " + std::to_string(n);
+    undo_->push(new AddBundleCommand(doc_, doc_->count(), spec));
+}
+
 void FiberBundleEditor::renameBundle() {
     if (current_ < 0)
         return;
@@ -352,44 +360,6 @@ void FiberBundleEditor::apply() {
     if (!admissible_)
         return;
     emit applyRequested(currentBundle());
-}
-
-void FiberBundleEditor::save() {
-    if (scenePath_.isEmpty() || isOmplAppProblem(scenePath_.toStdString()))
-        return showStatus(scenePath_.isEmpty() ? tr("no scene file to save into")
-                                               : tr("not saved: OMPL.app problems hold no "
-                                                    "sequences; use File > Save As Scene"),
-                          true);
-    for (const BundleSpec& b : doc_->bundles()) {
-        QString message;
-        if (!checkBundle(*scene_, b, &message)) {
-            showStatus(tr("not saved: sequence '%1' is not admissible: %2")
-                           .arg(QString::fromStdString(b.name), message),
-                       true);
-            return;
-        }
-    }
-    QFile file(scenePath_);
-    if (!file.open(QIODevice::ReadOnly)) {
-        showStatus(tr("not saved: cannot read %1: %2").arg(scenePath_, file.errorString()), true);
-        return;
-    }
-    const QByteArray bytes = file.readAll();
-    file.close();
-    // Only the sequences that changed since the file was read are written,
-    // each in place of its own entry.
-    std::string error;
-    const std::string text =
-        writeBundleEdits(std::string(bytes.constData(), static_cast<std::size_t>(bytes.size())),
-                         inFile_, doc_->bundles(), *scene_, &error);
-    if (text.empty() || !writeFileAtomically(scenePath_.toStdString(), text, &error)) {
-        showStatus(tr("not saved: %1").arg(QString::fromStdString(error)), true);
-        return;
-    }
-    inFile_ = doc_->bundles();
-    undo_->setClean();
-    showStatus(tr("saved to %1").arg(scenePath_), false);
-    emit saved(scenePath_);
 }
 
 void FiberBundleEditor::showStatus(const QString& text, bool error) {

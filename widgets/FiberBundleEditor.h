@@ -51,6 +51,9 @@ class FiberBundleEditor : public QWidget {
     bool isAdmissible() const;
     /// The core's first error about currentBundle(), or "admissible".
     QString admissibilityMessage() const;
+    /// Adds \p spec as a new sequence (undoable) and selects it; a name the
+    /// scene already has gets a number.
+    void addSequence(const mex::BundleSpec& spec);
 
   signals:
     /// Apply was pressed while the sequence is admissible; \p bundle is currentBundle().
@@ -59,6 +62,8 @@ class FiberBundleEditor : public QWidget {
     void saved(const QString& path);
     /// The edited sequence changed (an edit, undo, redo or another sequence selected).
     void changed();
+    /// Suggest was pressed: the window proposes sequences for the scene.
+    void suggestRequested();
 
   private:
     void selectBundle(int index);
@@ -97,6 +102,7 @@ class FiberBundleEditor : public QWidget {
     QComboBox* bundleCombo_;
     QLineEdit* nameEdit_;
     QPushButton* newButton_;
+    QPushButton* suggestButton_;
     QListWidget* levelList_;
     QPushButton* addButton_;
     QPushButton* removeButton_;

@@ -7,7 +7,8 @@ namespace mex {
 std::vector<BundleTrial> rankBundles(std::shared_ptr<const Scene> scene,
                                      const std::vector<BundleCandidate>& candidates,
                                      const TrialSettings& settings,
-                                     const std::function<void(int, int)>& progress) {
+                                     const std::function<void(int, int)>& progress,
+                                     const std::function<bool()>& cancelled) {
     std::vector<BundleTrial> trials;
     for (const BundleSpec& own : scene->bundles)
         trials.push_back({{own, "the scene's own sequence"}, true, {}, false, 0, 0, -1});
@@ -19,7 +20,9 @@ std::vector<BundleTrial> rankBundles(std::shared_ptr<const Scene> scene,
     params.budgetSeconds = 0.0;
     params.saturation = 0;
     const int count = static_cast<int>(trials.size());
-    for (int i = 0; i < count; ++i) {
+    int done = 0;
+    for (; done < count && !(cancelled && cancelled()); ++done) {
+        const int i = done;
         BundleTrial& t = trials[i];
         t.run = runExplorer(scene, t.candidate.bundle, params, settings.seed);
         double elapsed = 0.0;
@@ -38,6 +41,7 @@ std::vector<BundleTrial> rankBundles(std::shared_ptr<const Scene> scene,
         if (progress)
             progress(i + 1, count);
     }
+    trials.resize(done);
     std::stable_sort(trials.begin(), trials.end(), [](const BundleTrial& a, const BundleTrial& b) {
         if (a.reachedFull != b.reachedFull)
             return a.reachedFull;

@@ -35,10 +35,12 @@ struct TrialSettings {
 /// reaches the full problem before one that does not, then more full-level
 /// minima, then fewer collision checks (the work done, which unlike seconds
 /// is the same on every machine for a seed and budget). \p progress, if
-/// given, hears of each trial as it ends (index, count).
+/// given, hears of each trial as it ends (index, count). When \p cancelled
+/// (asked before each trial) says so, the trials run so far are ranked.
 std::vector<BundleTrial> rankBundles(std::shared_ptr<const Scene> scene,
                                      const std::vector<BundleCandidate>& candidates,
                                      const TrialSettings& settings,
-                                     const std::function<void(int, int)>& progress = {});
+                                     const std::function<void(int, int)>& progress = {},
+                                     const std::function<bool()>& cancelled = {});
 
 }  // namespace mex

@@ -2,18 +2,22 @@
 // one in place and show every message.
 #include <QtTest>
 
+#include <QComboBox>
 #include <QLabel>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QStatusBar>
+#include <QTableWidget>
 #include <QTemporaryDir>
+#include <QUndoStack>
 
 #include "FiberBundleEditor.h"
 #include "IsolatedSettings.h"
 #include "MainWindow.h"
 #include "SceneView.h"
+#include "SuggestionDialog.h"
 
 using namespace mex;
 
@@ -167,6 +171,38 @@ class TestMainWindow : public QObject {
         QCOMPARE(w.scene().robots.size(), size_t(1));
         QCOMPARE(w.scene().obstacles.size(), size_t(1));
         QCOMPARE(w.scene().robots[0].start, (std::vector<double>{-7, 0, 0}));
+    }
+
+    // Suggest in the bundle editor: the ranking arrives from its thread, "Use"
+    // adds the chosen sequence to the editor as one undoable step.
+    void suggestAddsAnUndoableSequence() {
+        MainWindow w;
+        w.setErrorDialogsEnabled(false);
+        QVERIFY(w.openScene(MEX_SOURCE_DIR "/scenes/crossing_disks.yaml"));
+        auto* suggest = w.bundleEditor()->findChild<QPushButton*>("suggestButton");
+        QVERIFY(suggest);
+        suggest->click();
+        auto* dialog = w.findChild<SuggestionDialog*>("suggestionDialog");
+        QVERIFY(dialog);
+        // One proposal (the disks one at a time) and the scene's own sequence.
+        QTRY_COMPARE_WITH_TIMEOUT(dialog->trials().size(), size_t(2), 120000);
+        auto* table = dialog->findChild<QTableWidget*>("suggestionTable");
+        QCOMPARE(table->rowCount(), 2);
+        int row = 0;
+        while (dialog->trials()[row].sceneOwn)
+            ++row;
+        const std::string name = dialog->trials()[row].candidate.bundle.name;
+        QVERIFY(table->item(row, 0)->text().startsWith(QString::fromStdString(name)));
+        auto* combo = w.bundleEditor()->findChild<QComboBox*>("bundleCombo");
+        const int before = combo->count();
+        table->selectRow(row);
+        dialog->findChild<QPushButton*>("useSequenceButton")->click();
+        QCOMPARE(combo->count(), before + 1);
+        QCOMPARE(w.bundleEditor()->currentBundle().name, name);
+        QCOMPARE(w.bundleEditor()->currentBundle().levels.size(), size_t(2));
+        QVERIFY(w.bundleEditor()->isAdmissible());
+        w.bundleEditor()->undoStack()->undo();
+        QCOMPARE(combo->count(), before);
     }
 
     void layoutIsPersisted() {
