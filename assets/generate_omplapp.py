@@ -2,9 +2,14 @@
 """Writes our own OMPL.app-format problems: COLLADA meshes, .cfg and .path files.
 
 Usage:  python3 assets/generate_omplapp.py [MESH_DIR [PROBLEM_DIR]]
+        python3 assets/generate_omplapp.py --terrain DIR [CELLS]
 
 MESH_DIR defaults to assets/omplapp and PROBLEM_DIR to scenes/omplapp next to
 this script. Standard library only; deterministic output.
+
+--terrain writes a large problem for `bench --collision`, not shipped: a
+height field of 2 x CELLS^2 triangles (CELLS = 100 gives 20 000) as OBJ and a
+.cfg flying the windows robot over it.
 
 The meshes are written the way OMPL.app's own problem meshes are, so that a
 loader placing them differently from OMPL.app gets a different problem:
@@ -110,7 +115,37 @@ def write(path, text):
         f.write(text)
 
 
+def terrain(out_dir, cells):
+    """A bumpy height field of 2 * cells^2 triangles over [-3, 3]^2 and its problem."""
+    os.makedirs(out_dir, exist_ok=True)
+    n = cells + 1
+    lines = ["# height field, %d triangles (assets/generate_omplapp.py --terrain)" % (2 * cells * cells)]
+    for j in range(n):
+        for i in range(n):
+            x = -3.0 + 6.0 * i / cells
+            y = -3.0 + 6.0 * j / cells
+            z = -1.0 + 0.4 * math.sin(2.1 * x) * math.cos(1.7 * y)
+            lines.append("v %s %s %s" % (fmt(x), fmt(y), fmt(z)))
+    for j in range(cells):
+        for i in range(cells):
+            a = j * n + i + 1
+            lines.append("f %d %d %d" % (a, a + 1, a + n + 1))
+            lines.append("f %d %d %d" % (a, a + n + 1, a + n))
+    write(os.path.join(out_dir, "terrain.obj"), "\n".join(lines) + "\n")
+    robot = os.path.join(HERE, "omplapp", "windows_robot.dae")
+    write(os.path.join(out_dir, "terrain.cfg"),
+          "[problem]\nname = Terrain (%d triangles)\nrobot = %s\nworld = terrain.obj\n"
+          "start.x = -2.5\nstart.y = -2.5\nstart.z = 0.0\nstart.axis.x = 0\nstart.axis.y = 0\n"
+          "start.axis.z = 1\nstart.theta = 0\ngoal.x = 2.5\ngoal.y = 2.5\ngoal.z = 0.0\n"
+          "goal.axis.x = 0\ngoal.axis.y = 0\ngoal.axis.z = 1\ngoal.theta = 0\n"
+          "volume.min.x = -3\nvolume.min.y = -3\nvolume.min.z = -1.6\n"
+          "volume.max.x = 3\nvolume.max.y = 3\nvolume.max.z = 1\n" % (2 * cells * cells, robot))
+
+
 def main():
+    if len(sys.argv) > 2 and sys.argv[1] == "--terrain":
+        terrain(sys.argv[2], int(sys.argv[3]) if len(sys.argv) > 3 else 100)
+        return
     mesh_dir = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "omplapp")
     prob_dir = sys.argv[2] if len(sys.argv) > 2 else os.path.join(HERE, "..", "scenes", "omplapp")
     os.makedirs(mesh_dir, exist_ok=True)

@@ -7,8 +7,10 @@
 #include <fstream>
 
 #include "TestUtil.h"
+#include "bench/Benchmark.h"
 #include "bundle/FiberBundle.h"
 #include "collision/CollisionChecker.h"
+#include "collision/CollisionGeometry.h"
 #include "io/SceneWriter.h"
 #include "scene/IniFile.h"
 #include "scene/OmplAppPath.h"
@@ -78,6 +80,7 @@ class TestOmplApp : public QObject {
     void malformed_data();
     void malformed();
     void unknownKeysAndSectionsWarn();
+    void largeWorldHasOneTreeAndAgreesWithFcl();
     void writtenYamlLoadsBackTheSameProblem_data();
     void writtenYamlLoadsBackTheSameProblem();
 };
@@ -295,6 +298,47 @@ void TestOmplApp::unknownKeysAndSectionsWarn() {
     QCOMPARE(d.all()[0].where.line, 20);
     QVERIFY(d.all()[1].message.find("key 'colour'") != std::string::npos);
     QCOMPARE(d.all()[1].where.line, 18);
+}
+
+// A world of 20 000 triangles (OBJ, as assets/generate_omplapp.py --terrain
+// writes them): its bounding-volume tree is built once and shared by every
+// checker, and our checker answers as raw FCL does.
+void TestOmplApp::largeWorldHasOneTreeAndAgreesWithFcl() {
+    QTemporaryDir dir;
+    const int cells = 100, n = cells + 1;
+    {
+        std::ofstream obj(dir.filePath("terrain.obj").toStdString());
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                const double x = -3.0 + 6.0 * i / cells, y = -3.0 + 6.0 * j / cells;
+                obj << "v " << x << " " << y << " "
+                    << -1.0 + 0.4 * std::sin(2.1 * x) * std::cos(1.7 * y) << "\n";
+            }
+        for (int j = 0; j < cells; ++j)
+            for (int i = 0; i < cells; ++i) {
+                const int a = j * n + i + 1;
+                obj << "f " << a << " " << a + 1 << " " << a + n + 1 << "\nf " << a << " "
+                    << a + n + 1 << " " << a + n << "\n";
+            }
+    }
+    const std::string cfg =
+        "[problem]\nrobot = " + test::sourcePath("assets/omplapp/windows_robot.dae") +
+        "\nworld = terrain.obj\nstart.x = -2.5\nstart.y = -2.5\nstart.z = 0\nstart.axis.x = 0\n"
+        "start.axis.y = 0\nstart.axis.z = 1\nstart.theta = 0\ngoal.x = 2.5\ngoal.y = 2.5\n"
+        "goal.z = 0\ngoal.axis.x = 0\ngoal.axis.y = 0\ngoal.axis.z = 1\ngoal.theta = 0\n"
+        "volume.min.x = -3\nvolume.min.y = -3\nvolume.min.z = -1.6\nvolume.max.x = 3\n"
+        "volume.max.y = 3\nvolume.max.z = 1\n";
+    Diagnostics d;
+    const Scene s = loadOmplAppProblemFromString(cfg, "terrain.cfg", dir.path().toStdString(), d);
+    QCOMPARE(s.obstacles[0].shape.mesh->faces.size(), size_t(2 * cells * cells));
+    const auto a = CollisionGeometry::make(s.obstacles[0].shape);
+    const auto b = CollisionGeometry::make(s.obstacles[0].shape);
+    QVERIFY(a->fcl && a->fcl.get() == b->fcl.get());
+    const CollisionThroughput t = measureCollision(s, 400, 7);
+    QCOMPARE(t.checks, 400L);
+    QVERIFY(t.agree);
+    QVERIFY(!free(s, se3(0, 0, -1.0, Eigen::Quaterniond::Identity())));  // in the ground
+    QVERIFY(free(s, se3(0, 0, 0.5, Eigen::Quaterniond::Identity())));    // above it
 }
 
 void TestOmplApp::writtenYamlLoadsBackTheSameProblem_data() {
