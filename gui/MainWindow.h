@@ -31,6 +31,8 @@ class QPlainTextEdit;
 class QDockWidget;
 class QProgressBar;
 class QToolButton;
+class QUndoGroup;
+class QUndoStack;
 
 namespace mex {
 
@@ -142,6 +144,8 @@ class MainWindow : public QMainWindow {
     MinimaTreeModel* minimaModel() const { return model_; }
     /// The view of the tree.
     MinimaTreeView* minimaView() const { return treeView_; }
+    /// The undo stack of hiding minima.
+    QUndoStack* treeUndoStack() const { return treeUndo_; }
     /// The parameter form.
     ParameterPanel* parameterPanel() const { return params_; }
     /// The fiber-bundle editor.
@@ -195,6 +199,8 @@ class MainWindow : public QMainWindow {
     void saveSettings() const;
     void exportMinimaDialog();
     void saveSceneAsDialog();
+    /// Keeps the selection and the drawn siblings in step with hidden minima.
+    void onMinimaHidden();
     void exportPathDialog(int id);
     void screenshotDialog();
 
@@ -254,6 +260,10 @@ class MainWindow : public QMainWindow {
     QMenu* recentMenu_ = nullptr;
     MinimaTreeModel* model_ = nullptr;
     MinimaTreeView* treeView_ = nullptr;
+    /// Hiding minima, undone from the Edit menu while the tree has the focus
+    /// (the bundle editor's edits otherwise): both stacks in one group.
+    QUndoStack* treeUndo_ = nullptr;
+    QUndoGroup* undoGroup_ = nullptr;
     ParameterPanel* params_ = nullptr;
     PlaybackBar* playback_ = nullptr;
     std::unique_ptr<ExplorationOverlay> overlay_;

@@ -1,14 +1,19 @@
 // MainWindow's menus and actions: what a user can do and by which keys.
 #include <QAction>
+#include <QApplication>
 #include <QDockWidget>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QUndoGroup>
 #include <QUndoStack>
 
 #include "ExplorationOverlay.h"
 #include "FiberBundleEditor.h"
+#include "HideMinimumCommand.h"
 #include "MainWindow.h"
+#include "MinimaTreeModel.h"
+#include "MinimaTreeView.h"
 #include "PlaybackBar.h"
 #include "SceneView.h"
 
@@ -45,12 +50,38 @@ void MainWindow::createActions() {
     quit->setShortcut(QKeySequence::Quit);
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    QAction* undo = editor_->undoStack()->createUndoAction(this, tr("&Undo"));
+    treeUndo_ = new QUndoStack(this);
+    undoGroup_ = new QUndoGroup(this);
+    undoGroup_->addStack(editor_->undoStack());
+    undoGroup_->addStack(treeUndo_);
+    undoGroup_->setActiveStack(editor_->undoStack());
+    // Undo follows the focus: the tree's hiding there, the editor's edits elsewhere.
+    connect(qApp, &QApplication::focusChanged, this, [this](QWidget*, QWidget* now) {
+        if (now && (now == treeView_ || treeView_->isAncestorOf(now)))
+            undoGroup_->setActiveStack(treeUndo_);
+        else if (now && (now == editor_ || editor_->isAncestorOf(now)))
+            undoGroup_->setActiveStack(editor_->undoStack());
+    });
+    QAction* undo = undoGroup_->createUndoAction(this, tr("&Undo"));
+    undo->setObjectName(QStringLiteral("undoAction"));
     undo->setShortcut(QKeySequence::Undo);
-    QAction* redo = editor_->undoStack()->createRedoAction(this, tr("&Redo"));
+    QAction* redo = undoGroup_->createRedoAction(this, tr("&Redo"));
     redo->setShortcut(QKeySequence::Redo);
     edit->addAction(undo);
     edit->addAction(redo);
+    connect(treeView_, &MinimaTreeView::hideRequested, this, [this](int id) {
+        if (id <= 0 || !model_->hasNode(id) || model_->isHidden(id))
+            return;
+        undoGroup_->setActiveStack(treeUndo_);  // so that Undo next undoes this
+        treeUndo_->push(new HideMinimumCommand(model_, id));
+    });
+    connect(model_, &QAbstractItemModel::dataChanged, this,
+            [this](const QModelIndex&, const QModelIndex&, const QVector<int>& roles) {
+                if (roles.contains(MinimaTreeModel::HiddenRole))
+                    onMinimaHidden();
+            });
+    // Commands name node ids of one tree.
+    connect(model_, &QAbstractItemModel::modelReset, treeUndo_, &QUndoStack::clear);
 
     QMenu* explore = menuBar()->addMenu(tr("&Explore"));
     expandAction_ =
@@ -126,6 +157,16 @@ void MainWindow::createViewActions(QMenu* menu) {
            [this](bool v) { view_->builder().setGridVisible(v); });
     toggle(tr("&Orthographic"), "orthographic", false, QKeySequence(Qt::CTRL | Qt::Key_6),
            [this](bool v) { view_->setOrthographic(v); });
+}
+
+void MainWindow::onMinimaHidden() {
+    int keep = selected_;
+    while (keep > 0 && model_->isHiddenOrUnderHidden(keep))
+        keep = model_->record(keep).parent;
+    if (keep != selected_)
+        treeView_->selectId(keep);
+    else
+        selectMinimum(selected_);  // its siblings drawn again without the hidden ones
 }
 
 }  // namespace mex

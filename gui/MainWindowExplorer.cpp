@@ -257,7 +257,7 @@ void MainWindow::selectMinimum(int id) {
         const Level& level = bundle()->levels()[r.level];
         std::vector<Path> siblings;
         for (int s : model_->children(r.parent))
-            if (s != selected_)
+            if (s != selected_ && !model_->isHidden(s))
                 siblings.push_back(model_->record(s).path);
         overlay_->showMinimum(level, r.path, siblings);
         played_ = PathInterpolator(scene(), level, r.path);

@@ -16,6 +16,7 @@ add_library(mex_widgets
   FiberBundleEditorSave.cpp
   MinimaTreeModel.cpp
   MinimaTreeView.cpp
+  HideMinimumCommand.cpp
   PlaybackBar.cpp
   ParameterPanel.cpp
   ParameterSpinBox.cpp

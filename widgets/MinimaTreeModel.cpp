@@ -61,6 +61,20 @@ int MinimaTreeModel::invalidCount() const {
     return n;
 }
 
+void MinimaTreeModel::setHidden(int id, bool hidden) {
+    if (id <= 0 || !hasNode(id) || nodes_[id].hidden == hidden)
+        return;
+    nodes_[id].hidden = hidden;
+    emit dataChanged(indexOf(id, 0), indexOf(id, ColumnCount - 1), {HiddenRole});
+}
+
+bool MinimaTreeModel::isHiddenOrUnderHidden(int id) const {
+    for (; hasNode(id); id = nodes_[id].record.parent)
+        if (nodes_[id].hidden)
+            return true;
+    return false;
+}
+
 QModelIndex MinimaTreeModel::indexOf(int id, int column) const {
     if (!hasNode(id) || column < 0 || column >= ColumnCount)
         return {};
@@ -113,6 +127,20 @@ QVariant MinimaTreeModel::data(const QModelIndex& index, int role) const {
     const MinimumRecord& r = nodes_[id].record;
     if (role == NodeIdRole)
         return id;
+    if (role == HiddenRole)
+        return nodes_[id].hidden;
+    if (role == SortRole) {
+        switch (index.column()) {
+            case LevelColumn:
+                return r.level;
+            case CostColumn:
+                return r.cost;
+            case FoundColumn:
+                return r.timeFound;
+            default:
+                return id;
+        }
+    }
     const bool root = r.parent < 0;
     if (role == Qt::TextAlignmentRole && index.column() >= CostColumn)
         return int(Qt::AlignRight | Qt::AlignVCenter);

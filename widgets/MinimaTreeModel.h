@@ -25,6 +25,11 @@ class MinimaTreeModel : public QAbstractItemModel {
     enum Column { NameColumn, LevelColumn, CostColumn, FoundColumn, ColumnCount };
     /// Role giving a row's node id (int).
     static constexpr int NodeIdRole = Qt::UserRole + 1;
+    /// Role the view sorts by: the column's value as a number (the name
+    /// column sorts in the order found).
+    static constexpr int SortRole = Qt::UserRole + 2;
+    /// Role telling whether the row is hidden (bool); the view leaves it out.
+    static constexpr int HiddenRole = Qt::UserRole + 3;
 
     /// An empty model (no root row).
     explicit MinimaTreeModel(QObject* parent = nullptr);
@@ -52,6 +57,14 @@ class MinimaTreeModel : public QAbstractItemModel {
     QString name(int id) const;
     /// Number of minima marked invalid.
     int invalidCount() const;
+    /// Hides node \p id (and so its subtree) from the view, or shows it
+    /// again. The node stays in the tree, in sessions and exports: hiding
+    /// tidies what is shown, it forgets nothing. The root cannot be hidden.
+    void setHidden(int id, bool hidden);
+    /// Whether node \p id is hidden.
+    bool isHidden(int id) const { return hasNode(id) && nodes_[id].hidden; }
+    /// Whether node \p id or one of its ancestors is hidden.
+    bool isHiddenOrUnderHidden(int id) const;
     /// The index of node \p id in column \p column (invalid if unknown).
     QModelIndex indexOf(int id, int column = 0) const;
     /// The node id of \p index, or -1 if invalid.
@@ -76,6 +89,7 @@ class MinimaTreeModel : public QAbstractItemModel {
         int row = 0;  ///< Row under its parent.
         std::vector<int> children;
         QString name;
+        bool hidden = false;
     };
     std::vector<Node> nodes_;
     int expanding_ = -1;

@@ -5,10 +5,28 @@
 #include <QItemSelectionModel>
 #include <QKeyEvent>
 #include <QMenu>
+#include <QSortFilterProxyModel>
 
 #include "MinimaTreeModel.h"
 
 namespace mex {
+
+namespace {
+
+/// Sorts siblings by the model's SortRole and leaves hidden rows (and so
+/// their subtrees) out.
+class MinimaProxy : public QSortFilterProxyModel {
+  public:
+    using QSortFilterProxyModel::QSortFilterProxyModel;
+
+  protected:
+    bool filterAcceptsRow(int row, const QModelIndex& parent) const override {
+        const QModelIndex i = sourceModel()->index(row, 0, parent);
+        return !i.data(MinimaTreeModel::HiddenRole).toBool();
+    }
+};
+
+}  // namespace
 
 MinimaTreeView::MinimaTreeView(QWidget* parent) : QTreeView(parent) {
     setSelectionMode(QAbstractItemView::SingleSelection);
@@ -20,22 +38,38 @@ MinimaTreeView::MinimaTreeView(QWidget* parent) : QTreeView(parent) {
     setExpandsOnDoubleClick(false);
     setEditTriggers(QAbstractItemView::NoEditTriggers);
     connect(this, &QAbstractItemView::doubleClicked, this, [this](const QModelIndex& index) {
-        if (model_ && model_->idOf(index) >= 0)
-            emit expandRequested(model_->idOf(index));
+        if (idAt(index) >= 0)
+            emit expandRequested(idAt(index));
     });
+}
+
+int MinimaTreeView::idAt(const QModelIndex& viewIndex) const {
+    return model_ && proxy_ ? model_->idOf(proxy_->mapToSource(viewIndex)) : -1;
+}
+
+QModelIndex MinimaTreeView::viewIndexOf(int id) const {
+    if (!model_ || !proxy_ || model_->isHiddenOrUnderHidden(id))
+        return {};  // the proxy may still hold a mapping for rows under a hidden one
+    return proxy_->mapFromSource(model_->indexOf(id));
 }
 
 void MinimaTreeView::setMinimaModel(MinimaTreeModel* model) {
     model_ = model;
-    setModel(model);
+    proxy_ = new MinimaProxy(this);
+    proxy_->setSortRole(MinimaTreeModel::SortRole);
+    proxy_->setSourceModel(model);
+    setModel(proxy_);
+    // Sorted as found until the user clicks a header.
+    setSortingEnabled(true);
+    sortByColumn(MinimaTreeModel::NameColumn, Qt::AscendingOrder);
     header()->setStretchLastSection(false);
     header()->setSectionResizeMode(0, QHeaderView::Stretch);
     for (int c = 1; c < model->columnCount(); ++c)
         header()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
     connect(selectionModel(), &QItemSelectionModel::currentRowChanged, this,
-            [this](const QModelIndex& current) { emit selectedChanged(model_->idOf(current)); });
-    // New children show up without the user opening their parent.
-    connect(model, &QAbstractItemModel::rowsInserted, this,
+            [this](const QModelIndex& current) { emit selectedChanged(idAt(current)); });
+    // New children (and rows shown again) appear without the user opening their parent.
+    connect(proxy_, &QAbstractItemModel::rowsInserted, this,
             [this](const QModelIndex& parent) { expand(parent); });
     connect(model, &QAbstractItemModel::modelReset, this, [this] {
         expandAll();
@@ -44,13 +78,13 @@ void MinimaTreeView::setMinimaModel(MinimaTreeModel* model) {
 }
 
 int MinimaTreeView::selectedId() const {
-    return model_ ? model_->idOf(currentIndex()) : -1;
+    return idAt(currentIndex());
 }
 
 void MinimaTreeView::selectId(int id) {
-    if (!model_ || !model_->hasNode(id))
+    const QModelIndex index = viewIndexOf(id);
+    if (!index.isValid())
         return;
-    const QModelIndex index = model_->indexOf(id);
     selectionModel()->setCurrentIndex(
         index, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
     scrollTo(index);
@@ -63,16 +97,22 @@ void MinimaTreeView::keyPressEvent(QKeyEvent* event) {
         event->accept();
         return;
     }
+    if (event->key() == Qt::Key_Delete && event->modifiers() == Qt::NoModifier &&
+        selectedId() > 0) {
+        emit hideRequested(selectedId());
+        event->accept();
+        return;
+    }
     // Left and Right as in a file browser, whatever the style says: Left
     // collapses or goes to the parent, Right expands or goes to the first child.
     const QModelIndex current = currentIndex().siblingAtColumn(0);
     if (current.isValid() && event->modifiers() == Qt::NoModifier) {
-        const bool hasChildren = model_->rowCount(current) > 0;
+        const bool hasChildren = proxy_->rowCount(current) > 0;
         if (event->key() == Qt::Key_Left) {
             if (hasChildren && isExpanded(current))
                 collapse(current);
             else if (current.parent().isValid())
-                selectId(model_->idOf(current.parent()));
+                selectId(idAt(current.parent()));
             event->accept();
             return;
         }
@@ -80,7 +120,7 @@ void MinimaTreeView::keyPressEvent(QKeyEvent* event) {
             if (hasChildren && !isExpanded(current))
                 expand(current);
             else if (hasChildren)
-                selectId(model_->idOf(model_->index(0, 0, current)));
+                selectId(idAt(proxy_->index(0, 0, current)));
             event->accept();
             return;
         }
@@ -90,7 +130,7 @@ void MinimaTreeView::keyPressEvent(QKeyEvent* event) {
 
 void MinimaTreeView::contextMenuEvent(QContextMenuEvent* event) {
     const QModelIndex index = indexAt(event->pos());
-    const int id = model_ ? model_->idOf(index) : -1;
+    const int id = idAt(index);
     if (id < 0)
         return;
     selectId(id);
@@ -102,6 +142,10 @@ void MinimaTreeView::contextMenuEvent(QContextMenuEvent* event) {
                                              [this, index] { collapse(index.siblingAtColumn(0)); });
     collapseAction->setEnabled(isExpanded(index.siblingAtColumn(0)) && expanded);
     menu.addSeparator();
+    QAction* hide =
+        menu.addAction(tr("&Hide Minimum"), this, [this, id] { emit hideRequested(id); });
+    hide->setShortcut(QKeySequence::Delete);
+    hide->setEnabled(id != 0);
     QAction* exportPath =
         menu.addAction(tr("Export &Path..."), this, [this, id] { emit exportPathRequested(id); });
     exportPath->setEnabled(id != 0);

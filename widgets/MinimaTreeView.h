@@ -2,10 +2,13 @@
 /// \file MinimaTreeView.h
 /// The view of the local-minima tree: selecting a row selects the minimum,
 /// double-click or Enter asks for its expansion, arrows move as in a file
-/// browser, and a context menu offers expand, expand again, collapse and
-/// export path.
+/// browser, Delete asks to hide it, headers sort siblings (by the order found,
+/// level, cost or time), and a context menu offers expand, expand again,
+/// collapse, hide and export path.
 
 #include <QTreeView>
+
+class QSortFilterProxyModel;
 
 namespace mex {
 
@@ -27,6 +30,9 @@ class MinimaTreeView : public QTreeView {
     int selectedId() const;
     /// Selects node \p id and scrolls to it.
     void selectId(int id);
+    /// The index of node \p id in this view's own model (the view sorts and
+    /// filters the MinimaTreeModel through a proxy); invalid when hidden.
+    QModelIndex viewIndexOf(int id) const;
 
   signals:
     /// The selection moved to node \p id (-1: nothing selected).
@@ -35,13 +41,19 @@ class MinimaTreeView : public QTreeView {
     void expandRequested(int id);
     /// The user asked to export node \p id's path.
     void exportPathRequested(int id);
+    /// The user asked to hide node \p id (Delete, context menu).
+    void hideRequested(int id);
 
   protected:
     void keyPressEvent(QKeyEvent* event) override;
     void contextMenuEvent(QContextMenuEvent* event) override;
 
   private:
+    /// The node id of a view index, or -1.
+    int idAt(const QModelIndex& viewIndex) const;
+
     MinimaTreeModel* model_ = nullptr;
+    QSortFilterProxyModel* proxy_ = nullptr;  ///< Sorts siblings and leaves hidden rows out.
 };
 
 }  // namespace mex

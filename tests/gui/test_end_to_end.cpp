@@ -13,6 +13,7 @@
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QToolButton>
+#include <QUndoStack>
 
 #include "ConvergenceChart.h"
 #include "ExplorerWorker.h"
@@ -32,7 +33,7 @@ class TestEndToEnd : public QObject {
     QTemporaryDir dir_;
 
     static QPoint rowCentre(MainWindow& w, int id) {
-        return w.minimaView()->visualRect(w.minimaModel()->indexOf(id)).center();
+        return w.minimaView()->visualRect(w.minimaView()->viewIndexOf(id)).center();
     }
     static void clickRow(MainWindow& w, int id) {
         QTest::mouseClick(w.minimaView()->viewport(), Qt::LeftButton, {}, rowCentre(w, id));
@@ -126,6 +127,24 @@ class TestEndToEnd : public QObject {
         QCOMPARE(rows.front(), QString("t,disk1.0,disk2.0"));
         QCOMPARE(rows.size(), static_cast<int>(w.minimaModel()->record(2).path.size()) + 1);
         QVERIFY(rows.last().startsWith("1,"));
+
+        // Delete in the tree hides the first minimum: its row and its ribbon
+        // go; Edit > Undo brings both back.
+        clickRow(w, 1);
+        w.minimaView()->setFocus();
+        QTest::keyClick(w.minimaView(), Qt::Key_Delete);
+        QVERIFY(w.minimaModel()->isHidden(1));
+        QVERIFY(!w.minimaView()->viewIndexOf(1).isValid());
+        QVERIFY(w.selectedMinimum() != 1);
+        clickRow(w, 2);
+        QCOMPARE(w.sceneView()->builder().ribbonCount(), 1);  // no sibling drawn
+        QCOMPARE(w.treeUndoStack()->count(), 1);
+        QAction* undo = w.findChild<QAction*>("undoAction");
+        QVERIFY(undo && undo->isEnabled());
+        undo->trigger();
+        QVERIFY(!w.minimaModel()->isHidden(1));
+        clickRow(w, 2);
+        QCOMPARE(w.sceneView()->builder().ribbonCount(), 2);
 
         // The artifact: the whole window, mid-playback.
         w.playbackBar()->setPosition(0.5);

@@ -6,9 +6,12 @@
 #include <QFont>
 
 #include <QAbstractItemModelTester>
+#include <QHeaderView>
 #include <QSignalSpy>
+#include <QUndoStack>
 
 #include "ExplorerWorker.h"
+#include "HideMinimumCommand.h"
 #include "MinimaTreeModel.h"
 #include "MinimaTreeView.h"
 #include "TestUtil.h"
@@ -122,7 +125,7 @@ class TestMinimaTree : public QObject {
         QSignalSpy selected(&view, &MinimaTreeView::selectedChanged);
         QSignalSpy expand(&view, &MinimaTreeView::expandRequested);
 
-        const QRect p1 = view.visualRect(model.indexOf(2));
+        const QRect p1 = view.visualRect(view.viewIndexOf(2));
         QVERIFY(p1.isValid());
         QTest::mouseClick(view.viewport(), Qt::LeftButton, {}, p1.center());
         QCOMPARE(view.selectedId(), 2);
@@ -134,7 +137,7 @@ class TestMinimaTree : public QObject {
         QTest::keyClick(&view, Qt::Key_Left);  // to the parent, as in a file browser
         QCOMPARE(view.selectedId(), 1);
         QTest::keyClick(&view, Qt::Key_Left);  // collapses p0
-        QVERIFY(!view.isExpanded(model.indexOf(1)));
+        QVERIFY(!view.isExpanded(view.viewIndexOf(1)));
         QTest::keyClick(&view, Qt::Key_Down);
         QCOMPARE(view.selectedId(), 2);
         QCOMPARE(expand.count(), 0);
@@ -143,11 +146,64 @@ class TestMinimaTree : public QObject {
         QCOMPARE(expand.last().at(0).toInt(), 2);
         // A real double-click starts with a press: the view only reports a
         // double-click on the item the press was on.
-        const QPoint rootAt = view.visualRect(model.indexOf(0)).center();
+        const QPoint rootAt = view.visualRect(view.viewIndexOf(0)).center();
         QTest::mouseClick(view.viewport(), Qt::LeftButton, {}, rootAt);
         QTest::mouseDClick(view.viewport(), Qt::LeftButton, {}, rootAt);
         QCOMPARE(expand.count(), 2);
         QCOMPARE(expand.last().at(0).toInt(), 0);
+    }
+
+    // Headers sort siblings (by the order found, level, cost, time); hiding
+    // takes a minimum and its subtree out of the view, undoably, and Delete
+    // asks for it.
+    void headersSortAndHiddenRowsLeaveTheView() {
+        MinimaTreeModel model;
+        model.reset("root");
+        model.addMinimum(record(1, 0, 0, 3.0));
+        model.addMinimum(record(2, 0, 0, 1.0));
+        model.addMinimum(record(3, 0, 0, 2.0));
+        model.addMinimum(record(4, 1, 1, 5.0));
+        MinimaTreeView view;
+        view.setMinimaModel(&model);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        view.expandAll();
+        const auto order = [&view] {
+            QList<int> ids;
+            const QModelIndex root = view.model()->index(0, 0);
+            for (int r = 0; r < view.model()->rowCount(root); ++r)
+                ids << view.model()->index(r, 0, root).data(MinimaTreeModel::NodeIdRole).toInt();
+            return ids;
+        };
+        QCOMPARE(order(), (QList<int>{1, 2, 3}));  // as found
+        QVERIFY(view.isSortingEnabled());
+        QTest::mouseClick(
+            view.header()->viewport(), Qt::LeftButton, {},
+            QPoint(view.header()->sectionViewportPosition(MinimaTreeModel::CostColumn) + 5,
+                   view.header()->height() / 2));
+        QCOMPARE(order(), (QList<int>{2, 3, 1}));  // cheapest first
+        view.sortByColumn(MinimaTreeModel::NameColumn, Qt::AscendingOrder);
+        QCOMPARE(order(), (QList<int>{1, 2, 3}));
+
+        QSignalSpy hide(&view, &MinimaTreeView::hideRequested);
+        view.selectId(1);
+        view.setFocus();
+        QTest::keyClick(&view, Qt::Key_Delete);
+        QCOMPARE(hide.count(), 1);
+        QCOMPARE(hide.last().at(0).toInt(), 1);
+        QUndoStack undo;
+        undo.push(new HideMinimumCommand(&model, 1));
+        QVERIFY(model.isHidden(1));
+        QVERIFY(model.isHiddenOrUnderHidden(4));
+        QCOMPARE(order(), (QList<int>{2, 3}));
+        QVERIFY(!view.viewIndexOf(4).isValid());  // its subtree went with it
+        QVERIFY(view.selectedId() != 1);
+        QCOMPARE(model.nodeCount(), 5);  // hidden, not forgotten
+        undo.undo();
+        QCOMPARE(order(), (QList<int>{1, 2, 3}));
+        QVERIFY(view.viewIndexOf(4).isValid());
+        model.setHidden(0, true);  // the root stays
+        QCOMPARE(view.model()->rowCount(), 1);
     }
 };
 
