@@ -201,6 +201,8 @@ class MainWindow : public QMainWindow {
     void saveSceneAsDialog();
     /// Keeps the selection and the drawn siblings in step with hidden minima.
     void onMinimaHidden();
+    /// Help > Manual: first steps and every shortcut of the menus, offline.
+    void showManual();
     void exportPathDialog(int id);
     void screenshotDialog();
 

@@ -1,12 +1,16 @@
 // MainWindow's menus and actions: what a user can do and by which keys.
 #include <QAction>
 #include <QApplication>
+#include <QDialog>
 #include <QDockWidget>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QTextBrowser>
+#include <QToolBar>
 #include <QUndoGroup>
 #include <QUndoStack>
+#include <QVBoxLayout>
 
 #include "ExplorationOverlay.h"
 #include "FiberBundleEditor.h"
@@ -102,7 +106,23 @@ void MainWindow::createActions() {
     for (QDockWidget* d : {treeDock_, paramsDock_, editorDock_, logDock_, chartDock_})
         view->addAction(d->toggleViewAction());
 
+    // The way in: what a first-time user needs, on a toolbar, each with a tip.
+    QToolBar* bar = addToolBar(tr("Main"));
+    bar->setObjectName(QStringLiteral("mainToolBar"));
+    open->setStatusTip(tr("Open a scene file or an OMPL.app problem"));
+    expandAction_->setStatusTip(
+        tr("Find the minima of the next level below the selected node (the root: level 1)"));
+    cancelAction_->setStatusTip(tr("Stop the running expansion; the minima found so far stay"));
+    playAction_->setStatusTip(tr("Play or pause the selected minimum's motion"));
+    shot->setStatusTip(tr("Save the 3D view as a PNG image"));
+    for (QAction* a : {open, expandAction_, cancelAction_, playAction_, shot})
+        bar->addAction(a);
+
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* manual = help->addAction(tr("&Manual"), this, &MainWindow::showManual);
+    manual->setObjectName(QStringLiteral("manualAction"));
+    manual->setShortcut(QKeySequence::HelpContents);
+    manual->setStatusTip(tr("How to explore, and every shortcut"));
     help->addAction(tr("&About"), this, [this] {
         QMessageBox::about(this, tr("About Motion Explorer"),
                            tr("<b>Motion Explorer</b> %1<p>Explores the local minima of "
@@ -110,6 +130,60 @@ void MainWindow::createActions() {
                               "sequences.</p>")
                                .arg(QStringLiteral(MEX_VERSION)));
     });
+}
+
+namespace {
+/// Rows "menu > action | keys" for every action with a shortcut under \p menu.
+void shortcutRows(const QMenu* menu, const QString& path, QString& rows) {
+    for (QAction* a : menu->actions()) {
+        const QString name = QString(a->text()).remove('&');
+        if (a->menu())
+            shortcutRows(a->menu(), path + " > " + name, rows);
+        else if (!a->shortcut().isEmpty())
+            rows += QStringLiteral("<tr><td>%1 &gt; %2</td><td><b>%3</b></td></tr>")
+                        .arg(path, name.toHtmlEscaped(),
+                             a->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped());
+    }
+}
+}  // namespace
+
+void MainWindow::showManual() {
+    QString rows;
+    for (QAction* a : menuBar()->actions())
+        if (a->menu())
+            shortcutRows(a->menu(), QString(a->text()).remove('&'), rows);
+    const QString html =
+        tr("<h2>Motion Explorer</h2>"
+           "<p>The explorer finds the <i>local minima</i> of a multi-robot motion planning "
+           "problem, level by level of a <i>fiber-bundle sequence</i>: simpler versions of the "
+           "problem (fewer robots, robots as spheres, fewer links) whose minima guide the next.</p>"
+           "<h3>First steps</h3><ol>"
+           "<li>Open a scene (File &gt; Open, or drop a .yaml or OMPL.app .cfg file on the "
+           "window).</li>"
+           "<li>Select the root in <b>Local minima</b> and press Enter (or Expand on the "
+           "toolbar): the minima of level 1 appear as they are found.</li>"
+           "<li>Click a minimum: the view draws its path as a ribbon and its siblings thinner; "
+           "Space plays it. Expand it to find the minima of the next level that project onto "
+           "it; the last level is the full problem.</li>"
+           "<li>Sort minima by clicking the tree's headers; Delete hides one (Edit &gt; Undo "
+           "shows it again).</li>"
+           "<li>Change the sequence in <b>Fiber bundles</b> (Suggest... proposes and ranks "
+           "sequences), Apply to explore with it, Save to write it into the scene file.</li>"
+           "<li>Save the session (File &gt; Save Session) to come back to the same tree.</li>"
+           "</ol><p>The mouse: left drag orbits, middle drag or Shift+left pans, the wheel "
+           "zooms.</p><h3>Shortcuts</h3><table cellpadding=\"3\">%1</table>")
+            .arg(rows);
+    auto* dialog = new QDialog(this);
+    dialog->setObjectName(QStringLiteral("manualDialog"));
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setWindowTitle(tr("Motion Explorer Manual"));
+    auto* text = new QTextBrowser(dialog);
+    text->setObjectName(QStringLiteral("manualText"));
+    text->setHtml(html);
+    auto* layout = new QVBoxLayout(dialog);
+    layout->addWidget(text);
+    dialog->resize(620, 640);
+    dialog->show();
 }
 
 void MainWindow::createViewActions(QMenu* menu) {

@@ -2,8 +2,11 @@
 // one in place and show every message.
 #include <QtTest>
 
+#include <functional>
+
 #include <QComboBox>
 #include <QLabel>
+#include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPlainTextEdit>
@@ -11,6 +14,8 @@
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTextBrowser>
+#include <QToolBar>
 #include <QUndoStack>
 
 #include "FiberBundleEditor.h"
@@ -203,6 +208,42 @@ class TestMainWindow : public QObject {
         QVERIFY(w.bundleEditor()->isAdmissible());
         w.bundleEditor()->undoStack()->undo();
         QCOMPARE(combo->count(), before);
+    }
+
+    // The way in: a toolbar with Open, Expand, Cancel, Play and Screenshot, each
+    // with a status tip, and Help > Manual listing every shortcut of the menus.
+    void toolbarAndManual() {
+        MainWindow w;
+        w.show();
+        auto* bar = w.findChild<QToolBar*>("mainToolBar");
+        QVERIFY(bar);
+        QCOMPARE(bar->actions().size(), 5);
+        QVERIFY(bar->actions().contains(w.findChild<QAction*>("expandAction")));
+        for (QAction* a : bar->actions())
+            QVERIFY2(!a->statusTip().isEmpty(), qPrintable(a->text()));
+        auto* manual = w.findChild<QAction*>("manualAction");
+        QVERIFY(manual);
+        manual->trigger();
+        auto* text = w.findChild<QTextBrowser*>("manualText");
+        QVERIFY(text);
+        const QString shown = text->toPlainText();
+        int listed = 0;
+        std::function<void(QMenu*)> walk = [&](QMenu* menu) {
+            for (QAction* a : menu->actions()) {
+                if (a->menu()) {
+                    walk(a->menu());
+                } else if (!a->shortcut().isEmpty()) {
+                    ++listed;
+                    QVERIFY2(shown.contains(a->shortcut().toString(QKeySequence::NativeText)),
+                             qPrintable(a->text()));
+                    QVERIFY2(shown.contains(QString(a->text()).remove('&')), qPrintable(a->text()));
+                }
+            }
+        };
+        for (QAction* a : w.menuBar()->actions())
+            if (a->menu())
+                walk(a->menu());
+        QVERIFY(listed >= 15);
     }
 
     void layoutIsPersisted() {
