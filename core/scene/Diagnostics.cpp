@@ -22,6 +22,10 @@ void Diagnostics::warning(const SourceLocation& where, const std::string& messag
     items_.push_back({Diagnostic::Severity::Warning, where, message});
 }
 
+void Diagnostics::append(const Diagnostics& other) {
+    items_.insert(items_.end(), other.items_.begin(), other.items_.end());
+}
+
 bool Diagnostics::hasErrors() const {
     for (const auto& d : items_)
         if (d.severity == Diagnostic::Severity::Error)

@@ -35,6 +35,8 @@ class Diagnostics {
     void error(const SourceLocation& where, const std::string& message);
     /// Records a warning at \p where.
     void warning(const SourceLocation& where, const std::string& message);
+    /// Records every message of \p other after these, in its order.
+    void append(const Diagnostics& other);
     /// Whether any error was recorded.
     bool hasErrors() const;
     /// All messages in the order they were recorded.

@@ -285,12 +285,7 @@ Scene loadOmplAppProblemFromString(const std::string& text, const std::string& n
     scene.name = fs::path(name).stem().string();
     const IniFile ini = readIni(text, name, local);
     ProblemReader(ini, name, baseDir, local).read(scene);
-    for (const auto& d : local.all()) {
-        if (d.severity == Diagnostic::Severity::Error)
-            diagnostics.error(d.where, d.message);
-        else
-            diagnostics.warning(d.where, d.message);
-    }
+    diagnostics.append(local);
     if (local.hasErrors())
         throw LoadError(local);
     return scene;

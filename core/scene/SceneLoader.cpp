@@ -86,12 +86,7 @@ Scene loadSceneFromString(const std::string& text, const std::string& name,
         // Whatever a library throws on strange input becomes a message, not a crash.
         local.error({name, 0, 0}, std::string("cannot read the scene: ") + e.what());
     }
-    for (const auto& d : local.all()) {
-        if (d.severity == Diagnostic::Severity::Error)
-            diagnostics.error(d.where, d.message);
-        else
-            diagnostics.warning(d.where, d.message);
-    }
+    diagnostics.append(local);
     if (local.hasErrors())
         throw LoadError(local);
     return scene;

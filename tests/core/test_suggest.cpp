@@ -6,6 +6,7 @@
 
 #include <set>
 
+#include "SceneTextUtil.h"
 #include "TestUtil.h"
 #include "bench/BundleRanking.h"
 #include "bundle/BundleCandidates.h"
@@ -15,19 +16,12 @@ using namespace mex;
 
 namespace {
 
-bool sameLevels(const BundleSpec& a, const BundleSpec& b) {
-    if (a.levels.size() != b.levels.size())
-        return false;
-    for (std::size_t k = 0; k < a.levels.size(); ++k) {
-        const auto &ca = a.levels[k].components, &cb = b.levels[k].components;
-        if (ca.size() != cb.size())
-            return false;
-        for (std::size_t i = 0; i < ca.size(); ++i)
-            if (ca[i].robot != cb[i].robot || ca[i].geometry.kind != cb[i].geometry.kind ||
-                ca[i].geometry.links != cb[i].geometry.links || ca[i].space != cb[i].space)
-                return false;
-    }
-    return true;
+/// Whether \p a and \p b have the same levels (names and per-level lists aside).
+bool sameLevels(BundleSpec a, const BundleSpec& b) {
+    a.name = b.name;
+    a.expected = b.expected;
+    a.samples = b.samples;
+    return test::sameBundle(a, b);
 }
 
 Scene load(const std::string& rel) {
