@@ -25,7 +25,7 @@ std::string seconds(double s) {
 
 int benchFidelity(const std::vector<std::string>& args) {
     std::set<std::string> valued = Options::parameterFlags();
-    valued.insert({"--seeds", "--watchdog", "--json", "--markdown"});
+    valued.insert({"--seeds", "--watchdog", "--case", "--json", "--markdown"});
     Options opt(args, {"--fidelity"}, valued);
     int seeds = 20;
     int watchdog = 60;
@@ -34,7 +34,8 @@ int benchFidelity(const std::vector<std::string>& args) {
         !opt.positional().empty() || !opt.parameters(probe)) {
         std::cerr << opt.error()
                   << "usage: motion-explorer-cli bench --fidelity [--seeds K] [--watchdog S] "
-                     "[PARAMETER OPTIONS] [--json FILE] [--markdown FILE]\n"
+                     "[--case TEXT] [PARAMETER OPTIONS] [--json FILE] [--markdown FILE]\n"
+                     "  --case runs only the cases whose name contains TEXT\n"
                      "  parameter options override every case's scene parameters (seed aside)\n";
         return 2;
     }
@@ -51,7 +52,18 @@ int benchFidelity(const std::vector<std::string>& args) {
           "unknown | max minimality gap | samples (median) | time to full recall (median) | "
           "hangs |\n"
        << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-    for (const FidelityCase& c : fidelityCases()) {
+    std::vector<FidelityCase> cases;
+    for (const FidelityCase& c : fidelityCases())
+        if (c.name.find(opt.value("--case")) != std::string::npos)
+            cases.push_back(c);
+    if (cases.empty()) {
+        std::cerr << "bench --fidelity: no case's name contains '" << opt.value("--case")
+                  << "'; the cases are:\n";
+        for (const FidelityCase& c : fidelityCases())
+            std::cerr << "  " << c.name << "\n";
+        return 2;
+    }
+    for (const FidelityCase& c : cases) {
         int full = 0, duplicates = 0, cycling = 0, unknown = 0, hangs = 0;
         double recall = 0.0, gap = 0.0;
         std::vector<double> toRecall;

@@ -32,6 +32,24 @@ bool round(const Shape& s) {
            s.type == ShapeType::Disk;
 }
 
+/// Every signature of \p k disks named disk1 ... diskk that pass each other
+/// once per pair: each pair's winding +1 or -1, in all 2^(k(k-1)/2)
+/// combinations, in the oracle's order of pairs.
+std::vector<std::string> everyPairSign(int k) {
+    std::vector<std::string> pairs;
+    for (int i = 1; i <= k; ++i)
+        for (int j = i + 1; j <= k; ++j)
+            pairs.push_back("disk" + std::to_string(i) + "-disk" + std::to_string(j));
+    std::vector<std::string> out;
+    for (unsigned mask = 0; mask < (1u << pairs.size()); ++mask) {
+        std::string s;
+        for (size_t p = 0; p < pairs.size(); ++p)
+            s += (p ? " " : "") + pairs[p] + ((mask >> p) & 1u ? ":+1" : ":-1");
+        out.push_back(s);
+    }
+    return out;
+}
+
 }  // namespace
 
 WindingClass windingClass(const Scene& scene, const Level& level, const Path& path) {
@@ -106,8 +124,17 @@ const std::vector<FidelityCase>& fidelityCases() {
          "fidelity/pillars_gap.yaml",
          {"disk@north:+1 disk@south:-1", "disk@north:-1 disk@south:-1",
           "disk@north:+1 disk@south:+1"}},
+        {"three crossing disks", "fidelity/three_crossing_disks.yaml", everyPairSign(3)},
+        {"four crossing disks", "fidelity/four_crossing_disks.yaml", everyPairSign(4)},
     };
     return cases;
+}
+
+const FidelityCase* findFidelityCase(const std::string& scene) {
+    for (const FidelityCase& c : fidelityCases())
+        if (c.scene == scene)
+            return &c;
+    return nullptr;
 }
 
 FidelityRun runFidelity(const FidelityCase& c, const std::string& scenesDir, unsigned seed,

@@ -42,6 +42,9 @@ struct FidelityCase {
 /// The fidelity suite's cases (scenes under scenes/ and scenes/fidelity/).
 const std::vector<FidelityCase>& fidelityCases();
 
+/// The case whose scene is \p scene (relative to the scenes folder); null if none.
+const FidelityCase* findFidelityCase(const std::string& scene);
+
 /// What one exploration of a case's full problem gave.
 struct FidelityRun {
     unsigned seed = 0;

@@ -27,6 +27,7 @@ class TestCli : public QObject {
     void badOptions();
     void benchBookkeeping();
     void benchShardsMerge();
+    void benchFidelityOneCase();
 
   private:
     struct Result {
@@ -310,6 +311,26 @@ void TestCli::benchShardsMerge() {
     const Result bad = run({"bench", "--merge", a, dir.filePath("missing.json")});
     QCOMPARE(bad.code, 1);
     QVERIFY(bad.err.contains("missing.json"));
+}
+
+void TestCli::benchFidelityOneCase() {
+    // --case picks cases by name; the JSON names the case and its 8 classes.
+    QTemporaryDir dir;
+    const QString json = dir.filePath("fidelity.json");
+    const Result r =
+        run({"bench", "--fidelity", "--case", "three crossing", "--seeds", "1", "--json", json});
+    QCOMPARE(r.code, 0);
+    QFile f(json);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QJsonArray cases = QJsonDocument::fromJson(f.readAll()).object()["cases"].toArray();
+    QCOMPARE(cases.size(), 1);
+    QCOMPARE(cases[0].toObject()["name"].toString(), QString("three crossing disks"));
+    QCOMPARE(cases[0].toObject()["classes"].toArray().size(), 8);
+    QVERIFY(r.out.contains("| three crossing disks | 8 |"));
+    // No such case: usage error, and the cases are listed.
+    const Result none = run({"bench", "--fidelity", "--case", "no such case"});
+    QCOMPARE(none.code, 2);
+    QVERIFY(none.err.contains("corridor, two pockets"));
 }
 
 QTEST_GUILESS_MAIN(TestCli)

@@ -3,6 +3,8 @@
 // fast subset of the fidelity cases runs over several seeds.
 #include <QtTest>
 
+#include <set>
+
 #include "TestUtil.h"
 #include "bench/Fidelity.h"
 #include "exploration/Exploration.h"
@@ -72,6 +74,60 @@ class TestFidelity : public QObject {
         QVERIFY(b.signature == "disk1-disk2:+1" || b.signature == "disk1-disk2:-1");
         QVERIFY(!a.cycling && !b.cycling);
         QVERIFY(windingClass(s, p.level(), around).cycling);
+    }
+
+    void threeCrossingDisksHaveEightClasses() {
+        // Hand-made paths from crossing events: each event moves one disk
+        // from before the crossing (0.2 of its segment) to after it (0.8), or
+        // back. The 3! passing orders and the two cyclic combinations, where
+        // a disk backs up through the crossing, are 8 different classes, and
+        // none of them cycles.
+        const Problem p = open("fidelity/three_crossing_disks.yaml");
+        auto pathOf = [](const std::vector<int>& events) {
+            Path path = {{0.0, 0.0, 0.0}, {0.2, 0.2, 0.2}};
+            for (int robot : events) {
+                std::vector<double> x = path.back();
+                x[robot] = x[robot] < 0.5 ? 0.8 : 0.2;
+                path.push_back(x);
+            }
+            path.push_back({1.0, 1.0, 1.0});
+            return path;
+        };
+        std::vector<std::vector<int>> orders = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
+                                                {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+        orders.push_back({0, 1, 0, 2, 0});  // 1 before 2, 2 before 3, 3 before 1
+        orders.push_back({2, 1, 2, 0, 2});  // the other cycle
+        std::set<std::string> seen;
+        const FidelityCase* c = findFidelityCase("fidelity/three_crossing_disks.yaml");
+        QVERIFY(c);
+        QCOMPARE(c->truth.size(), size_t(8));
+        const std::set<std::string> truth(c->truth.begin(), c->truth.end());
+        for (const auto& events : orders) {
+            const WindingClass w = windingClass(*p.e.scene, p.level(), pathOf(events));
+            QVERIFY(!w.cycling);
+            QVERIFY2(truth.count(w.signature), w.signature.c_str());
+            seen.insert(w.signature);
+        }
+        QCOMPARE(seen.size(), size_t(8));
+        // A disk that backs up and passes again without anyone passing in
+        // between stays in its passing order's class.
+        QCOMPARE(windingClass(*p.e.scene, p.level(), pathOf({0, 0, 0, 1, 2})).signature,
+                 windingClass(*p.e.scene, p.level(), pathOf({0, 1, 2})).signature);
+    }
+
+    void threeCrossingDisksFullRecallOverThreeSeeds() {
+        // Every one of the 8 classes, the two cyclic ones too, with the
+        // defaults and the stopping rule. Variants of a cyclic class (which
+        // disk backs up) are still listed twice: issue #14's duplicates.
+        const FidelityCase* c = findFidelityCase("fidelity/three_crossing_disks.yaml");
+        QVERIFY(c);
+        for (unsigned seed : {1u, 2u, 3u}) {
+            const FidelityRun r = runFidelity(*c, test::sourcePath("scenes"), seed);
+            const QString what = QString("seed %1").arg(seed);
+            QVERIFY2(r.found == 8, qPrintable(what + QString(": %1 classes").arg(r.found)));
+            QVERIFY2(r.cycling == 0 && r.unknown == 0, qPrintable(what));
+            QVERIFY2(r.minimalityGap < 0.005, qPrintable(what));
+        }
     }
 
     void optimizerKeepsTheClassAndConverges() {
@@ -174,10 +230,7 @@ class TestFidelity : public QObject {
     void everyClassOnceOverThreeSeeds() {
         QFETCH(QString, scene);
         QFETCH(double, gap);
-        const FidelityCase* c = nullptr;
-        for (const FidelityCase& f : fidelityCases())
-            if (f.scene == scene.toStdString())
-                c = &f;
+        const FidelityCase* c = findFidelityCase(scene.toStdString());
         QVERIFY(c);
         for (unsigned seed : {1u, 2u, 3u}) {
             const FidelityRun r = runFidelity(*c, test::sourcePath("scenes"), seed);

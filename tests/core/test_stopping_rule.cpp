@@ -109,10 +109,7 @@ class TestStoppingRule : public QObject {
     void narrowCorridorBothClassesOverThreeSeeds() {
         // A corridor one disk wide with a pocket: the classes are found
         // without a budget guessed for the passage.
-        const FidelityCase* c = nullptr;
-        for (const FidelityCase& f : fidelityCases())
-            if (f.scene == "fidelity/corridor_pocket.yaml")
-                c = &f;
+        const FidelityCase* c = findFidelityCase("fidelity/corridor_pocket.yaml");
         QVERIFY(c);
         for (unsigned seed : {1u, 2u, 3u}) {
             const FidelityRun r = runFidelity(*c, test::sourcePath("scenes"), seed);
