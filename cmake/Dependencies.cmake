@@ -25,4 +25,7 @@ if(MEX_BUILD_GUI)
   add_library(mex_osg INTERFACE)
   target_include_directories(mex_osg SYSTEM INTERFACE ${OPENSCENEGRAPH_INCLUDE_DIRS})
   target_link_libraries(mex_osg INTERFACE ${OPENSCENEGRAPH_LIBRARIES} OpenGL::GL)
+  # FFmpeg (libavformat, libavcodec, libswscale, libavutil) records videos.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(MEX_FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 endif()

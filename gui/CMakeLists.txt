@@ -6,8 +6,10 @@ add_library(mex_gui STATIC
   MainWindowExplorer.cpp
   MainWindowSession.cpp
   MainWindowActions.cpp
+  MainWindowRecord.cpp
   ScenePaths.cpp
-  Screenshot.cpp
+  HeadlessRender.cpp
+  VideoRecorder.cpp
   ExplorerRunner.cpp
   ExplorerWorker.cpp
   ExplorationController.cpp
@@ -16,7 +18,7 @@ add_library(mex_gui STATIC
   SuggestionDialog.cpp
 )
 target_include_directories(mex_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mex_gui PUBLIC mex_widgets)
+target_link_libraries(mex_gui PUBLIC mex_widgets mex_video)
 target_compile_definitions(mex_gui PRIVATE MEX_GUI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(motion-explorer main.cpp)

@@ -329,6 +329,7 @@ void MainWindow::updateActions() {
     exportMinimaAction_->setEnabled(!busy && open);
     saveSessionAction_->setEnabled(open);
     exportPathAction_->setEnabled(selected_ > 0);
+    recordAction_->setEnabled(!played_.empty());
     // Space is only taken from the focused widget while there is something to play.
     playAction_->setEnabled(playback_->isEnabled());
     cancelButton_->setVisible(busy);

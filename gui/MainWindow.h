@@ -89,6 +89,12 @@ class MainWindow : public QMainWindow {
     bool exportPath(int id, const QString& path, QString* error = nullptr);
     /// Renders the 3D view and writes it as PNG; false on failure.
     bool saveScreenshot(const QString& path);
+    /// Records the selected minimum playing from start to goal, as the 3D
+    /// view draws it at its size, into \p path (.mp4 or .gif) at \p fps
+    /// frames per second (File > Record Video). The playback position comes
+    /// back afterwards. False with \p error set if nothing is selected, the
+    /// user cancelled, or the file cannot be written.
+    bool recordVideo(const QString& path, int fps = 25, QString* error = nullptr);
 
     /// What to do when a session's scene file changed since it was saved
     /// (Ask: a warning naming the file).
@@ -205,6 +211,11 @@ class MainWindow : public QMainWindow {
     void showManual();
     void exportPathDialog(int id);
     void screenshotDialog();
+    void recordDialog();
+    /// Asks for a file to write, starting in the folder of the last export;
+    /// empty if declined. \p chosenFilter gets the filter the user picked.
+    QString askSaveName(const QString& title, const QString& name, const QString& filter,
+                        QString* chosenFilter = nullptr);
 
     // Exploration (MainWindowExplorer.cpp).
     void connectControllers();
@@ -259,6 +270,7 @@ class MainWindow : public QMainWindow {
     QAction *restartAction_ = nullptr, *exportMinimaAction_ = nullptr;
     QAction *exportPathAction_ = nullptr, *playAction_ = nullptr;
     QAction* saveSessionAction_ = nullptr;
+    QAction* recordAction_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     MinimaTreeModel* model_ = nullptr;
     MinimaTreeView* treeView_ = nullptr;

@@ -49,6 +49,10 @@ void MainWindow::createActions() {
     QAction* shot =
         file->addAction(tr("Save &Screenshot (PNG)..."), this, &MainWindow::screenshotDialog);
     shot->setShortcut(QKeySequence(Qt::Key_F12));
+    recordAction_ =
+        file->addAction(tr("&Record Video (MP4, GIF)..."), this, &MainWindow::recordDialog);
+    recordAction_->setObjectName(QStringLiteral("recordAction"));
+    recordAction_->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F12));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -115,7 +119,9 @@ void MainWindow::createActions() {
     cancelAction_->setStatusTip(tr("Stop the running expansion; the minima found so far stay"));
     playAction_->setStatusTip(tr("Play or pause the selected minimum's motion"));
     shot->setStatusTip(tr("Save the 3D view as a PNG image"));
-    for (QAction* a : {open, expandAction_, cancelAction_, playAction_, shot})
+    recordAction_->setStatusTip(
+        tr("Record the selected minimum playing, start to goal, as an MP4 video or a GIF"));
+    for (QAction* a : {open, expandAction_, cancelAction_, playAction_, shot, recordAction_})
         bar->addAction(a);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));

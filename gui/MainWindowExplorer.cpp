@@ -350,23 +350,21 @@ bool MainWindow::saveScreenshot(const QString& path) {
     return true;
 }
 
-namespace {
-QString saveName(QWidget* parent, const QString& title, const QString& name,
-                 const QString& filter) {
+QString MainWindow::askSaveName(const QString& title, const QString& name, const QString& filter,
+                                QString* chosenFilter) {
     QSettings settings;
     const QString dir = settings.value(QStringLiteral("files/exportDir")).toString();
     const QString file = QFileDialog::getSaveFileName(
-        parent, title, dir.isEmpty() ? name : dir + "/" + name, filter);
+        this, title, dir.isEmpty() ? name : dir + "/" + name, filter, chosenFilter);
     if (!file.isEmpty())
         settings.setValue(QStringLiteral("files/exportDir"), QFileInfo(file).absolutePath());
     return file;
 }
-}  // namespace
 
 void MainWindow::exportMinimaDialog() {
     const QString file =
-        saveName(this, tr("Export Minima"), QFileInfo(scenePath()).baseName() + "_minima.json",
-                 tr("JSON (*.json)"));
+        askSaveName(tr("Export Minima"), QFileInfo(scenePath()).baseName() + "_minima.json",
+                    tr("JSON (*.json)"));
     QString error;
     if (!file.isEmpty() && !exportMinima(file, &error))
         QMessageBox::warning(this, tr("Export Failed"),
@@ -377,7 +375,7 @@ void MainWindow::exportPathDialog(int id) {
     if (!model_->hasNode(id) || id == 0)
         return;
     const QString file =
-        saveName(this, tr("Export Path"), model_->name(id) + ".csv", tr("CSV (*.csv)"));
+        askSaveName(tr("Export Path"), model_->name(id) + ".csv", tr("CSV (*.csv)"));
     QString error;
     if (!file.isEmpty() && !exportPath(id, file, &error))
         QMessageBox::warning(this, tr("Export Failed"),
@@ -386,8 +384,8 @@ void MainWindow::exportPathDialog(int id) {
 
 void MainWindow::screenshotDialog() {
     const QString file =
-        saveName(this, tr("Save Screenshot"), QFileInfo(scenePath()).baseName() + ".png",
-                 tr("PNG images (*.png)"));
+        askSaveName(tr("Save Screenshot"), QFileInfo(scenePath()).baseName() + ".png",
+                    tr("PNG images (*.png)"));
     if (!file.isEmpty() && !saveScreenshot(file))
         QMessageBox::warning(this, tr("Screenshot Failed"), tr("Cannot write %1").arg(file));
 }

@@ -6,9 +6,9 @@
 
 #include <iostream>
 
+#include "HeadlessRender.h"
 #include "MainWindow.h"
 #include "ScenePaths.h"
-#include "Screenshot.h"
 
 namespace {
 
@@ -16,6 +16,8 @@ const char* kUsage =
     "usage: motion-explorer [OPTIONS] [SCENE]\n"
     "       motion-explorer [OPTIONS] --session FILE\n"
     "       motion-explorer --screenshot OUT.png [--size WxH] [--expand I/J/...] [SCENE]\n"
+    "       motion-explorer --video OUT.mp4|OUT.gif [--size WxH] [--fps N] --expand I/J/... "
+    "[SCENE]\n"
     "\n"
     "Opens SCENE (a scene file, YAML), the session FILE, or the bundled default scene.\n"
     "If the last run did not quit cleanly, offers to restore the exploration it saved\n"
@@ -28,9 +30,14 @@ const char* kUsage =
     "  --expand-root         once the scene is open, expand the root (as Enter on it\n"
     "                        would); for scripts and tests\n"
     "  --screenshot OUT.png  render SCENE once, write the picture to OUT.png and exit\n"
-    "  --size WxH            size of the screenshot in pixels (default 1280x800)\n"
-    "  --expand I/J/...      before the screenshot, expand the root and take its child I,\n"
-    "                        expand that and take its child J, ...; draw the last one\n"
+    "  --video OUT           play the minimum --expand reaches, from start to goal, at\n"
+    "                        its playback length, and write it to OUT (.mp4: H.264;\n"
+    "                        .gif: animated GIF), then exit\n"
+    "  --fps N               frames per second of the video (1 to 120, default 25)\n"
+    "  --size WxH            size of the screenshot or video in pixels (default 1280x800)\n"
+    "  --expand I/J/...      before the screenshot or video, expand the root and take its\n"
+    "                        child I, expand that and take its child J, ...; draw the\n"
+    "                        last one\n"
     "  --help                show this help\n"
     "  --version             show the version\n"
     "\n"
@@ -50,7 +57,9 @@ int main(int argc, char** argv) {
     const QCommandLineOption expand("expand", "", "I/J/...");
     const QCommandLineOption session("session", "", "FILE");
     const QCommandLineOption expandRoot("expand-root");
-    parser.addOptions({help, version, screenshot, size, expand, session, expandRoot});
+    const QCommandLineOption video("video", "", "OUT");
+    const QCommandLineOption fps("fps", "", "N", "25");
+    parser.addOptions({help, version, screenshot, size, expand, session, expandRoot, video, fps});
     // Qt's own options (-platform, -style, ...) are for QApplication below.
     for (const char* qt : {"platform", "style", "display", "qwindowgeometry", "stylesheet"})
         parser.addOption(QCommandLineOption(qt, "", "value"));
@@ -75,13 +84,31 @@ int main(int argc, char** argv) {
         std::cerr << "motion-explorer: more than one scene given\n" << kUsage;
         return 2;
     }
-    if (parser.isSet(session) && (!positional.isEmpty() || parser.isSet(screenshot))) {
-        std::cerr << "motion-explorer: --session takes the place of SCENE and --screenshot\n"
+    const bool headless = parser.isSet(screenshot) || parser.isSet(video);
+    if (parser.isSet(session) && (!positional.isEmpty() || headless)) {
+        std::cerr << "motion-explorer: --session takes the place of SCENE, --screenshot and "
+                     "--video\n"
                   << kUsage;
         return 2;
     }
+    if (parser.isSet(screenshot) && parser.isSet(video)) {
+        std::cerr << "motion-explorer: give --screenshot or --video, not both\n" << kUsage;
+        return 2;
+    }
+    bool fpsOk = false;
+    const int framesPerSecond = parser.value(fps).toInt(&fpsOk);
+    if (!fpsOk || framesPerSecond < 1 || framesPerSecond > 120) {
+        std::cerr << "motion-explorer: --fps wants a whole number from 1 to 120, not '"
+                  << parser.value(fps).toStdString() << "'\n";
+        return 2;
+    }
+    if (parser.isSet(video) && !parser.isSet(expand)) {
+        std::cerr << "motion-explorer: --video plays a minimum: give --expand I/J/... to reach "
+                     "one\n";
+        return 2;
+    }
     const QSize shotSize = mex::parseSize(parser.value(size));
-    if (parser.isSet(screenshot) && !shotSize.isValid()) {
+    if (headless && !shotSize.isValid()) {
         std::cerr << "motion-explorer: --size wants WxH, e.g. 1280x800 (16 to 16384 pixels), not '"
                   << parser.value(size).toStdString() << "'\n";
         return 2;
@@ -95,11 +122,14 @@ int main(int argc, char** argv) {
     QApplication::setApplicationVersion(QStringLiteral(MEX_VERSION));
 
     const QString scene = positional.isEmpty() ? mex::defaultScenePath() : positional.front();
-    if (parser.isSet(screenshot)) {
+    if (headless) {
         if (scene.isEmpty()) {
             std::cerr << "motion-explorer: no scene given and no default scene found\n";
             return 2;
         }
+        if (parser.isSet(video))
+            return mex::renderVideo(scene, parser.value(video), shotSize, parser.value(expand),
+                                    framesPerSecond);
         return mex::renderScreenshot(scene, parser.value(screenshot), shotSize,
                                      parser.value(expand));
     }

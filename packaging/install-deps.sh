@@ -12,6 +12,7 @@ packages=(
   libfcl-dev libccd-dev libeigen3-dev
   liburdfdom-dev liburdfdom-headers-dev
   libassimp-dev libyaml-cpp-dev nlohmann-json3-dev
+  libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   xvfb xauth libgl1-mesa-dri
   file dpkg-dev desktop-file-utils appstream
 )

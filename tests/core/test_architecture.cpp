@@ -135,9 +135,23 @@ class TestArchitecture : public QObject {
         QVERIFY(!sources("plot").isEmpty());
     }
 
+    void theVideoEncoderNeedsNothingButFfmpeg() {
+        // video/ takes pixels from any front end: no Qt, no OSG, no core.
+        QStringList bad;
+        for (const Include& inc : includes("video"))
+            if (inc.target.startsWith('Q') || inc.target.startsWith("osg") ||
+                (inc.target.contains("/") && !inc.target.startsWith("lib")))
+                bad << QStringLiteral("%1:%2 includes %3")
+                           .arg(inc.file)
+                           .arg(inc.line)
+                           .arg(inc.target);
+        QVERIFY2(bad.isEmpty(), qPrintable(bad.join('\n')));
+        QVERIFY(!sources("video").isEmpty());
+    }
+
     void noSourceFileIsOver400Lines() {
         QStringList big;
-        for (const char* folder : {"core", "plot", "widgets", "gui", "cli"})
+        for (const char* folder : {"core", "plot", "video", "widgets", "gui", "cli"})
             for (const QString& path : sources(folder)) {
                 QFile f(path);
                 QVERIFY(f.open(QIODevice::ReadOnly | QIODevice::Text));

@@ -5,13 +5,15 @@ mex_add_test(test_scene_view SOURCES test_scene_view.cpp LIBS mex_widgets XVFB)
 mex_add_test(test_bundle_editor SOURCES test_bundle_editor.cpp LIBS mex_widgets)
 mex_add_test(test_level_table SOURCES test_level_table.cpp LIBS mex_widgets)
 mex_add_test(test_convergence_chart SOURCES test_convergence_chart.cpp LIBS mex_widgets)
-mex_add_test(test_main_window SOURCES test_main_window.cpp LIBS mex_gui XVFB)
+mex_add_test(test_main_window SOURCES test_main_window.cpp LIBS mex_gui PkgConfig::MEX_FFMPEG XVFB)
 mex_add_test(test_minima_tree SOURCES test_minima_tree.cpp LIBS mex_gui)
 mex_add_test(test_explorer_worker SOURCES test_explorer_worker.cpp LIBS mex_gui)
 mex_add_test(test_playback SOURCES test_playback.cpp LIBS mex_gui XVFB)
+# The video encoder read back through FFmpeg's decoders (tests/VideoFrames.h).
+mex_add_test(test_video SOURCES test_video.cpp LIBS mex_video Qt5::Gui PkgConfig::MEX_FFMPEG)
 
 # Runs the real executable, as a user or a script would.
-mex_add_test(test_screenshot SOURCES test_screenshot.cpp LIBS mex_core Qt5::Gui XVFB)
+mex_add_test(test_screenshot SOURCES test_screenshot.cpp LIBS mex_core Qt5::Gui PkgConfig::MEX_FFMPEG XVFB)
 target_compile_definitions(test_screenshot PRIVATE MEX_GUI_EXE="$<TARGET_FILE:motion-explorer>")
 add_dependencies(test_screenshot motion-explorer)
 

@@ -11,6 +11,7 @@
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -18,11 +19,15 @@
 #include <QToolBar>
 #include <QUndoStack>
 
+#include "ExplorerWorker.h"
 #include "FiberBundleEditor.h"
 #include "IsolatedSettings.h"
 #include "MainWindow.h"
+#include "MinimaTreeModel.h"
+#include "PlaybackBar.h"
 #include "SceneView.h"
 #include "SuggestionDialog.h"
+#include "VideoFrames.h"
 
 using namespace mex;
 
@@ -217,7 +222,8 @@ class TestMainWindow : public QObject {
         w.show();
         auto* bar = w.findChild<QToolBar*>("mainToolBar");
         QVERIFY(bar);
-        QCOMPARE(bar->actions().size(), 5);
+        QCOMPARE(bar->actions().size(), 6);
+        QVERIFY(bar->actions().contains(w.findChild<QAction*>("recordAction")));
         QVERIFY(bar->actions().contains(w.findChild<QAction*>("expandAction")));
         for (QAction* a : bar->actions())
             QVERIFY2(!a->statusTip().isEmpty(), qPrintable(a->text()));
@@ -244,6 +250,43 @@ class TestMainWindow : public QObject {
             if (a->menu())
                 walk(a->menu());
         QVERIFY(listed >= 15);
+    }
+
+    void recordsTheSelectedMinimum() {
+        MainWindow w;
+        w.setErrorDialogsEnabled(false);
+        w.resize(900, 700);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openScene(MEX_SOURCE_DIR "/scenes/crossing_disks.yaml"));
+        auto* record = w.findChild<QAction*>("recordAction");
+        QVERIFY(record);
+        // Nothing selected: nothing to record.
+        QVERIFY(!record->isEnabled());
+        QString error;
+        QVERIFY(!w.recordVideo(dir_.filePath("none.mp4"), 10, &error));
+        QVERIFY(error.contains("select"));
+        QSignalSpy finished(w.worker(), &ExplorerWorker::finished);
+        QVERIFY(w.expandNode(0));
+        QVERIFY(finished.wait(60000));
+        w.selectMinimum(w.minimaModel()->children(0).front());
+        QVERIFY(record->isEnabled());
+        w.playbackBar()->setPosition(0.3);
+        const QString path = dir_.filePath("minimum.mp4");
+        QVERIFY2(w.recordVideo(path, 10, &error), qPrintable(error));
+        // Back where the user was, and every frame at the view's size.
+        QCOMPARE(w.playbackBar()->position(), 0.3);
+        const test::VideoFrames v = test::readVideo(path);
+        QVERIFY2(v.error.isEmpty(), qPrintable(v.error));
+        QVERIFY(v.frames.size() >= 10);
+        const QSize view = w.sceneView()->screenshot().size();
+        QCOMPARE(v.frames.front().size(), QSize(view.width() & ~1, view.height() & ~1));
+        QVERIFY(v.frames.front() != v.frames.back());
+        QVERIFY(w.logView()->toPlainText().contains("Recorded " + path));
+        // A format it does not write: told, and no file.
+        QVERIFY(!w.recordVideo(dir_.filePath("minimum.avi"), 10, &error));
+        QVERIFY(error.contains(".mp4 or .gif"));
+        QVERIFY(!QFile::exists(dir_.filePath("minimum.avi")));
     }
 
     void layoutIsPersisted() {

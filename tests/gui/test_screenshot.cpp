@@ -1,5 +1,5 @@
-// The real executable: `motion-explorer --screenshot`, --help and --version,
-// and how it fails.
+// The real executable: `motion-explorer --screenshot` and `--video`, --help
+// and --version, and how they fail.
 #include <QtTest>
 
 #include <QImage>
@@ -8,6 +8,26 @@
 #include <QTemporaryDir>
 
 #include "TimeScale.h"
+#include "VideoFrames.h"
+
+namespace {
+
+/// Mean column of disk 1's orange in \p image; -1 if none shows.
+double orangeColumn(const QImage& image) {
+    double sum = 0;
+    int count = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const QColor c = image.pixelColor(x, y);
+            if (c.red() > 190 && c.green() > 90 && c.green() < 170 && c.blue() < 90) {
+                sum += x;
+                ++count;
+            }
+        }
+    return count > 20 ? sum / count : -1.0;
+}
+
+}  // namespace
 
 class TestScreenshot : public QObject {
     Q_OBJECT
@@ -121,6 +141,61 @@ class TestScreenshot : public QObject {
         QVERIFY(!QFileInfo::exists(out));
     }
 
+    void videoPlaysTheMinimum_data() {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<QString>("codec");
+        QTest::newRow("mp4") << "disks.mp4"
+                             << "h264";
+        QTest::newRow("gif") << "disks.gif"
+                             << "gif";
+    }
+
+    void videoPlaysTheMinimum() {
+        // The crossing disks' first minimum: disk 1 (orange) crosses the
+        // picture from left to right, start to goal, frame by frame.
+        QFETCH(QString, name);
+        QFETCH(QString, codec);
+        const QString out = dir_.filePath(name);
+        const Result r = run({"--video", out, "--size", "320x240", "--fps", "10", "--expand", "0",
+                              MEX_SOURCE_DIR "/scenes/crossing_disks.yaml"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const mex::test::VideoFrames v = mex::test::readVideo(out);
+        QVERIFY2(v.error.isEmpty(), qPrintable(v.error));
+        QCOMPARE(v.codec, codec);
+        QVERIFY(v.frames.size() >= 10);
+        QCOMPARE(v.frames.front().size(), QSize(320, 240));
+        const double first = orangeColumn(v.frames.front());
+        const double middle = orangeColumn(v.frames[v.frames.size() / 2]);
+        const double last = orangeColumn(v.frames.back());
+        QVERIFY2(first >= 0 && middle >= 0 && last >= 0,
+                 qPrintable(QString("%1 %2 %3").arg(first).arg(middle).arg(last)));
+        QVERIFY2(first < middle && middle < last,
+                 qPrintable(QString("%1 %2 %3").arg(first).arg(middle).arg(last)));
+        QVERIFY(last - first > 320 / 4);
+    }
+
+    void videoRefusesWhatItCannotDo() {
+        const QString scene = MEX_SOURCE_DIR "/scenes/crossing_disks.yaml";
+        // No minimum to play.
+        Result r = run({"--video", dir_.filePath("a.mp4"), scene});
+        QCOMPARE(r.code, 2);
+        QVERIFY(r.err.contains("--expand"));
+        r = run({"--video", dir_.filePath("a.mp4"), "--expand", "", scene});
+        QVERIFY(r.code != 0);
+        // A format it does not write, a bad frame rate, two outputs.
+        r = run({"--video", dir_.filePath("a.avi"), "--expand", "0", scene});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("a.avi") && r.err.contains(".mp4 or .gif"), qPrintable(r.err));
+        QVERIFY(!QFileInfo::exists(dir_.filePath("a.avi")));
+        r = run({"--video", dir_.filePath("a.mp4"), "--fps", "0", "--expand", "0", scene});
+        QCOMPARE(r.code, 2);
+        QVERIFY(r.err.contains("--fps"));
+        r = run({"--video", dir_.filePath("a.mp4"), "--screenshot", dir_.filePath("a.png"),
+                 "--expand", "0", scene});
+        QCOMPARE(r.code, 2);
+        QVERIFY(!QFileInfo::exists(dir_.filePath("a.mp4")));
+    }
+
     void helpAndVersion() {
         const Result v = run({"--version"});
         QCOMPARE(v.code, 0);
@@ -128,6 +203,7 @@ class TestScreenshot : public QObject {
         const Result h = run({"--help"});
         QCOMPARE(h.code, 0);
         QVERIFY(h.out.contains("--screenshot"));
+        QVERIFY(h.out.contains("--video"));
         const Result bad = run({"--no-such-option"});
         QCOMPARE(bad.code, 2);
     }

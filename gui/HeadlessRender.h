@@ -1,6 +1,7 @@
 #pragma once
-/// \file Screenshot.h
-/// The headless `--screenshot` mode: render a scene once and write a PNG.
+/// \file HeadlessRender.h
+/// The headless modes: `--screenshot` renders a scene once and writes a PNG;
+/// `--video` plays a minimum and writes an MP4 or animated GIF.
 
 #include <QSize>
 #include <QString>
@@ -18,6 +19,13 @@ namespace mex {
 /// Needs a QApplication.
 int renderScreenshot(const QString& scenePath, const QString& outPath, const QSize& size,
                      const QString& expandPath = QString());
+
+/// As renderScreenshot, but plays the minimum that \p expandPath reaches
+/// from start to goal and writes it to \p outPath (.mp4 or .gif) at \p fps
+/// frames per second, as long as its playback at 1x. Exit status 2 if
+/// \p expandPath reaches no minimum (the root has no path to play).
+int renderVideo(const QString& scenePath, const QString& outPath, const QSize& size,
+                const QString& expandPath, int fps);
 
 /// Parses "WxH" (e.g. "1280x800"); an invalid size if malformed or outside
 /// 16..16384 pixels per side.

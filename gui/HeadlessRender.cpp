@@ -1,4 +1,4 @@
-#include "Screenshot.h"
+#include "HeadlessRender.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -10,6 +10,7 @@
 
 #include "ExplorationOverlay.h"
 #include "SceneView.h"
+#include "VideoRecorder.h"
 #include "exploration/Exploration.h"
 #include "spaces/PathInterpolator.h"
 
@@ -31,7 +32,7 @@ namespace {
 /// Explores along \p expandPath and draws the node reached; false with a
 /// message on standard error if the path leads nowhere.
 bool exploreAndShow(const Exploration& exploration, const QString& expandPath, SceneView& view,
-                    ExplorationOverlay& overlay) {
+                    ExplorationOverlay& overlay, PathInterpolator* played) {
     std::vector<int> indices;
     if (!parseChildPath(expandPath.toStdString(), &indices)) {
         std::cerr << "motion-explorer: --expand wants child indices like 0/1, not '"
@@ -63,35 +64,43 @@ bool exploreAndShow(const Exploration& exploration, const QString& expandPath, S
         if (s != node)
             siblings.push_back(explorer->tree().node(s).path);
     overlay.showMinimum(level, n.path, siblings);
-    view.builder().setConfiguration(PathInterpolator(*exploration.scene, level, n.path).at(0.5));
+    *played = PathInterpolator(*exploration.scene, level, n.path);
+    view.builder().setConfiguration(played->at(0.5));
     return true;
 }
 
-}  // namespace
-
-int renderScreenshot(const QString& scenePath, const QString& outPath, const QSize& size,
-                     const QString& expandPath) {
-    Diagnostics diagnostics;
+/// A scene drawn off the user's sight, and the minimum chosen in it.
+struct Headless {
     Exploration exploration;
+    std::unique_ptr<SceneView> view;
+    std::unique_ptr<ExplorationOverlay> overlay;
+    PathInterpolator played;  ///< Empty when the root was taken.
+};
+
+/// Opens \p scenePath, explores along \p expandPath, shows the view at
+/// \p size and waits for its first frame; false after a message on standard
+/// error.
+bool prepare(const QString& scenePath, const QSize& size, const QString& expandPath, Headless* h) {
+    Diagnostics diagnostics;
     const bool opened =
-        openScene(QFile::encodeName(scenePath).toStdString(), {}, &exploration, diagnostics);
+        openScene(QFile::encodeName(scenePath).toStdString(), {}, &h->exploration, diagnostics);
     std::cerr << diagnostics.format();
     if (!opened)
-        return 1;
-    const Scene& scene = *exploration.scene;
-
-    SceneView view;
+        return false;
+    h->view = std::make_unique<SceneView>();
+    SceneView& view = *h->view;
     std::string error;
-    if (!view.setScene(scene, &error)) {
+    if (!view.setScene(*h->exploration.scene, &error)) {
         std::cerr << scenePath.toStdString() << ": error: cannot draw the scene\n" << error;
-        return 1;
+        return false;
     }
-    ExplorationOverlay overlay(view.builder());
-    if (!expandPath.isEmpty() && !exploreAndShow(exploration, expandPath, view, overlay))
-        return 1;
-    // The view is sized in logical pixels; the PNG should have the size asked for.
+    h->overlay = std::make_unique<ExplorationOverlay>(view.builder());
+    if (!expandPath.isEmpty() &&
+        !exploreAndShow(h->exploration, expandPath, view, *h->overlay, &h->played))
+        return false;
+    // The view is sized in logical pixels; the output should have the size asked for.
     const qreal dpr = view.devicePixelRatioF();
-    view.setWindowTitle(QStringLiteral("motion-explorer screenshot"));
+    view.setWindowTitle(QStringLiteral("motion-explorer headless"));
     view.setFixedSize(QSize(qRound(size.width() / dpr), qRound(size.height() / dpr)));
     view.show();
     view.fitCamera();
@@ -106,9 +115,19 @@ int renderScreenshot(const QString& scenePath, const QString& outPath, const QSi
     if (view.framesDrawn() == 0) {
         std::cerr << "motion-explorer: error: the 3D view drew no frame within 10 s "
                      "(is there an OpenGL-capable display?)\n";
-        return 1;
+        return false;
     }
-    QImage image = view.screenshot();
+    return true;
+}
+
+}  // namespace
+
+int renderScreenshot(const QString& scenePath, const QString& outPath, const QSize& size,
+                     const QString& expandPath) {
+    Headless h;
+    if (!prepare(scenePath, size, expandPath, &h))
+        return 1;
+    QImage image = h.view->screenshot();
     if (image.isNull()) {
         std::cerr << "motion-explorer: error: could not read back the rendered frame\n";
         return 1;
@@ -117,6 +136,26 @@ int renderScreenshot(const QString& scenePath, const QString& outPath, const QSi
         image = image.scaled(size, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
     if (!image.save(outPath, "PNG")) {
         std::cerr << "motion-explorer: error: cannot write " << outPath.toStdString() << "\n";
+        return 1;
+    }
+    return 0;
+}
+
+int renderVideo(const QString& scenePath, const QString& outPath, const QSize& size,
+                const QString& expandPath, int fps) {
+    Headless h;
+    if (!prepare(scenePath, size, expandPath, &h))
+        return 1;
+    if (h.played.empty()) {
+        std::cerr << "motion-explorer: --video plays a minimum: give --expand I/J/... to reach "
+                     "one (the root has no path)\n";
+        return 2;
+    }
+    QString error;
+    VideoSettings settings;
+    settings.fps = fps;
+    if (!recordPath(*h.view, h.played, outPath, settings, &error)) {
+        std::cerr << error.toStdString() << "\n";
         return 1;
     }
     return 0;
