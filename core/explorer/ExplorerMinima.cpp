@@ -64,7 +64,9 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     // Optimizes one candidate; empty when it is rejected.
     auto process = [&](const Path& raw, unsigned long seed) -> Path {
         Path opt = optimizer.optimize(raw, seed, cancel);
-        if (opt.empty() || !projectsOntoParent(opt))
+        // Stopped part way (cancelled, or the time cap): not a fixed point of
+        // the optimizer, so not a minimum, however valid the path is.
+        if (opt.empty() || cancel || !projectsOntoParent(opt))
             return {};
         return opt;
     };

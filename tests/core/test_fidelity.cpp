@@ -3,6 +3,7 @@
 // fast subset of the fidelity cases runs over several seeds.
 #include <QtTest>
 
+#include <atomic>
 #include <set>
 
 #include "TestUtil.h"
@@ -215,6 +216,39 @@ class TestFidelity : public QObject {
             hidden += r.cyclingHidden;
         }
         QVERIFY(hidden > 0);
+    }
+
+    void aMinimumCutShortIsNotListed() {
+        // A cancel (or the time cap) that lands while candidates are being
+        // optimized must not list their unfinished paths: every minimum the
+        // tree shows is a fixed point. The cancel is armed by the first
+        // minimum and fires k checks later, so it lands inside later
+        // optimizations without depending on the machine's speed.
+        for (long k : {1L, 20L, 400L, 8000L}) {
+            Problem p = open("fidelity/three_crossing_disks.yaml");
+            ExplorerParams params = p.e.scene->params;
+            params.budgetSamples = 3000;
+            p.e.params = params;
+            auto explorer = p.e.makeExplorer(nullptr);
+            std::atomic<bool> armed{false};
+            std::atomic<long> checks{0};
+            const ompl::base::PlannerTerminationCondition cancel(
+                [&] { return armed && checks.fetch_add(1) >= k; });
+            explorer->expand(0, params, cancel, {}, [&](int) { armed = true; });
+            const auto& children = explorer->tree().node(0).children;
+            QVERIFY(!children.empty());
+            const PathOptimizer optimizer(explorer->level(0));
+            for (int id : children) {
+                const MinimumNode& n = explorer->tree().node(id);
+                const Path again = optimizer.optimize(
+                    n.path, 7919, ompl::base::timedPlannerTerminationCondition(5.0));
+                const double gain = (n.cost - explorer->level(0).length(again)) / n.cost;
+                QVERIFY2(gain < 0.005, qPrintable(QString("k %1, %2 minima listed: a gain of %3")
+                                                      .arg(k)
+                                                      .arg(children.size())
+                                                      .arg(gain)));
+            }
+        }
     }
 
     void everyClassOnceOverThreeSeeds_data() {
