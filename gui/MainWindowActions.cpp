@@ -237,6 +237,8 @@ void MainWindow::createViewActions(QMenu* menu) {
            [this](bool v) { view_->builder().setGridVisible(v); });
     toggle(tr("&Orthographic"), "orthographic", false, QKeySequence(Qt::CTRL | Qt::Key_6),
            [this](bool v) { view_->setOrthographic(v); });
+    toggle(tr("Robot &Labels"), "labels", true, QKeySequence(Qt::CTRL | Qt::Key_L),
+           [this](bool v) { view_->builder().setLabelsVisible(v); });
 }
 
 void MainWindow::onMinimaHidden() {

@@ -12,15 +12,14 @@ namespace mex::test {
 
 using ColorClass = std::function<bool(QRgb)>;
 
-/// Translucent start ghost: green clearly above red and blue.
-inline bool isGhostGreen(QRgb c) {
-    return qGreen(c) > qRed(c) + 30 && qGreen(c) > qBlue(c) + 20;
+/// A ghost of disk1 (orange, translucent over the light floor): red well
+/// above blue, green in between. Ghosts take their robot's colour.
+inline bool isOrangeTint(QRgb c) {
+    return qRed(c) > qBlue(c) + 45 && qGreen(c) < qRed(c) - 15 && qGreen(c) > qBlue(c);
 }
-/// Translucent goal ghost: red clearly above green and blue, which stay
-/// close to each other (this keeps orange out).
-inline bool isGhostRed(QRgb c) {
-    return qRed(c) > qGreen(c) + 40 && qRed(c) > qBlue(c) + 40 &&
-           std::abs(qGreen(c) - qBlue(c)) < 40;
+/// A ghost of disk2 (blue 0.2, 0.5, 0.95, translucent): blue well above red.
+inline bool isBlueTint(QRgb c) {
+    return qBlue(c) > qRed(c) + 45 && qBlue(c) > qGreen(c) + 10;
 }
 /// disk1's orange (0.95, 0.55, 0.1), lit: red high, green in between, blue low.
 inline bool isOrange(QRgb c) {

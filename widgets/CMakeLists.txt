@@ -5,6 +5,7 @@ add_library(mex_widgets
   ShapeNode.cpp
   DiskLabel.cpp
   SceneGraphBuilder.cpp
+  SceneGraphBuilderGhosts.cpp
   SceneView.cpp
   BundleDocument.cpp
   BundleCommands.cpp

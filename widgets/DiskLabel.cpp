@@ -50,4 +50,29 @@ osg::ref_ptr<osg::Node> diskLabel(const Shape& disk, const std::string& text,
     return node;
 }
 
+osg::ref_ptr<osg::Node> robotTag(const std::string& text, const osg::Vec4f& color,
+                                 const osg::BoundingSphere& body) {
+    osg::ref_ptr<osgText::Text> tag = new osgText::Text;
+    tag->setText(text);
+    tag->setCharacterSizeMode(osgText::Text::SCREEN_COORDS);
+    tag->setCharacterSize(15.0f);
+    tag->setAxisAlignment(osgText::Text::SCREEN);
+    tag->setAlignment(osgText::Text::CENTER_BOTTOM);
+    tag->setColor(osg::Vec4f(color.r(), color.g(), color.b(), 1.0f));
+    tag->setBackdropType(osgText::Text::OUTLINE);
+    tag->setBackdropColor(osg::Vec4f(0.0f, 0.0f, 0.0f, 1.0f));
+    const osg::Vec3 above =
+        body.valid() ? body.center() + osg::Vec3(0, 0, body.radius()) : osg::Vec3();
+    tag->setPosition(above);
+    // Always readable: drawn last, over whatever stands in front of it.
+    osg::StateSet* state = tag->getOrCreateStateSet();
+    state->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
+    state->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+    state->setRenderBinDetails(100, "RenderBin");
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->setName("tag " + text);
+    geode->addDrawable(tag);
+    return geode;
+}
+
 }  // namespace mex

@@ -1,9 +1,11 @@
 #pragma once
 /// \file DiskLabel.h
-/// Numbers on disk robots, as in the paper's figures: the label lies on the
-/// disk's top face so that it turns and moves with the disk and reads from
-/// above, the way planar problems are looked at.
+/// Robot labels. Numbers on disk robots, as in the paper's figures: the label
+/// lies on the disk's top face so that it turns and moves with the disk and
+/// reads from above, the way planar problems are looked at. Every other
+/// robot gets a tag with its name that faces the screen above its body.
 
+#include <osg/BoundingSphere>
 #include <osg/Node>
 #include <osg/Vec4f>
 
@@ -25,5 +27,11 @@ const Shape* diskShape(const RobotModel& model);
 /// frame), dark on a light disk colour \p diskColor and white on a dark one.
 osg::ref_ptr<osg::Node> diskLabel(const Shape& disk, const std::string& text,
                                   const osg::Vec4f& diskColor);
+
+/// A tag reading \p text in \p color (outlined in black, so that it reads on
+/// any background), a fixed size on the screen, facing it, just above
+/// \p body (the bounds of the link it is attached to, in that link's frame).
+osg::ref_ptr<osg::Node> robotTag(const std::string& text, const osg::Vec4f& color,
+                                 const osg::BoundingSphere& body);
 
 }  // namespace mex

@@ -5,10 +5,15 @@
 #include <osg/LineWidth>
 #include <osg/Point>
 
+#include <limits>
+
+#include "spaces/PathInterpolator.h"
+
 namespace mex {
 
 const osg::Vec4f ExplorationOverlay::kSiblingColor(0.1f, 0.65f, 0.6f, 1.0f);
 const osg::Vec4f ExplorationOverlay::kRoadmapColor(0.2f, 0.3f, 0.55f, 0.75f);
+const osg::Vec4f ExplorationOverlay::kTickColor(0.25f, 0.02f, 0.35f, 1.0f);
 
 ExplorationOverlay::ExplorationOverlay(SceneGraphBuilder& builder)
     : builder_(builder), roadmap_(new osg::Group) {
@@ -49,8 +54,38 @@ void ExplorationOverlay::redrawRibbons() {
     if (siblingsVisible_)
         for (const Path& s : siblings_)
             builder_.addRibbon(level_, s, kSiblingColor, kSiblingWidth);
-    if (ribbonVisible_)
-        builder_.addRibbon(level_, path_, SceneGraphBuilder::kRibbonColor, kRibbonWidth);
+    if (!ribbonVisible_)
+        return;
+    builder_.addRibbon(level_, path_, SceneGraphBuilder::kRibbonColor, kRibbonWidth);
+    builder_.addTimeTicks(level_, path_, kTickColor);
+    const std::vector<double> closest = closestApproach(builder_.scene(), level_, path_);
+    if (!closest.empty())
+        builder_.addSnapshot(level_, closest);
+}
+
+std::vector<double> ExplorationOverlay::closestApproach(const Scene& scene, const Level& level,
+                                                        const Path& path) {
+    if (level.components.size() < 2 || path.empty())
+        return {};
+    const PathInterpolator along(scene, level, path);
+    std::vector<double> best;
+    double nearest = std::numeric_limits<double>::infinity();
+    const int samples = 200;
+    for (int i = 0; i <= samples; ++i) {
+        std::vector<double> x = along.at(static_cast<double>(i) / samples);
+        std::vector<osg::Vec3d> points;
+        for (const LevelComponent& c : level.components)
+            points.push_back(SceneGraphBuilder::tracePoint(scene, c, x.data()));
+        for (size_t a = 0; a < points.size(); ++a)
+            for (size_t b = a + 1; b < points.size(); ++b) {
+                const double d = (points[a] - points[b]).length();
+                if (d < nearest - 1e-9) {  // the first of equally close moments
+                    nearest = d;
+                    best = x;
+                }
+            }
+    }
+    return best;
 }
 
 void ExplorationOverlay::setRoadmap(const Level& level, const RoadmapSnapshot& roadmap) {

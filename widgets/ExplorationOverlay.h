@@ -1,8 +1,11 @@
 #pragma once
 /// \file ExplorationOverlay.h
 /// What the explorer adds to the 3D picture: the selected minimum's robots
-/// and ribbon, its siblings as thinner ribbons in another colour, and the
-/// sparse roadmap of its level projected to each robot's trace point. No Qt.
+/// and ribbon, with a dot every tenth of its playback and faint bodies where
+/// two robots come closest (so that minima whose ribbons coincide, robots on
+/// shared segments, still differ in the picture), its siblings as thinner
+/// ribbons in another colour, and the sparse roadmap of its level projected
+/// to each robot's trace point. No Qt.
 
 #include <osg/Group>
 #include <osg/Vec4f>
@@ -23,6 +26,8 @@ class ExplorationOverlay {
     static const osg::Vec4f kSiblingColor;
     /// Roadmap edge colour.
     static const osg::Vec4f kRoadmapColor;
+    /// Colour of the selected ribbon's time ticks (a dark purple).
+    static const osg::Vec4f kTickColor;
     /// Selected ribbon width in pixels.
     static constexpr float kRibbonWidth = 5.0f;
     /// Sibling ribbon width in pixels.
@@ -50,6 +55,12 @@ class ExplorationOverlay {
     bool roadmapShown() const;
     /// The roadmap node (for tests; empty group when none).
     osg::Group* roadmapNode() const { return roadmap_.get(); }
+
+    /// The configuration of \p path (on \p level) at which two of its robots'
+    /// trace points come closest, the first such moment; empty with fewer
+    /// than two robots.
+    static std::vector<double> closestApproach(const Scene& scene, const Level& level,
+                                               const Path& path);
 
   private:
     void redrawRibbons();

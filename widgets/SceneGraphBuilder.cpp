@@ -18,8 +18,6 @@
 
 namespace mex {
 
-const osg::Vec4f SceneGraphBuilder::kStartColor(0.15f, 0.8f, 0.25f, 0.4f);
-const osg::Vec4f SceneGraphBuilder::kGoalColor(0.9f, 0.12f, 0.12f, 0.4f);
 const osg::Vec4f SceneGraphBuilder::kRibbonColor(0.55f, 0.1f, 0.75f, 1.0f);
 
 /// The nodes of one robot on the drawn level.
@@ -126,9 +124,9 @@ bool SceneGraphBuilder::build(const Scene& scene, std::string* error) {
     config_ = level_.start;
 
     obstacles_->addChild(buildObstacles());
-    osg::ref_ptr<osg::Node> start = buildGhosts(level_.start, kStartColor);
+    osg::ref_ptr<osg::Node> start = buildGhosts(fullLevel(), level_.start, GhostRole::Start);
     start->setName("start");
-    osg::ref_ptr<osg::Node> goal = buildGhosts(level_.goal, kGoalColor);
+    osg::ref_ptr<osg::Node> goal = buildGhosts(fullLevel(), level_.goal, GhostRole::Goal);
     goal->setName("goal");
     ghosts_->addChild(start);
     ghosts_->addChild(goal);
@@ -179,28 +177,6 @@ osg::ref_ptr<osg::Node> SceneGraphBuilder::buildObstacles() {
     return group;
 }
 
-osg::ref_ptr<osg::Node> SceneGraphBuilder::buildGhosts(const std::vector<double>& x,
-                                                       const osg::Vec4f& color) {
-    osg::ref_ptr<osg::Group> group = new osg::Group;
-    const Level& full = fullLevel();
-    std::vector<Eigen::Isometry3d> poses;
-    for (const LevelComponent& c : full.components) {
-        c.linkPoses(scene_, x.data(), poses);
-        osg::ref_ptr<osg::Group> robot = new osg::Group;
-        robot->setName(scene_.robots[c.robot].name);
-        const auto& links = c.model->links();
-        for (size_t l = 0; l < links.size(); ++l) {
-            osg::ref_ptr<osg::MatrixTransform> link = new osg::MatrixTransform(toOsg(poses[l]));
-            for (const Shape& s : drawnShapes(links[l]))
-                if (osg::ref_ptr<osg::Node> n = factory_.make(s, color))
-                    link->addChild(n);
-            robot->addChild(link);
-        }
-        group->addChild(robot);
-    }
-    return group;
-}
-
 void SceneGraphBuilder::buildRobots() {
     robots_->removeChildren(0, robots_->getNumChildren());
     robotNodes_.clear();
@@ -224,10 +200,8 @@ void SceneGraphBuilder::buildRobots() {
             nodes.base->addChild(t);
             nodes.links.push_back(t);
         }
-        if (const Shape* disk = diskShape(*c.model))
-            nodes.links.front()->addChild(
-                diskLabel(*disk, robotLabel(robot, c.robot),
-                          toOsg(disk->hasColor ? disk->color : robot.color)));
+        if (!nodes.links.empty())
+            addLabel(*nodes.links.front(), *c.model, c.robot, toOsg(robot.color));
         robots_->addChild(nodes.base);
         robotNodes_.push_back(std::move(nodes));
     }
@@ -329,11 +303,10 @@ void SceneGraphBuilder::clearRibbons() {
 }
 
 int SceneGraphBuilder::ribbonCount() const {
-    return static_cast<int>(ribbons_->getNumChildren());
-}
-
-void SceneGraphBuilder::setGhostsVisible(bool visible) {
-    ghosts_->setNodeMask(visible ? ~0u : 0u);
+    int n = 0;  // ticks and snapshots live beside the ribbons
+    for (unsigned i = 0; i < ribbons_->getNumChildren(); ++i)
+        n += ribbons_->getChild(i)->getName() == "ribbon" ? 1 : 0;
+    return n;
 }
 
 void SceneGraphBuilder::setGridVisible(bool visible) {

@@ -26,10 +26,14 @@ namespace mex {
 /// scene data while scenes are replaced.
 class SceneGraphBuilder {
   public:
-    /// Start ghost colour (translucent green).
-    static const osg::Vec4f kStartColor;
-    /// Goal ghost colour (translucent red).
-    static const osg::Vec4f kGoalColor;
+    /// Ghosts are drawn in their robot's own colour, so that no colour means
+    /// both a robot and a role: the start ghost as a translucent body of this
+    /// opacity...
+    static constexpr float kStartAlpha = 0.45f;
+    /// ...and the goal ghost hatched (diagonal stripes of this opacity).
+    static constexpr float kGoalAlpha = 0.7f;
+    /// Opacity of a snapshot's bodies (addSnapshot).
+    static constexpr float kSnapshotAlpha = 0.35f;
     /// Default colour of the selected minimum's ribbon.
     static const osg::Vec4f kRibbonColor;
 
@@ -91,6 +95,15 @@ class SceneGraphBuilder {
     /// configuration has the wrong size.
     osg::Node* addRibbon(const Level& level, const std::vector<std::vector<double>>& path,
                          const osg::Vec4f& color = kRibbonColor, float width = 5.0f);
+    /// Adds, with the ribbons, faint bodies of \p level's robots at \p x (a
+    /// moment of a path worth seeing, e.g. when two robots come closest);
+    /// removed by clearRibbons(). Nullptr if \p x does not fit the level.
+    osg::Node* addSnapshot(const Level& level, const std::vector<double>& x);
+    /// Adds, with the ribbons, a dot on each robot's trace of \p path at
+    /// every tenth of its playback: where a robot waits its dots bunch up,
+    /// so robots on one segment show their order. Nullptr if none fit.
+    osg::Node* addTimeTicks(const Level& level, const std::vector<std::vector<double>>& path,
+                            const osg::Vec4f& color);
     /// Removes every ribbon.
     void clearRibbons();
     /// Number of ribbons shown.
@@ -98,6 +111,11 @@ class SceneGraphBuilder {
 
     /// Shows or hides the start and goal ghosts.
     void setGhostsVisible(bool visible);
+    /// Shows or hides the robots' labels: numbers on disks and ghost disks,
+    /// screen-facing tags above every other robot and its ghosts.
+    void setLabelsVisible(bool visible);
+    /// Whether the labels are shown (on by default).
+    bool labelsVisible() const { return labelsVisible_; }
     /// Shows or hides the ground grid and workspace outline.
     void setGridVisible(bool visible);
     /// Height of the ground grid in world coordinates.
@@ -112,7 +130,15 @@ class SceneGraphBuilder {
 
     void buildRobots();
     osg::ref_ptr<osg::Node> buildObstacles();
-    osg::ref_ptr<osg::Node> buildGhosts(const std::vector<double>& x, const osg::Vec4f& color);
+    /// Which end of the problem a ghost shows.
+    enum class GhostRole { Start, Goal, Snapshot };
+    /// Bodies of \p level's robots at \p x, drawn as \p role's ghosts.
+    osg::ref_ptr<osg::Node> buildGhosts(const Level& level, const std::vector<double>& x,
+                                        GhostRole role);
+    /// Adds robot \p index's label to \p link, the first link of its drawing
+    /// (a robot's or a ghost's) with its shapes already added: the number on
+    /// a disk's top face, or a tag with its name above other bodies.
+    void addLabel(osg::Group& link, const RobotModel& model, int index, const osg::Vec4f& color);
     osg::ref_ptr<osg::Node> buildGrid();
     double lowestGeometry() const;
 
@@ -126,6 +152,7 @@ class SceneGraphBuilder {
     ShapeNodeFactory factory_;
     double groundZ_ = 0.0;
     osg::BoundingBox frame_;
+    bool labelsVisible_ = true;
 };
 
 }  // namespace mex

@@ -90,11 +90,17 @@ class TestSceneGraph : public QObject {
         QVERIFY(b.build(scene));
         for (int r = 0; r < 3; ++r)
             QCOMPARE(labelBelow(b.robotNode(r)), std::to_string(r + 1));
-        // A robot drawn from a URDF is no disk: no label on it.
+        // Their start and goal ghosts carry the same numbers.
+        osg::Group* ghosts = child(b.root(), "ghosts");
+        for (const char* which : {"start", "goal"})
+            for (int r = 0; r < 3; ++r)
+                QCOMPARE(labelBelow(child(child(ghosts, which), scene.robots[r].name)),
+                         std::to_string(r + 1));
+        // A robot drawn from a URDF is no disk: a tag with its name instead.
         const Scene tree = load("scenes/drones_tree.yaml");
         SceneGraphBuilder drones;
         QVERIFY(drones.build(tree));
-        QCOMPARE(labelBelow(drones.robotNode(0)), std::string());
+        QCOMPARE(labelBelow(drones.robotNode(0)), tree.robots[0].name);
         // Names without a number are counted from 1.
         Robot named = scene.robots[0];
         named.name = "left";

@@ -6,8 +6,12 @@
 #include <QOpenGLContext>
 #include <QVBoxLayout>
 
+#include <osg/Geode>
+#include <osg/Geometry>
+#include <osg/NodeVisitor>
 #include <osg/Viewport>
 
+#include "ExplorationOverlay.h"
 #include "PixelProbe.h"
 #include "SceneView.h"
 #include "scene/SceneLoader.h"
@@ -94,13 +98,29 @@ class TestSceneView : public QObject {
         for (QPointF p : {ps, pg, pn})
             QVERIFY(img.rect().contains(p.toPoint()));
 
-        QVERIFY2(countNear(img, ps, 6, isGhostGreen) > 60, qPrintable(describe(img, ps)));
-        QVERIFY2(countNear(img, pg, 6, isGhostRed) > 60, qPrintable(describe(img, pg)));
+        // Ghosts wear their robot's colour: disk 1's start ghost is a
+        // translucent orange body, its goal ghost an orange outline over a
+        // fainter one; disk 2's start ghost is blue.
+        const int startTint = countNear(img, ps, 6, isOrangeTint);
+        const int goalTint = countNear(img, pg, 6, isOrangeTint);
+        QVERIFY2(startTint > 60, qPrintable(describe(img, ps)));
+        QVERIFY2(goalTint > 3, qPrintable(describe(img, pg)));
+        // The goal's hatching lets the floor show through between stripes.
+        auto floor = [](QRgb c) { return qGray(c) > 190 && std::abs(qRed(c) - qBlue(c)) < 25; };
+        QVERIFY2(goalTint < startTint * 3 / 4,
+                 qPrintable(QString("%1 %2").arg(goalTint).arg(startTint)));
+        const int floorAtGoal = countNear(img, pg, 6, floor),
+                  floorAtStart = countNear(img, ps, 6, floor);
+        QVERIFY2(
+            floorAtGoal > 10 && floorAtGoal > 3 * floorAtStart,
+            qPrintable(QString("%1 %2 ").arg(floorAtGoal).arg(floorAtStart) + describe(img, pg)));
+        const QPointF ps2 = project(*view_, toOsg(scene_.robots[1].lineFrom));
+        QVERIFY2(countNear(img, ps2, 6, isBlueTint) > 60, qPrintable(describe(img, ps2)));
+        QCOMPARE(countNear(img, ps2, 6, isOrangeTint), 0);
+        QCOMPARE(countNear(img, ps, 6, isBlueTint), 0);
         QVERIFY2(countNear(img, pn, 6, isOrange) > 60, qPrintable(describe(img, pn)));
-        // And not the other way round: the colours mean what they should.
-        QCOMPARE(countNear(img, ps, 6, isGhostRed), 0);
-        QCOMPARE(countNear(img, pg, 6, isGhostGreen), 0);
-        QCOMPARE(countNear(img, ps, 6, isOrange), 0);
+        // The robot is opaque and its ghost is not: the ghost is lighter.
+        QVERIFY(qGray(img.pixel(ps.toPoint())) > qGray(img.pixel(pn.toPoint())));
         // The top left corner is beyond the workspace: plain background.
         QCOMPARE(countNear(img, QPointF(4, 4), 3, [](QRgb c) { return qGray(c) < 200; }), 0);
     }
@@ -136,6 +156,58 @@ class TestSceneView : public QObject {
         QCOMPARE(countNear(img, p, 4, isPurple), 0);
     }
 
+    void siblingsOnSharedSegmentsDifferInThePicture() {
+        // The crossing disks' two minima draw the same ribbons: disk 1 passes
+        // first, or disk 2 does. Where they come closest the overlay draws
+        // both disks faintly: disk 1 on the crossing in one, disk 2 in the
+        // other; the playback shows both at their start meanwhile.
+        ExplorationOverlay overlay(view_->builder());
+        const Level& full = view_->builder().fullLevel();
+        const Path oneFirst = {{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}};
+        const Path twoFirst = {{0.0, 0.0}, {0.0, 1.0}, {1.0, 1.0}};
+        const std::vector<double> closest =
+            ExplorationOverlay::closestApproach(scene_, full, oneFirst);
+        QCOMPARE(closest.size(), size_t(2));
+        QVERIFY(std::abs(closest[0] - 0.5) < 0.02 && closest[1] == 0.0);
+        const QPointF centre = project(*view_, osg::Vec3d(0, 0, 0.05));
+        QVERIFY(overlay.showMinimum(full, oneFirst, {twoFirst}));
+        const QImage a = render();
+        QVERIFY(overlay.showMinimum(full, twoFirst, {oneFirst}));
+        const QImage b = render();
+        overlay.clear();
+        QVERIFY2(countNear(a, centre, 10, isOrangeTint) > 60, qPrintable(describe(a, centre)));
+        QCOMPARE(countNear(a, centre, 10, isBlueTint), 0);
+        QVERIFY2(countNear(b, centre, 10, isBlueTint) > 60, qPrintable(describe(b, centre)));
+        QCOMPARE(countNear(b, centre, 10, isOrangeTint), 0);
+        // The time ticks: a dot per robot every tenth of the playback. In
+        // the first minimum disk 2 waits at its start for half of it, so six
+        // of its eleven dots sit there; disk 1's spread over its segment.
+        QVERIFY(overlay.showMinimum(full, oneFirst, {}));
+        osg::Geometry* ticks = nullptr;
+        struct Find : osg::NodeVisitor {
+            osg::Geometry** out;
+            explicit Find(osg::Geometry** o) : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN), out(o) {}
+            void apply(osg::Geode& g) override {
+                if (g.getName() == "time ticks")
+                    *out = g.getDrawable(0)->asGeometry();
+            }
+        } find(&ticks);
+        view_->builder().root()->accept(find);
+        QVERIFY(ticks);
+        const auto* points = static_cast<const osg::Vec3Array*>(ticks->getVertexArray());
+        QCOMPARE(points->size(), size_t(22));
+        const osg::Vec3d start2 = toOsg(scene_.robots[1].lineFrom);
+        int atStart2 = 0, atStart1 = 0;
+        for (size_t i = 0; i < 11; ++i) {
+            atStart1 += ((*points)[i] - toOsg(scene_.robots[0].lineFrom)).length() < 1e-6;
+            atStart2 += ((*points)[11 + i] - start2).length() < 1e-6;
+        }
+        QCOMPARE(atStart1, 1);
+        QCOMPARE(atStart2, 6);
+        overlay.clear();
+        QCOMPARE(view_->builder().ribbonCount(), 0);
+    }
+
     void diskLabelIsDrawnOnItsTopFace() {
         QVERIFY(view_->builder().setConfiguration({0.3, 0.7}));
         const QImage img = render();
@@ -147,19 +219,27 @@ class TestSceneView : public QObject {
             toOsg(Eigen::Vector3d(disk1.lineFrom + 0.3 * (disk1.lineTo - disk1.lineFrom) + up)));
         const QPointF ghostTop = project(*view_, toOsg(Eigen::Vector3d(disk1.lineTo + up)));
         auto isInk = [](QRgb c) { return qGray(c) < 80; };
-        // The "1" in near-black on the orange disk; the goal ghost has none.
+        // The "1" in near-black on the orange disk, and on its goal ghost too,
+        // so that who goes where reads from the picture.
         const int ink = countNear(img, top, 8, isInk);
         QVERIFY2(ink > 8, qPrintable(QString("%1 ink pixels ").arg(ink) + describe(img, top)));
         QVERIFY(countNear(img, top, 8, isOrange) > ink);  // on the disk, not instead of it
-        QCOMPARE(countNear(img, ghostTop, 8, isInk), 0);
+        QVERIFY(countNear(img, ghostTop, 8, isInk) > 8);
+        // View > Robot Labels off takes every number away; on brings it back.
+        view_->builder().setLabelsVisible(false);
+        QImage off = render();
+        QCOMPARE(countNear(off, top, 8, isInk), 0);
+        QCOMPARE(countNear(off, ghostTop, 8, isInk), 0);
+        view_->builder().setLabelsVisible(true);
+        QCOMPARE(countNear(render(), top, 8, isInk), ink);
     }
 
     void survivesMovingToAnotherWindow() {
         // Reparenting into another window makes Qt replace the GL context;
         // the view must rebuild its OSG state and draw the same picture.
         QVERIFY(view_->builder().setConfiguration({0.3, 0.7}));
-        const QPointF goal = project(*view_, toOsg(scene_.robots[0].lineTo));
-        QVERIFY(countNear(render(), goal, 6, isGhostRed) > 60);
+        const QPointF goal = project(*view_, toOsg(scene_.robots[0].lineFrom));  // its start ghost
+        QVERIFY(countNear(render(), goal, 6, isOrangeTint) > 60);
         int contextsLost = 0;
         connect(view_->context(), &QOpenGLContext::aboutToBeDestroyed, this,
                 [&] { ++contextsLost; });
@@ -172,13 +252,13 @@ class TestSceneView : public QObject {
         QImage img = render();
         QVERIFY(!img.isNull());
         QCOMPARE(contextsLost, 1);
-        QVERIFY2(countNear(img, goal, 6, isGhostRed) > 60, qPrintable(describe(img, goal)));
+        QVERIFY2(countNear(img, goal, 6, isOrangeTint) > 60, qPrintable(describe(img, goal)));
         // Back to a window of its own for the remaining tests.
         view_->setParent(nullptr);
         view_->show();
         QVERIFY(QTest::qWaitForWindowExposed(view_.get()));
         img = render();
-        QVERIFY(countNear(img, goal, 6, isGhostRed) > 60);
+        QVERIFY(countNear(img, goal, 6, isOrangeTint) > 60);
     }
 
     void orbitingChangesTheView() {
@@ -258,6 +338,32 @@ class TestSceneView : public QObject {
         view_->fitCamera();
         QVERIFY(!render().isNull());
         QCOMPARE(view_->camera()->getProjectionMatrix()(3, 3), 0.0);
+    }
+
+    void robotsThatAreNotDisksCarryTheirNames() {
+        // Last: it shows another scene. Spheres are not disks: each gets a
+        // tag with its name above it, outlined in black, on screen whatever
+        // stands in front; the toggle hides the tags too.
+        Diagnostics d;
+        Scene spheres = loadScene(MEX_SOURCE_DIR "/scenes/three_spheres.yaml", d);
+        std::string error;
+        QVERIFY2(view_->setScene(spheres, &error), error.c_str());
+        view_->fitCamera();
+        QVERIFY(view_->builder().setConfiguration({0.3, 0.8, 0.8}));
+        auto outline = [](QRgb c) { return qGray(c) < 40; };
+        const QImage on = render();
+        const Robot& sphere1 = spheres.robots[0];
+        const Eigen::Vector3d at = sphere1.lineFrom + 0.3 * (sphere1.lineTo - sphere1.lineFrom);
+        const QPointF top =
+            project(*view_, toOsg(Eigen::Vector3d(at + Eigen::Vector3d(0, 0, 0.15))));
+        // The tag sits just above the sphere's top, centred on it.
+        const QPointF tag(top.x(), top.y() - 9);
+        const int inked = countNear(on, tag, 14, outline);
+        QVERIFY2(inked > 10, qPrintable(QString("%1 ").arg(inked) + describe(on, tag)));
+        view_->builder().setLabelsVisible(false);
+        QCOMPARE(countNear(render(), tag, 14, outline), 0);
+        view_->builder().setLabelsVisible(true);
+        QCOMPARE(countNear(render(), tag, 14, outline), inked);
     }
 };
 

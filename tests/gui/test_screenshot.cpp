@@ -12,18 +12,22 @@
 
 namespace {
 
-/// Mean column of disk 1's orange in \p image; -1 if none shows.
-double orangeColumn(const QImage& image) {
+/// Disk 1's lit orange (its ghosts are paler, but video codecs blur colours).
+bool orange(const QColor& c) {
+    return c.red() > 170 && c.green() > 90 && c.green() < 155 && c.blue() < 70;
+}
+
+/// Mean column of the pixels orange in \p now and not in \p before: where
+/// disk 1 went (its ghosts, which do not move, cancel out); -1 if too few.
+double orangeColumn(const QImage& before, const QImage& now) {
     double sum = 0;
     int count = 0;
-    for (int y = 0; y < image.height(); ++y)
-        for (int x = 0; x < image.width(); ++x) {
-            const QColor c = image.pixelColor(x, y);
-            if (c.red() > 190 && c.green() > 90 && c.green() < 170 && c.blue() < 90) {
+    for (int y = 0; y < now.height(); ++y)
+        for (int x = 0; x < now.width(); ++x)
+            if (orange(now.pixelColor(x, y)) && !orange(before.pixelColor(x, y))) {
                 sum += x;
                 ++count;
             }
-        }
     return count > 20 ? sum / count : -1.0;
 }
 
@@ -164,9 +168,11 @@ class TestScreenshot : public QObject {
         QCOMPARE(v.codec, codec);
         QVERIFY(v.frames.size() >= 10);
         QCOMPARE(v.frames.front().size(), QSize(320, 240));
-        const double first = orangeColumn(v.frames.front());
-        const double middle = orangeColumn(v.frames[v.frames.size() / 2]);
-        const double last = orangeColumn(v.frames.back());
+        const QImage& start = v.frames.front();
+        const QImage& end = v.frames.back();
+        const double first = orangeColumn(end, start);  // where it was and is no more
+        const double middle = orangeColumn(start, v.frames[v.frames.size() / 2]);
+        const double last = orangeColumn(start, end);
         QVERIFY2(first >= 0 && middle >= 0 && last >= 0,
                  qPrintable(QString("%1 %2 %3").arg(first).arg(middle).arg(last)));
         QVERIFY2(first < middle && middle < last,
