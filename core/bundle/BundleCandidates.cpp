@@ -151,16 +151,22 @@ std::vector<BundleCandidate> suggestBundles(const Scene& scene, int* rejected) {
         raw.push_back(std::move(c));
     };
     const LevelSpec fullLevel = scene.fullBundle().levels.front();
+    // One level per robot of \p order, each adding that robot as \p as(r).
+    const auto oneByOne = [](const std::vector<int>& order, const auto& as) {
+        std::vector<LevelSpec> levels;
+        LevelSpec l;
+        for (int r : order) {
+            l.components.push_back(as(r));
+            levels.push_back(l);
+        }
+        return levels;
+    };
+    const auto whole = [&scene](int r) { return full(scene, r); };
     for (const auto& [orderName, order] : robotOrders(scene)) {
         const std::string who = " (" + orderName + ": " + names(scene, order) + ")";
         if (anyProxy) {
             // Proxies one at a time, then the full problem (the paper's drones).
-            std::vector<LevelSpec> levels;
-            LevelSpec l;
-            for (int r : order) {
-                l.components.push_back(coarse(r));
-                levels.push_back(l);
-            }
+            std::vector<LevelSpec> levels = oneByOne(order, coarse);
             levels.push_back(fullLevel);
             add(levels, "proxies one by one" + who,
                 "each robot added as its proxy, in this order, then the full problem");
@@ -186,13 +192,8 @@ std::vector<BundleCandidate> suggestBundles(const Scene& scene, int* rejected) {
         }
         if (n > 1) {
             // Robots one at a time in full (the paper's disks and arms).
-            std::vector<LevelSpec> levels;
-            LevelSpec l;
-            for (int r : order) {
-                l.components.push_back(full(scene, r));
-                levels.push_back(l);
-            }
-            add(levels, "robots one by one" + who, "each robot added in full, in this order");
+            add(oneByOne(order, whole), "robots one by one" + who,
+                "each robot added in full, in this order");
         }
     }
     if (anyProxy && n > 1) {

@@ -43,6 +43,21 @@ class TestMainWindow : public QObject {
         return s;
     }
 
+    /// Drags \p file onto \p w and drops it, as a file manager would; false
+    /// if the window refuses the drag.
+    static bool dropFile(MainWindow& w, const QString& file) {
+        QMimeData data;
+        data.setUrls({QUrl::fromLocalFile(file)});
+        const QPoint at = w.rect().center();
+        QDragEnterEvent enter(at, Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(&w, &enter);
+        if (!enter.isAccepted())
+            return false;
+        QDropEvent drop(at, Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(&w, &drop);
+        return true;
+    }
+
   private slots:
     void initTestCase() {
         QVERIFY(dir_.isValid());
@@ -128,14 +143,7 @@ class TestMainWindow : public QObject {
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QVERIFY(w.acceptDrops());
-        QMimeData data;
-        data.setUrls({QUrl::fromLocalFile(MEX_SOURCE_DIR "/scenes/crossing_disks.yaml")});
-        const QPoint at = w.rect().center();
-        QDragEnterEvent enter(at, Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(&w, &enter);
-        QVERIFY(enter.isAccepted());
-        QDropEvent drop(at, Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(&w, &drop);
+        QVERIFY(dropFile(w, MEX_SOURCE_DIR "/scenes/crossing_disks.yaml"));
         QVERIFY(w.scenePath().endsWith("crossing_disks.yaml"));
         QVERIFY(w.windowTitle().contains("Crossing disks"));
     }
@@ -148,14 +156,7 @@ class TestMainWindow : public QObject {
         w.setErrorDialogsEnabled(false);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QMimeData data;
-        data.setUrls({QUrl::fromLocalFile(MEX_SOURCE_DIR "/scenes/omplapp/pillars_planar.cfg")});
-        const QPoint at = w.rect().center();
-        QDragEnterEvent enter(at, Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(&w, &enter);
-        QVERIFY(enter.isAccepted());
-        QDropEvent drop(at, Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(&w, &drop);
+        QVERIFY(dropFile(w, MEX_SOURCE_DIR "/scenes/omplapp/pillars_planar.cfg"));
         QVERIFY2(w.scenePath().endsWith("pillars_planar.cfg"),
                  qPrintable(w.logView()->toPlainText()));
         QVERIFY(w.windowTitle().contains("Pillars (OMPL.app format)"));
