@@ -52,7 +52,9 @@ FiberBundleEditor::FiberBundleEditor(QWidget* parent)
     levelList_->setObjectName(QStringLiteral("levelList"));
     levelList_->setToolTip(tr("Levels, base first; the last is the full problem"));
     addButton_ =
-        button(tr("Add"), "addLevelButton", tr("Insert a copy of the selected level before it"));
+        button(tr("Add"), "addLevelButton",
+               tr("Insert a copy of the selected level before it, to change: a level that repeats "
+                  "the one below it is not admissible"));
     removeButton_ = button(tr("Remove"), "removeLevelButton", QString());
     upButton_ = button(tr("Up"), "upButton", QString());
     downButton_ = button(tr("Down"), "downButton", QString());

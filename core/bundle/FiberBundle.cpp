@@ -261,6 +261,28 @@ std::shared_ptr<const FiberBundle> FiberBundle::build(const Scene& scene, const 
     }
     if (!ok)
         return nullptr;
+    // A level that repeats the one below it simplifies nothing: same robots,
+    // same spaces, same geometry. (The editor's Add copies a level, which
+    // then must be changed before the sequence is admissible.)
+    for (int k = 0; k + 1 < fb->size(); ++k) {
+        const Level& base = fb->levels_[k];
+        const Level& bundle = fb->levels_[k + 1];
+        bool same = fb->fiberReals(k) == 0 && base.components.size() == bundle.components.size();
+        for (const LevelComponent& c : bundle.components) {
+            const LevelComponent* a = base.component(c.robot);
+            same = same && a &&
+                   geometryContained(c.geometry, a->geometry, *scene.robots[c.robot].model);
+        }
+        if (same) {
+            d.error(spec.levels[k + 1].where,
+                    where + "level " + std::to_string(k + 2) + " is the same as level " +
+                        std::to_string(k + 1) +
+                        ": each level must add a robot, a dimension or geometry");
+            ok = false;
+        }
+    }
+    if (!ok)
+        return nullptr;
     return fb;
 }
 

@@ -55,6 +55,7 @@ class TestBundle : public QObject {
     void roundTrip();
     void startAndGoalProjected();
     void robotMustStay();
+    void aLevelMustSimplify();
 };
 
 void TestBundle::everyProjectionType() {
@@ -143,6 +144,30 @@ void TestBundle::robotMustStay() {
         built.format().find("robot 'disk' is on level 1 but not on level 2") != std::string::npos,
         built.format().c_str());
     QVERIFY(!validateBundle(scene, *scene.bundle("bad"), d));
+}
+
+void TestBundle::aLevelMustSimplify() {
+    // A level repeating the one below it (the editor's Add makes one) is
+    // refused with its line; changing its geometry or space makes it a level.
+    const std::string head =
+        std::string(kAllSpaces).substr(0, std::string(kAllSpaces).find("bundles:")) + "bundles:\n";
+    Diagnostics d;
+    const Scene twice = loadSceneFromString(
+        head + "  - name: twice\n    levels:\n      - [disk, line]\n      - [disk, line]\n",
+        "twice.yaml", MEX_TEST_DATA, d);
+    Diagnostics built;
+    QVERIFY(!FiberBundle::build(twice, *twice.bundle("twice"), built));
+    QVERIFY2(built.format().find("twice.yaml:") != std::string::npos &&
+                 built.format().find("level 2 is the same as level 1") != std::string::npos,
+             built.format().c_str());
+    const Scene grown = loadSceneFromString(
+        head +
+            "  - name: grown\n    levels:\n      - [{robot: car, geometry: sphere, space: R2}]\n"
+            "      - [{robot: car, geometry: sphere, space: SE2}]\n"
+            "      - [car]\n",
+        "grown.yaml", MEX_TEST_DATA, d);
+    Diagnostics fine;
+    QVERIFY2(FiberBundle::build(grown, *grown.bundle("grown"), fine), fine.format().c_str());
 }
 
 QTEST_APPLESS_MAIN(TestBundle)

@@ -115,7 +115,10 @@ class TestBundleEditor : public QObject {
         ui.click(ui.add);
         QCOMPARE(robotsPerLevel(e.currentBundle()), (Levels{{0, 1}, {0, 1}, {0, 1, 2}}));
         QCOMPARE(ui.levels->currentRow(), 0);
-        QVERIFY(e.isAdmissible());
+        // A copy simplifies nothing: not admissible until it is changed.
+        QVERIFY(!e.isAdmissible());
+        QVERIFY2(e.admissibilityMessage().contains("level 2 is the same as level 1"),
+                 qPrintable(e.admissibilityMessage()));
         QVERIFY(!changed.isEmpty());
         history.push_back(e.currentBundle());
 
