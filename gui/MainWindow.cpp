@@ -319,6 +319,7 @@ void MainWindow::updateActions() {
     const bool expandable = selected_ >= 0 && model_->hasNode(selected_) && bundle() &&
                             model_->record(selected_).level + 1 < bundle()->size();
     expandAction_->setEnabled(!busy && expandable);
+    expandFullAction_->setEnabled(!busy && (expandable || (selected_ < 0 && bundle())));
     expandAction_->setToolTip(expandable || selected_ < 0
                                   ? tr("Expand the selected minimum onto the next level")
                                   : tr("The selected minimum solves the full problem: there is "

@@ -66,6 +66,13 @@ class MainWindow : public QMainWindow {
 
     /// Asks the explorer to expand node \p id (refused while one runs).
     bool expandNode(int id);
+    /// Expands \p id, then its cheapest new minimum, and so on level by level
+    /// until a minimum of the full problem is selected (explore --auto from
+    /// \p id). Stops where an expansion finds nothing new or is cancelled.
+    /// False if \p id cannot be expanded.
+    bool expandToFull(int id);
+    /// Whether an expansion to the full problem is under way.
+    bool isExpandingToFull() const { return toFull_; }
     /// The parameters an expansion started now runs with.
     ExplorerParams explorationParams() const;
     /// Stops the running expansion.
@@ -226,6 +233,8 @@ class MainWindow : public QMainWindow {
     void onMinimum(const MinimumRecord& record);
     void onRoadmap(const RoadmapSnapshot& roadmap);
     void onFinished(int id, const ExpansionResult& result);
+    /// Expand to Full Problem's next step after \p id's expansion finished.
+    void continueToFull(int id, const ExpansionResult& result);
     void onPlayback(double fraction);
     void showRoadmapOf(int id);
     void confirmRebuild(const BundleSpec& spec, const QString& why);
@@ -267,6 +276,8 @@ class MainWindow : public QMainWindow {
     QProgressBar* progressBar_ = nullptr;
     QToolButton* cancelButton_ = nullptr;
     QAction *reloadAction_ = nullptr, *expandAction_ = nullptr, *cancelAction_ = nullptr;
+    QAction* expandFullAction_ = nullptr;
+    bool toFull_ = false;  ///< Expanding level by level to the full problem.
     QAction *restartAction_ = nullptr, *exportMinimaAction_ = nullptr;
     QAction *exportPathAction_ = nullptr, *playAction_ = nullptr;
     QAction* saveSessionAction_ = nullptr;

@@ -96,6 +96,10 @@ void MainWindow::createActions() {
         explore->addAction(tr("&Expand Selected"), this, [this] { expandNode(selected_); });
     expandAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Return));
     expandAction_->setObjectName(QStringLiteral("expandAction"));
+    expandFullAction_ = explore->addAction(tr("Expand to &Full Problem"), this,
+                                           [this] { expandToFull(std::max(selected_, 0)); });
+    expandFullAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Return));
+    expandFullAction_->setObjectName(QStringLiteral("expandFullAction"));
     cancelAction_ = explore->addAction(tr("&Cancel Expansion"), this, &MainWindow::cancelExpansion);
     cancelAction_->setShortcut(QKeySequence(Qt::Key_Escape));
     explore->addSeparator();
@@ -116,12 +120,16 @@ void MainWindow::createActions() {
     open->setStatusTip(tr("Open a scene file or an OMPL.app problem"));
     expandAction_->setStatusTip(
         tr("Find the minima of the next level below the selected node (the root: level 1)"));
+    expandFullAction_->setStatusTip(
+        tr("Expand the selected node (the root if none), then its "
+           "cheapest new minimum, level by level to the full problem"));
     cancelAction_->setStatusTip(tr("Stop the running expansion; the minima found so far stay"));
     playAction_->setStatusTip(tr("Play or pause the selected minimum's motion"));
     shot->setStatusTip(tr("Save the 3D view as a PNG image"));
     recordAction_->setStatusTip(
         tr("Record the selected minimum playing, start to goal, as an MP4 video or a GIF"));
-    for (QAction* a : {open, expandAction_, cancelAction_, playAction_, shot, recordAction_})
+    for (QAction* a :
+         {open, expandAction_, expandFullAction_, cancelAction_, playAction_, shot, recordAction_})
         bar->addAction(a);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));

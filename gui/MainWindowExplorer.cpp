@@ -134,6 +134,7 @@ bool MainWindow::expandNode(int id) {
 }
 
 void MainWindow::cancelExpansion() {
+    toFull_ = false;
     if (!explorer_->isBusy())
         return;
     explorer_->cancel();
@@ -238,6 +239,7 @@ void MainWindow::onFinished(int id, const ExpansionResult& result) {
     // Idle now: the recovery file gets the explorer's own tree.
     if (model_->nodeCount() > 1)
         autosave();
+    continueToFull(id, result);
 }
 
 void MainWindow::selectMinimum(int id) {

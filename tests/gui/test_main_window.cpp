@@ -223,7 +223,8 @@ class TestMainWindow : public QObject {
         w.show();
         auto* bar = w.findChild<QToolBar*>("mainToolBar");
         QVERIFY(bar);
-        QCOMPARE(bar->actions().size(), 6);
+        QCOMPARE(bar->actions().size(), 7);
+        QVERIFY(bar->actions().contains(w.findChild<QAction*>("expandFullAction")));
         QVERIFY(bar->actions().contains(w.findChild<QAction*>("recordAction")));
         QVERIFY(bar->actions().contains(w.findChild<QAction*>("expandAction")));
         for (QAction* a : bar->actions())
@@ -251,6 +252,33 @@ class TestMainWindow : public QObject {
             if (a->menu())
                 walk(a->menu());
         QVERIFY(listed >= 15);
+    }
+
+    void expandsLevelByLevelToTheFullProblem() {
+        // Three spheres: two spheres, then all three. From the root, Expand to
+        // Full Problem expands, takes the cheapest minimum, expands it, and
+        // stops with a full-level minimum selected.
+        MainWindow w;
+        w.setErrorDialogsEnabled(false);
+        w.show();
+        QVERIFY(w.openScene(MEX_SOURCE_DIR "/scenes/three_spheres.yaml"));
+        auto* action = w.findChild<QAction*>("expandFullAction");
+        QVERIFY(action && action->isEnabled());
+        action->trigger();
+        QVERIFY(w.isExpandingToFull());
+        QTRY_VERIFY_WITH_TIMEOUT(!w.isExpandingToFull() && !w.worker()->isBusy(), 60000);
+        const int chosen = w.selectedMinimum();
+        QVERIFY(chosen > 0);
+        const MinimaTreeModel& m = *w.minimaModel();
+        QCOMPARE(m.record(chosen).level, w.bundle()->size() - 1);
+        const int parent = m.record(chosen).parent;
+        QVERIFY(parent > 0);
+        for (int c : m.children(0))  // the parent was the cheapest of level 1
+            QVERIFY(m.record(parent).cost <= m.record(c).cost);
+        QVERIFY(w.logView()->toPlainText().contains("Reached the full problem"));
+        // From a full-level minimum there is nothing left to expand.
+        QVERIFY(!action->isEnabled());
+        QVERIFY(!w.expandToFull(chosen));
     }
 
     void recordsTheSelectedMinimum() {
