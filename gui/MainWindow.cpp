@@ -43,6 +43,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     view_ = new SceneView(this);
     view_->setObjectName(QStringLiteral("sceneView"));
     setCentralWidget(view_);
+    // The first-run hint: what to do in an open scene with nothing found yet.
+    hint_ = new QLabel(view_);
+    hint_->setObjectName(QStringLiteral("firstRunHint"));
+    hint_->setText(
+        tr("Double-click the root in Local minima (or Ctrl+Enter) to find the "
+           "minima of level 1; Ctrl+Shift+Enter expands level by level to the "
+           "full problem. F1: the manual."));
+    hint_->setWordWrap(true);
+    hint_->setStyleSheet(
+        QStringLiteral("QLabel { background: rgba(255, 255, 255, 220); "
+                       "color: #222; border-radius: 6px; padding: 8px; }"));
+    hint_->setGeometry(16, 16, 420, 70);
+    hint_->hide();
     overlay_ = std::make_unique<ExplorationOverlay>(view_->builder());
     explorer_ = new ExplorationController(this);
     setAcceptDrops(true);
@@ -335,6 +348,7 @@ void MainWindow::updateActions() {
     playAction_->setEnabled(playback_->isEnabled());
     cancelButton_->setVisible(busy);
     progressBar_->setVisible(busy);
+    hint_->setVisible(open && !busy && model_->nodeCount() <= 1);
 }
 
 void MainWindow::saveSettings() const {

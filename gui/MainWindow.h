@@ -277,7 +277,8 @@ class MainWindow : public QMainWindow {
     QToolButton* cancelButton_ = nullptr;
     QAction *reloadAction_ = nullptr, *expandAction_ = nullptr, *cancelAction_ = nullptr;
     QAction* expandFullAction_ = nullptr;
-    bool toFull_ = false;  ///< Expanding level by level to the full problem.
+    QLabel* hint_ = nullptr;  ///< The first-run hint over the 3D view.
+    bool toFull_ = false;     ///< Expanding level by level to the full problem.
     QAction *restartAction_ = nullptr, *exportMinimaAction_ = nullptr;
     QAction *exportPathAction_ = nullptr, *playAction_ = nullptr;
     QAction* saveSessionAction_ = nullptr;

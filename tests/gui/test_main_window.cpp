@@ -290,6 +290,11 @@ class TestMainWindow : public QObject {
         QVERIFY(w.openScene(MEX_SOURCE_DIR "/scenes/crossing_disks.yaml"));
         auto* record = w.findChild<QAction*>("recordAction");
         QVERIFY(record);
+        // A scene with nothing found yet says how to start, over the view.
+        auto* hint = w.findChild<QLabel*>("firstRunHint");
+        QVERIFY(hint && hint->isVisible());
+        QVERIFY(hint->text().contains("Ctrl+Shift+Enter"));
+        QCOMPARE(hint->parentWidget(), static_cast<QWidget*>(w.sceneView()));
         // Nothing selected: nothing to record.
         QVERIFY(!record->isEnabled());
         QString error;
@@ -298,6 +303,7 @@ class TestMainWindow : public QObject {
         QSignalSpy finished(w.worker(), &ExplorerWorker::finished);
         QVERIFY(w.expandNode(0));
         QVERIFY(finished.wait(60000));
+        QVERIFY(!hint->isVisible());  // minima found: the hint has done its work
         w.selectMinimum(w.minimaModel()->children(0).front());
         QVERIFY(record->isEnabled());
         w.playbackBar()->setPosition(0.3);
