@@ -4,6 +4,7 @@
 #include <QDirIterator>
 #include <QRegularExpression>
 #include <QtTest>
+#include <functional>
 
 namespace {
 
@@ -63,6 +64,16 @@ std::vector<Include> includes(const QString& folder) {
     return out;
 }
 
+/// "file:line includes target" for every include in \p folder that \p breaks
+/// a rule, one per line; empty when none does.
+QString breaking(const QString& folder, const std::function<bool(const Include&)>& breaks) {
+    QStringList bad;
+    for (const Include& inc : includes(folder))
+        if (breaks(inc))
+            bad << QStringLiteral("%1:%2 includes %3").arg(inc.file).arg(inc.line).arg(inc.target);
+    return bad.join('\n');
+}
+
 }  // namespace
 
 class TestArchitecture : public QObject {
@@ -77,32 +88,23 @@ class TestArchitecture : public QObject {
     }
 
     void coreFoldersIncludeOnlyFoldersBelowThem() {
-        QStringList upward;
-        for (const Include& inc : includes("core")) {
+        const QString upward = breaking("core", [](const Include& inc) {
             const QString from = inc.file.section('/', 1, 1);
             const QString to = inc.target.section('/', 0, 0);
-            if (!inc.target.contains('/') || !kCoreLayers.contains(to))
-                continue;  // a sibling or a system header
-            if (kCoreLayers.indexOf(to) > kCoreLayers.indexOf(from))
-                upward << QStringLiteral("%1:%2 includes %3")
-                              .arg(inc.file)
-                              .arg(inc.line)
-                              .arg(inc.target);
-        }
-        QVERIFY2(upward.isEmpty(), qPrintable(upward.join('\n')));
+            // Siblings and system headers aside.
+            return inc.target.contains('/') && kCoreLayers.contains(to) &&
+                   kCoreLayers.indexOf(to) > kCoreLayers.indexOf(from);
+        });
+        QVERIFY2(upward.isEmpty(), qPrintable(upward));
     }
 
     void coreHasNoQtAndNoFrontEnd() {
-        QStringList bad;
         static const QRegularExpression qt(QStringLiteral("^Q[A-Za-z]|^Qt"));
-        for (const Include& inc : includes("core"))
-            if (qt.match(inc.target).hasMatch() || inc.target.startsWith("widgets/") ||
-                inc.target.startsWith("gui/") || inc.target.startsWith("cli/"))
-                bad << QStringLiteral("%1:%2 includes %3")
-                           .arg(inc.file)
-                           .arg(inc.line)
-                           .arg(inc.target);
-        QVERIFY2(bad.isEmpty(), qPrintable(bad.join('\n')));
+        const QString bad = breaking("core", [](const Include& inc) {
+            return qt.match(inc.target).hasMatch() || inc.target.startsWith("widgets/") ||
+                   inc.target.startsWith("gui/") || inc.target.startsWith("cli/");
+        });
+        QVERIFY2(bad.isEmpty(), qPrintable(bad));
     }
 
     void widgetsNeverIncludeTheApplication() {
@@ -110,42 +112,30 @@ class TestArchitecture : public QObject {
         QSet<QString> guiHeaders;
         for (const QString& path : sources("gui"))
             guiHeaders.insert(QFileInfo(path).fileName());
-        QStringList bad;
-        for (const Include& inc : includes("widgets"))
-            if (guiHeaders.contains(inc.target) || inc.target.startsWith("gui/") ||
-                inc.target.startsWith("cli/"))
-                bad << QStringLiteral("%1:%2 includes %3")
-                           .arg(inc.file)
-                           .arg(inc.line)
-                           .arg(inc.target);
-        QVERIFY2(bad.isEmpty(), qPrintable(bad.join('\n')));
+        const QString bad = breaking("widgets", [&](const Include& inc) {
+            return guiHeaders.contains(inc.target) || inc.target.startsWith("gui/") ||
+                   inc.target.startsWith("cli/");
+        });
+        QVERIFY2(bad.isEmpty(), qPrintable(bad));
     }
 
     void theChartPainterNeedsNoWidgets() {
         // plot/ serves the CLI too: QtGui and itself only.
-        QStringList bad;
-        for (const Include& inc : includes("plot"))
-            if (inc.target.startsWith("QtWidgets") || inc.target.startsWith("QWidget") ||
-                inc.target.contains('/') || inc.target.startsWith("osg"))
-                bad << QStringLiteral("%1:%2 includes %3")
-                           .arg(inc.file)
-                           .arg(inc.line)
-                           .arg(inc.target);
-        QVERIFY2(bad.isEmpty(), qPrintable(bad.join('\n')));
+        const QString bad = breaking("plot", [&](const Include& inc) {
+            return inc.target.startsWith("QtWidgets") || inc.target.startsWith("QWidget") ||
+                   inc.target.contains('/') || inc.target.startsWith("osg");
+        });
+        QVERIFY2(bad.isEmpty(), qPrintable(bad));
         QVERIFY(!sources("plot").isEmpty());
     }
 
     void theVideoEncoderNeedsNothingButFfmpeg() {
         // video/ takes pixels from any front end: no Qt, no OSG, no core.
-        QStringList bad;
-        for (const Include& inc : includes("video"))
-            if (inc.target.startsWith('Q') || inc.target.startsWith("osg") ||
-                (inc.target.contains("/") && !inc.target.startsWith("lib")))
-                bad << QStringLiteral("%1:%2 includes %3")
-                           .arg(inc.file)
-                           .arg(inc.line)
-                           .arg(inc.target);
-        QVERIFY2(bad.isEmpty(), qPrintable(bad.join('\n')));
+        const QString bad = breaking("video", [&](const Include& inc) {
+            return inc.target.startsWith('Q') || inc.target.startsWith("osg") ||
+                   (inc.target.contains("/") && !inc.target.startsWith("lib"));
+        });
+        QVERIFY2(bad.isEmpty(), qPrintable(bad));
         QVERIFY(!sources("video").isEmpty());
     }
 
