@@ -49,9 +49,10 @@ int benchFidelity(const std::vector<std::string>& args) {
         {"revision", MEX_GIT_REVISION}, {"seeds", seeds}, {"watchdog_seconds", watchdog}};
     std::ostringstream md;
     md << "| case | classes | full recall (runs) | mean recall | duplicates | cycling | "
-          "unknown | max minimality gap | samples (median) | time to full recall (median) | "
+          "unknown | beyond truth | max minimality gap | samples (median) | time to full recall "
+          "(median) | "
           "hangs |\n"
-       << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+       << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     std::vector<FidelityCase> cases;
     for (const FidelityCase& c : fidelityCases())
         if (c.name.find(opt.value("--case")) != std::string::npos)
@@ -64,7 +65,7 @@ int benchFidelity(const std::vector<std::string>& args) {
         return 2;
     }
     for (const FidelityCase& c : cases) {
-        int full = 0, duplicates = 0, cycling = 0, unknown = 0, hangs = 0;
+        int full = 0, duplicates = 0, cycling = 0, unknown = 0, beyond = 0, hangs = 0;
         double recall = 0.0, gap = 0.0;
         std::vector<double> toRecall;
         std::vector<long> samples;
@@ -82,6 +83,7 @@ int benchFidelity(const std::vector<std::string>& args) {
             duplicates += r.duplicates;
             cycling += r.cycling;
             unknown += r.unknown;
+            beyond += r.beyond;
             hangs += r.hung ? 1 : 0;
             samples.push_back(r.samples);
             gap = std::max(gap, r.minimalityGap);
@@ -93,6 +95,8 @@ int benchFidelity(const std::vector<std::string>& args) {
                             {"duplicates", r.duplicates},
                             {"cycling", r.cycling},
                             {"unknown", r.unknown},
+                            {"beyond_truth", r.beyond},
+                            {"classes", r.classes},
                             {"minimality_gap", r.minimalityGap},
                             {"time_to_recall", r.timeToRecall},
                             {"seconds", r.seconds},
@@ -116,6 +120,7 @@ int benchFidelity(const std::vector<std::string>& args) {
                                 {"duplicates", duplicates},
                                 {"cycling", cycling},
                                 {"unknown", unknown},
+                                {"beyond_truth", beyond},
                                 {"max_minimality_gap", gap},
                                 {"median_time_to_recall", median},
                                 {"median_samples", medianSamples},
@@ -123,9 +128,9 @@ int benchFidelity(const std::vector<std::string>& args) {
                                 {"runs", runs}});
         md << "| " << c.name << " | " << c.truth.size() << " | " << full << " / " << seeds << " | "
            << std::fixed << std::setprecision(2) << recall / seeds << " | " << duplicates << " | "
-           << cycling << " | " << unknown << " | " << std::setprecision(1) << 100.0 * gap << " % | "
-           << medianSamples << " | " << (median < 0 ? std::string("-") : seconds(median)) << " | "
-           << hangs << " |\n";
+           << cycling << " | " << unknown << " | " << beyond << " | " << std::setprecision(1)
+           << 100.0 * gap << " % | " << medianSamples << " | "
+           << (median < 0 ? std::string("-") : seconds(median)) << " | " << hangs << " |\n";
     }
     std::cout << md.str();
     if (opt.has("--json"))

@@ -2,7 +2,9 @@
 
 #include <ompl/base/PlannerTerminationCondition.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -32,25 +34,113 @@ bool round(const Shape& s) {
            s.type == ShapeType::Disk;
 }
 
-/// Every signature of \p k disks named disk1 ... diskk that pass each other
-/// once per pair: each pair's winding +1 or -1, in all 2^(k(k-1)/2)
-/// combinations, in the oracle's order of pairs.
-std::vector<std::string> everyPairSign(int k) {
-    std::vector<std::string> pairs;
-    for (int i = 1; i <= k; ++i)
-        for (int j = i + 1; j <= k; ++j)
-            pairs.push_back("disk" + std::to_string(i) + "-disk" + std::to_string(j));
+/// disk1 ... diskk.
+std::vector<std::string> disks(int k) {
     std::vector<std::string> out;
-    for (unsigned mask = 0; mask < (1u << pairs.size()); ++mask) {
-        std::string s;
-        for (size_t p = 0; p < pairs.size(); ++p)
-            s += (p ? " " : "") + pairs[p] + ((mask >> p) & 1u ? ":+1" : ":-1");
-        out.push_back(s);
-    }
+    for (int i = 1; i <= k; ++i)
+        out.push_back("disk" + std::to_string(i));
     return out;
 }
 
+/// Where the lines of the first two components cross, from their positions
+/// at the ends of \p path; false when they are parallel.
+bool crossing(const std::vector<Eigen::Vector2d>& from, const std::vector<Eigen::Vector2d>& to,
+              Eigen::Vector2d* point) {
+    if (from.size() < 2)
+        return false;
+    const Eigen::Vector2d d0 = to[0] - from[0], d1 = to[1] - from[1];
+    const double det = d0.x() * -d1.y() + d1.x() * d0.y();
+    if (std::abs(det) < 1e-12)
+        return false;
+    const Eigen::Vector2d r = from[1] - from[0];
+    const double t = (r.x() * -d1.y() + d1.x() * r.y()) / det;
+    *point = from[0] + t * d0;
+    return true;
+}
+
 }  // namespace
+
+std::string passingWord(const Scene& scene, const Level& level, const Path& path) {
+    if (path.empty())
+        return {};
+    const std::vector<Eigen::Vector2d> from = positions(scene, level, path.front());
+    const std::vector<Eigen::Vector2d> to = positions(scene, level, path.back());
+    Eigen::Vector2d centre;
+    if (!crossing(from, to, &centre))
+        return {};
+    const size_t n = from.size();
+    // Past the crossing: on the goal's side of the point, along the segment.
+    auto past = [&](const std::vector<Eigen::Vector2d>& p, size_t i) {
+        return (p[i] - centre).dot(to[i] - from[i]) > 0.0;
+    };
+    std::vector<bool> side(n);
+    for (size_t i = 0; i < n; ++i)
+        side[i] = past(from, i);
+    std::vector<std::pair<size_t, bool>> word;  // robot, crossed forward
+    for (size_t k = 1; k < path.size(); ++k) {
+        const int steps = 64;
+        for (int s = 1; s <= steps; ++s) {
+            std::vector<double> x(path[k].size());
+            const double t = static_cast<double>(s) / steps;
+            for (size_t d = 0; d < x.size(); ++d)
+                x[d] = (1 - t) * path[k - 1][d] + t * path[k][d];
+            const std::vector<Eigen::Vector2d> now = positions(scene, level, x);
+            for (size_t i = 0; i < n; ++i) {
+                if (past(now, i) == side[i])
+                    continue;
+                side[i] = !side[i];
+                if (!word.empty() && word.back().first == i && word.back().second != side[i])
+                    word.pop_back();  // crossed and went straight back: no event
+                else
+                    word.emplace_back(i, side[i]);
+            }
+        }
+    }
+    std::string out;
+    for (const auto& [i, forward] : word)
+        out += (out.empty() ? "" : " ") + scene.robots[level.components[i].robot].name +
+               (forward ? "+" : "-");
+    return out;
+}
+
+std::vector<std::string> everyPassingWord(const std::vector<std::string>& names, int backups) {
+    const size_t k = names.size();
+    const size_t longest = k + 2 * static_cast<size_t>(std::max(backups, 0));
+    std::vector<std::string> out;
+    std::vector<bool> past(k, false);
+    std::vector<size_t> walk;
+    // Depth first over walks on the k-cube that never undo the last step.
+    std::function<void()> extend = [&] {
+        if (std::all_of(past.begin(), past.end(), [](bool b) { return b; })) {
+            std::string w;
+            std::vector<bool> p(k, false);
+            for (size_t i : walk) {
+                p[i] = !p[i];
+                w += (w.empty() ? "" : " ") + names[i] + (p[i] ? "+" : "-");
+            }
+            out.push_back(w);
+        }
+        if (walk.size() == longest)
+            return;
+        for (size_t i = 0; i < k; ++i) {
+            if (!walk.empty() && walk.back() == i)
+                continue;
+            past[i] = !past[i];
+            walk.push_back(i);
+            extend();
+            walk.pop_back();
+            past[i] = !past[i];
+        }
+    };
+    extend();
+    return out;
+}
+
+std::string classOf(const FidelityCase& c, const Scene& scene, const Level& level,
+                    const Path& path) {
+    return c.oracle == Oracle::PassingWord ? passingWord(scene, level, path)
+                                           : windingClass(scene, level, path).signature;
+}
 
 WindingClass windingClass(const Scene& scene, const Level& level, const Path& path) {
     const size_t n = level.components.size();
@@ -124,8 +214,10 @@ const std::vector<FidelityCase>& fidelityCases() {
          "fidelity/pillars_gap.yaml",
          {"disk@north:+1 disk@south:-1", "disk@north:-1 disk@south:-1",
           "disk@north:+1 disk@south:+1"}},
-        {"three crossing disks", "fidelity/three_crossing_disks.yaml", everyPairSign(3)},
-        {"four crossing disks", "fidelity/four_crossing_disks.yaml", everyPairSign(4)},
+        {"three crossing disks", "fidelity/three_crossing_disks.yaml",
+         everyPassingWord(disks(3), 1), Oracle::PassingWord},
+        {"four crossing disks", "fidelity/four_crossing_disks.yaml", everyPassingWord(disks(4), 0),
+         Oracle::PassingWord},
     };
     return cases;
 }
@@ -169,15 +261,16 @@ FidelityRun runFidelity(const FidelityCase& c, const std::string& scenesDir, uns
     for (int id : explorer->tree().node(0).children) {
         const MinimumNode& n = explorer->tree().node(id);
         ++run.listed;
-        const WindingClass w = windingClass(*e.scene, level, n.path);
-        if (w.cycling)
+        const std::string signature = classOf(c, *e.scene, level, n.path);
+        run.classes.push_back(signature);
+        if (windingClass(*e.scene, level, n.path).cycling)
             ++run.cycling;
-        else if (!truth.count(w.signature))
-            ++run.unknown;
-        if (firstFound.count(w.signature))
+        else if (!truth.count(signature))
+            ++(c.oracle == Oracle::PassingWord ? run.beyond : run.unknown);
+        if (firstFound.count(signature))
             ++run.duplicates;
         else
-            firstFound[w.signature] = n.timeFound;
+            firstFound[signature] = n.timeFound;
         // A minimum is a fixed point of the optimizer: a long second run gains nothing.
         const Path again =
             optimizer.optimize(n.path, 7919, ompl::base::timedPlannerTerminationCondition(5.0));

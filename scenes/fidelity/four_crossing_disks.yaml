@@ -1,10 +1,10 @@
 # Fidelity case: four disks on four segments through one point, 45 degrees
-# apart (k = 4). As for three disks, every pair's relative vector turns by
-# +pi or -pi, and all 2^6 = 64 sign combinations are reachable: the 4! = 24
-# passing orders, and 40 in which one disk backs up through the crossing once
-# (counted by enumerating crossing events; none needs more than one step
-# back). Ground truth: all 64. A stress case for recall and the candidate
-# cap: minima is raised so that the cap is not what limits recall.
+# apart (k = 4). As for three disks, a class is a reduced walk on the edges
+# of the 4-cube (the passing word). Ground truth: the 4! = 24 passing orders,
+# the 24 cheapest classes; the 96 walks with one back-up and the longer ones
+# are real classes past the truth ("beyond truth" in bench --fidelity). A
+# stress case for recall: minima leaves room past the 24, so that the cap is
+# not what limits it.
 name: Four crossing disks
 workspace: {min: [-1, -1, -0.2], max: [1, 1, 0.2]}
 robots:
@@ -33,6 +33,6 @@ robots:
     start: [0.565685, -0.565685]
     goal: [-0.565685, 0.565685]
 explorer:
-  minima: 70        # room for the 64 classes; no sample budget (the stopping rule)
+  minima: 70        # room past the 24 orders; no sample budget (the stopping rule)
   budget: 45        # seconds, a cap below bench --fidelity's 60 s watchdog
   resolution: 0.01

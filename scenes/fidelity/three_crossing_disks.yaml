@@ -1,12 +1,15 @@
 # Fidelity case: three disks on three segments through one point, 60 degrees
-# apart (k = 3 of the paper's crossing disks). Each pair of disks can meet
-# only at the crossing, so each pair's relative vector turns by +pi or -pi:
-# which of the two passes first. Ground truth: all 2^3 = 8 sign combinations.
-# Six are the 3! passing orders. The other two are cyclic (1 before 2, 2
-# before 3, 3 before 1): one disk passes the crossing, backs up through it to
-# let the next one by, and passes again. No pair winds more than pi, so they
-# are not cycling by the explorer's rule (a loop is 2 pi): they are real
-# ways to solve the problem, one robot stepping back, and they count.
+# apart (k = 3 of the paper's crossing disks). The disks can meet only at the
+# crossing, so the free space deforms onto the edges of a cube (each disk
+# before or past the point, at most one at it), and a class is a reduced
+# walk on that cube: the passing word ("disk1+ disk2+ disk1- disk3+ disk1+").
+# Ground truth: the 12 words with at most one back-up, the 12 cheapest
+# classes. Six are the 3! passing orders. In the other six one disk passes,
+# backs up through the crossing to let the next one by, and passes again;
+# which disk backs up tells them apart (their windings cannot: they give
+# only 2 sign combinations). No pair winds more than pi, so none cycles by
+# the explorer's rule. Longer words (two back-ups, costlier) are real
+# classes too; minima caps the expansion at the 12.
 name: Three crossing disks
 workspace: {min: [-1, -1, -0.2], max: [1, 1, 0.2]}
 robots:
@@ -29,5 +32,5 @@ robots:
     start: [0.4, -0.69282]
     goal: [-0.4, 0.69282]
 explorer:
-  minima: 10        # room for the 8 classes; no sample budget (the stopping rule)
+  minima: 12        # the 12 classes; no sample budget (the stopping rule)
   resolution: 0.01

@@ -314,7 +314,9 @@ void TestCli::benchShardsMerge() {
 }
 
 void TestCli::benchFidelityOneCase() {
-    // --case picks cases by name; the JSON names the case and its 8 classes.
+    // --case picks cases by name; the JSON names the case, its 12 classes
+    // and, per run, the class of every listed minimum; the table has the
+    // beyond-truth column.
     QTemporaryDir dir;
     const QString json = dir.filePath("fidelity.json");
     const Result r =
@@ -325,8 +327,12 @@ void TestCli::benchFidelityOneCase() {
     const QJsonArray cases = QJsonDocument::fromJson(f.readAll()).object()["cases"].toArray();
     QCOMPARE(cases.size(), 1);
     QCOMPARE(cases[0].toObject()["name"].toString(), QString("three crossing disks"));
-    QCOMPARE(cases[0].toObject()["classes"].toArray().size(), 8);
-    QVERIFY(r.out.contains("| three crossing disks | 8 |"));
+    QCOMPARE(cases[0].toObject()["classes"].toArray().size(), 12);
+    const QJsonObject run1 = cases[0].toObject()["runs"].toArray()[0].toObject();
+    QCOMPARE(run1["classes"].toArray().size(), run1["listed"].toInt());
+    QVERIFY(run1["classes"].toArray()[0].toString().startsWith("disk"));
+    QVERIFY(r.out.contains("| three crossing disks | 12 |"));
+    QVERIFY(r.out.contains("| beyond truth |"));
     // No such case: usage error, and the cases are listed.
     const Result none = run({"bench", "--fidelity", "--case", "no such case"});
     QCOMPARE(none.code, 2);
