@@ -36,6 +36,7 @@ add_library(mex_core
   roadmap/KShortestPaths.cpp
   roadmap/SparseRoadmap.cpp
   roadmap/DenseRoadmap.cpp
+  minima/Comparison.cpp
   minima/Cycling.cpp
   minima/Deformation.cpp
   minima/PathOptimizer.cpp

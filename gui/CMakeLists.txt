@@ -7,6 +7,7 @@ add_library(mex_gui STATIC
   MainWindowSession.cpp
   MainWindowActions.cpp
   MainWindowRecord.cpp
+  MainWindowCompare.cpp
   MainWindowExpandToFull.cpp
   ScenePaths.cpp
   HeadlessRender.cpp

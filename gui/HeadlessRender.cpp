@@ -31,8 +31,9 @@ namespace {
 
 /// Explores along \p expandPath and draws the node reached; false with a
 /// message on standard error if the path leads nowhere.
-bool exploreAndShow(const Exploration& exploration, const QString& expandPath, SceneView& view,
-                    ExplorationOverlay& overlay, PathInterpolator* played) {
+bool exploreAndShow(const Exploration& exploration, const QString& expandPath,
+                    const QString& compare, SceneView& view, ExplorationOverlay& overlay,
+                    PathInterpolator* played) {
     std::vector<int> indices;
     if (!parseChildPath(expandPath.toStdString(), &indices)) {
         std::cerr << "motion-explorer: --expand wants child indices like 0/1, not '"
@@ -55,8 +56,12 @@ bool exploreAndShow(const Exploration& exploration, const QString& expandPath, S
                   << "\n";
         return false;
     }
-    if (node == 0)
-        return true;
+    if (node == 0) {
+        if (compare.isEmpty())
+            return true;
+        std::cerr << "motion-explorer: --compare needs --expand to reach a minimum\n";
+        return false;
+    }
     const MinimumNode& n = explorer->tree().node(node);
     const Level& level = exploration.bundle->levels()[n.level];
     std::vector<Path> siblings;
@@ -64,8 +69,23 @@ bool exploreAndShow(const Exploration& exploration, const QString& expandPath, S
         if (s != node)
             siblings.push_back(explorer->tree().node(s).path);
     overlay.showMinimum(level, n.path, siblings);
+    const std::vector<int>& family = explorer->tree().node(n.parent).children;
+    std::vector<Path> compared;
+    for (const QString& k : compare.split(',', Qt::SkipEmptyParts)) {
+        bool ok = false;
+        const int i = k.trimmed().toInt(&ok);
+        if (!ok || i < 0 || i >= static_cast<int>(family.size()) || family[i] == node) {
+            std::cerr << "motion-explorer: --compare " << compare.toStdString() << ": '"
+                      << k.toStdString() << "' is not another child of the minimum's parent (0 to "
+                      << family.size() - 1 << ")\n";
+            return false;
+        }
+        compared.push_back(explorer->tree().node(family[i]).path);
+    }
+    overlay.setCompared(compared);
     *played = PathInterpolator(*exploration.scene, level, n.path);
     view.builder().setConfiguration(played->at(0.5));
+    overlay.setMoment(0.5);
     return true;
 }
 
@@ -80,7 +100,8 @@ struct Headless {
 /// Opens \p scenePath, explores along \p expandPath, shows the view at
 /// \p size and waits for its first frame; false after a message on standard
 /// error.
-bool prepare(const QString& scenePath, const QSize& size, const QString& expandPath, Headless* h) {
+bool prepare(const QString& scenePath, const QSize& size, const QString& expandPath,
+             const QString& compare, Headless* h) {
     Diagnostics diagnostics;
     const bool opened =
         openScene(QFile::encodeName(scenePath).toStdString(), {}, &h->exploration, diagnostics);
@@ -96,7 +117,7 @@ bool prepare(const QString& scenePath, const QSize& size, const QString& expandP
     }
     h->overlay = std::make_unique<ExplorationOverlay>(view.builder());
     if (!expandPath.isEmpty() &&
-        !exploreAndShow(h->exploration, expandPath, view, *h->overlay, &h->played))
+        !exploreAndShow(h->exploration, expandPath, compare, view, *h->overlay, &h->played))
         return false;
     // The view is sized in logical pixels; the output should have the size asked for.
     const qreal dpr = view.devicePixelRatioF();
@@ -123,9 +144,13 @@ bool prepare(const QString& scenePath, const QSize& size, const QString& expandP
 }  // namespace
 
 int renderScreenshot(const QString& scenePath, const QString& outPath, const QSize& size,
-                     const QString& expandPath) {
+                     const QString& expandPath, const QString& compare) {
+    if (!compare.isEmpty() && expandPath.isEmpty()) {
+        std::cerr << "motion-explorer: --compare needs --expand to reach a minimum\n";
+        return 1;
+    }
     Headless h;
-    if (!prepare(scenePath, size, expandPath, &h))
+    if (!prepare(scenePath, size, expandPath, compare, &h))
         return 1;
     QImage image = h.view->screenshot();
     if (image.isNull()) {
@@ -142,9 +167,9 @@ int renderScreenshot(const QString& scenePath, const QString& outPath, const QSi
 }
 
 int renderVideo(const QString& scenePath, const QString& outPath, const QSize& size,
-                const QString& expandPath, int fps) {
+                const QString& expandPath, int fps, const QString& compare) {
     Headless h;
-    if (!prepare(scenePath, size, expandPath, &h))
+    if (!prepare(scenePath, size, expandPath, compare, &h))
         return 1;
     if (h.played.empty()) {
         std::cerr << "motion-explorer: --video plays a minimum: give --expand I/J/... to reach "
@@ -154,6 +179,7 @@ int renderVideo(const QString& scenePath, const QString& outPath, const QSize& s
     QString error;
     VideoSettings settings;
     settings.fps = fps;
+    settings.atMoment = [&h](double s) { h.overlay->setMoment(s); };
     if (!recordPath(*h.view, h.played, outPath, settings, &error)) {
         std::cerr << error.toStdString() << "\n";
         return 1;

@@ -22,6 +22,7 @@
 #include <QToolButton>
 #include <QUndoStack>
 
+#include "ComparePanel.h"
 #include "ConvergenceChart.h"
 #include "FiberBundleEditor.h"
 #include "MinimaTreeModel.h"
@@ -103,6 +104,15 @@ void MainWindow::createDocks() {
     addDockWidget(Qt::BottomDockWidgetArea, chartDock_);
     // Log and chart both report on expansions: side by side under the view.
     splitDockWidget(logDock_, chartDock_, Qt::Horizontal);
+    comparePanel_ = new ComparePanel;
+    comparePanel_->setObjectName(QStringLiteral("comparePanel"));
+    compareDock_ = new QDockWidget(tr("Compare"), this);
+    compareDock_->setObjectName(QStringLiteral("compareDock"));
+    compareDock_->setWidget(comparePanel_);
+    addDockWidget(Qt::BottomDockWidgetArea, compareDock_);
+    // Raised when a comparison starts; the log otherwise.
+    tabifyDockWidget(logDock_, compareDock_);
+    logDock_->raise();
 
     model_ = new MinimaTreeModel(this);
     treeView_ = new MinimaTreeView;

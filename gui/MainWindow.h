@@ -36,6 +36,7 @@ class QUndoStack;
 
 namespace mex {
 
+class ComparePanel;
 class ConvergenceChart;
 class SuggestionDialog;
 class ExplorerWorker;
@@ -149,6 +150,8 @@ class MainWindow : public QMainWindow {
     SessionController* sessionController() const { return sessions_; }
     /// The 3D view.
     SceneView* sceneView() const { return view_; }
+    /// The Compare panel.
+    ComparePanel* comparePanel() const { return comparePanel_; }
     /// The log panel.
     QPlainTextEdit* logView() const { return log_; }
     /// The explorer thread.
@@ -237,6 +240,9 @@ class MainWindow : public QMainWindow {
     void continueToFull(int id, const ExpansionResult& result);
     void onPlayback(double fraction);
     void showRoadmapOf(int id);
+    /// Compare (MainWindowCompare.cpp): draws, marks and lists the minima
+    /// selected beside the selected one.
+    void updateComparison();
     void confirmRebuild(const BundleSpec& spec, const QString& why);
     /// Selects the scene's bundle \p name in the parameter form (if it has one).
     void showBundleInForm(const std::string& name);
@@ -270,6 +276,9 @@ class MainWindow : public QMainWindow {
     QPlainTextEdit* log_ = nullptr;
     QDockWidget *logDock_ = nullptr, *treeDock_ = nullptr, *paramsDock_ = nullptr;
     QDockWidget* chartDock_ = nullptr;
+    QDockWidget* compareDock_ = nullptr;
+    ComparePanel* comparePanel_ = nullptr;
+    std::vector<int> compared_;  ///< Minima compared with the selected one.
     ConvergenceChart* chart_ = nullptr;
     QLabel* sceneInfo_ = nullptr;
     QLabel* progressLabel_ = nullptr;

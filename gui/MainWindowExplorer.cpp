@@ -47,6 +47,7 @@ void MainWindow::connectControllers() {
         appendLog(why);
     });
     connect(treeView_, &MinimaTreeView::selectedChanged, this, &MainWindow::selectMinimum);
+    connect(treeView_, &MinimaTreeView::selectionSetChanged, this, &MainWindow::updateComparison);
     connect(treeView_, &MinimaTreeView::expandRequested, this, &MainWindow::expandNode);
     connect(treeView_, &MinimaTreeView::exportPathRequested, this, &MainWindow::exportPathDialog);
     connect(playback_, &PlaybackBar::positionChanged, this, &MainWindow::onPlayback);
@@ -270,6 +271,7 @@ void MainWindow::selectMinimum(int id) {
             playback_->play();
     }
     showRoadmapOf(selected_);
+    updateComparison();
     updateActions();
     view_->update();
 }
@@ -291,6 +293,7 @@ void MainWindow::onPlayback(double fraction) {
     if (played_.empty())
         return;
     view_->builder().setConfiguration(played_.at(fraction));
+    overlay_->setMoment(fraction);
     view_->update();
 }
 

@@ -31,6 +31,7 @@ bool MainWindow::recordVideo(const QString& path, int fps, QString* error) {
         progress.setMinimumDuration(500);
         VideoSettings settings;
         settings.fps = fps;
+        settings.atMoment = [this](double s) { overlay_->setMoment(s); };
         ok = recordPath(*view_, played_, path, settings, &why, [&progress](double fraction) {
             progress.setValue(static_cast<int>(fraction * 1000));
             return !progress.wasCanceled();

@@ -29,8 +29,13 @@ bool recordPath(SceneView& view, const PathInterpolator& path, const QString& ou
     const int count = std::max(2, static_cast<int>(std::lround(seconds * settings.fps)));
     VideoEncoder encoder;
     QSize size;
+    auto moveTo = [&](double s) {
+        view.builder().setConfiguration(path.at(s));
+        if (settings.atMoment)
+            settings.atMoment(s);
+    };
     for (int i = 0; i < count; ++i) {
-        view.builder().setConfiguration(path.at(static_cast<double>(i) / (count - 1)));
+        moveTo(static_cast<double>(i) / (count - 1));
         QImage frame = view.screenshot();  // renders this configuration
         if (frame.isNull()) {
             *error = QStringLiteral("error: the 3D view gave no frame to record");
@@ -53,11 +58,11 @@ bool recordPath(SceneView& view, const PathInterpolator& path, const QString& ou
         }
         if (progress && !progress(static_cast<double>(i + 1) / count)) {
             *error = outPath + QStringLiteral(": recording cancelled");
-            view.builder().setConfiguration(path.at(0.0));
+            moveTo(0.0);
             return false;  // the encoder removes the unfinished file
         }
     }
-    view.builder().setConfiguration(path.at(0.0));
+    moveTo(0.0);
     std::string why;
     if (!encoder.finish(&why)) {
         *error = QString::fromStdString(why);

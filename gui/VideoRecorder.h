@@ -17,6 +17,9 @@ class SceneView;
 struct VideoSettings {
     int fps = 25;          ///< Frames per second (1 to 120).
     double seconds = 0.0;  ///< Length of the video; 0: the path's playback length at 1x.
+    /// Told each frame's fraction of the path before the frame renders (so
+    /// that compared minima move with it); may be empty.
+    std::function<void(double)> atMoment;
 };
 
 /// Plays \p path from start to goal in \p view and writes one rendered frame

@@ -15,9 +15,10 @@ namespace {
 const char* kUsage =
     "usage: motion-explorer [OPTIONS] [SCENE]\n"
     "       motion-explorer [OPTIONS] --session FILE\n"
-    "       motion-explorer --screenshot OUT.png [--size WxH] [--expand I/J/...] [SCENE]\n"
-    "       motion-explorer --video OUT.mp4|OUT.gif [--size WxH] [--fps N] --expand I/J/... "
-    "[SCENE]\n"
+    "       motion-explorer --screenshot OUT.png [--size WxH]\n"
+    "                       [--expand I/J/... [--compare K,...]] [SCENE]\n"
+    "       motion-explorer --video OUT.mp4|OUT.gif [--size WxH] [--fps N] --expand I/J/...\n"
+    "                       [--compare K,...] [SCENE]\n"
     "\n"
     "Opens SCENE (a scene file, YAML), the session FILE, or the bundled default scene.\n"
     "If the last run did not quit cleanly, offers to restore the exploration it saved\n"
@@ -38,6 +39,9 @@ const char* kUsage =
     "  --expand I/J/...      before the screenshot or video, expand the root and take its\n"
     "                        child I, expand that and take its child J, ...; draw the\n"
     "                        last one\n"
+    "  --compare K,L,...     draw the siblings K, L, ... of the minimum --expand reaches\n"
+    "                        (children of its parent) compared with it, each in its own\n"
+    "                        colour, their robots moving with the video\n"
     "  --help                show this help\n"
     "  --version             show the version\n"
     "\n"
@@ -55,11 +59,13 @@ int main(int argc, char** argv) {
     const QCommandLineOption screenshot("screenshot", "", "OUT.png");
     const QCommandLineOption size("size", "", "WxH", "1280x800");
     const QCommandLineOption expand("expand", "", "I/J/...");
+    const QCommandLineOption compare("compare", "", "K,L,...");
     const QCommandLineOption session("session", "", "FILE");
     const QCommandLineOption expandRoot("expand-root");
     const QCommandLineOption video("video", "", "OUT");
     const QCommandLineOption fps("fps", "", "N", "25");
-    parser.addOptions({help, version, screenshot, size, expand, session, expandRoot, video, fps});
+    parser.addOptions(
+        {help, version, screenshot, size, expand, compare, session, expandRoot, video, fps});
     // Qt's own options (-platform, -style, ...) are for QApplication below.
     for (const char* qt : {"platform", "style", "display", "qwindowgeometry", "stylesheet"})
         parser.addOption(QCommandLineOption(qt, "", "value"));
@@ -102,6 +108,11 @@ int main(int argc, char** argv) {
                   << parser.value(fps).toStdString() << "'\n";
         return 2;
     }
+    if (parser.isSet(compare) && (!headless || !parser.isSet(expand))) {
+        std::cerr << "motion-explorer: --compare draws siblings of the minimum that --expand "
+                     "reaches, in a --screenshot or --video\n";
+        return 2;
+    }
     if (parser.isSet(video) && !parser.isSet(expand)) {
         std::cerr << "motion-explorer: --video plays a minimum: give --expand I/J/... to reach "
                      "one\n";
@@ -129,9 +140,9 @@ int main(int argc, char** argv) {
         }
         if (parser.isSet(video))
             return mex::renderVideo(scene, parser.value(video), shotSize, parser.value(expand),
-                                    framesPerSecond);
+                                    framesPerSecond, parser.value(compare));
         return mex::renderScreenshot(scene, parser.value(screenshot), shotSize,
-                                     parser.value(expand));
+                                     parser.value(expand), parser.value(compare));
     }
 
     mex::MainWindow window;

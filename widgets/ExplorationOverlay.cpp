@@ -15,6 +15,14 @@ const osg::Vec4f ExplorationOverlay::kSiblingColor(0.1f, 0.65f, 0.6f, 1.0f);
 const osg::Vec4f ExplorationOverlay::kRoadmapColor(0.2f, 0.3f, 0.55f, 0.75f);
 const osg::Vec4f ExplorationOverlay::kTickColor(0.25f, 0.02f, 0.35f, 1.0f);
 
+osg::Vec4f ExplorationOverlay::compareColor(int i) {
+    static const osg::Vec4f palette[] = {{0.95f, 0.2f, 0.6f, 1.0f}, {0.85f, 0.72f, 0.0f, 1.0f},
+                                         {0.3f, 0.85f, 1.0f, 1.0f}, {0.55f, 0.25f, 0.1f, 1.0f},
+                                         {0.2f, 0.2f, 0.2f, 1.0f},  {0.6f, 0.9f, 0.2f, 1.0f}};
+    const int n = static_cast<int>(sizeof(palette) / sizeof(palette[0]));
+    return palette[((i % n) + n) % n];
+}
+
 ExplorationOverlay::ExplorationOverlay(SceneGraphBuilder& builder)
     : builder_(builder), roadmap_(new osg::Group) {
     roadmap_->setName("roadmap");
@@ -33,13 +41,41 @@ bool ExplorationOverlay::showMinimum(const Level& level, const Path& path,
     level_ = level;
     path_ = path;
     siblings_ = siblings;
+    compared_.clear();
     redrawRibbons();
     return true;
+}
+
+void ExplorationOverlay::setCompared(const std::vector<Path>& paths) {
+    compared_.clear();
+    if (!path_.empty())
+        for (const Path& p : paths)
+            if (!p.empty() && static_cast<int>(p.front().size()) == level_.reals())
+                compared_.emplace_back(builder_.scene(), level_, p);
+    redrawRibbons();
+}
+
+void ExplorationOverlay::setMoment(double s) {
+    moment_ = s;
+    placeComparedBodies();
+}
+
+void ExplorationOverlay::placeComparedBodies() {
+    for (osg::Node* n : comparedBodies_)
+        builder_.removeRibbonNode(n);
+    comparedBodies_.clear();
+    for (size_t i = 0; i < compared_.size(); ++i) {
+        osg::Vec4f tint = compareColor(static_cast<int>(i));
+        tint.a() = kComparedAlpha;
+        comparedBodies_.push_back(builder_.addTintedBodies(level_, compared_[i].at(moment_), tint));
+    }
 }
 
 void ExplorationOverlay::clear() {
     path_.clear();
     siblings_.clear();
+    compared_.clear();
+    comparedBodies_.clear();
     builder_.clearRibbons();
     roadmap_->removeChildren(0, roadmap_->getNumChildren());
     if (builder_.hasScene())
@@ -48,15 +84,29 @@ void ExplorationOverlay::clear() {
 
 void ExplorationOverlay::redrawRibbons() {
     builder_.clearRibbons();
+    comparedBodies_.clear();
     if (path_.empty())
         return;
     // Siblings first, so the selected ribbon is drawn over them.
+    // A compared sibling is drawn once, in its compare colour: drawn twice
+    // at one depth, the first line would win the depth test.
+    auto compared = [this](const Path& p) {
+        for (const PathInterpolator& c : compared_)
+            if (c.path() == p)
+                return true;
+        return false;
+    };
     if (siblingsVisible_)
         for (const Path& s : siblings_)
-            builder_.addRibbon(level_, s, kSiblingColor, kSiblingWidth);
+            if (!compared(s))
+                builder_.addRibbon(level_, s, kSiblingColor, kSiblingWidth);
+    for (size_t i = 0; i < compared_.size(); ++i)
+        builder_.addRibbon(level_, compared_[i].path(), compareColor(static_cast<int>(i)),
+                           kComparedWidth);
+    placeComparedBodies();
     if (!ribbonVisible_)
         return;
-    builder_.addRibbon(level_, path_, SceneGraphBuilder::kRibbonColor, kRibbonWidth);
+    builder_.addRobotRibbons(level_, path_, kRibbonWidth);
     builder_.addTimeTicks(level_, path_, kTickColor);
     const std::vector<double> closest = closestApproach(builder_.scene(), level_, path_);
     if (!closest.empty())

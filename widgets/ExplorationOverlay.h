@@ -4,8 +4,10 @@
 /// and ribbon, with a dot every tenth of its playback and faint bodies where
 /// two robots come closest (so that minima whose ribbons coincide, robots on
 /// shared segments, still differ in the picture), its siblings as thinner
-/// ribbons in another colour, and the sparse roadmap of its level projected
-/// to each robot's trace point. No Qt.
+/// ribbons in another colour, minima compared with it (each ribbon in a
+/// colour of its own, its robots as tinted bodies at the playback's moment),
+/// and the sparse roadmap of its level projected to each robot's trace
+/// point. No Qt.
 
 #include <osg/Group>
 #include <osg/Vec4f>
@@ -16,6 +18,7 @@
 #include "SceneGraphBuilder.h"
 #include "explorer/Snapshots.h"
 #include "spaces/LevelContext.h"
+#include "spaces/PathInterpolator.h"
 
 namespace mex {
 
@@ -32,6 +35,14 @@ class ExplorationOverlay {
     static constexpr float kRibbonWidth = 5.0f;
     /// Sibling ribbon width in pixels.
     static constexpr float kSiblingWidth = 2.0f;
+    /// Compared ribbon width in pixels.
+    static constexpr float kComparedWidth = 3.5f;
+    /// Opacity of a compared minimum's robots.
+    static constexpr float kComparedAlpha = 0.5f;
+    /// Colour of the \p i-th compared minimum (opaque; it cycles after six):
+    /// none is the selected ribbon's purple, the siblings' teal or the
+    /// default robot colours.
+    static osg::Vec4f compareColor(int i);
 
     /// Overlay on \p builder's graph (which must outlive it).
     explicit ExplorationOverlay(SceneGraphBuilder& builder);
@@ -41,6 +52,15 @@ class ExplorationOverlay {
     /// the robots of \p level stand at the path's start. False if the level
     /// or path does not fit the scene.
     bool showMinimum(const Level& level, const Path& path, const std::vector<Path>& siblings);
+    /// Overlays \p paths, minima of the selected one's level, as ribbons in
+    /// compareColor(0), compareColor(1), ... with their robots at the moment
+    /// of setMoment(). Empty stops comparing; showMinimum() and clear() do too.
+    void setCompared(const std::vector<Path>& paths);
+    /// Puts the compared minima's robots at fraction \p s of their playback
+    /// (as the selected minimum's robots are put by whoever plays it).
+    void setMoment(double s);
+    /// Number of compared minima drawn.
+    int comparedCount() const { return static_cast<int>(compared_.size()); }
     /// Removes ribbons and roadmap and puts the full problem's robots at their start.
     void clear();
     /// Draws \p roadmap (on \p level) as points and lines; an empty one removes it.
@@ -64,12 +84,17 @@ class ExplorationOverlay {
 
   private:
     void redrawRibbons();
+    /// Puts the compared minima's tinted bodies at moment_.
+    void placeComparedBodies();
 
     SceneGraphBuilder& builder_;
     osg::ref_ptr<osg::Group> roadmap_;
     Level level_;
     Path path_;
     std::vector<Path> siblings_;
+    std::vector<PathInterpolator> compared_;
+    std::vector<osg::Node*> comparedBodies_;  ///< Owned by the builder's ribbons.
+    double moment_ = 0.0;
     bool ribbonVisible_ = true, siblingsVisible_ = true, roadmapVisible_ = false;
 };
 

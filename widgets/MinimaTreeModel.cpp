@@ -1,5 +1,7 @@
 #include "MinimaTreeModel.h"
 
+#include <set>
+
 #include <QColor>
 #include <QFont>
 
@@ -146,6 +148,8 @@ QVariant MinimaTreeModel::data(const QModelIndex& index, int role) const {
         return int(Qt::AlignRight | Qt::AlignVCenter);
     if (role == Qt::ForegroundRole && (r.invalid || r.cycling))
         return QColor(Qt::gray);
+    if (role == Qt::DecorationRole && index.column() == 0 && marks_.count(id))
+        return marks_.at(id);
     if (role == Qt::FontRole && id == expanding_) {
         QFont bold;
         bold.setBold(true);
@@ -197,6 +201,23 @@ void MinimaTreeModel::setExpanding(int id) {
     for (int n : {before, expanding_})
         if (hasNode(n))
             emit dataChanged(indexOf(n, 0), indexOf(n, columnCount() - 1));
+}
+
+void MinimaTreeModel::setMarks(const std::map<int, QColor>& colors) {
+    std::set<int> changed;
+    for (const auto& m : marks_)
+        changed.insert(m.first);
+    for (const auto& m : colors)
+        changed.insert(m.first);
+    marks_ = colors;
+    for (int id : changed)
+        if (hasNode(id))
+            emit dataChanged(indexOf(id, 0), indexOf(id, 0), {Qt::DecorationRole});
+}
+
+QColor MinimaTreeModel::mark(int id) const {
+    const auto it = marks_.find(id);
+    return it == marks_.end() ? QColor() : it->second;
 }
 
 QVariant MinimaTreeModel::headerData(int section, Qt::Orientation orientation, int role) const {

@@ -6,8 +6,10 @@
 /// order found.
 
 #include <QAbstractItemModel>
+#include <QColor>
 #include <QMetaType>
 
+#include <map>
 #include <vector>
 
 #include "explorer/Snapshots.h"
@@ -74,6 +76,12 @@ class MinimaTreeModel : public QAbstractItemModel {
     void setExpanding(int id);
     /// The node being expanded, or -1.
     int expanding() const { return expanding_; }
+    /// Marks the rows of \p colors' ids with a swatch of their colour in the
+    /// name column (the minima shown in the 3D view, each in its ribbon's
+    /// colour: the legend between tree and view); replaces earlier marks.
+    void setMarks(const std::map<int, QColor>& colors);
+    /// The mark of node \p id; invalid when it has none.
+    QColor mark(int id) const;
 
     QModelIndex index(int row, int column, const QModelIndex& parent = {}) const override;
     QModelIndex parent(const QModelIndex& child) const override;
@@ -93,6 +101,7 @@ class MinimaTreeModel : public QAbstractItemModel {
     };
     std::vector<Node> nodes_;
     int expanding_ = -1;
+    std::map<int, QColor> marks_;
 };
 
 }  // namespace mex

@@ -7,6 +7,8 @@
 #include <QMenu>
 #include <QSortFilterProxyModel>
 
+#include <algorithm>
+
 #include "MinimaTreeModel.h"
 
 namespace mex {
@@ -29,7 +31,7 @@ class MinimaProxy : public QSortFilterProxyModel {
 }  // namespace
 
 MinimaTreeView::MinimaTreeView(QWidget* parent) : QTreeView(parent) {
-    setSelectionMode(QAbstractItemView::SingleSelection);
+    setSelectionMode(QAbstractItemView::ExtendedSelection);
     setSelectionBehavior(QAbstractItemView::SelectRows);
     setUniformRowHeights(true);
     setAlternatingRowColors(true);
@@ -68,6 +70,8 @@ void MinimaTreeView::setMinimaModel(MinimaTreeModel* model) {
         header()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
     connect(selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             [this](const QModelIndex& current) { emit selectedChanged(idAt(current)); });
+    connect(selectionModel(), &QItemSelectionModel::selectionChanged, this,
+            &MinimaTreeView::selectionSetChanged);
     // New children (and rows shown again) appear without the user opening their parent.
     connect(proxy_, &QAbstractItemModel::rowsInserted, this,
             [this](const QModelIndex& parent) { expand(parent); });
@@ -79,6 +83,17 @@ void MinimaTreeView::setMinimaModel(MinimaTreeModel* model) {
 
 int MinimaTreeView::selectedId() const {
     return idAt(currentIndex());
+}
+
+std::vector<int> MinimaTreeView::selectedIds() const {
+    std::vector<int> ids;
+    if (!selectionModel())
+        return ids;
+    for (const QModelIndex& i : selectionModel()->selectedRows(0))
+        if (idAt(i) >= 0)
+            ids.push_back(idAt(i));
+    std::sort(ids.begin(), ids.end());
+    return ids;
 }
 
 void MinimaTreeView::selectId(int id) {

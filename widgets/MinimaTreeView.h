@@ -1,12 +1,15 @@
 #pragma once
 /// \file MinimaTreeView.h
 /// The view of the local-minima tree: selecting a row selects the minimum,
+/// Ctrl-click (or Shift-click) adds rows to compare with it,
 /// double-click or Enter asks for its expansion, arrows move as in a file
 /// browser, Delete asks to hide it, headers sort siblings (by the order found,
 /// level, cost or time), and a context menu offers expand, expand again,
 /// collapse, hide and export path.
 
 #include <QTreeView>
+
+#include <vector>
 
 class QSortFilterProxyModel;
 
@@ -28,8 +31,11 @@ class MinimaTreeView : public QTreeView {
     MinimaTreeModel* minimaModel() const { return model_; }
     /// Id of the selected node, or -1.
     int selectedId() const;
-    /// Selects node \p id and scrolls to it.
+    /// Selects node \p id and scrolls to it (alone: others are deselected).
     void selectId(int id);
+    /// Ids of every selected row in increasing order (the order found): the
+    /// current one and those added by Ctrl-click or Shift-click.
+    std::vector<int> selectedIds() const;
     /// The index of node \p id in this view's own model (the view sorts and
     /// filters the MinimaTreeModel through a proxy); invalid when hidden.
     QModelIndex viewIndexOf(int id) const;
@@ -37,6 +43,8 @@ class MinimaTreeView : public QTreeView {
   signals:
     /// The selection moved to node \p id (-1: nothing selected).
     void selectedChanged(int id);
+    /// The set of selected rows changed (selectedIds()).
+    void selectionSetChanged();
     /// The user asked to expand node \p id (double-click, Enter, context menu).
     void expandRequested(int id);
     /// The user asked to export node \p id's path.

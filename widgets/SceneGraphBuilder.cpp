@@ -276,6 +276,26 @@ std::vector<osg::Vec3d> SceneGraphBuilder::trace(const Scene& scene, const Level
 osg::Node* SceneGraphBuilder::addRibbon(const Level& level,
                                         const std::vector<std::vector<double>>& path,
                                         const osg::Vec4f& color, float width) {
+    return ribbon(
+        level, path, [&color](const LevelComponent&) { return color; }, width);
+}
+
+osg::Node* SceneGraphBuilder::addRobotRibbons(const Level& level,
+                                              const std::vector<std::vector<double>>& path,
+                                              float width) {
+    return ribbon(
+        level, path,
+        [this](const LevelComponent& c) {
+            const osg::Vec4f own = toOsg(scene_.robots[c.robot].color);
+            return osg::Vec4f(own.r() * kRobotRibbonShade, own.g() * kRobotRibbonShade,
+                              own.b() * kRobotRibbonShade, 1.0f);
+        },
+        width);
+}
+
+osg::Node* SceneGraphBuilder::ribbon(
+    const Level& level, const std::vector<std::vector<double>>& path,
+    const std::function<osg::Vec4f(const LevelComponent&)>& colorOf, float width) {
     if (!hasScene() || path.empty())
         return nullptr;
     for (const auto& x : path)
@@ -287,7 +307,7 @@ osg::Node* SceneGraphBuilder::addRibbon(const Level& level,
         osg::ref_ptr<osg::Vec3Array> points = new osg::Vec3Array;
         for (const osg::Vec3d& p : trace(scene_, level, c, path))
             points->push_back(p);
-        osg::ref_ptr<osg::Geometry> strip = lines(points, GL_LINE_STRIP, color);
+        osg::ref_ptr<osg::Geometry> strip = lines(points, GL_LINE_STRIP, colorOf(c));
         strip->setName(scene_.robots[c.robot].name);
         geode->addDrawable(strip);
     }

@@ -10,6 +10,7 @@
 #include <osg/Vec3d>
 #include <osg/Vec4f>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -95,10 +96,23 @@ class SceneGraphBuilder {
     /// configuration has the wrong size.
     osg::Node* addRibbon(const Level& level, const std::vector<std::vector<double>>& path,
                          const osg::Vec4f& color = kRibbonColor, float width = 5.0f);
+    /// How much a robot's ribbon darkens its colour (addRobotRibbons).
+    static constexpr float kRobotRibbonShade = 0.75f;
+    /// As addRibbon, each robot's strip in its own colour, darkened a little
+    /// so that it stands out on the robot's ghosts: who goes where.
+    osg::Node* addRobotRibbons(const Level& level, const std::vector<std::vector<double>>& path,
+                               float width);
     /// Adds, with the ribbons, faint bodies of \p level's robots at \p x (a
     /// moment of a path worth seeing, e.g. when two robots come closest);
     /// removed by clearRibbons(). Nullptr if \p x does not fit the level.
     osg::Node* addSnapshot(const Level& level, const std::vector<double>& x);
+    /// Adds, with the ribbons, bodies of \p level's robots at \p x all in
+    /// \p tint (its alpha too): a compared minimum's robots at the playback's
+    /// moment. Nullptr if \p x does not fit the level.
+    osg::Node* addTintedBodies(const Level& level, const std::vector<double>& x,
+                               const osg::Vec4f& tint);
+    /// Removes \p node, one that an add function above returned, alone.
+    void removeRibbonNode(osg::Node* node);
     /// Adds, with the ribbons, a dot on each robot's trace of \p path at
     /// every tenth of its playback: where a robot waits its dots bunch up,
     /// so robots on one segment show their order. Nullptr if none fit.
@@ -132,14 +146,18 @@ class SceneGraphBuilder {
     osg::ref_ptr<osg::Node> buildObstacles();
     /// Which end of the problem a ghost shows.
     enum class GhostRole { Start, Goal, Snapshot };
-    /// Bodies of \p level's robots at \p x, drawn as \p role's ghosts.
+    /// Bodies of \p level's robots at \p x, drawn as \p role's ghosts, or
+    /// all in \p tint when one is given.
     osg::ref_ptr<osg::Node> buildGhosts(const Level& level, const std::vector<double>& x,
-                                        GhostRole role);
+                                        GhostRole role, const osg::Vec4f* tint = nullptr);
     /// Adds robot \p index's label to \p link, the first link of its drawing
     /// (a robot's or a ghost's) with its shapes already added: the number on
     /// a disk's top face, or a tag with its name above other bodies.
     void addLabel(osg::Group& link, const RobotModel& model, int index, const osg::Vec4f& color);
     osg::ref_ptr<osg::Node> buildGrid();
+    /// addRibbon and addRobotRibbons: strip of component c in colorOf(c).
+    osg::Node* ribbon(const Level& level, const std::vector<std::vector<double>>& path,
+                      const std::function<osg::Vec4f(const LevelComponent&)>& colorOf, float width);
     double lowestGeometry() const;
 
     osg::ref_ptr<osg::Group> root_;

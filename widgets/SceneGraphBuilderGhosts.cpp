@@ -40,8 +40,8 @@ osg::ref_ptr<osg::PolygonStipple> hatch() {
 }  // namespace
 
 osg::ref_ptr<osg::Node> SceneGraphBuilder::buildGhosts(const Level& level,
-                                                       const std::vector<double>& x,
-                                                       GhostRole role) {
+                                                       const std::vector<double>& x, GhostRole role,
+                                                       const osg::Vec4f* tint) {
     osg::ref_ptr<osg::Group> group = new osg::Group;
     std::vector<Eigen::Isometry3d> poses;
     for (const LevelComponent& c : level.components) {
@@ -57,6 +57,8 @@ osg::ref_ptr<osg::Node> SceneGraphBuilder::buildGhosts(const Level& level,
                 color.a() = role == GhostRole::Start  ? kStartAlpha
                             : role == GhostRole::Goal ? kGoalAlpha
                                                       : kSnapshotAlpha;
+                if (tint)
+                    color = *tint;
                 osg::ref_ptr<osg::Node> n = factory_.make(s, color);
                 if (!n)
                     continue;
@@ -80,6 +82,21 @@ osg::Node* SceneGraphBuilder::addSnapshot(const Level& level, const std::vector<
     node->setName("snapshot");
     ribbons_->addChild(node);
     return node.get();
+}
+
+osg::Node* SceneGraphBuilder::addTintedBodies(const Level& level, const std::vector<double>& x,
+                                              const osg::Vec4f& tint) {
+    if (!hasScene() || static_cast<int>(x.size()) != level.reals())
+        return nullptr;
+    osg::ref_ptr<osg::Node> node = buildGhosts(level, x, GhostRole::Snapshot, &tint);
+    node->setName("tinted bodies");
+    ribbons_->addChild(node);
+    return node.get();
+}
+
+void SceneGraphBuilder::removeRibbonNode(osg::Node* node) {
+    if (node)
+        ribbons_->removeChild(node);
 }
 
 osg::Node* SceneGraphBuilder::addTimeTicks(const Level& level,

@@ -8,6 +8,7 @@
 
 #include "TestUtil.h"
 #include "exploration/Exploration.h"
+#include "minima/Comparison.h"
 
 using namespace mex;
 
@@ -39,6 +40,33 @@ const std::string kTwoBundles =
 class TestExploration : public QObject {
     Q_OBJECT
   private slots:
+    void comparingTwoMinimaNamesTheRobotsThatMoveDifferently() {
+        // Crossing disks, both orders: at half the playback one has disk 1 at
+        // its goal and disk 2 at its start, the other the reverse, so both
+        // disks are a segment's length (1.6 m) apart there. A path against
+        // itself differs nowhere; a path of another level is refused.
+        Exploration e;
+        Diagnostics d;
+        QVERIFY(openScene(test::sourcePath("scenes/crossing_disks.yaml"), {}, &e, d));
+        const Level& level = e.bundle->levels().back();
+        const Path oneFirst = {{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}};
+        const Path twoFirst = {{0.0, 0.0}, {0.0, 1.0}, {1.0, 1.0}};
+        const auto diff = compareRobots(*e.scene, level, oneFirst, twoFirst, 0.02);
+        QCOMPARE(diff.size(), size_t(2));
+        for (const RobotDeviation& r : diff) {
+            QVERIFY(std::abs(r.largest - 1.6) < 1e-6);
+            QVERIFY(std::abs(r.at - 0.5) < 1e-9);
+            QVERIFY(r.from > 0.0 && r.from < 0.05);
+        }
+        QCOMPARE(diff[0].robot, std::string("disk1"));  // ties keep the level's order
+        for (const RobotDeviation& r : compareRobots(*e.scene, level, oneFirst, oneFirst, 0.02)) {
+            QCOMPARE(r.largest, 0.0);
+            QCOMPARE(r.from, -1.0);
+        }
+        QVERIFY(compareRobots(*e.scene, level, oneFirst, {{0.0}, {1.0}}, 0.02).empty());
+        QVERIFY(compareRobots(*e.scene, level, {}, twoFirst, 0.02).empty());
+    }
+
     void sceneOpensWithItsFirstBundleBuilt() {
         Exploration e;
         Diagnostics d;

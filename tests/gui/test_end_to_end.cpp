@@ -80,16 +80,25 @@ class TestEndToEnd : public QObject {
         QCOMPARE(w.sceneView()->builder().ribbonCount(), 2);
         QVERIFY(w.playbackBar()->isEnabled());
         SceneView* view = w.sceneView();
-        QImage image = view->screenshot();
-        const int purple = test::countAll(image, test::isPurple);
-        QVERIFY2(purple > 100, qPrintable(QString::number(purple)));
-        // Hide the ribbon (View > Selected Ribbon): its colour is gone.
+        // Hide the ribbon (View > Selected Ribbon): its lines, drawn in each
+        // robot's colour, and its time ticks leave the picture; shown again,
+        // they come back as they were.
+        const QImage image = view->screenshot();
         QAction* ribbon = w.findChild<QAction*>("ribbonAction");
         QVERIFY(ribbon);
         ribbon->trigger();
-        QVERIFY(test::countAll(view->screenshot(), test::isPurple) < purple / 10);
+        const QImage hidden = view->screenshot();
         ribbon->trigger();
-        QVERIFY(test::countAll(view->screenshot(), test::isPurple) > 100);
+        const QImage again = view->screenshot();
+        QCOMPARE(image.size(), hidden.size());
+        int changed = 0, changedBack = 0;
+        for (int y = 0; y < image.height(); ++y)
+            for (int x = 0; x < image.width(); ++x) {
+                changed += image.pixel(x, y) != hidden.pixel(x, y);
+                changedBack += image.pixel(x, y) != again.pixel(x, y);
+            }
+        QVERIFY2(changed > 300, qPrintable(QString::number(changed)));
+        QCOMPARE(changedBack, 0);
 
         // The roadmap the minima were found in, shown on request.
         QVERIFY(!w.overlay().roadmapShown());

@@ -19,11 +19,14 @@
 #include <QToolBar>
 #include <QUndoStack>
 
+#include "ComparePanel.h"
+#include "ExplorationOverlay.h"
 #include "ExplorerWorker.h"
 #include "FiberBundleEditor.h"
 #include "IsolatedSettings.h"
 #include "MainWindow.h"
 #include "MinimaTreeModel.h"
+#include "MinimaTreeView.h"
 #include "PlaybackBar.h"
 #include "SceneView.h"
 #include "SuggestionDialog.h"
@@ -322,6 +325,63 @@ class TestMainWindow : public QObject {
         QVERIFY(!w.recordVideo(dir_.filePath("minimum.avi"), 10, &error));
         QVERIFY(error.contains(".mp4 or .gif"));
         QVERIFY(!QFile::exists(dir_.filePath("minimum.avi")));
+    }
+
+    void comparesMinimaCtrlClickedInTheTree() {
+        // Crossing disks: both minima. Select one, Ctrl-click the other: it is
+        // drawn beside the selected one, its row carries its colour, and the
+        // Compare panel lists both costs and which robot moves differently.
+        MainWindow w;
+        w.setErrorDialogsEnabled(false);
+        w.resize(1000, 750);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openScene(MEX_SOURCE_DIR "/scenes/crossing_disks.yaml"));
+        QSignalSpy finished(w.worker(), &ExplorerWorker::finished);
+        QVERIFY(w.expandNode(0));
+        QVERIFY(finished.wait(60000));
+        const MinimaTreeModel& m = *w.minimaModel();
+        QVERIFY(m.children(0).size() >= 2);
+        const int a = m.children(0)[0], b = m.children(0)[1];
+        MinimaTreeView* tree = w.minimaView();
+        auto click = [&](int id, Qt::KeyboardModifiers mods) {
+            const QRect r = tree->visualRect(tree->viewIndexOf(id));
+            QVERIFY(r.isValid());
+            QTest::mouseClick(tree->viewport(), Qt::LeftButton, mods, r.center());
+        };
+        click(a, Qt::NoModifier);
+        QCOMPARE(w.selectedMinimum(), a);
+        QCOMPARE(w.overlay().comparedCount(), 0);
+        QVERIFY(!m.mark(a).isValid());
+        auto* table = w.comparePanel()->table();
+        QVERIFY(!table->isVisibleTo(w.comparePanel()));
+        click(b, Qt::ControlModifier);
+        // The last clicked is the one played; the other is compared with it.
+        QCOMPARE(w.selectedMinimum(), b);
+        QCOMPARE(tree->selectedIds(), (std::vector<int>{a, b}));
+        QCOMPARE(w.overlay().comparedCount(), 1);
+        // Its row carries its colour; the played one draws its robots in theirs.
+        QCOMPARE(m.mark(a), QColor::fromRgbF(ExplorationOverlay::compareColor(0).r(),
+                                             ExplorationOverlay::compareColor(0).g(),
+                                             ExplorationOverlay::compareColor(0).b()));
+        QVERIFY(!m.mark(b).isValid());
+        QVERIFY(table->isVisibleTo(w.comparePanel()));
+        QCOMPARE(table->rowCount(), 2);
+        QVERIFY(table->item(0, 0)->text().startsWith(m.name(b)));
+        QCOMPARE(table->item(1, 0)->text(), m.name(a));
+        QCOMPARE(table->item(1, 0)->data(Qt::UserRole).value<QColor>(), m.mark(a));
+        QCOMPARE(table->item(0, 1)->text(), QString::number(m.record(b).cost, 'f', 4));
+        QCOMPARE(table->item(1, 1)->text(), QString::number(m.record(a).cost, 'f', 4));
+        // One disk passes first in one, the other in the other: a disk's
+        // motion differs, from some moment on.
+        QVERIFY2(table->item(1, 3)->text().startsWith("disk"),
+                 qPrintable(table->item(1, 3)->text()));
+        QVERIFY(table->item(1, 4)->text().endsWith("%"));
+        // A plain click compares nothing again.
+        click(a, Qt::NoModifier);
+        QCOMPARE(w.overlay().comparedCount(), 0);
+        QVERIFY(!m.mark(a).isValid() && !m.mark(b).isValid());
+        QVERIFY(!table->isVisibleTo(w.comparePanel()));
     }
 
     void layoutIsPersisted() {

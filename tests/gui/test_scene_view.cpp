@@ -208,6 +208,53 @@ class TestSceneView : public QObject {
         QCOMPARE(view_->builder().ribbonCount(), 0);
     }
 
+    void comparedMinimaMoveWithThePlaybackInTheirColour() {
+        // Compare: the second minimum's robots, tinted in its compare colour,
+        // stand where that minimum is at the playback's moment. Disk 2 goes
+        // first in it: a quarter in, it is at the crossing; at the end it
+        // is at its goal. None of that colour is left when comparing stops.
+        ExplorationOverlay overlay(view_->builder());
+        const Level& full = view_->builder().fullLevel();
+        const Path oneFirst = {{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}};
+        const Path twoFirst = {{0.0, 0.0}, {0.0, 1.0}, {1.0, 1.0}};
+        QVERIFY(overlay.showMinimum(full, oneFirst, {}));
+        // The selected ribbon draws each robot's line in its colour, darkened.
+        auto shaded = [&](int robot) {
+            const float k = SceneGraphBuilder::kRobotRibbonShade;
+            const Color& c = scene_.robots[robot].color;
+            return closeTo(QColor::fromRgbF(k * c.r, k * c.g, k * c.b), 30);
+        };
+        const QImage ribbons = render();
+        const QPointF on1 = project(*view_, osg::Vec3d(-0.4, 0, 0)),
+                      on2 = project(*view_, osg::Vec3d(0, -0.4, 0));
+        QVERIFY2(countNear(ribbons, on1, 3, shaded(0)) > 3, qPrintable(describe(ribbons, on1)));
+        QVERIFY2(countNear(ribbons, on2, 3, shaded(1)) > 3, qPrintable(describe(ribbons, on2)));
+        QCOMPARE(countNear(ribbons, on2, 3, shaded(0)), 0);
+        overlay.setCompared({twoFirst});
+        QCOMPARE(overlay.comparedCount(), 1);
+        const osg::Vec4f pink = ExplorationOverlay::compareColor(0);
+        QVERIFY(pink.r() > pink.b() && pink.b() > pink.g());
+        auto isPinkTint = [](QRgb c) {
+            return qRed(c) > qBlue(c) + 15 && qBlue(c) > qGreen(c) + 20 && qRed(c) > qGreen(c) + 50;
+        };
+        // Beside disk 2's segment, half way to the crossing (away from the ribbons).
+        const QPointF early = project(*view_, osg::Vec3d(0.12, -0.4, 0.05));
+        overlay.setMoment(0.125);
+        const QImage a = render();
+        overlay.setMoment(1.0);
+        const QImage b = render();
+        QVERIFY2(countNear(a, early, 4, isPinkTint) > 20, qPrintable(describe(a, early)));
+        QCOMPARE(countNear(b, early, 4, isPinkTint), 0);
+        const QPointF goal2 = project(*view_, osg::Vec3d(0.1, 0.8, 0.05));
+        QVERIFY2(countNear(b, goal2, 4, isPinkTint) > 10, qPrintable(describe(b, goal2)));
+        overlay.setCompared({});
+        QCOMPARE(overlay.comparedCount(), 0);
+        overlay.setMoment(0.125);
+        const QImage c = render();
+        QCOMPARE(countNear(c, early, 4, isPinkTint), 0);
+        overlay.clear();
+    }
+
     void diskLabelIsDrawnOnItsTopFace() {
         QVERIFY(view_->builder().setConfiguration({0.3, 0.7}));
         const QImage img = render();

@@ -109,6 +109,39 @@ class TestScreenshot : public QObject {
         QCOMPARE(r.code, 1);
     }
 
+    void compareDrawsTheSiblingsInTheirColour() {
+        // --compare 1 beside --expand 0: the second minimum's robots, tinted
+        // in the first compare colour, join the picture; without it, or with
+        // a sibling that does not exist, they do not.
+        const QString scene = MEX_SOURCE_DIR "/scenes/crossing_disks.yaml";
+        const QString alone = dir_.filePath("alone.png"), both = dir_.filePath("both.png");
+        Result r = run({"--screenshot", alone, "--size", "480x320", "--expand", "0", scene});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        r = run(
+            {"--screenshot", both, "--size", "480x320", "--expand", "0", "--compare", "1", scene});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        auto pink = [](const QImage& img) {  // compareColor(0), (1, 0.1, 0.45), over the floor
+            int n = 0;
+            for (int y = 0; y < img.height(); ++y)
+                for (int x = 0; x < img.width(); ++x) {
+                    const QRgb c = img.pixel(x, y);
+                    n += qRed(c) > qBlue(c) + 15 && qBlue(c) > qGreen(c) + 20 &&
+                         qRed(c) > qGreen(c) + 50;
+                }
+            return n;
+        };
+        const int before = pink(QImage(alone)), after = pink(QImage(both));
+        QVERIFY2(after > before + 300, qPrintable(QString("%1 -> %2").arg(before).arg(after)));
+        r = run({"--screenshot", both, "--expand", "0", "--compare", "5", scene});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("--compare 5") && r.err.contains("0 to 1"), qPrintable(r.err));
+        r = run({"--screenshot", both, "--expand", "0", "--compare", "0", scene});
+        QCOMPARE(r.code, 1);  // itself
+        r = run({"--screenshot", both, "--compare", "1", scene});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("--expand"), qPrintable(r.err));
+    }
+
     void defaultSceneWhenNoneGiven() {
         const QString out = dir_.filePath("implicit.png");
         const Result r = run({"--screenshot", out, "--size", "64x48"});
