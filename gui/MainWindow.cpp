@@ -1,5 +1,7 @@
 #include "MainWindow.h"
 
+#include <algorithm>
+
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
@@ -16,6 +18,7 @@
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QProgressBar>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
@@ -83,6 +86,18 @@ MainWindow::~MainWindow() {
     sessions_->discardRecovery();
 }
 
+namespace {
+/// \p w in a scroll area, so that a tall form does not set the window's
+/// minimum height (the window stays usable at 1024x700).
+QScrollArea* scrolled(QWidget* w) {
+    auto* area = new QScrollArea;
+    area->setWidget(w);
+    area->setWidgetResizable(true);
+    area->setFrameShape(QFrame::NoFrame);
+    return area;
+}
+}  // namespace
+
 void MainWindow::createDocks() {
     log_ = new QPlainTextEdit;
     log_->setObjectName(QStringLiteral("log"));
@@ -130,13 +145,13 @@ void MainWindow::createDocks() {
     params_->setObjectName(QStringLiteral("parameters"));
     paramsDock_ = new QDockWidget(tr("Parameters"), this);
     paramsDock_->setObjectName(QStringLiteral("parametersDock"));
-    paramsDock_->setWidget(params_);
+    paramsDock_->setWidget(scrolled(params_));
     addDockWidget(Qt::LeftDockWidgetArea, paramsDock_);
     editor_ = new FiberBundleEditor;
     editor_->setObjectName(QStringLiteral("bundleEditor"));
     editorDock_ = new QDockWidget(tr("Fiber Bundles"), this);
     editorDock_->setObjectName(QStringLiteral("bundleEditorDock"));
-    editorDock_->setWidget(editor_);
+    editorDock_->setWidget(scrolled(editor_));
     addDockWidget(Qt::LeftDockWidgetArea, editorDock_);
     // Parameters and bundles share a place: both are set up before exploring.
     tabifyDockWidget(paramsDock_, editorDock_);
@@ -144,7 +159,9 @@ void MainWindow::createDocks() {
     // The editor chooses and applies bundles; the form keeps the numbers.
     params_->setBundleSelectorVisible(false);
     resizeDocks({treeDock_, paramsDock_}, {420, 300}, Qt::Vertical);
-    resizeDocks({treeDock_}, {340}, Qt::Horizontal);
+    // Wide enough for every column of the editor's table (robot, geometry,
+    // links, space) and a scroll bar.
+    resizeDocks({treeDock_}, {std::max(340, editor_->sizeHint().width() + 24)}, Qt::Horizontal);
     resizeDocks({logDock_}, {230}, Qt::Vertical);
     resizeDocks({logDock_, chartDock_}, {420, 520}, Qt::Horizontal);
 

@@ -14,6 +14,7 @@
 
 #include <osgGA/TrackballManipulator>
 
+#include "ConvergenceChart.h"
 #include "FiberBundleEditor.h"
 #include "MainWindow.h"
 #include "MinimaTreeModel.h"
@@ -101,6 +102,7 @@ void MainWindow::onSessionOpened(const Exploration& exploration, const QString& 
     clearExploration();
     for (size_t i = 1; i < records.size(); ++i)
         model_->addMinimum(records[i]);
+    chart_->restore(records);
     treeView_->expandAll();
     setTreeSaved(true);
     selected_ = -1;

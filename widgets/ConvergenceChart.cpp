@@ -3,6 +3,7 @@
 #include <QPainter>
 
 #include <algorithm>
+#include <map>
 
 namespace mex {
 
@@ -70,6 +71,42 @@ void ConvergenceChart::endExpansion(double seconds) {
         last = std::max(last, c.minima.back().first);
     c.end = std::max(c.end, last);
     running_ = false;
+    update();
+}
+
+void ConvergenceChart::restore(const std::vector<MinimumRecord>& records) {
+    curves_.clear();
+    running_ = false;
+    std::map<int, std::vector<const MinimumRecord*>> byParent;
+    for (const MinimumRecord& r : records)
+        if (r.parent >= 0)
+            byParent[r.parent].push_back(&r);
+    std::vector<std::vector<const MinimumRecord*>> expansions;
+    for (auto& [parent, children] : byParent) {
+        std::stable_sort(children.begin(), children.end(),
+                         [](const MinimumRecord* a, const MinimumRecord* b) {
+                             return a->timeFound < b->timeFound;
+                         });
+        expansions.push_back(children);
+    }
+    std::stable_sort(expansions.begin(), expansions.end(), [](const auto& a, const auto& b) {
+        return a.front()->timeFound < b.front()->timeFound;
+    });
+    for (const auto& children : expansions) {
+        ConvergenceCurve c;
+        const MinimumRecord& first = *children.front();
+        c.label = tr("level %1 (%2 dof)").arg(first.level + 1).arg(first.dof);
+        c.colorIndex = first.level;
+        c.start = c.end = explorationTime();
+        for (const MinimumRecord* r : children) {
+            const double t = std::max(r->timeFound, c.end);
+            c.minima.emplace_back(t, static_cast<int>(c.minima.size()) + 1);
+            if (c.cost.empty() || r->cost < c.cost.back().second)
+                c.cost.emplace_back(t, r->cost);
+            c.end = t;
+        }
+        curves_.push_back(c);
+    }
     update();
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ConvergencePlot.h"
+#include "explorer/Snapshots.h"
 
 namespace mex {
 
@@ -31,6 +32,12 @@ class ConvergenceChart : public QWidget {
     void addMinimum(double cost);
     /// The running expansion ended after \p seconds.
     void endExpansion(double seconds);
+    /// Draws what a saved tree tells of its expansions (a reopened session):
+    /// one curve per node that has children, in the order their first
+    /// minima were found, each minimum at the exploration time it was
+    /// found. Sessions keep no expansion's end, so a curve ends at its last
+    /// minimum. Replaces every curve; \p records may hold the root.
+    void restore(const std::vector<MinimumRecord>& records);
 
     /// The curves drawn, oldest first.
     const std::vector<ConvergenceCurve>& curves() const { return curves_; }

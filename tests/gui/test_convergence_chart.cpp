@@ -80,6 +80,38 @@ class TestConvergenceChart : public QObject {
         QCOMPARE(test::countAll(image, test::closeTo(convergenceColor(2))), 0);
     }
 
+    void restoresTheCurvesOfASavedTree() {
+        // Root 0 expanded (minima 1, 2 at 0.5 s and 0.2 s), then minimum 2
+        // expanded (minimum 3 at 1.4 s): two curves, in that order, each
+        // minimum at its time, best costs falling; the root has none.
+        auto record = [](int id, int parent, int level, double cost, double t) {
+            MinimumRecord r;
+            r.id = id;
+            r.parent = parent;
+            r.level = level;
+            r.dof = 2 * (level + 1);
+            r.cost = cost;
+            r.timeFound = t;
+            return r;
+        };
+        ConvergenceChart chart;
+        chart.beginExpansion(3, 8);  // replaced
+        chart.restore({record(0, -1, -1, 0, 0), record(1, 0, 0, 2.5, 0.5),
+                       record(2, 0, 0, 2.0, 0.2), record(3, 2, 1, 4.0, 1.4)});
+        QVERIFY(!chart.isRunning());
+        const auto& c = chart.curves();
+        QCOMPARE(int(c.size()), 2);
+        QCOMPARE(c[0].label, QString("level 1 (2 dof)"));
+        QCOMPARE(c[1].colorIndex, 1);
+        QCOMPARE(c[0].minima, (std::vector<std::pair<double, int>>{{0.2, 1}, {0.5, 2}}));
+        QCOMPARE(c[0].cost, (std::vector<std::pair<double, double>>{{0.2, 2.0}}));
+        QCOMPARE(c[1].start, 0.5);
+        QCOMPARE(c[1].minima, (std::vector<std::pair<double, int>>{{1.4, 1}}));
+        QCOMPARE(chart.explorationTime(), 1.4);
+        chart.restore({record(0, -1, -1, 0, 0)});
+        QVERIFY(chart.curves().empty());
+    }
+
     void writesPng() {
         QTemporaryDir dir;
         ConvergenceCurve c;

@@ -14,7 +14,9 @@
 #include <QTemporaryDir>
 
 #include <csignal>
+#include <map>
 
+#include "ConvergenceChart.h"
 #include "ExplorerWorker.h"
 #include "FiberBundleEditor.h"
 #include "IsolatedSettings.h"
@@ -94,6 +96,18 @@ class TestGuiSession : public QObject {
             QVERIFY(!m->record(id).invalid);
         }
         QCOMPARE(w.selectedMinimum(), 2);
+        // The convergence chart draws the saved expansions again: a curve
+        // per expanded node, a step per minimum it found.
+        auto* chart = w.findChild<ConvergenceChart*>("convergenceChart");
+        QVERIFY(chart);
+        std::map<int, int> found;  // parent -> children
+        for (size_t id = 1; id < saved.size(); ++id)
+            ++found[saved[id].parent];
+        QCOMPARE(chart->curves().size(), found.size());
+        int steps = 0;
+        for (const ConvergenceCurve& c : chart->curves())
+            steps += c.minima.back().second;
+        QCOMPARE(steps, static_cast<int>(saved.size()) - 1);
         const std::vector<double> restored = w.camera();
         QCOMPARE(restored.size(), size_t(9));
         for (size_t i = 0; i < 9; ++i)

@@ -5,14 +5,19 @@
 #include <functional>
 
 #include <QComboBox>
+#include <QDockWidget>
+#include <QHeaderView>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QStatusBar>
+#include <QTableView>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTextBrowser>
@@ -382,6 +387,48 @@ class TestMainWindow : public QObject {
         QCOMPARE(w.overlay().comparedCount(), 0);
         QVERIFY(!m.mark(a).isValid() && !m.mark(b).isValid());
         QVERIFY(!table->isVisibleTo(w.comparePanel()));
+    }
+
+    void usableAt1024By700() {
+        // The smallest screen the window promises to work on: it takes the
+        // size, and the tree, the 3D view and the playback bar keep room.
+        MainWindow w;
+        w.setErrorDialogsEnabled(false);
+        QVERIFY(w.openScene(MEX_SOURCE_DIR "/scenes/crossing_disks.yaml"));
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY2(w.minimumSizeHint().height() <= 700,
+                 qPrintable(QString::number(w.minimumSizeHint().height())));
+        w.resize(1024, 700);
+        QTRY_COMPARE(w.size(), QSize(1024, 700));
+        QVERIFY(w.sceneView()->height() >= 200 && w.sceneView()->width() >= 400);
+        QVERIFY(w.minimaView()->height() >= 120);
+        QVERIFY(w.playbackBar()->isVisible() && w.playbackBar()->height() > 10);
+    }
+
+    void editorColumnsShowAt1600By1000() {
+        // The default layout on a common screen: the bundle editor's table
+        // shows all its columns (robot, geometry, links, space) unscrolled.
+        test::isolateSettings(dir_, "test_main_window_fresh_layout");
+        MainWindow w;
+        w.setErrorDialogsEnabled(false);
+        QVERIFY(w.openScene(MEX_SOURCE_DIR "/scenes/two_arm_torso.yaml"));
+        w.resize(1600, 1000);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.findChild<QDockWidget*>("bundleEditorDock")->raise();
+        auto* table = w.bundleEditor()->findChild<QTableView*>("componentTable");
+        QVERIFY(table);
+        QTRY_VERIFY(table->isVisible());
+        QVERIFY2(table->horizontalHeader()->length() <= table->viewport()->width(),
+                 qPrintable(QString("%1 > %2")
+                                .arg(table->horizontalHeader()->length())
+                                .arg(table->viewport()->width())));
+        // Nor is the editor itself cut by its dock's scroll area.
+        auto* area =
+            qobject_cast<QScrollArea*>(w.findChild<QDockWidget*>("bundleEditorDock")->widget());
+        QVERIFY(area);
+        QCOMPARE(area->horizontalScrollBar()->maximum(), 0);
     }
 
     void layoutIsPersisted() {
