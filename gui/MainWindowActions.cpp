@@ -189,7 +189,8 @@ void MainWindow::showManual() {
            "sequences), Apply to explore with it, Save to write it into the scene file.</li>"
            "<li>Save the session (File &gt; Save Session) to come back to the same tree.</li>"
            "</ol><p>The mouse: left drag orbits, middle drag or Shift+left pans, the wheel "
-           "zooms.</p><h3>Shortcuts</h3><table cellpadding=\"3\">%1</table>")
+           "zooms (turned away from you, closer).</p><h3>Shortcuts</h3><table "
+           "cellpadding=\"3\">%1</table>")
             .arg(rows);
     auto* dialog = new QDialog(this);
     dialog->setObjectName(QStringLiteral("manualDialog"));

@@ -332,8 +332,10 @@ void SceneView::wheelEvent(QWheelEvent* event) {
     const int dy = event->angleDelta().y();
     if (dy == 0)
         return QOpenGLWidget::wheelEvent(event);
-    events()->mouseScroll(dy > 0 ? osgGA::GUIEventAdapter::SCROLL_UP
-                                 : osgGA::GUIEventAdapter::SCROLL_DOWN);
+    // OSG's orbit manipulator backs away on SCROLL_UP; RViz, OMPL.app and
+    // most 3D tools come closer when the wheel turns away from the user.
+    events()->mouseScroll(dy > 0 ? osgGA::GUIEventAdapter::SCROLL_DOWN
+                                 : osgGA::GUIEventAdapter::SCROLL_UP);
     event->accept();
     update();
 }

@@ -5,6 +5,7 @@
 
 #include <QOpenGLContext>
 #include <QVBoxLayout>
+#include <QWheelEvent>
 
 #include <osg/Geode>
 #include <osg/Geometry>
@@ -322,6 +323,31 @@ class TestSceneView : public QObject {
         QTest::keyClick(view_.get(), Qt::Key_Space);  // back to the fitted view
         QVERIFY(!render().isNull());
         QVERIFY((view_->camera()->getInverseViewMatrix().getTrans() - eye0).length() < 1e-6);
+    }
+
+    void wheelForwardZoomsInAsInRViz() {
+        // The wheel turned away from the user brings the camera closer to
+        // what it looks at, as in RViz and OMPL.app; towards the user, away.
+        auto distance = [&] {
+            render();  // the manipulator moves the camera when a frame is drawn
+            osg::Vec3d eye, centre, up;
+            view_->camera()->getViewMatrixAsLookAt(eye, centre, up, 1.0);
+            return (eye - view_->builder().frameBounds().center()).length();
+        };
+        auto wheel = [&](int delta) {
+            QWheelEvent e(QPointF(240, 180), view_->mapToGlobal(QPoint(240, 180)), QPoint(),
+                          QPoint(0, delta), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+            QApplication::sendEvent(view_.get(), &e);
+        };
+        view_->fitCamera();
+        const double d0 = distance();
+        wheel(120);
+        const double closer = distance();
+        QVERIFY2(closer < d0 - 1e-6, qPrintable(QString("%1 -> %2").arg(d0).arg(closer)));
+        wheel(-120);
+        wheel(-120);
+        QVERIFY(distance() > closer + 1e-6);
+        view_->fitCamera();
     }
 
     void presetsLookAlongTheAxesWithTheWorkspaceInView() {
