@@ -24,6 +24,22 @@ std::vector<Eigen::Vector2d> positions(const Scene& scene, const Level& level,
     return out;
 }
 
+/// Calls \p f with the planar positions of every component along \p path,
+/// densified by straight lines (64 steps a segment), so that no step turns
+/// a relative vector by more than a fraction of pi nor skips a crossing.
+void alongPath(const Scene& scene, const Level& level, const Path& path,
+               const std::function<void(const std::vector<Eigen::Vector2d>&)>& f) {
+    const int steps = 64;
+    for (size_t k = 1; k < path.size(); ++k)
+        for (int s = 1; s <= steps; ++s) {
+            std::vector<double> x(path[k].size());
+            const double t = static_cast<double>(s) / steps;
+            for (size_t d = 0; d < x.size(); ++d)
+                x[d] = (1 - t) * path[k - 1][d] + t * path[k][d];
+            f(positions(scene, level, x));
+        }
+}
+
 /// Signed angle from \p a to \p b.
 double turn(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
@@ -77,25 +93,17 @@ std::string passingWord(const Scene& scene, const Level& level, const Path& path
     for (size_t i = 0; i < n; ++i)
         side[i] = past(from, i);
     std::vector<std::pair<size_t, bool>> word;  // robot, crossed forward
-    for (size_t k = 1; k < path.size(); ++k) {
-        const int steps = 64;
-        for (int s = 1; s <= steps; ++s) {
-            std::vector<double> x(path[k].size());
-            const double t = static_cast<double>(s) / steps;
-            for (size_t d = 0; d < x.size(); ++d)
-                x[d] = (1 - t) * path[k - 1][d] + t * path[k][d];
-            const std::vector<Eigen::Vector2d> now = positions(scene, level, x);
-            for (size_t i = 0; i < n; ++i) {
-                if (past(now, i) == side[i])
-                    continue;
-                side[i] = !side[i];
-                if (!word.empty() && word.back().first == i && word.back().second != side[i])
-                    word.pop_back();  // crossed and went straight back: no event
-                else
-                    word.emplace_back(i, side[i]);
-            }
+    alongPath(scene, level, path, [&](const std::vector<Eigen::Vector2d>& now) {
+        for (size_t i = 0; i < n; ++i) {
+            if (past(now, i) == side[i])
+                continue;
+            side[i] = !side[i];
+            if (!word.empty() && word.back().first == i && word.back().second != side[i])
+                word.pop_back();  // crossed and went straight back: no event
+            else
+                word.emplace_back(i, side[i]);
         }
-    }
+    });
     std::string out;
     for (const auto& [i, forward] : word)
         out += (out.empty() ? "" : " ") + scene.robots[level.components[i].robot].name +
@@ -148,8 +156,7 @@ WindingClass windingClass(const Scene& scene, const Level& level, const Path& pa
     for (size_t o = 0; o < scene.obstacles.size(); ++o)
         if (round(scene.obstacles[o].shape))
             pillars.push_back(o);
-    // Swept angles, accumulated over a straight-line densification fine enough
-    // that no step turns a relative vector by more than a fraction of pi.
+    // Swept angles, accumulated over the densified path.
     std::vector<double> pair(n * n, 0.0), around(n * scene.obstacles.size(), 0.0);
     auto relative = [&](const std::vector<Eigen::Vector2d>& p, size_t i, size_t j) {
         return Eigen::Vector2d(p[j] - p[i]);
@@ -158,24 +165,16 @@ WindingClass windingClass(const Scene& scene, const Level& level, const Path& pa
         return Eigen::Vector2d(scene.obstacles[o].shape.origin.translation().head<2>());
     };
     std::vector<Eigen::Vector2d> previous = positions(scene, level, path.front());
-    for (size_t k = 1; k < path.size(); ++k) {
-        const int steps = 64;
-        for (int s = 1; s <= steps; ++s) {
-            std::vector<double> x(path[k].size());
-            const double t = static_cast<double>(s) / steps;
-            for (size_t d = 0; d < x.size(); ++d)
-                x[d] = (1 - t) * path[k - 1][d] + t * path[k][d];
-            const std::vector<Eigen::Vector2d> now = positions(scene, level, x);
-            for (size_t i = 0; i < n; ++i) {
-                for (size_t j = i + 1; j < n; ++j)
-                    pair[i * n + j] += turn(relative(previous, i, j), relative(now, i, j));
-                for (size_t o : pillars)
-                    around[i * scene.obstacles.size() + o] +=
-                        turn(previous[i] - centre(o), now[i] - centre(o));
-            }
-            previous = now;
+    alongPath(scene, level, path, [&](const std::vector<Eigen::Vector2d>& now) {
+        for (size_t i = 0; i < n; ++i) {
+            for (size_t j = i + 1; j < n; ++j)
+                pair[i * n + j] += turn(relative(previous, i, j), relative(now, i, j));
+            for (size_t o : pillars)
+                around[i * scene.obstacles.size() + o] +=
+                    turn(previous[i] - centre(o), now[i] - centre(o));
         }
-    }
+        previous = now;
+    });
     WindingClass w;
     auto term = [&](const std::string& name, double angle, double loops) {
         const long k = std::lround(angle / M_PI);
