@@ -13,7 +13,7 @@ namespace mex {
 namespace {
 
 constexpr double kPad = 10.0;
-constexpr double kLeft = 48.0;  ///< Room for the y tick labels.
+constexpr double kLeft = 48.0;  ///< Least room for the y tick labels.
 
 /// A "nice" tick step (1, 2 or 5 times a power of ten) giving about \p ticks
 /// intervals over \p range.
@@ -41,22 +41,45 @@ struct Axes {
     }
 };
 
-/// Frame, horizontal grid and y labels of one panel; \p integral keeps
-/// ticks on whole numbers (minima counts).
-void drawPanel(QPainter& p, const Axes& a, const QString& yTitle, bool integral) {
+/// The tick step for [\p lo, \p hi] drawn over \p pixels: as fine as about
+/// \p most intervals, coarser until ticks are \p gap pixels apart (a label
+/// and its spacing); \p integral keeps it on whole numbers (minima counts).
+double fittingStep(double lo, double hi, double pixels, double gap, int most, bool integral) {
+    const double range = hi - lo;
+    for (int ticks = most; ticks >= 1; --ticks) {
+        double step = niceStep(range, ticks);
+        if (integral)
+            step = std::max(1.0, std::round(step));
+        if (range <= 0 || step / range * pixels >= gap)
+            return step;
+    }
+    // Not even two ticks fit: one past the range leaves the lower one alone.
+    return integral ? std::max(1.0, std::ceil(range)) : 2.0 * std::max(range, 1e-12);
+}
+
+/// The y tick values of [\p lo, \p hi] at \p step.
+std::vector<double> ticksOf(double lo, double hi, double step) {
+    std::vector<double> t;
+    for (double y = std::ceil(lo / step) * step; y <= hi + 1e-9 * step; y += step)
+        t.push_back(y);
+    return t;
+}
+
+/// Frame, horizontal grid and y labels (\p ticks at \p step) of one panel.
+void drawPanel(QPainter& p, const Axes& a, const QString& yTitle, const std::vector<double>& ticks,
+               double step, std::vector<QRectF>* boxes) {
     const QFontMetricsF fm(p.font());
-    p.setPen(QPen(QColor(225, 225, 225), 1));
-    double step = niceStep(a.y1 - a.y0, 4);
-    if (integral)
-        step = std::max(1.0, std::round(step));
-    for (double y = std::ceil(a.y0 / step) * step; y <= a.y1 + 1e-9 * step; y += step) {
+    for (double y : ticks) {
         const QPointF l = a.map(a.x0, y);
         p.setPen(QPen(QColor(225, 225, 225), 1));
         p.drawLine(l, QPointF(a.area.right(), l.y()));
         p.setPen(QColor(90, 90, 90));
         const QString t = tickText(y, step);
-        p.drawText(QPointF(a.area.left() - 6 - fm.horizontalAdvance(t), l.y() + fm.ascent() / 2.5),
-                   t);
+        const QPointF at(a.area.left() - 6 - fm.horizontalAdvance(t), l.y() + fm.ascent() / 2.5);
+        p.drawText(at, t);
+        if (boxes)
+            boxes->push_back(QRectF(at.x(), at.y() - fm.ascent(), fm.horizontalAdvance(t),
+                                    fm.ascent() + fm.descent()));
     }
     p.setPen(QPen(QColor(120, 120, 120), 1));
     p.setBrush(Qt::NoBrush);
@@ -97,7 +120,8 @@ QColor convergenceColor(int index) {
 }
 
 void paintConvergence(QPainter& p, const QRectF& rect, const QString& title,
-                      const std::vector<ConvergenceCurve>& curves) {
+                      const std::vector<ConvergenceCurve>& curves,
+                      std::vector<QRectF>* tickLabels) {
     p.save();
     p.setRenderHint(QPainter::Antialiasing, true);
     QFont font = p.font();
@@ -160,8 +184,6 @@ void paintConvergence(QPainter& p, const QRectF& rect, const QString& title,
     }
     if (!(tMax > 0))
         tMax = 1.0;
-    const double tStep = niceStep(tMax, 6);
-    tMax = std::ceil(tMax / tStep - 1e-9) * tStep;
     if (!haveCost || costHi - costLo < 1e-9 * std::max(1.0, std::abs(costHi))) {
         const double m = haveCost ? costLo : 1.0;
         costLo = m * 0.9;
@@ -172,15 +194,45 @@ void paintConvergence(QPainter& p, const QRectF& rect, const QString& title,
         costHi += 2.5 * pad;
     }
 
-    const double left = rect.left() + kLeft, right = rect.right() - kPad - 4;
     const double bottom = rect.bottom() - kPad - 2 * fm.height() - 4;
     const double gap = fm.height();
     const double h = std::max(20.0, (bottom - y - gap) / 2);
+    // A label's height and as much again between two: then they never touch.
+    const double rowGap = 1.8 * fm.height();
+    const double nTop = nMax * 1.25;
+    const double nStep = fittingStep(0, nTop, h, rowGap, 4, true);
+    const double cStep = fittingStep(costLo, costHi, h, rowGap, 4, false);
+    const std::vector<double> nTicks = ticksOf(0, nTop, nStep);
+    const std::vector<double> cTicks = ticksOf(costLo, costHi, cStep);
+    // Wide enough for the widest y label (costs in the thousands).
+    double widest = 0;
+    for (double v : nTicks)
+        widest = std::max(widest, fm.horizontalAdvance(tickText(v, nStep)));
+    for (double v : cTicks)
+        widest = std::max(widest, fm.horizontalAdvance(tickText(v, cStep)));
+    const double left = rect.left() + std::max(kLeft, widest + 12);
+    const double right = rect.right() - kPad - 4;
+    // Time labels: as many as fit side by side, with room between them.
+    const double width = std::max(1.0, right - left);
+    double tStep = 1.0;
+    for (int ticks = 6; ticks >= 1; --ticks) {
+        tStep = niceStep(tMax, ticks);
+        const double shownMax = std::ceil(tMax / tStep - 1e-9) * tStep;
+        const double label = fm.horizontalAdvance(tickText(shownMax, tStep)) + 12;
+        if (tStep / shownMax * width >= label)
+            break;
+    }
+    tMax = std::ceil(tMax / tStep - 1e-9) * tStep;
     // Head room above the curves for the panel names.
-    Axes top{QRectF(left, y, right - left, h), 0, tMax, 0, nMax * 1.25};
+    Axes top{QRectF(left, y, right - left, h), 0, tMax, 0, nTop};
     Axes low{QRectF(left, y + h + gap, right - left, h), 0, tMax, costLo, costHi};
-    drawPanel(p, top, QStringLiteral("minima found"), true);
-    drawPanel(p, low, QStringLiteral("best cost"), false);
+    // A cost label at the panel's foot would sit on the first time label.
+    std::vector<double> costTicks;
+    for (double v : cTicks)
+        if (low.map(0, v).y() < low.area.bottom() - 0.7 * fm.height())
+            costTicks.push_back(v);
+    drawPanel(p, top, QStringLiteral("minima found"), nTicks, nStep, tickLabels);
+    drawPanel(p, low, QStringLiteral("best cost"), costTicks, cStep, tickLabels);
 
     // Shared time axis under the lower panel.
     p.setPen(QColor(90, 90, 90));
@@ -188,7 +240,11 @@ void paintConvergence(QPainter& p, const QRectF& rect, const QString& title,
         const QPointF b = low.map(t, costLo);
         p.drawLine(b, b + QPointF(0, 4));
         const QString s = tickText(t, tStep);
-        p.drawText(QPointF(b.x() - fm.horizontalAdvance(s) / 2, b.y() + 4 + fm.ascent()), s);
+        const QPointF at(b.x() - fm.horizontalAdvance(s) / 2, b.y() + 4 + fm.ascent());
+        p.drawText(at, s);
+        if (tickLabels)
+            tickLabels->push_back(QRectF(at.x(), at.y() - fm.ascent(), fm.horizontalAdvance(s),
+                                         fm.ascent() + fm.descent()));
     }
     const QString xTitle = QStringLiteral("exploration time (s)");
     p.drawText(QPointF(low.area.center().x() - fm.horizontalAdvance(xTitle) / 2,

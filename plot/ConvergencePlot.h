@@ -32,9 +32,12 @@ QColor convergenceColor(int index);
 
 /// Paints the chart into \p rect: a title (none if empty), a "minima found" step panel
 /// above a "best cost" step panel, a shared time axis and a legend. An empty
-/// \p curves gives the axes and a hint.
+/// \p curves gives the axes and a hint. Axes take only as many tick labels
+/// as fit their length, so that none overlaps another however small the
+/// rect; \p tickLabels, when given, receives the box of each one drawn.
 void paintConvergence(QPainter& painter, const QRectF& rect, const QString& title,
-                      const std::vector<ConvergenceCurve>& curves);
+                      const std::vector<ConvergenceCurve>& curves,
+                      std::vector<QRectF>* tickLabels = nullptr);
 
 /// Renders the chart to the PNG file \p path at \p size (white background).
 /// False with \p error when the file cannot be written.

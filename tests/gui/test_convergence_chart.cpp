@@ -112,6 +112,46 @@ class TestConvergenceChart : public QObject {
         QVERIFY(chart.curves().empty());
     }
 
+    // #16: in a flat dock the best-cost labels were drawn on top of each
+    // other (four ticks whatever the panel's height) and the first time
+    // label on the lowest cost label. Every size the dock can take, from its
+    // minimum up, and a wide flat strip: no two tick labels touch, and each
+    // lies inside the chart.
+    void tickLabelsNeverOverlap() {
+        ConvergenceCurve a;
+        a.label = "level 1 (2 dof)";
+        a.end = 37.3;
+        ConvergenceCurve b = a;
+        b.label = "level 2 (6 dof)";
+        b.colorIndex = 1;
+        for (int i = 1; i <= 21; ++i) {
+            a.minima.emplace_back(0.3 * i, i);
+            b.minima.emplace_back(17.0 + 0.9 * i, i);
+            b.cost.emplace_back(17.0 + 0.9 * i, 2.6 - 0.037 * i);
+        }
+        a.cost = {{0.3, 1835.25}, {2.0, 1.8}};  // a wide label as well as a narrow one
+        const std::vector<ConvergenceCurve> curves{a, b};
+        for (const QSize size : {QSize(240, 160), QSize(260, 200), QSize(320, 180), QSize(520, 300),
+                                 QSize(900, 170), QSize(1200, 700)}) {
+            QImage image(size, QImage::Format_RGB32);
+            image.fill(Qt::white);
+            std::vector<QRectF> boxes;
+            {
+                QPainter p(&image);
+                paintConvergence(p, QRectF(QPointF(0, 0), QSizeF(size)), QString(), curves, &boxes);
+            }
+            const QString at = QString("%1x%2").arg(size.width()).arg(size.height());
+            QVERIFY2(boxes.size() >= 6, qPrintable(at));  // each axis keeps labels
+            for (size_t i = 0; i < boxes.size(); ++i) {
+                QVERIFY2(QRectF(QPointF(0, 0), QSizeF(size)).contains(boxes[i]), qPrintable(at));
+                for (size_t j = i + 1; j < boxes.size(); ++j)
+                    QVERIFY2(
+                        !boxes[i].adjusted(0.5, 0.5, -0.5, -0.5).intersects(boxes[j]),
+                        qPrintable(QString("%1: labels %2 and %3 overlap").arg(at).arg(i).arg(j)));
+            }
+        }
+    }
+
     void writesPng() {
         QTemporaryDir dir;
         ConvergenceCurve c;
