@@ -94,6 +94,7 @@ void MainWindow::showBundleInForm(const std::string& name) {
 void MainWindow::onTreeReset() {
     clearExploration();
     treeView_->selectId(0);
+    editor_->setExplored(explorer_->spec());
     QStringList levels;
     for (const Level& l : bundle()->levels())
         levels << QString::fromStdString(l.describe(scene()));

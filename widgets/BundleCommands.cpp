@@ -27,11 +27,27 @@ AddBundleCommand::AddBundleCommand(BundleDocument* doc, int index, BundleSpec sp
 }
 
 void AddBundleCommand::redo() {
-    doc_->insertBundle(index_, spec_);
+    doc_->insertBundle(index_, spec_, origin_);
 }
 
 void AddBundleCommand::undo() {
-    spec_ = doc_->takeBundle(index_);
+    // Saved in between, it is an entry of the file now: redo puts that back.
+    spec_ = doc_->takeBundle(index_, &origin_);
+}
+
+// --- DeleteBundleCommand ---
+
+DeleteBundleCommand::DeleteBundleCommand(BundleDocument* doc, int index)
+    : doc_(doc), index_(index), spec_(doc->bundle(index)) {
+    setText(tr("delete sequence '%1'").arg(QString::fromStdString(spec_.name)));
+}
+
+void DeleteBundleCommand::redo() {
+    spec_ = doc_->takeBundle(index_, &origin_);
+}
+
+void DeleteBundleCommand::undo() {
+    doc_->insertBundle(index_, spec_, origin_);
 }
 
 // --- RenameBundleCommand ---

@@ -28,6 +28,25 @@ class AddBundleCommand : public QUndoCommand {
     BundleDocument* doc_;
     int index_;
     BundleSpec spec_;
+    int origin_ = -1;
+};
+
+/// Deletes a sequence; undo puts it back where it was, as the file's entry it
+/// was (so that saving after the undo leaves that entry as it is).
+class DeleteBundleCommand : public QUndoCommand {
+  public:
+    /// Deletes sequence \p index of \p doc.
+    DeleteBundleCommand(BundleDocument* doc, int index);
+    /// Takes the sequence out.
+    void redo() override;
+    /// Puts it back.
+    void undo() override;
+
+  private:
+    BundleDocument* doc_;
+    int index_;
+    BundleSpec spec_;
+    int origin_ = -1;
 };
 
 /// Renames a sequence.

@@ -15,7 +15,16 @@ BundleDocument::BundleDocument(QObject* parent) : QObject(parent) {}
 
 void BundleDocument::reset(std::vector<BundleSpec> bundles) {
     bundles_ = std::move(bundles);
+    origins_.assign(bundles_.size(), -1);
+    nextKey_ = 0;
+    markSaved();
     emit bundlesChanged();
+}
+
+void BundleDocument::markSaved() {
+    for (int& key : origins_)
+        if (key < 0)
+            key = nextKey_++;
 }
 
 int BundleDocument::indexOf(const std::string& name) const {
@@ -32,15 +41,19 @@ std::optional<ComponentSpec> BundleDocument::component(int bundle, int level, in
     return std::nullopt;
 }
 
-void BundleDocument::insertBundle(int index, BundleSpec spec) {
+void BundleDocument::insertBundle(int index, BundleSpec spec, int origin) {
     bundles_.insert(bundles_.begin() + index, std::move(spec));
+    origins_.insert(origins_.begin() + index, origin);
     emit bundlesChanged();
     emit edited(index, -1);
 }
 
-BundleSpec BundleDocument::takeBundle(int index) {
+BundleSpec BundleDocument::takeBundle(int index, int* origin) {
     BundleSpec spec = std::move(bundles_.at(index));
+    if (origin)
+        *origin = origins_.at(index);
     bundles_.erase(bundles_.begin() + index);
+    origins_.erase(origins_.begin() + index);
     emit bundlesChanged();
     return spec;
 }

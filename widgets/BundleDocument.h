@@ -26,8 +26,19 @@ class BundleDocument : public QObject {
     /// An empty document.
     explicit BundleDocument(QObject* parent = nullptr);
 
-    /// Replaces every sequence (not undoable); emits bundlesChanged().
+    /// Replaces every sequence (not undoable), as the file holds them: their
+    /// origins are 0, 1, ...; emits bundlesChanged().
     void reset(std::vector<BundleSpec> bundles);
+    /// Which entry of the file sequence \p index is: a key that stays with
+    /// it through edits, deletions and their undo, or -1 for a sequence not
+    /// saved yet. Keys are never reused, so an entry deleted and saved comes
+    /// back, undone, as a new one.
+    int origin(int index) const { return origins_.at(index); }
+    /// The origins of every sequence, in order (see origin()).
+    const std::vector<int>& origins() const { return origins_; }
+    /// The sequences as they are now are what the file holds (after a
+    /// save): those not saved before get keys of their own.
+    void markSaved();
     /// All sequences.
     const std::vector<BundleSpec>& bundles() const { return bundles_; }
     /// Sequence \p index.
@@ -39,10 +50,12 @@ class BundleDocument : public QObject {
     /// Robot \p robot's component on level \p level of sequence \p bundle, if present there.
     std::optional<ComponentSpec> component(int bundle, int level, int robot) const;
 
-    /// Inserts \p spec as sequence \p index.
-    void insertBundle(int index, BundleSpec spec);
-    /// Removes sequence \p index and returns it.
-    BundleSpec takeBundle(int index);
+    /// Inserts \p spec as sequence \p index, with \p origin (-1: a new one;
+    /// a deletion being undone puts its origin back).
+    void insertBundle(int index, BundleSpec spec, int origin = -1);
+    /// Removes sequence \p index and returns it; \p origin, if given,
+    /// receives its origin().
+    BundleSpec takeBundle(int index, int* origin = nullptr);
     /// Renames sequence \p bundle.
     void setName(int bundle, const std::string& name);
     /// Inserts \p level at \p position of sequence \p bundle.
@@ -68,6 +81,8 @@ class BundleDocument : public QObject {
 
   private:
     std::vector<BundleSpec> bundles_;
+    std::vector<int> origins_;  ///< One per sequence: see origin().
+    int nextKey_ = 0;
 };
 
 }  // namespace mex

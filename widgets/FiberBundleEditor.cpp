@@ -45,6 +45,13 @@ FiberBundleEditor::FiberBundleEditor(QWidget* parent)
     nameEdit_->setToolTip(tr("Name of the sequence (Enter renames it)"));
     newButton_ =
         button(tr("New"), "newBundleButton", tr("A new sequence holding only the full problem"));
+    deleteButton_ = button(tr("Delete"), "deleteBundleButton",
+                           tr("Delete this sequence (undoable; Save removes it from the file)"));
+    exploredLabel_ = new QLabel(this);
+    exploredLabel_->setObjectName(QStringLiteral("exploredLabel"));
+    exploredLabel_->setWordWrap(true);
+    exploredLabel_->setStyleSheet(QStringLiteral("color: #9a6700;"));
+    exploredLabel_->hide();
     suggestButton_ = button(tr("Suggest..."), "suggestButton",
                             tr("Sequences proposed from the scene, ranked by trial explorations"));
 
@@ -111,6 +118,7 @@ FiberBundleEditor::FiberBundleEditor(QWidget* parent)
     top->addWidget(bundleCombo_, 1);
     top->addWidget(nameEdit_, 1);
     top->addWidget(newButton_);
+    top->addWidget(deleteButton_);
     top->addWidget(suggestButton_);
     auto* levelButtons = new QVBoxLayout;
     for (QPushButton* b : {addButton_, removeButton_, upButton_, downButton_})
@@ -127,6 +135,7 @@ FiberBundleEditor::FiberBundleEditor(QWidget* parent)
     bottom->addWidget(saveButton_);
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(top);
+    layout->addWidget(exploredLabel_);
     layout->addLayout(levels, 1);
     layout->addWidget(table_, 2);
     layout->addWidget(admissibility_);
@@ -137,6 +146,7 @@ FiberBundleEditor::FiberBundleEditor(QWidget* parent)
             &FiberBundleEditor::selectBundle);
     connect(nameEdit_, &QLineEdit::editingFinished, this, &FiberBundleEditor::renameBundle);
     connect(newButton_, &QPushButton::clicked, this, &FiberBundleEditor::newBundle);
+    connect(deleteButton_, &QPushButton::clicked, this, &FiberBundleEditor::deleteBundle);
     connect(suggestButton_, &QPushButton::clicked, this, &FiberBundleEditor::suggestRequested);
     connect(levelList_, &QListWidget::currentRowChanged, this, [this](int row) {
         if (row < 0)
@@ -178,6 +188,7 @@ void FiberBundleEditor::setScene(const Scene& scene, const QString& scenePath) {
     showStatus(QString(), false);
     inFile_ = bundles;
     doc_->reset(std::move(bundles));
+    inFileKeys_ = doc_->origins();
     undo_->setClean();
 }
 
@@ -235,6 +246,7 @@ void FiberBundleEditor::onBundlesChanged() {
         for (const BundleSpec& b : doc_->bundles())
             bundleCombo_->addItem(QString::fromStdString(b.name));
     }
+    refreshExplored();
     current_ = std::min(current_, doc_->count() - 1);
     if (current_ < 0 && doc_->count() > 0)
         current_ = 0;
@@ -258,6 +270,7 @@ void FiberBundleEditor::refresh() {
     nameEdit_->setText(have ? QString::fromStdString(doc_->bundle(current_).name) : QString());
     nameEdit_->setEnabled(have);
     newButton_->setEnabled(!scene_->robots.empty());
+    deleteButton_->setEnabled(doc_->count() > 1);  // the editor always holds one
     refreshLevels();
     refreshTable();
     checkAdmissibility();
@@ -295,6 +308,7 @@ void FiberBundleEditor::checkAdmissibility() {
     admissibility_->setStyleSheet(admissible_ ? QStringLiteral("color: #1a7f37;")
                                               : QStringLiteral("color: #cf222e;"));
     applyButton_->setEnabled(admissible_);
+    refreshExplored();
     saveButton_->setEnabled(current_ >= 0 && !scenePath_.isEmpty());
 }
 

@@ -7,6 +7,7 @@
 #include <QString>
 #include <QWidget>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,13 @@ class FiberBundleEditor : public QWidget {
     /// Adds \p spec as a new sequence (undoable) and selects it; a name the
     /// scene already has gets a number.
     void addSequence(const mex::BundleSpec& spec);
+    /// The tree explores \p spec: its sequence is marked in the list, and a
+    /// line under it says when the sequence shown is not the one explored
+    /// (another one, or edits not applied), since only Apply explores it.
+    void setExplored(const mex::BundleSpec& spec);
+    /// Whether the sequence shown is the one explored, edits included
+    /// (true when nothing is explored).
+    bool showsExplored() const;
 
   signals:
     /// Apply was pressed while the sequence is admissible; \p bundle is currentBundle().
@@ -76,6 +84,9 @@ class FiberBundleEditor : public QWidget {
     int lastLevel() const;
 
     void newBundle();
+    void deleteBundle();
+    /// Marks the explored sequence in the list and says whether the shown one is it.
+    void refreshExplored();
     void renameBundle();
     void addLevel();
     void removeLevel();
@@ -91,6 +102,8 @@ class FiberBundleEditor : public QWidget {
     /// The sequences as the scene file holds them: since setScene() or the last
     /// save; inFile_[i] is what doc_'s sequence i was (sequences are only appended).
     std::vector<BundleSpec> inFile_;
+    std::vector<int> inFileKeys_;  ///< doc_'s origin() keys of inFile_'s entries.
+    std::optional<BundleSpec> explored_;
     BundleDocument* doc_;
     QUndoStack* undo_;
     LevelTableModel* model_;  ///< The robots of the shown level, for table_.
@@ -102,6 +115,8 @@ class FiberBundleEditor : public QWidget {
     QComboBox* bundleCombo_;
     QLineEdit* nameEdit_;
     QPushButton* newButton_;
+    QPushButton* deleteButton_;
+    QLabel* exploredLabel_;
     QPushButton* suggestButton_;
     QListWidget* levelList_;
     QPushButton* addButton_;

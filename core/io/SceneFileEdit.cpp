@@ -214,18 +214,37 @@ std::string replaceBundle(const std::string& sceneText, const std::string& oldNa
 std::string writeBundleEdits(const std::string& sceneText, const std::vector<BundleSpec>& before,
                              const std::vector<BundleSpec>& after, const Scene& scene,
                              std::string* error) {
+    std::vector<int> origins;
+    for (std::size_t i = 0; i < after.size(); ++i)
+        origins.push_back(i < before.size() ? static_cast<int>(i) : -1);
+    return writeBundleEdits(sceneText, before, after, origins, scene, error);
+}
+
+std::string writeBundleEdits(const std::string& sceneText, const std::vector<BundleSpec>& before,
+                             const std::vector<BundleSpec>& after, const std::vector<int>& origins,
+                             const Scene& scene, std::string* error) {
+    if (origins.size() != after.size())
+        return fail(error, "internal: one origin per edited bundle expected");
+    std::vector<bool> kept(before.size(), false);
     std::vector<Edit> edits;
     for (std::size_t i = 0; i < after.size(); ++i) {
+        const int from = origins[i];
+        if (from >= static_cast<int>(before.size()) || (from >= 0 && kept[from]))
+            return fail(error, "internal: bundle origins out of range or repeated");
         const std::string now = bundleToYaml(after[i], scene, error);
         if (now.empty())
             return {};
-        std::string unused;
-        if (i < before.size() && bundleToYaml(before[i], scene, &unused) == now)
-            continue;
-        edits.push_back({i < before.size() ? before[i].name : std::string(), &after[i]});
+        if (from >= 0) {
+            kept[from] = true;
+            std::string unused;
+            if (bundleToYaml(before[from], scene, &unused) == now)
+                continue;
+        }
+        edits.push_back({from >= 0 ? before[from].name : std::string(), &after[i]});
     }
-    for (std::size_t i = after.size(); i < before.size(); ++i)
-        edits.push_back({before[i].name, nullptr});
+    for (std::size_t j = 0; j < before.size(); ++j)
+        if (!kept[j])
+            edits.push_back({before[j].name, nullptr});
     if (edits.empty())
         return sceneText;
     bool flow = false;

@@ -60,4 +60,12 @@ std::string writeBundleEdits(const std::string& sceneText, const std::vector<Bun
                              const std::vector<BundleSpec>& after, const Scene& scene,
                              std::string* error);
 
+/// As writeBundleEdits() above, for edits that also delete sequences
+/// anywhere in the list: after[i] is the edited before[origins[i]], or new
+/// (appended) where origins[i] is -1; entries of \p before that no origin
+/// names are removed. \p origins holds one index per entry of \p after.
+std::string writeBundleEdits(const std::string& sceneText, const std::vector<BundleSpec>& before,
+                             const std::vector<BundleSpec>& after, const std::vector<int>& origins,
+                             const Scene& scene, std::string* error);
+
 }  // namespace mex

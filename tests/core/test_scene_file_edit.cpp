@@ -244,6 +244,42 @@ class TestSceneFileEdit : public QObject {
         QVERIFY(out2.find("# paper: one minimum per level") != std::string::npos);
     }
 
+    // Deleting a sequence anywhere in the list (#16): after[i] comes from
+    // before[origins[i]]; the entries no origin names go, the rest stay
+    // byte for byte, renamed ones in place; bad origins are refused.
+    void deletedSequenceLeavesOnlyItsEntry() {
+        const std::string path = test::sourcePath("scenes/solovey_tee.yaml");
+        const std::string text = readFile(path);
+        const Scene scene = loadAs(text, path);
+        const std::vector<BundleSpec> before = scene.bundles;
+        QCOMPARE(before.size(), std::size_t(2));
+        std::string error;
+        const std::string out =
+            writeBundleEdits(text, before, {before[1]}, std::vector<int>{1}, scene, &error);
+        QVERIFY2(!out.empty(), error.c_str());
+        const std::size_t head = text.find("bundles:\n") + 9, tail = text.find("  - name: '321'");
+        QCOMPARE(out, text.substr(0, head) + text.substr(tail));
+        // The first one deleted and the second renamed, in place.
+        BundleSpec renamed = before[1];
+        renamed.name = "three-two-one";
+        const std::string out2 =
+            writeBundleEdits(text, before, {renamed}, std::vector<int>{1}, scene, &error);
+        QVERIFY2(!out2.empty(), error.c_str());
+        QVERIFY(out2.find("name: three-two-one") != std::string::npos);
+        QVERIFY(out2.find("name: '123'") == std::string::npos);
+        QVERIFY(out2.find("# paper: two on the full problem") != std::string::npos);
+        // Nothing deleted, nothing changed: the text as it was.
+        QCOMPARE(writeBundleEdits(text, before, before, std::vector<int>{0, 1}, scene, &error),
+                 text);
+        // An origin named twice or out of range is an error, not a guess.
+        error.clear();
+        QVERIFY(
+            writeBundleEdits(text, before, before, std::vector<int>{1, 1}, scene, &error).empty());
+        QVERIFY(!error.empty());
+        QVERIFY(writeBundleEdits(text, before, {before[0]}, std::vector<int>{5}, scene, &error)
+                    .empty());
+    }
+
     void commentAboutADroppedListGoesWithIt() {
         const std::string path = test::sourcePath("scenes/drone_manipulators.yaml");
         // The shipped scene with a commented per-level budget, as it had one

@@ -350,6 +350,89 @@ class TestBundleEditor : public QObject {
         QCOMPARE(readText(path), before);
     }
 
+    // #16: a sequence could not be deleted. Delete takes the shown one out
+    // (undoable); Save removes its entry and nothing else; undo and save
+    // bring it back.
+    void deletesASequenceAndItsEntry() {
+        const QString path = sceneCopy(QStringLiteral("solovey_tee.yaml"));
+        const std::string before = readText(path);
+        const Scene scene = loadFile(path);
+        FiberBundleEditor e;
+        Ui ui(e);
+        e.setScene(scene, path);
+        auto* remove = e.findChild<QPushButton*>("deleteBundleButton");
+        QVERIFY(remove);
+        QVERIFY(remove->isEnabled());
+        QCOMPARE(e.currentBundle().name, std::string("123"));
+        ui.click(remove);
+        QCOMPARE(ui.bundles->count(), 1);
+        QCOMPARE(e.currentBundle().name, std::string("321"));
+        QVERIFY(!remove->isEnabled());  // the last one stays
+        ui.click(ui.save);
+        const std::string after = readText(path);
+        const std::size_t head = before.find("bundles:\n"), tail = before.find("  - name: '321'");
+        QVERIFY(head != std::string::npos && tail != std::string::npos);
+        QCOMPARE(after, before.substr(0, head + 9) + before.substr(tail));
+        const Scene back = loadFile(path);
+        QCOMPARE(back.bundles.size(), size_t(1));
+        QVERIFY(sameBundle(back.bundles[0], *scene.bundle("321")));
+
+        // Undone and saved, it is back (at the end of the list: the file's
+        // entry was gone), with its levels and per-level lists.
+        e.undoStack()->undo();
+        QCOMPARE(ui.bundles->count(), 2);
+        QCOMPARE(e.currentBundle().name, std::string("123"));
+        ui.click(ui.save);
+        const Scene again = loadFile(path);
+        QCOMPARE(again.bundles.size(), size_t(2));
+        QVERIFY(sameBundle(*again.bundle("123"), *scene.bundle("123")));
+        QVERIFY(sameBundle(*again.bundle("321"), *scene.bundle("321")));
+        QCOMPARE(again.bundle("123")->expected, (std::vector<int>{1, 1, 1}));
+
+        // Deleting one saved in this session, then saving, removes that entry.
+        ui.click(remove);
+        ui.click(ui.save);
+        QCOMPARE(loadFile(path).bundles.size(), size_t(1));
+        QCOMPARE(readText(path), after);
+    }
+
+    // #16: choosing another sequence changed nothing until Apply, and nothing
+    // said so. The explored sequence is marked in the list, and a line says
+    // when the one shown is another or has edits the tree does not use.
+    void marksWhenTheShownSequenceIsNotTheExploredOne() {
+        const QString path = sceneCopy(QStringLiteral("solovey_tee.yaml"));
+        const Scene scene = loadFile(path);
+        FiberBundleEditor e;
+        Ui ui(e);
+        e.setScene(scene, path);
+        auto* line = e.findChild<QLabel*>("exploredLabel");
+        QVERIFY(line);
+        e.show();
+        QVERIFY(e.showsExplored());  // nothing explored yet: nothing to say
+        QVERIFY(line->isHidden());
+        e.setExplored(*scene.bundle("123"));
+        QVERIFY(e.showsExplored());
+        QVERIFY(line->isHidden());
+        QCOMPARE(ui.bundles->itemText(0), QString("123 (explored)"));
+        QCOMPARE(ui.bundles->itemText(1), QString("321"));
+
+        ui.bundles->setCurrentIndex(1);
+        QVERIFY(!e.showsExplored());
+        QVERIFY(line->isVisible());
+        QVERIFY2(line->text().contains("'123'") && line->text().contains("Apply explores '321'"),
+                 qPrintable(line->text()));
+
+        ui.bundles->setCurrentIndex(0);
+        QVERIFY(line->isHidden());
+        ui.levels->setCurrentRow(0);
+        ui.click(ui.remove);
+        QVERIFY(!e.showsExplored());
+        QVERIFY2(line->text().contains("without these edits"), qPrintable(line->text()));
+        e.undoStack()->undo();
+        QVERIFY(e.showsExplored());
+        QVERIFY(line->isHidden());
+    }
+
     void refusesToSaveWhatWouldNotLoad() {
         const QString path = threeSpheresCopy();
         const std::string before = readText(path);

@@ -218,6 +218,10 @@ class TestMainWindow : public QObject {
         dialog->findChild<QPushButton*>("useSequenceButton")->click();
         QCOMPARE(combo->count(), before + 1);
         QCOMPARE(w.bundleEditor()->currentBundle().name, name);
+        // The tree still explores the scene's sequence, and the editor says so.
+        QVERIFY(combo->itemText(0).endsWith("(explored)"));
+        QVERIFY(!w.bundleEditor()->showsExplored());
+        QVERIFY(!w.bundleEditor()->findChild<QLabel*>("exploredLabel")->isHidden());
         QCOMPARE(w.bundleEditor()->currentBundle().levels.size(), size_t(2));
         QVERIFY(w.bundleEditor()->isAdmissible());
         w.bundleEditor()->undoStack()->undo();
