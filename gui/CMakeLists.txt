@@ -8,6 +8,7 @@ add_library(mex_gui STATIC
   MainWindowActions.cpp
   MainWindowRecord.cpp
   MainWindowCompare.cpp
+  MainWindowPicking.cpp
   MainWindowExpandToFull.cpp
   ScenePaths.cpp
   HeadlessRender.cpp

@@ -152,6 +152,12 @@ class MainWindow : public QMainWindow {
     SceneView* sceneView() const { return view_; }
     /// The Compare panel.
     ComparePanel* comparePanel() const { return comparePanel_; }
+    /// The minimum whose ribbon the pointer is on in the 3D view (its halo
+    /// shown), or -1.
+    int hoveredMinimum() const;
+    /// The minimum whose ribbon is drawn within a few pixels of \p at
+    /// (framebuffer pixels of the 3D view), or -1.
+    int minimumAt(const QPointF& at) const;
     /// The log panel.
     QPlainTextEdit* logView() const { return log_; }
     /// The explorer thread.
@@ -243,6 +249,12 @@ class MainWindow : public QMainWindow {
     /// Compare (MainWindowCompare.cpp): draws, marks and lists the minima
     /// selected beside the selected one.
     void updateComparison();
+    /// Picking (MainWindowPicking.cpp): hovering a ribbon in the view
+    /// highlights it and names its minimum; clicking selects that minimum,
+    /// Ctrl- or Shift-clicking adds it to the comparison.
+    void connectPicking();
+    void hoverAt(const QPointF& at);
+    void clickAt(const QPointF& at, Qt::KeyboardModifiers modifiers);
     void confirmRebuild(const BundleSpec& spec, const QString& why);
     /// Selects the scene's bundle \p name in the parameter form (if it has one).
     void showBundleInForm(const std::string& name);

@@ -190,7 +190,8 @@ void MainWindow::showManual() {
            "Delete removes one. The explored sequence is marked in the list.</li>"
            "<li>Save the session (File &gt; Save Session) to come back to the same tree.</li>"
            "</ol><p>The mouse: left drag orbits, middle drag or Shift+left pans, the wheel "
-           "zooms (turned away from you, closer).</p><h3>Shortcuts</h3><table "
+           "zooms (turned away from you, closer). On a ribbon the pointer names its minimum; "
+           "a click selects it, Ctrl+click compares it.</p><h3>Shortcuts</h3><table "
            "cellpadding=\"3\">%1</table>")
             .arg(rows);
     auto* dialog = new QDialog(this);

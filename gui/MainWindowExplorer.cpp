@@ -47,7 +47,7 @@ void MainWindow::connectControllers() {
         appendLog(why);
     });
     connect(treeView_, &MinimaTreeView::selectedChanged, this, &MainWindow::selectMinimum);
-    connect(treeView_, &MinimaTreeView::selectionSetChanged, this, &MainWindow::updateComparison);
+    connectPicking();  // the tree's selection set, and the view's pointer
     connect(treeView_, &MinimaTreeView::expandRequested, this, &MainWindow::expandNode);
     connect(treeView_, &MinimaTreeView::exportPathRequested, this, &MainWindow::exportPathDialog);
     connect(playback_, &PlaybackBar::positionChanged, this, &MainWindow::onPlayback);

@@ -5,6 +5,7 @@
 #include <osg/LineWidth>
 #include <osg/Point>
 
+#include <algorithm>
 #include <limits>
 
 #include "spaces/PathInterpolator.h"
@@ -14,6 +15,7 @@ namespace mex {
 const osg::Vec4f ExplorationOverlay::kSiblingColor(0.1f, 0.65f, 0.6f, 1.0f);
 const osg::Vec4f ExplorationOverlay::kRoadmapColor(0.2f, 0.3f, 0.55f, 0.75f);
 const osg::Vec4f ExplorationOverlay::kTickColor(0.25f, 0.02f, 0.35f, 1.0f);
+const osg::Vec4f ExplorationOverlay::kHighlightColor(1.0f, 0.97f, 0.45f, 1.0f);
 
 osg::Vec4f ExplorationOverlay::compareColor(int i) {
     static const osg::Vec4f palette[] = {{0.95f, 0.2f, 0.6f, 1.0f}, {0.85f, 0.72f, 0.0f, 1.0f},
@@ -42,6 +44,7 @@ bool ExplorationOverlay::showMinimum(const Level& level, const Path& path,
     path_ = path;
     siblings_ = siblings;
     compared_.clear();
+    highlighted_.clear();
     redrawRibbons();
     return true;
 }
@@ -76,6 +79,8 @@ void ExplorationOverlay::clear() {
     siblings_.clear();
     compared_.clear();
     comparedBodies_.clear();
+    pickable_.clear();
+    highlighted_.clear();
     builder_.clearRibbons();
     roadmap_->removeChildren(0, roadmap_->getNumChildren());
     if (builder_.hasScene())
@@ -85,8 +90,25 @@ void ExplorationOverlay::clear() {
 void ExplorationOverlay::redrawRibbons() {
     builder_.clearRibbons();
     comparedBodies_.clear();
+    pickable_.clear();
     if (path_.empty())
         return;
+    // The halo is drawn after everything opaque, through the depth test: at
+    // the ribbon's own pixels it meets the ribbon's depth and loses (the
+    // first line drawn at a depth wins), so only its edges show around the
+    // ribbon, and what stands in front of the ribbon still hides it.
+    if (!highlighted_.empty())
+        if (osg::Node* halo =
+                builder_.addRibbon(level_, highlighted_, kHighlightColor, kHighlightWidth)) {
+            halo->setName("halo");
+            halo->getOrCreateStateSet()->setRenderBinDetails(11, "RenderBin");
+        }
+    using Kind = RibbonHit::Kind;
+    auto pickable = [this](osg::Node* node, Kind kind, const Path& p) {
+        if (node)
+            pickable_.push_back({node, RibbonHit{kind, p, 0.0}});
+    };
+    std::vector<std::pair<osg::ref_ptr<osg::Node>, RibbonHit>> siblingsDrawn;
     // Siblings first, so the selected ribbon is drawn over them.
     // A compared sibling is drawn once, in its compare colour: drawn twice
     // at one depth, the first line would win the depth test.
@@ -99,14 +121,24 @@ void ExplorationOverlay::redrawRibbons() {
     if (siblingsVisible_)
         for (const Path& s : siblings_)
             if (!compared(s))
-                builder_.addRibbon(level_, s, kSiblingColor, kSiblingWidth);
+                siblingsDrawn.push_back(
+                    {builder_.addRibbon(level_, s, kSiblingColor, kSiblingWidth),
+                     RibbonHit{Kind::Sibling, s, 0.0}});
+    std::vector<std::pair<osg::ref_ptr<osg::Node>, RibbonHit>> comparedDrawn;
     for (size_t i = 0; i < compared_.size(); ++i)
-        builder_.addRibbon(level_, compared_[i].path(), compareColor(static_cast<int>(i)),
-                           kComparedWidth);
+        comparedDrawn.push_back(
+            {builder_.addRibbon(level_, compared_[i].path(), compareColor(static_cast<int>(i)),
+                                kComparedWidth),
+             RibbonHit{Kind::Compared, compared_[i].path(), 0.0}});
     placeComparedBodies();
+    if (ribbonVisible_)
+        pickable(builder_.addRobotRibbons(level_, path_, kRibbonWidth), Kind::Selected, path_);
+    for (auto& d : comparedDrawn)
+        pickable(d.first.get(), d.second.kind, d.second.path);
+    for (auto& d : siblingsDrawn)
+        pickable(d.first.get(), d.second.kind, d.second.path);
     if (!ribbonVisible_)
         return;
-    builder_.addRobotRibbons(level_, path_, kRibbonWidth);
     builder_.addTimeTicks(level_, path_, kTickColor);
     const std::vector<double> closest = closestApproach(builder_.scene(), level_, path_);
     if (!closest.empty())
@@ -172,6 +204,49 @@ void ExplorationOverlay::setRoadmap(const Level& level, const RoadmapSnapshot& r
     state->setAttributeAndModes(new osg::LineWidth(1.0f));
     state->setAttributeAndModes(new osg::Point(4.0f));
     roadmap_->addChild(geode);
+}
+
+ExplorationOverlay::RibbonHit ExplorationOverlay::ribbonAt(const ScreenProjection& toScreen,
+                                                           const osg::Vec2d& at,
+                                                           double radius) const {
+    RibbonHit best;
+    double nearest = radius;
+    for (const auto& [node, hit] : pickable_) {
+        const osg::Geode* geode = node->asGeode();
+        if (!geode)
+            continue;
+        double d = std::numeric_limits<double>::infinity();
+        for (unsigned k = 0; k < geode->getNumDrawables(); ++k) {
+            const osg::Geometry* g = geode->getDrawable(k)->asGeometry();
+            const auto* v = g ? dynamic_cast<const osg::Vec3Array*>(g->getVertexArray()) : nullptr;
+            if (!v || v->empty())
+                continue;
+            osg::Vec2d a = toScreen(osg::Vec3d((*v)[0]));
+            for (size_t i = 1; i <= v->size(); ++i) {
+                const osg::Vec2d b = i < v->size() ? toScreen(osg::Vec3d((*v)[i])) : a;
+                // Distance from `at` to the segment a-b on the screen.
+                const osg::Vec2d ab = b - a;
+                const double len2 = ab.length2();
+                const double t = len2 > 0 ? std::clamp((at - a) * ab / len2, 0.0, 1.0) : 0.0;
+                d = std::min(d, (a + ab * t - at).length());
+                a = b;
+            }
+        }
+        // Strictly nearer by half a pixel: coinciding ribbons keep the tie order.
+        if (d <= radius && (best.kind == RibbonHit::Kind::None || d < nearest - 0.5)) {
+            best = hit;
+            best.distance = d;
+            nearest = d;
+        }
+    }
+    return best;
+}
+
+void ExplorationOverlay::setHighlighted(const Path& path) {
+    if (path == highlighted_)
+        return;
+    highlighted_ = path;
+    redrawRibbons();
 }
 
 void ExplorationOverlay::setRibbonVisible(bool visible) {

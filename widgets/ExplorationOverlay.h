@@ -7,11 +7,14 @@
 /// ribbons in another colour, minima compared with it (each ribbon in a
 /// colour of its own, its robots as tinted bodies at the playback's moment),
 /// and the sparse roadmap of its level projected to each robot's trace
-/// point. No Qt.
+/// point. It finds the ribbon under a screen point and draws a halo under
+/// one (hover and click in the view). No Qt.
 
 #include <osg/Group>
+#include <osg/Vec2d>
 #include <osg/Vec4f>
 
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -39,6 +42,11 @@ class ExplorationOverlay {
     static constexpr float kComparedWidth = 3.5f;
     /// Opacity of a compared minimum's robots.
     static constexpr float kComparedAlpha = 0.5f;
+    /// Colour of the halo under the ribbon the pointer is on (a light yellow
+    /// that no robot, role or compared minimum uses).
+    static const osg::Vec4f kHighlightColor;
+    /// Halo width in pixels: wider than any ribbon, so it shows around it.
+    static constexpr float kHighlightWidth = 11.0f;
     /// Colour of the \p i-th compared minimum (opaque; it cycles after six):
     /// none is the selected ribbon's purple, the siblings' teal or the
     /// default robot colours.
@@ -61,6 +69,28 @@ class ExplorationOverlay {
     void setMoment(double s);
     /// Number of compared minima drawn.
     int comparedCount() const { return static_cast<int>(compared_.size()); }
+
+    /// A ribbon under a screen point: which minimum it draws.
+    struct RibbonHit {
+        /// What the ribbon shows.
+        enum class Kind { None, Selected, Sibling, Compared };
+        Kind kind = Kind::None;
+        Path path;              ///< The minimum's path (empty for None).
+        double distance = 0.0;  ///< Pixels from the point to the ribbon.
+    };
+    /// Where a world point appears on the screen, in pixels.
+    using ScreenProjection = std::function<osg::Vec2d(const osg::Vec3d&)>;
+    /// The ribbon drawn nearest to \p at on the screen, within \p radius
+    /// pixels (None if there is none). On a tie (robots on shared segments
+    /// draw one line for several minima) the selected ribbon wins, then the
+    /// compared ones, then the siblings in order.
+    RibbonHit ribbonAt(const ScreenProjection& toScreen, const osg::Vec2d& at, double radius) const;
+    /// Draws a halo under the ribbon of \p path (a minimum shown: the
+    /// selected one, a sibling or a compared one); empty removes it, and so
+    /// do showMinimum() and clear().
+    void setHighlighted(const Path& path);
+    /// The minimum with the halo (empty when none).
+    const Path& highlighted() const { return highlighted_; }
     /// Removes ribbons and roadmap and puts the full problem's robots at their start.
     void clear();
     /// Draws \p roadmap (on \p level) as points and lines; an empty one removes it.
@@ -94,6 +124,9 @@ class ExplorationOverlay {
     std::vector<Path> siblings_;
     std::vector<PathInterpolator> compared_;
     std::vector<osg::Node*> comparedBodies_;  ///< Owned by the builder's ribbons.
+    /// The ribbons drawn, with what each shows, in tie order (see ribbonAt).
+    std::vector<std::pair<osg::ref_ptr<osg::Node>, RibbonHit>> pickable_;
+    Path highlighted_;
     double moment_ = 0.0;
     bool ribbonVisible_ = true, siblingsVisible_ = true, roadmapVisible_ = false;
 };

@@ -96,6 +96,12 @@ std::vector<int> MinimaTreeView::selectedIds() const {
     return ids;
 }
 
+void MinimaTreeView::toggleSelected(int id) {
+    const QModelIndex index = viewIndexOf(id);
+    if (index.isValid())
+        selectionModel()->select(index, QItemSelectionModel::Toggle | QItemSelectionModel::Rows);
+}
+
 void MinimaTreeView::selectId(int id) {
     const QModelIndex index = viewIndexOf(id);
     if (!index.isValid())

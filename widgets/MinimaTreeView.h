@@ -33,6 +33,9 @@ class MinimaTreeView : public QTreeView {
     int selectedId() const;
     /// Selects node \p id and scrolls to it (alone: others are deselected).
     void selectId(int id);
+    /// Adds node \p id to the selection, or takes it out, as Ctrl-click on
+    /// its row does; the current row stays.
+    void toggleSelected(int id);
     /// Ids of every selected row in increasing order (the order found): the
     /// current one and those added by Ctrl-click or Shift-click.
     std::vector<int> selectedIds() const;

@@ -66,6 +66,7 @@ int osgKey(const QKeyEvent* event) {
 
 SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent) {
     setFocusPolicy(Qt::StrongFocus);
+    setMouseTracking(true);  // hovering tells what is under the pointer
     manipulator_ = new osgGA::TrackballManipulator;
     // Throwing would need a redraw timer; an explorer view should stay still
     // when the mouse is released.
@@ -208,12 +209,15 @@ void SceneView::viewFrom(ViewPreset preset) {
     update();
 }
 
-QPointF SceneView::projectToFramebuffer(const osg::Vec3d& p) const {
+osg::Matrixd SceneView::worldToWindow() const {
     const osg::Camera* cam = viewer_->getCamera();
-    const osg::Matrixd vpw = manipulator_->getInverseMatrix() * cam->getProjectionMatrix() *
-                             cam->getViewport()->computeWindowMatrix();
-    const osg::Vec3d w = p * vpw;
-    return QPointF(w.x(), cam->getViewport()->height() - w.y());
+    return manipulator_->getInverseMatrix() * cam->getProjectionMatrix() *
+           cam->getViewport()->computeWindowMatrix();
+}
+
+QPointF SceneView::projectToFramebuffer(const osg::Vec3d& p) const {
+    const osg::Vec3d w = p * worldToWindow();
+    return QPointF(w.x(), viewer_->getCamera()->getViewport()->height() - w.y());
 }
 
 QImage SceneView::screenshot() {
@@ -292,8 +296,11 @@ void SceneView::mousePressEvent(QMouseEvent* event) {
     const int button = osgButton(event->button(), event->modifiers());
     if (!button)
         return QOpenGLWidget::mousePressEvent(event);
-    if (event->button() == Qt::LeftButton)
+    if (event->button() == Qt::LeftButton) {
         leftAs_ = button;
+        pressedAt_ = event->localPos();
+        dragged_ = false;
+    }
     setMouseModifiers(event->modifiers());
     const QPointF p = event->localPos() * devicePixelRatioF();
     events()->mouseButtonPress(static_cast<float>(p.x()), static_cast<float>(p.y()), button);
@@ -311,12 +318,26 @@ void SceneView::mouseReleaseEvent(QMouseEvent* event) {
     const QPointF p = event->localPos() * devicePixelRatioF();
     events()->mouseButtonRelease(static_cast<float>(p.x()), static_cast<float>(p.y()), button);
     update();
+    if (event->button() == Qt::LeftButton && !dragged_)
+        emit clicked(p, event->modifiers());
 }
 
 void SceneView::mouseMoveEvent(QMouseEvent* event) {
     const QPointF p = event->localPos() * devicePixelRatioF();
+    if (event->buttons() == Qt::NoButton) {
+        emit hovered(p);
+        return;  // nothing for the manipulator: no redraw either
+    }
+    if ((event->buttons() & Qt::LeftButton) &&
+        (event->localPos() - pressedAt_).manhattanLength() > kClickSlop)
+        dragged_ = true;
     events()->mouseMotion(static_cast<float>(p.x()), static_cast<float>(p.y()));
     update();
+}
+
+void SceneView::leaveEvent(QEvent* event) {
+    emit pointerLeft();
+    QOpenGLWidget::leaveEvent(event);
 }
 
 void SceneView::mouseDoubleClickEvent(QMouseEvent* event) {

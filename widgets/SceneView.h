@@ -22,7 +22,9 @@ namespace mex {
 /// embedded graphics window into the widget's framebuffer object, in the
 /// compatibility context Qt creates by default. Left drag orbits about the
 /// z axis, middle drag (or Shift+left) pans, right drag and the wheel zoom,
-/// Space returns to the fitted view.
+/// Space returns to the fitted view. It tells where the pointer hovers and
+/// where the left button clicked without dragging; what is there is for
+/// others to find (ExplorationOverlay::ribbonAt).
 class SceneView : public QOpenGLWidget {
     Q_OBJECT
   public:
@@ -68,9 +70,16 @@ class SceneView : public QOpenGLWidget {
     /// Where world point \p p appears in the framebuffer, in physical pixels
     /// with the origin at the top left (the coordinates of screenshot()).
     QPointF projectToFramebuffer(const osg::Vec3d& p) const;
+    /// The matrix taking world points to window coordinates of the last
+    /// frame (origin at the bottom left): one product for many points, e.g.
+    /// a ribbon's.
+    osg::Matrixd worldToWindow() const;
     /// Renders a frame and returns it, in physical pixels (width() times
     /// devicePixelRatioF() wide).
     QImage screenshot();
+
+    /// How far (logical pixels) a press may move and still be a click.
+    static constexpr double kClickSlop = 4.0;
 
     /// A reasonable default size for a central view.
     QSize sizeHint() const override { return QSize(800, 600); }
@@ -78,6 +87,14 @@ class SceneView : public QOpenGLWidget {
   signals:
     /// Emitted after each frame the viewer drew.
     void frameDrawn();
+    /// The pointer moved to \p at (framebuffer pixels, as projectToFramebuffer())
+    /// with no button held.
+    void hovered(QPointF at);
+    /// The pointer left the view.
+    void pointerLeft();
+    /// The left button clicked at \p at (framebuffer pixels) without dragging
+    /// (released within kClickSlop pixels of where it was pressed).
+    void clicked(QPointF at, Qt::KeyboardModifiers modifiers);
 
   protected:
     void initializeGL() override;
@@ -90,6 +107,7 @@ class SceneView : public QOpenGLWidget {
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void keyReleaseEvent(QKeyEvent* event) override;
+    void leaveEvent(QEvent* event) override;
 
   private:
     void createViewer();
@@ -106,7 +124,9 @@ class SceneView : public QOpenGLWidget {
     osg::ref_ptr<osgGA::TrackballManipulator> manipulator_;
     int frames_ = 0;
     bool orthographic_ = false;
-    int leftAs_ = 1;  ///< OSG button the left button was pressed as.
+    int leftAs_ = 1;        ///< OSG button the left button was pressed as.
+    QPointF pressedAt_;     ///< Where the left button went down (logical pixels).
+    bool dragged_ = false;  ///< The left button moved past kClickSlop since.
 };
 
 }  // namespace mex

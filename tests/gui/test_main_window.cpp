@@ -32,12 +32,15 @@
 #include "MainWindow.h"
 #include "MinimaTreeModel.h"
 #include "MinimaTreeView.h"
+#include "PixelProbe.h"
 #include "PlaybackBar.h"
 #include "SceneView.h"
 #include "SuggestionDialog.h"
 #include "VideoFrames.h"
 
 using namespace mex;
+using mex::test::closeTo;
+using mex::test::countNear;
 
 class TestMainWindow : public QObject {
     Q_OBJECT
@@ -391,6 +394,92 @@ class TestMainWindow : public QObject {
         QCOMPARE(w.overlay().comparedCount(), 0);
         QVERIFY(!m.mark(a).isValid() && !m.mark(b).isValid());
         QVERIFY(!table->isVisibleTo(w.comparePanel()));
+    }
+
+    // #16: nothing in the view could be picked. The Bhattacharya square's
+    // two base minima pass on either side of each other, so their ribbons
+    // part: hovering the sibling's ribbon gives it a halo and names it,
+    // clicking it selects it (its ribbon then takes the robots' colours),
+    // Ctrl+click on the other adds that one to the comparison.
+    void hoverAndClickARibbonInTheView() {
+        MainWindow w;
+        w.setErrorDialogsEnabled(false);
+        w.resize(1600, 1000);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openScene(MEX_SOURCE_DIR "/scenes/bhattacharya_square.yaml"));
+        QSignalSpy finished(w.worker(), &ExplorerWorker::finished);
+        QVERIFY(w.expandNode(0));
+        QVERIFY(finished.wait(60000));
+        const MinimaTreeModel& m = *w.minimaModel();
+        QVERIFY(m.children(0).size() >= 2);
+        const int a = m.children(0)[0], b = m.children(0)[1];
+        w.minimaView()->selectId(a);
+        QCOMPARE(w.selectedMinimum(), a);
+        SceneView* view = w.sceneView();
+        // A frame drawn: the camera's matrices are set.
+        const QImage before = view->screenshot();
+        const mex::test::ColorClass teal = closeTo(QColor(26, 166, 153), 60);
+        // A point on b's ribbon where it shows (not under a ghost), 12 px or
+        // more from a's ribbon.
+        QPointF onB(-1, -1);
+        std::vector<QPointF> onA;
+        for (int y = 0; y < view->height(); y += 4)
+            for (int x = 0; x < view->width(); x += 4)
+                if (w.minimumAt(QPointF(x, y)) == a)
+                    onA.emplace_back(x, y);
+        for (int y = 20; y < view->height() - 20 && onB.x() < 0; y += 2)
+            for (int x = 20; x < view->width() - 20 && onB.x() < 0; x += 2) {
+                if (countNear(before, QPointF(x, y), 1, teal) == 0 ||
+                    w.minimumAt(QPointF(x, y)) != b)
+                    continue;
+                bool far = true;
+                for (const QPointF& q : onA)
+                    far = far && (q - QPointF(x, y)).manhattanLength() > 12;
+                if (far)
+                    onB = QPointF(x, y);
+            }
+        QVERIFY2(onB.x() >= 0, "no part of the sibling's ribbon apart from the selected one's");
+        const QColor halo = QColor::fromRgbF(ExplorationOverlay::kHighlightColor.r(),
+                                             ExplorationOverlay::kHighlightColor.g(),
+                                             ExplorationOverlay::kHighlightColor.b());
+        QCOMPARE(countNear(before, onB, 7, closeTo(halo, 30)), 0);
+
+        QTest::mouseMove(view, onB.toPoint());
+        QTRY_COMPARE(w.hoveredMinimum(), b);
+        QVERIFY2(w.statusBar()->currentMessage().startsWith(m.name(b)),
+                 qPrintable(w.statusBar()->currentMessage()));
+        const QImage lit = view->screenshot();
+        QVERIFY2(countNear(lit, onB, 7, closeTo(halo, 30)) > 10,
+                 qPrintable(QString::number(countNear(lit, onB, 7, closeTo(halo, 30)))));
+        QCOMPARE(w.selectedMinimum(), a);  // hovering selects nothing
+
+        // Away from every ribbon: no halo.
+        QTest::mouseMove(view, QPoint(3, 3));
+        QTRY_COMPARE(w.hoveredMinimum(), -1);
+        QCOMPARE(countNear(view->screenshot(), onB, 7, closeTo(halo, 30)), 0);
+
+        // A click selects b: the tree follows, and its ribbon is the selected one now.
+        QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, onB.toPoint());
+        QCOMPARE(w.selectedMinimum(), b);
+        QCOMPARE(w.minimaView()->selectedId(), b);
+        QTest::mouseMove(view, QPoint(3, 3));
+        const QImage chosen = view->screenshot();
+        QCOMPARE(countNear(chosen, onB, 1, teal), 0);
+
+        // Ctrl+click on a's ribbon (now a sibling) compares it with b.
+        QVERIFY(!onA.empty());
+        QPointF aPoint(-1, -1);
+        for (const QPointF& q : onA)
+            if (w.minimumAt(q) == a && q.x() > 10 && q.y() > 10) {
+                aPoint = q;
+                break;
+            }
+        QVERIFY(aPoint.x() >= 0);
+        QTest::mouseClick(view, Qt::LeftButton, Qt::ControlModifier, aPoint.toPoint());
+        QCOMPARE(w.selectedMinimum(), b);
+        QCOMPARE(w.minimaView()->selectedIds(), (std::vector<int>{a, b}));
+        QCOMPARE(w.overlay().comparedCount(), 1);
     }
 
     void usableAt1024By700() {
