@@ -4,6 +4,7 @@
 #include <osg/Geode>
 #include <osg/LightModel>
 #include <osg/LightSource>
+#include <osg/LineStipple>
 #include <osg/LineWidth>
 #include <osg/PolygonOffset>
 
@@ -143,10 +144,16 @@ bool SceneGraphBuilder::build(const Scene& scene, std::string* error) {
     frame_ = osg::BoundingBox();
     frame_.expandBy(osg::Vec3d(ws.min().x(), ws.min().y(), groundZ_));
     frame_.expandBy(osg::Vec3d(ws.max().x(), ws.max().y(), groundZ_));
+    // Without the labels: a name tag keeps its size on the screen, so its
+    // bound is in pixels, not metres, and framed it shrank a scene of
+    // tagged robots (the mobile manipulators) to a speck.
+    const bool labels = labelsVisible_;
+    setLabelsVisible(false);
     osg::ComputeBoundsVisitor bodies;
     obstacles_->accept(bodies);
     ghosts_->accept(bodies);
     robots_->accept(bodies);
+    setLabelsVisible(labels);
     if (bodies.getBoundingBox().valid())
         frame_.expandBy(bodies.getBoundingBox());
     return true;
@@ -249,16 +256,21 @@ osg::MatrixTransform* SceneGraphBuilder::linkNode(int robot, int link) const {
 }
 
 osg::Vec3d SceneGraphBuilder::tracePoint(const Scene& scene, const LevelComponent& c,
-                                         const double* x) {
+                                         const double* x, bool tip) {
     std::vector<Eigen::Isometry3d> poses;
     c.linkPoses(scene, x, poses);
-    const int link = c.space.hasMovingBase() ? 0 : c.model->tipLink();
+    const int link = c.space.hasMovingBase() && !tip ? 0 : c.model->tipLink();
     return toOsg(Eigen::Vector3d(poses[link].translation()));
+}
+
+bool SceneGraphBuilder::hasTipTrace(const LevelComponent& c) {
+    return c.model && c.space.hasMovingBase() && c.space.hasJoints() && c.model->tipLink() > 0;
 }
 
 std::vector<osg::Vec3d> SceneGraphBuilder::trace(const Scene& scene, const Level& level,
                                                  const LevelComponent& c,
-                                                 const std::vector<std::vector<double>>& path) {
+                                                 const std::vector<std::vector<double>>& path,
+                                                 bool tip) {
     std::vector<osg::Vec3d> points;
     const size_t n = static_cast<size_t>(level.reals());
     for (const auto& x : path)
@@ -269,7 +281,7 @@ std::vector<osg::Vec3d> SceneGraphBuilder::trace(const Scene& scene, const Level
     // Interpolated as the planner does (angles wrap, rotations slerp), so the
     // trace is the motion the robot really makes between waypoints.
     for (const auto& x : PathInterpolator(scene, level, path).densified(0.004, 250))
-        points.push_back(tracePoint(scene, c, x.data()));
+        points.push_back(tracePoint(scene, c, x.data(), tip));
     return points;
 }
 
@@ -310,6 +322,17 @@ osg::Node* SceneGraphBuilder::ribbon(
         osg::ref_ptr<osg::Geometry> strip = lines(points, GL_LINE_STRIP, colorOf(c));
         strip->setName(scene_.robots[c.robot].name);
         geode->addDrawable(strip);
+        if (!hasTipTrace(c))
+            continue;
+        // The hand of a mobile manipulator, dashed: the base's line alone
+        // does not tell two ways of reaching past another robot apart.
+        osg::ref_ptr<osg::Vec3Array> tip = new osg::Vec3Array;
+        for (const osg::Vec3d& p : trace(scene_, level, c, path, true))
+            tip->push_back(p);
+        osg::ref_ptr<osg::Geometry> hand = lines(tip, GL_LINE_STRIP, colorOf(c));
+        hand->setName(scene_.robots[c.robot].name + " tip");
+        hand->getOrCreateStateSet()->setAttributeAndModes(new osg::LineStipple(2, 0x0F0F));
+        geode->addDrawable(hand);
     }
     osg::StateSet* state = geode->getOrCreateStateSet();
     state->setAttributeAndModes(new osg::LineWidth(width));

@@ -80,18 +80,26 @@ class SceneGraphBuilder {
     osg::MatrixTransform* linkNode(int robot, int link) const;
 
     /// World point that robot \p component of \p level traces: its root link
-    /// origin, or for a fixed-base chain its tip link origin.
+    /// origin, or for a fixed-base chain its tip link origin; with \p tip,
+    /// the tip link origin whatever the base.
     static osg::Vec3d tracePoint(const Scene& scene, const LevelComponent& component,
-                                 const double* x);
+                                 const double* x, bool tip = false);
+    /// Whether \p component has a second trace, its tip's: a chain on a
+    /// moving base (a mobile manipulator), whose base trace says nothing of
+    /// where its hand goes.
+    static bool hasTipTrace(const LevelComponent& component);
     /// Trace of one component along \p path (configurations of \p level),
     /// with every straight segment of the path subdivided as the level's space
-    /// interpolates it, so that a chain's tip follows its real arc.
+    /// interpolates it, so that a chain's tip follows its real arc; \p tip
+    /// traces the tip link (see tracePoint()).
     static std::vector<osg::Vec3d> trace(const Scene& scene, const Level& level,
                                          const LevelComponent& component,
-                                         const std::vector<std::vector<double>>& path);
+                                         const std::vector<std::vector<double>>& path,
+                                         bool tip = false);
 
     /// Adds a ribbon for \p path (configurations of \p level, a level of this
-    /// scene): one thick line strip per robot in \p color, \p width pixels wide.
+    /// scene): one thick line strip per robot in \p color, \p width pixels wide,
+    /// and for a mobile manipulator a dashed one more where its tip goes.
     /// Returns the ribbon's node, or nullptr if the path is empty or a
     /// configuration has the wrong size.
     osg::Node* addRibbon(const Level& level, const std::vector<std::vector<double>>& path,

@@ -135,8 +135,15 @@ void SceneGraphBuilder::addLabel(osg::Group& link, const RobotModel& model, int 
     if (const Shape* disk = diskShape(model))
         label = diskLabel(*disk, robotLabel(robot, index),
                           toOsg(disk->hasColor ? disk->color : robot.color));
-    else
-        label = robotTag(robot.name, color, link.getBound());
+    else {
+        // Above the link's shapes in the link's own frame, where the tag
+        // goes: link.getBound() is in its parent's frame, so a ghost's tag
+        // (its links already posed) landed at twice its offset.
+        osg::BoundingSphere body;
+        for (unsigned i = 0; i < link.getNumChildren(); ++i)
+            body.expandBy(link.getChild(i)->getBound());
+        label = robotTag(robot.name, color, body);
+    }
     label->setName(kLabelName);
     label->setNodeMask(labelsVisible_ ? ~0u : 0u);
     link.addChild(label);

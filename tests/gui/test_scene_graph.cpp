@@ -111,6 +111,53 @@ class TestSceneGraph : public QObject {
         QVERIFY(diskShape(*tree.robots[0].model) == nullptr);
     }
 
+    // Tags of robots that are not disks stand over their bodies, ghosts'
+    // too (a ghost's tag was placed at twice its link's offset, away from
+    // any body), and framing the scene leaves them out (a tag's size is in
+    // pixels: framed, the mobile manipulators shrank to a speck).
+    void tagsStandOverTheirBodiesAndStayOutOfTheFrame() {
+        const Scene scene = load("scenes/manipulators_crossing.yaml");
+        SceneGraphBuilder b;
+        QVERIFY(b.build(scene));
+        struct Tags : osg::NodeVisitor {
+            Tags() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
+            std::vector<std::pair<std::string, osg::Vec3d>> found;  // name, world position
+            void apply(osg::Geode& g) override {
+                for (unsigned i = 0; i < g.getNumDrawables(); ++i)
+                    if (auto* t = dynamic_cast<osgText::Text*>(g.getDrawable(i)))
+                        found.emplace_back(
+                            t->getText().createUTF8EncodedString(),
+                            osg::Vec3d(t->getPosition()) * osg::computeLocalToWorld(getNodePath()));
+            }
+        };
+        osg::Group* ghosts = child(b.root(), "ghosts");
+        for (const char* which : {"start", "goal"})
+            for (int r = 0; r < 2; ++r) {
+                Tags tags;
+                child(child(ghosts, which), scene.robots[r].name)->accept(tags);
+                QCOMPARE(tags.found.size(), size_t(1));
+                const std::vector<double>& q =
+                    std::string(which) == "start" ? scene.robots[r].start : scene.robots[r].goal;
+                const osg::Vec3d at = tags.found[0].second;
+                QVERIFY2(std::hypot(at.x() - q[0], at.y() - q[1]) < 0.3,
+                         qPrintable(QString("%1 tag of %2 at %3, %4; base at %5, %6")
+                                        .arg(which)
+                                        .arg(QString::fromStdString(scene.robots[r].name))
+                                        .arg(at.x())
+                                        .arg(at.y())
+                                        .arg(q[0])
+                                        .arg(q[1])));
+                QVERIFY(at.z() > 0.1 && at.z() < 1.5);
+            }
+        const osg::BoundingBox& frame = b.frameBounds();
+        QVERIFY(frame.valid());
+        QVERIFY2(frame.xMax() - frame.xMin() < 4.0 && frame.zMax() < 2.5,
+                 qPrintable(QString("frame %1..%2, top %3")
+                                .arg(frame.xMin())
+                                .arg(frame.xMax())
+                                .arg(frame.zMax())));
+    }
+
     void setConfigurationMovesTransformsOnly() {
         SceneGraphBuilder b;
         QVERIFY(b.build(load("scenes/crossing_disks.yaml")));
@@ -185,6 +232,48 @@ class TestSceneGraph : public QObject {
         QVERIFY(near(osg::Vec3d(v2->back()), osg::Vec3d(0, 0.8, 0), 1e-6));
         b.clearRibbons();
         QCOMPARE(b.ribbonCount(), 0);
+    }
+
+    // #16: a mobile manipulator's ribbon showed only where its base went.
+    // Each one now draws a dashed second strip where its tip goes: from the
+    // tip link's pose at the start to the one at the goal, off the base's
+    // line. Disks and fixed-base chains keep one strip each.
+    void mobileManipulatorsTraceTheirTips() {
+        const Scene scene = load("scenes/manipulators_crossing.yaml");
+        SceneGraphBuilder b;
+        QVERIFY(b.build(scene));
+        const Level& full = b.fullLevel();
+        QCOMPARE(full.components.size(), size_t(2));
+        osg::Node* node = b.addRibbon(full, {full.start, full.goal});
+        QVERIFY(node);
+        osg::Geode* geode = node->asGeode();
+        QCOMPARE(geode->getNumDrawables(), 4u);  // base and tip of each
+        QCOMPARE(b.ribbonCount(), 1);
+        std::vector<Eigen::Isometry3d> poses;
+        for (unsigned k = 0; k < 2; ++k) {
+            const LevelComponent& c = full.components[k];
+            QVERIFY(SceneGraphBuilder::hasTipTrace(c));
+            auto* base = geode->getDrawable(2 * k)->asGeometry();
+            auto* tip = geode->getDrawable(2 * k + 1)->asGeometry();
+            QCOMPARE(QString::fromStdString(tip->getName()),
+                     QString::fromStdString(scene.robots[c.robot].name + " tip"));
+            QVERIFY(tip->getStateSet() &&
+                    tip->getStateSet()->getAttribute(osg::StateAttribute::LINESTIPPLE));
+            auto* bv = static_cast<osg::Vec3Array*>(base->getVertexArray());
+            auto* tv = static_cast<osg::Vec3Array*>(tip->getVertexArray());
+            QVERIFY(tv->size() > 3);
+            c.linkPoses(scene, full.start.data(), poses);
+            const Eigen::Vector3d t0 = poses[c.model->tipLink()].translation();
+            QVERIFY(near(osg::Vec3d(tv->front()), osg::Vec3d(t0.x(), t0.y(), t0.z()), 1e-5));
+            c.linkPoses(scene, full.goal.data(), poses);
+            const Eigen::Vector3d t1 = poses[c.model->tipLink()].translation();
+            QVERIFY(near(osg::Vec3d(tv->back()), osg::Vec3d(t1.x(), t1.y(), t1.z()), 1e-5));
+            QVERIFY((osg::Vec3d(tv->front()) - osg::Vec3d(bv->front())).length() > 0.1);
+        }
+        // A disk has no tip.
+        SceneGraphBuilder disks;
+        QVERIFY(disks.build(load("scenes/crossing_disks.yaml")));
+        QVERIFY(!SceneGraphBuilder::hasTipTrace(disks.fullLevel().components[0]));
     }
 
     void ribbonTracesChainTipAlongItsArc() {
