@@ -46,6 +46,7 @@ class MinimaTreeView;
 class ParameterPanel;
 class PlaybackBar;
 class SceneView;
+class ViewLegend;
 struct MinimumRecord;
 
 /// Main window. A scene that fails to load leaves the open one as it was and
@@ -152,6 +153,8 @@ class MainWindow : public QMainWindow {
     SceneView* sceneView() const { return view_; }
     /// The Compare panel.
     ComparePanel* comparePanel() const { return comparePanel_; }
+    /// The legend over the 3D view.
+    ViewLegend* legend() const { return legend_; }
     /// The minimum whose ribbon the pointer is on in the 3D view (its halo
     /// shown), or -1.
     int hoveredMinimum() const;
@@ -249,6 +252,10 @@ class MainWindow : public QMainWindow {
     /// Compare (MainWindowCompare.cpp): draws, marks and lists the minima
     /// selected beside the selected one.
     void updateComparison();
+    /// Says in the view's legend what the drawn colours stand for.
+    void updateLegend();
+    /// The paths of \p id's siblings that are not hidden, their names in \p names.
+    std::vector<Path> shownSiblings(int id, std::vector<std::string>* names) const;
     /// Picking (MainWindowPicking.cpp): hovering a ribbon in the view
     /// highlights it and names its minimum; clicking selects that minimum,
     /// Ctrl- or Shift-clicking adds it to the comparison.
@@ -290,6 +297,7 @@ class MainWindow : public QMainWindow {
     QDockWidget* chartDock_ = nullptr;
     QDockWidget* compareDock_ = nullptr;
     ComparePanel* comparePanel_ = nullptr;
+    ViewLegend* legend_ = nullptr;
     std::vector<int> compared_;  ///< Minima compared with the selected one.
     ConvergenceChart* chart_ = nullptr;
     QLabel* sceneInfo_ = nullptr;

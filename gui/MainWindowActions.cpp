@@ -20,25 +20,29 @@
 #include "MinimaTreeView.h"
 #include "PlaybackBar.h"
 #include "SceneView.h"
+#include "ViewLegend.h"
 
 namespace mex {
 
 void MainWindow::createActions() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* open = file->addAction(tr("&Open Scene..."), this, &MainWindow::openDialog);
-    open->setShortcut(QKeySequence::Open);
+    // Keys are spelled out, not QKeySequence's standard ones: those depend on
+    // the desktop (Quit has none outside KDE and GNOME, Redo is Ctrl+Y or
+    // Ctrl+Shift+Z), and the README and the manual list one set.
+    open->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_O));
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
     reloadAction_ = file->addAction(tr("&Reload"), this, [this] { reload(); });
-    reloadAction_->setShortcuts({QKeySequence(Qt::Key_F5), QKeySequence::Refresh});
+    reloadAction_->setShortcut(QKeySequence(Qt::Key_F5));
     file->addAction(tr("Save &As Scene..."), this, &MainWindow::saveSceneAsDialog)
-        ->setShortcut(QKeySequence::SaveAs);
+        ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
     file->addSeparator();
     file->addAction(tr("Open Sess&ion..."), this, &MainWindow::openSessionDialog)
         ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
     saveSessionAction_ =
         file->addAction(tr("Sa&ve Session..."), this, &MainWindow::saveSessionDialog);
-    saveSessionAction_->setShortcut(QKeySequence::Save);
+    saveSessionAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_S));
     file->addSeparator();
     exportMinimaAction_ =
         file->addAction(tr("Export &Minima (JSON)..."), this, &MainWindow::exportMinimaDialog);
@@ -55,7 +59,7 @@ void MainWindow::createActions() {
     recordAction_->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F12));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-    quit->setShortcut(QKeySequence::Quit);
+    quit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Q));
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
     treeUndo_ = new QUndoStack(this);
@@ -72,9 +76,10 @@ void MainWindow::createActions() {
     });
     QAction* undo = undoGroup_->createUndoAction(this, tr("&Undo"));
     undo->setObjectName(QStringLiteral("undoAction"));
-    undo->setShortcut(QKeySequence::Undo);
+    undo->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
     QAction* redo = undoGroup_->createRedoAction(this, tr("&Redo"));
-    redo->setShortcut(QKeySequence::Redo);
+    redo->setShortcuts(
+        {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
     edit->addAction(undo);
     edit->addAction(redo);
     connect(treeView_, &MinimaTreeView::hideRequested, this, [this](int id) {
@@ -135,7 +140,7 @@ void MainWindow::createActions() {
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     QAction* manual = help->addAction(tr("&Manual"), this, &MainWindow::showManual);
     manual->setObjectName(QStringLiteral("manualAction"));
-    manual->setShortcut(QKeySequence::HelpContents);
+    manual->setShortcut(QKeySequence(Qt::Key_F1));
     manual->setStatusTip(tr("How to explore, and every shortcut"));
     help->addAction(tr("&About"), this, [this] {
         QMessageBox::about(this, tr("About Motion Explorer"),
@@ -153,10 +158,13 @@ void shortcutRows(const QMenu* menu, const QString& path, QString& rows) {
         const QString name = QString(a->text()).remove('&');
         if (a->menu())
             shortcutRows(a->menu(), path + " > " + name, rows);
-        else if (!a->shortcut().isEmpty())
+        else if (!a->shortcut().isEmpty()) {
+            QStringList keys;
+            for (const QKeySequence& k : a->shortcuts())
+                keys << k.toString(QKeySequence::NativeText).toHtmlEscaped();
             rows += QStringLiteral("<tr><td>%1 &gt; %2</td><td><b>%3</b></td></tr>")
-                        .arg(path, name.toHtmlEscaped(),
-                             a->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped());
+                        .arg(path, name.toHtmlEscaped(), keys.join(", "));
+        }
     }
 }
 }  // namespace
@@ -254,6 +262,9 @@ void MainWindow::createViewActions(QMenu* menu) {
            [this](bool v) { view_->setOrthographic(v); });
     toggle(tr("Robot &Labels"), "labels", true, QKeySequence(Qt::CTRL | Qt::Key_L),
            [this](bool v) { view_->builder().setLabelsVisible(v); });
+    legend_ = new ViewLegend(view_);
+    toggle(tr("L&egend"), "legend", true, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L),
+           [this](bool v) { legend_->setWanted(v); });
 }
 
 void MainWindow::onMinimaHidden() {

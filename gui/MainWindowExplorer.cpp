@@ -259,11 +259,9 @@ void MainWindow::selectMinimum(int id) {
     } else {
         const MinimumRecord& r = model_->record(selected_);
         const Level& level = bundle()->levels()[r.level];
-        std::vector<Path> siblings;
-        for (int s : model_->children(r.parent))
-            if (s != selected_ && !model_->isHidden(s))
-                siblings.push_back(model_->record(s).path);
-        overlay_->showMinimum(level, r.path, siblings);
+        std::vector<std::string> names;
+        const std::vector<Path> siblings = shownSiblings(selected_, &names);
+        overlay_->showMinimum(level, r.path, siblings, names);
         played_ = PathInterpolator(scene(), level, r.path);
         playback_->setTrack(played_.durationHint(), played_.waypointFractions());
         // Same place along the path, so flipping between siblings compares them.

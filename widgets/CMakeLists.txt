@@ -24,6 +24,7 @@ add_library(mex_widgets
   ExplorationOverlay.cpp
   ConvergenceChart.cpp
   ComparePanel.cpp
+  ViewLegend.cpp
 )
 target_include_directories(mex_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mex_widgets PUBLIC mex_core mex_plot Qt5::Widgets mex_osg)

@@ -59,8 +59,10 @@ void ComparePanel::setRows(const std::vector<Row>& rows) {
     for (size_t i = 0; i < rows.size(); ++i) {
         const Row& r = rows[i];
         const int row = static_cast<int>(i);
+        // No colour (the selected one draws its robots' own): no swatch,
+        // where an invalid colour would fill black.
         QPixmap swatch(12, 12);
-        swatch.fill(r.color);
+        swatch.fill(r.color.isValid() ? r.color : QColor(Qt::transparent));
         QTableWidgetItem* name =
             cell(row, NameColumn, i == 0 ? tr("%1 (selected)").arg(r.name) : r.name, Qt::AlignLeft);
         name->setIcon(QIcon(swatch));

@@ -37,12 +37,15 @@ ExplorationOverlay::~ExplorationOverlay() {
 }
 
 bool ExplorationOverlay::showMinimum(const Level& level, const Path& path,
-                                     const std::vector<Path>& siblings) {
+                                     const std::vector<Path>& siblings,
+                                     const std::vector<std::string>& siblingNames) {
     if (!builder_.hasScene() || path.empty() || !builder_.setLevel(level, path.front()))
         return false;
     level_ = level;
     path_ = path;
     siblings_ = siblings;
+    siblingNames_ =
+        siblingNames.size() == siblings.size() ? siblingNames : std::vector<std::string>{};
     compared_.clear();
     highlighted_.clear();
     redrawRibbons();
@@ -77,6 +80,7 @@ void ExplorationOverlay::placeComparedBodies() {
 void ExplorationOverlay::clear() {
     path_.clear();
     siblings_.clear();
+    siblingNames_.clear();
     compared_.clear();
     comparedBodies_.clear();
     pickable_.clear();
@@ -118,18 +122,35 @@ void ExplorationOverlay::redrawRibbons() {
                 return true;
         return false;
     };
+    // Siblings are told apart by name, at the middle of their first robot's line.
+    auto tag = [this](osg::Node* ribbon, const std::string& name, const osg::Vec4f& color) {
+        const osg::Geode* g = ribbon && !name.empty() ? ribbon->asGeode() : nullptr;
+        const osg::Geometry* line =
+            g && g->getNumDrawables() ? g->getDrawable(0)->asGeometry() : nullptr;
+        const auto* v =
+            line ? dynamic_cast<const osg::Vec3Array*>(line->getVertexArray()) : nullptr;
+        if (v && !v->empty())
+            builder_.addRibbonTag(osg::Vec3d((*v)[v->size() / 2]), name, color);
+    };
     if (siblingsVisible_)
-        for (const Path& s : siblings_)
-            if (!compared(s))
-                siblingsDrawn.push_back(
-                    {builder_.addRibbon(level_, s, kSiblingColor, kSiblingWidth),
-                     RibbonHit{Kind::Sibling, s, 0.0}});
+        for (size_t i = 0; i < siblings_.size(); ++i) {
+            const Path& s = siblings_[i];
+            if (compared(s))
+                continue;
+            osg::Node* n = builder_.addRibbon(level_, s, kSiblingColor, kSiblingWidth);
+            siblingsDrawn.push_back({n, RibbonHit{Kind::Sibling, s, 0.0}});
+            if (!siblingNames_.empty())
+                tag(n, siblingNames_[i], kSiblingColor);
+        }
     std::vector<std::pair<osg::ref_ptr<osg::Node>, RibbonHit>> comparedDrawn;
-    for (size_t i = 0; i < compared_.size(); ++i)
-        comparedDrawn.push_back(
-            {builder_.addRibbon(level_, compared_[i].path(), compareColor(static_cast<int>(i)),
-                                kComparedWidth),
-             RibbonHit{Kind::Compared, compared_[i].path(), 0.0}});
+    for (size_t i = 0; i < compared_.size(); ++i) {
+        const osg::Vec4f color = compareColor(static_cast<int>(i));
+        osg::Node* n = builder_.addRibbon(level_, compared_[i].path(), color, kComparedWidth);
+        comparedDrawn.push_back({n, RibbonHit{Kind::Compared, compared_[i].path(), 0.0}});
+        for (size_t j = 0; j < siblings_.size() && !siblingNames_.empty(); ++j)
+            if (siblings_[j] == compared_[i].path())
+                tag(n, siblingNames_[j], color);
+    }
     placeComparedBodies();
     if (ribbonVisible_)
         pickable(builder_.addRobotRibbons(level_, path_, kRibbonWidth), Kind::Selected, path_);

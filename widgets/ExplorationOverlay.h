@@ -56,10 +56,12 @@ class ExplorationOverlay {
     explicit ExplorationOverlay(SceneGraphBuilder& builder);
     ~ExplorationOverlay();
 
-    /// Shows \p path on \p level as the selected minimum, \p siblings thinner;
-    /// the robots of \p level stand at the path's start. False if the level
-    /// or path does not fit the scene.
-    bool showMinimum(const Level& level, const Path& path, const std::vector<Path>& siblings);
+    /// Shows \p path on \p level as the selected minimum, \p siblings thinner,
+    /// each tagged at its middle with its entry of \p siblingNames (if
+    /// given); the robots of \p level stand at the path's start. False if
+    /// the level or path does not fit the scene.
+    bool showMinimum(const Level& level, const Path& path, const std::vector<Path>& siblings,
+                     const std::vector<std::string>& siblingNames = {});
     /// Overlays \p paths, minima of the selected one's level, as ribbons in
     /// compareColor(0), compareColor(1), ... with their robots at the moment
     /// of setMoment(). Empty stops comparing; showMinimum() and clear() do too.
@@ -122,6 +124,7 @@ class ExplorationOverlay {
     Level level_;
     Path path_;
     std::vector<Path> siblings_;
+    std::vector<std::string> siblingNames_;  ///< Empty, or one per sibling.
     std::vector<PathInterpolator> compared_;
     std::vector<osg::Node*> comparedBodies_;  ///< Owned by the builder's ribbons.
     /// The ribbons drawn, with what each shows, in tie order (see ribbonAt).

@@ -1,5 +1,7 @@
 #include "MinimaTreeModel.h"
 
+#include "ConvergencePlot.h"
+
 #include <set>
 
 #include <QColor>
@@ -150,6 +152,10 @@ QVariant MinimaTreeModel::data(const QModelIndex& index, int role) const {
         return QColor(Qt::gray);
     if (role == Qt::DecorationRole && index.column() == 0 && marks_.count(id))
         return marks_.at(id);
+    // The level in the convergence chart's colour for it: rows and curves
+    // of one level are told by one colour.
+    if (role == Qt::DecorationRole && index.column() == LevelColumn && !root)
+        return convergenceColor(r.level);
     if (role == Qt::FontRole && id == expanding_) {
         QFont bold;
         bold.setBold(true);

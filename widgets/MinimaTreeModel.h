@@ -17,7 +17,8 @@
 namespace mex {
 
 /// Item model over a snapshot of the local-minima tree. Columns: name
-/// ("p0.1"), level (1-based, with its dof), cost, found at. Invalid minima
+/// ("p0.1"), level (1-based, with its dof, and a swatch of the colour the
+/// convergence chart draws that level in), cost, found at. Invalid minima
 /// (restored from a session whose scene changed) are greyed and named
 /// "p0.1 (invalid)".
 class MinimaTreeModel : public QAbstractItemModel {

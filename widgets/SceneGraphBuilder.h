@@ -119,6 +119,10 @@ class SceneGraphBuilder {
     /// moment. Nullptr if \p x does not fit the level.
     osg::Node* addTintedBodies(const Level& level, const std::vector<double>& x,
                                const osg::Vec4f& tint);
+    /// Adds, with the ribbons, a name tag \p text in \p color at world point
+    /// \p at (a ribbon's middle): it keeps its size on the screen and is
+    /// drawn over everything, as the robots' tags are. Removed by clearRibbons().
+    osg::Node* addRibbonTag(const osg::Vec3d& at, const std::string& text, const osg::Vec4f& color);
     /// Removes \p node, one that an add function above returned, alone.
     void removeRibbonNode(osg::Node* node);
     /// Adds, with the ribbons, a dot on each robot's trace of \p path at

@@ -128,6 +128,14 @@ osg::Node* SceneGraphBuilder::addTimeTicks(const Level& level,
     return geode.get();
 }
 
+osg::Node* SceneGraphBuilder::addRibbonTag(const osg::Vec3d& at, const std::string& text,
+                                           const osg::Vec4f& color) {
+    osg::ref_ptr<osg::Node> tag = robotTag(text, color, osg::BoundingSphere(at, 0.0f));
+    tag->setName("ribbon tag");
+    ribbons_->addChild(tag);
+    return tag.get();
+}
+
 void SceneGraphBuilder::addLabel(osg::Group& link, const RobotModel& model, int index,
                                  const osg::Vec4f& color) {
     const Robot& robot = scene_.robots[index];

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 namespace mex {
 
@@ -89,11 +90,14 @@ std::string ParameterSpec::format(double value) const {
         return value != 0.0 ? "true" : "false";
     if (type == Type::Integer)
         return std::to_string(std::llround(value));
-    // The shortest text that reads back to the same double.
+    // The shortest text that reads back to the same double, without an
+    // exponent where a person would write none ("60", not "6e+01").
     char buffer[32];
+    const double size = std::fabs(value);
+    const bool plain = size == 0.0 || (size >= 1e-4 && size < 1e15);
     for (int digits = 1; digits <= 17; ++digits) {
         std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
-        if (std::strtod(buffer, nullptr) == value)
+        if (std::strtod(buffer, nullptr) == value && (!plain || !std::strchr(buffer, 'e')))
             break;
     }
     return buffer;

@@ -4,8 +4,11 @@
 
 #include <functional>
 
+#include <osgText/Text>
+
 #include <QComboBox>
 #include <QDockWidget>
+#include <QFile>
 #include <QHeaderView>
 #include <QLabel>
 #include <QMenuBar>
@@ -25,6 +28,8 @@
 #include <QUndoStack>
 
 #include "ComparePanel.h"
+#include "ConvergenceChart.h"
+#include "ConvergencePlot.h"
 #include "ExplorationOverlay.h"
 #include "ExplorerWorker.h"
 #include "FiberBundleEditor.h"
@@ -37,9 +42,11 @@
 #include "SceneView.h"
 #include "SuggestionDialog.h"
 #include "VideoFrames.h"
+#include "ViewLegend.h"
 
 using namespace mex;
 using mex::test::closeTo;
+using mex::test::countAll;
 using mex::test::countNear;
 
 class TestMainWindow : public QObject {
@@ -389,6 +396,37 @@ class TestMainWindow : public QObject {
         QVERIFY2(table->item(1, 3)->text().startsWith("disk"),
                  qPrintable(table->item(1, 3)->text()));
         QVERIFY(table->item(1, 4)->text().endsWith("%"));
+        // The legend over the view ties the colours to the tree's names: the
+        // selected one's robots, the compared one in its colour, the level in
+        // the chart's colour, which the tree's level column shows too.
+        ViewLegend* legend = w.legend();
+        QVERIFY(legend && legend->isVisible());
+        QStringList texts;
+        for (const auto& e : legend->entries())
+            texts << e.text;
+        QVERIFY2(texts.contains(m.name(b) + ", selected: disk1, disk2"),
+                 qPrintable(texts.join(" | ")));
+        QVERIFY2(texts.contains(m.name(a) + ", compared"), qPrintable(texts.join(" | ")));
+        const QColor levelColor = convergenceColor(m.record(b).level);
+        QCOMPARE(
+            m.data(m.indexOf(b, MinimaTreeModel::LevelColumn), Qt::DecorationRole).value<QColor>(),
+            levelColor);
+        QCOMPARE(
+            convergenceColor(
+                w.findChild<ConvergenceChart*>("convergenceChart")->curves().back().colorIndex),
+            levelColor);
+        const QImage key = legend->grab().toImage();
+        QVERIFY(countAll(key, closeTo(m.mark(a), 30)) > 10);
+        QVERIFY(countAll(key, closeTo(levelColor, 30)) > 10);
+        const float f = SceneGraphBuilder::kRobotRibbonShade;
+        QVERIFY(countAll(key, closeTo(QColor::fromRgbF(0.95 * f, 0.55 * f, 0.1 * f), 30)) > 10);
+        // View > Legend hides it.
+        QAction* toggle = w.findChild<QAction*>("legendAction");
+        QVERIFY(toggle && toggle->isChecked());
+        toggle->trigger();
+        QVERIFY(!legend->isVisible());
+        toggle->trigger();
+        QVERIFY(legend->isVisible());
         // A plain click compares nothing again.
         click(a, Qt::NoModifier);
         QCOMPARE(w.overlay().comparedCount(), 0);
@@ -417,6 +455,19 @@ class TestMainWindow : public QObject {
         w.minimaView()->selectId(a);
         QCOMPARE(w.selectedMinimum(), a);
         SceneView* view = w.sceneView();
+        // The sibling's ribbon carries its name (the tree's), the selected one none.
+        struct Texts : osg::NodeVisitor {
+            Texts() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
+            QStringList found;
+            void apply(osg::Geode& g) override {
+                if (g.getName() == "ribbon tag")
+                    for (unsigned i = 0; i < g.getNumDrawables(); ++i)
+                        if (auto* t = dynamic_cast<osgText::Text*>(g.getDrawable(i)))
+                            found << QString::fromStdString(t->getText().createUTF8EncodedString());
+            }
+        } tags;
+        view->builder().root()->accept(tags);
+        QCOMPARE(tags.found, QStringList{m.name(b)});
         // A frame drawn: the camera's matrices are set.
         const QImage before = view->screenshot();
         const mex::test::ColorClass teal = closeTo(QColor(26, 166, 153), 60);
@@ -480,6 +531,46 @@ class TestMainWindow : public QObject {
         QCOMPARE(w.selectedMinimum(), b);
         QCOMPARE(w.minimaView()->selectedIds(), (std::vector<int>{a, b}));
         QCOMPARE(w.overlay().comparedCount(), 1);
+    }
+
+    // #16: the README's keys had drifted from the application (Space was
+    // said to refit the camera; it plays). The README's key table, between
+    // its <!-- keys --> markers, must be exactly the menus' shortcuts.
+    void readmeKeyTableIsTheMenusShortcuts() {
+        MainWindow w;
+        QStringList rows;
+        std::function<void(const QMenu*, const QString&)> collect = [&](const QMenu* menu,
+                                                                        const QString& path) {
+            for (QAction* a : menu->actions()) {
+                const QString name = QString(a->text()).remove('&');
+                if (a->menu())
+                    collect(a->menu(), path + " → " + name);
+                else
+                    for (const QKeySequence& k : a->shortcuts()) {
+                        const QString row =
+                            QString("| %1 | %2 → %3 |")
+                                .arg(k.toString(QKeySequence::PortableText), path, name);
+                        if (!rows.contains(row))  // a standard key may repeat one given
+                            rows << row;
+                    }
+            }
+        };
+        for (QAction* a : w.menuBar()->actions())
+            if (a->menu())
+                collect(a->menu(), QString(a->text()).remove('&'));
+        QFile readme(MEX_SOURCE_DIR "/README.md");
+        QVERIFY(readme.open(QIODevice::ReadOnly | QIODevice::Text));
+        const QString text = QString::fromUtf8(readme.readAll());
+        const int begin = text.indexOf("<!-- keys -->"), end = text.indexOf("<!-- /keys -->");
+        QVERIFY2(begin >= 0 && end > begin, "README.md has no <!-- keys --> table");
+        QStringList table;
+        for (const QString& line : text.mid(begin, end - begin).split('\n'))
+            if (line.startsWith("| ") && !line.startsWith("| Key") && !line.startsWith("|--"))
+                table << line.trimmed();
+        if (table != rows)
+            for (const QString& row : rows)
+                qInfo().noquote() << row;  // what the table should read
+        QCOMPARE(table, rows);
     }
 
     void usableAt1024By700() {

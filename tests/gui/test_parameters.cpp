@@ -62,6 +62,21 @@ std::string loadError(const std::string& yaml) {
 class TestParameters : public QObject {
     Q_OBJECT
   private slots:
+    // The form showed the default budget as "6e+01 s": the shortest text
+    // that reads back, but not what a person writes. Plain where plain fits.
+    void numbersReadAsAPersonWritesThem() {
+        const ParameterSpec* budget = parameterByKey("budget");
+        QVERIFY(budget);
+        QCOMPARE(budget->format(60.0), std::string("60"));
+        QCOMPARE(budget->format(45000.0), std::string("45000"));
+        QCOMPARE(budget->format(0.015), std::string("0.015"));
+        QCOMPARE(budget->format(2.5), std::string("2.5"));
+        QCOMPARE(budget->format(1e-6), std::string("1e-06"));
+        QCOMPARE(budget->format(0.0), std::string("0"));
+        for (double v : {60.0, 45000.0, 0.1 + 0.2, 1e-6, 123456789.125})
+            QCOMPARE(std::strtod(budget->format(v).c_str(), nullptr), v);
+    }
+
     void everyParameterRoundTripsThroughEveryEntryPoint() {
         ParameterPanel panel;
         for (const ParameterSpec& spec : parameterTable()) {
