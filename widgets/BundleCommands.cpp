@@ -19,35 +19,36 @@ QString tr(const char* text) {
 
 }  // namespace
 
-// --- AddBundleCommand ---
+// --- BundleCommand, AddBundleCommand, DeleteBundleCommand ---
+
+BundleCommand::BundleCommand(Direction direction, BundleDocument* doc, int index, BundleSpec spec)
+    : direction_(direction), doc_(doc), index_(index), spec_(std::move(spec)) {}
+
+void BundleCommand::redo() {
+    direction_ == Direction::Insert ? insert() : remove();
+}
+
+void BundleCommand::undo() {
+    direction_ == Direction::Insert ? remove() : insert();
+}
+
+void BundleCommand::insert() {
+    doc_->insertBundle(index_, spec_, origin_);
+}
+
+void BundleCommand::remove() {
+    // Saved in between, it is an entry of the file now: insert() puts that back.
+    spec_ = doc_->takeBundle(index_, &origin_);
+}
 
 AddBundleCommand::AddBundleCommand(BundleDocument* doc, int index, BundleSpec spec)
-    : doc_(doc), index_(index), spec_(std::move(spec)) {
-    setText(tr("new sequence '%1'").arg(QString::fromStdString(spec_.name)));
+    : BundleCommand(Direction::Insert, doc, index, spec) {  // a copy: spec names it below
+    setText(tr("new sequence '%1'").arg(QString::fromStdString(spec.name)));
 }
-
-void AddBundleCommand::redo() {
-    doc_->insertBundle(index_, spec_, origin_);
-}
-
-void AddBundleCommand::undo() {
-    // Saved in between, it is an entry of the file now: redo puts that back.
-    spec_ = doc_->takeBundle(index_, &origin_);
-}
-
-// --- DeleteBundleCommand ---
 
 DeleteBundleCommand::DeleteBundleCommand(BundleDocument* doc, int index)
-    : doc_(doc), index_(index), spec_(doc->bundle(index)) {
-    setText(tr("delete sequence '%1'").arg(QString::fromStdString(spec_.name)));
-}
-
-void DeleteBundleCommand::redo() {
-    spec_ = doc_->takeBundle(index_, &origin_);
-}
-
-void DeleteBundleCommand::undo() {
-    doc_->insertBundle(index_, spec_, origin_);
+    : BundleCommand(Direction::Remove, doc, index, doc->bundle(index)) {
+    setText(tr("delete sequence '%1'").arg(QString::fromStdString(doc->bundle(index).name)));
 }
 
 // --- RenameBundleCommand ---

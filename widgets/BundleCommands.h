@@ -14,39 +14,47 @@
 
 namespace mex {
 
-/// Adds a new sequence.
-class AddBundleCommand : public QUndoCommand {
+/// Inserts or removes one sequence: what AddBundleCommand and
+/// DeleteBundleCommand share, since each is the other's undo. The sequence
+/// keeps its origin (the file's entry it is, BundleDocument::origin) through
+/// both, so that a deletion undone saves as the entry it was.
+class BundleCommand : public QUndoCommand {
+  public:
+    /// Does the edit.
+    void redo() override;
+    /// Reverts it.
+    void undo() override;
+
+  protected:
+    /// Which way redo() goes.
+    enum class Direction { Insert, Remove };
+    /// Inserts \p spec as (or removes) sequence \p index of \p doc; \p spec
+    /// is what a removal puts back on undo.
+    BundleCommand(Direction direction, BundleDocument* doc, int index, BundleSpec spec);
+
+  private:
+    void insert();
+    void remove();
+
+    Direction direction_;
+    BundleDocument* doc_;
+    int index_;
+    BundleSpec spec_;
+    int origin_ = -1;  ///< -1: new, until it has been saved and taken out.
+};
+
+/// Adds a new sequence (see BundleCommand).
+class AddBundleCommand : public BundleCommand {
   public:
     /// Inserts \p spec as sequence \p index of \p doc.
     AddBundleCommand(BundleDocument* doc, int index, BundleSpec spec);
-    /// Inserts the sequence.
-    void redo() override;
-    /// Removes it again.
-    void undo() override;
-
-  private:
-    BundleDocument* doc_;
-    int index_;
-    BundleSpec spec_;
-    int origin_ = -1;
 };
 
-/// Deletes a sequence; undo puts it back where it was, as the file's entry it
-/// was (so that saving after the undo leaves that entry as it is).
-class DeleteBundleCommand : public QUndoCommand {
+/// Deletes a sequence (see BundleCommand).
+class DeleteBundleCommand : public BundleCommand {
   public:
     /// Deletes sequence \p index of \p doc.
     DeleteBundleCommand(BundleDocument* doc, int index);
-    /// Takes the sequence out.
-    void redo() override;
-    /// Puts it back.
-    void undo() override;
-
-  private:
-    BundleDocument* doc_;
-    int index_;
-    BundleSpec spec_;
-    int origin_ = -1;
 };
 
 /// Renames a sequence.

@@ -49,6 +49,21 @@ using mex::test::closeTo;
 using mex::test::countAll;
 using mex::test::countNear;
 
+namespace {
+/// Shows \p w at \p size, opens scenes/\p scene and expands the root;
+/// false if any step failed or the expansion did not end within a minute.
+bool showAndExpandRoot(MainWindow& w, const char* scene, QSize size) {
+    w.setErrorDialogsEnabled(false);
+    w.resize(size);
+    w.show();
+    if (!QTest::qWaitForWindowExposed(&w) ||
+        !w.openScene(QStringLiteral(MEX_SOURCE_DIR "/scenes/") + scene))
+        return false;
+    QSignalSpy finished(w.worker(), &ExplorerWorker::finished);
+    return w.expandNode(0) && finished.wait(60000);
+}
+}  // namespace
+
 class TestMainWindow : public QObject {
     Q_OBJECT
   private:
@@ -351,14 +366,7 @@ class TestMainWindow : public QObject {
         // drawn beside the selected one, its row carries its colour, and the
         // Compare panel lists both costs and which robot moves differently.
         MainWindow w;
-        w.setErrorDialogsEnabled(false);
-        w.resize(1000, 750);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.openScene(MEX_SOURCE_DIR "/scenes/crossing_disks.yaml"));
-        QSignalSpy finished(w.worker(), &ExplorerWorker::finished);
-        QVERIFY(w.expandNode(0));
-        QVERIFY(finished.wait(60000));
+        QVERIFY(showAndExpandRoot(w, "crossing_disks.yaml", QSize(1000, 750)));
         const MinimaTreeModel& m = *w.minimaModel();
         QVERIFY(m.children(0).size() >= 2);
         const int a = m.children(0)[0], b = m.children(0)[1];
@@ -441,14 +449,7 @@ class TestMainWindow : public QObject {
     // Ctrl+click on the other adds that one to the comparison.
     void hoverAndClickARibbonInTheView() {
         MainWindow w;
-        w.setErrorDialogsEnabled(false);
-        w.resize(1600, 1000);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.openScene(MEX_SOURCE_DIR "/scenes/bhattacharya_square.yaml"));
-        QSignalSpy finished(w.worker(), &ExplorerWorker::finished);
-        QVERIFY(w.expandNode(0));
-        QVERIFY(finished.wait(60000));
+        QVERIFY(showAndExpandRoot(w, "bhattacharya_square.yaml", QSize(1600, 1000)));
         const MinimaTreeModel& m = *w.minimaModel();
         QVERIFY(m.children(0).size() >= 2);
         const int a = m.children(0)[0], b = m.children(0)[1];
