@@ -48,6 +48,7 @@ bool ExplorationOverlay::showMinimum(const Level& level, const Path& path,
         siblingNames.size() == siblings.size() ? siblingNames : std::vector<std::string>{};
     compared_.clear();
     highlighted_.clear();
+    halo_ = nullptr;
     redrawRibbons();
     return true;
 }
@@ -85,6 +86,7 @@ void ExplorationOverlay::clear() {
     comparedBodies_.clear();
     pickable_.clear();
     highlighted_.clear();
+    halo_ = nullptr;
     builder_.clearRibbons();
     roadmap_->removeChildren(0, roadmap_->getNumChildren());
     if (builder_.hasScene())
@@ -97,16 +99,8 @@ void ExplorationOverlay::redrawRibbons() {
     pickable_.clear();
     if (path_.empty())
         return;
-    // The halo is drawn after everything opaque, through the depth test: at
-    // the ribbon's own pixels it meets the ribbon's depth and loses (the
-    // first line drawn at a depth wins), so only its edges show around the
-    // ribbon, and what stands in front of the ribbon still hides it.
-    if (!highlighted_.empty())
-        if (osg::Node* halo =
-                builder_.addRibbon(level_, highlighted_, kHighlightColor, kHighlightWidth)) {
-            halo->setName("halo");
-            halo->getOrCreateStateSet()->setRenderBinDetails(11, "RenderBin");
-        }
+    halo_ = nullptr;  // cleared with the ribbons
+    drawHalo();
     using Kind = RibbonHit::Kind;
     auto pickable = [this](osg::Node* node, Kind kind, const Path& p) {
         if (node)
@@ -267,7 +261,27 @@ void ExplorationOverlay::setHighlighted(const Path& path) {
     if (path == highlighted_)
         return;
     highlighted_ = path;
-    redrawRibbons();
+    // Only the halo changes: hovering must not redraw every ribbon.
+    if (halo_)
+        builder_.removeRibbonNode(halo_);
+    halo_ = nullptr;
+    if (!path_.empty())
+        drawHalo();
+}
+
+void ExplorationOverlay::drawHalo() {
+    if (highlighted_.empty())
+        return;
+    // Drawn after everything opaque (its own render bin, so its place in the
+    // graph does not matter), through the depth test: at the ribbon's own
+    // pixels it meets the ribbon's depth and loses (the first line drawn at
+    // a depth wins), so only its edges show around the ribbon, and what
+    // stands in front of the ribbon still hides it.
+    halo_ = builder_.addRibbon(level_, highlighted_, kHighlightColor, kHighlightWidth);
+    if (!halo_)
+        return;
+    halo_->setName("halo");
+    halo_->getOrCreateStateSet()->setRenderBinDetails(11, "RenderBin");
 }
 
 void ExplorationOverlay::setRibbonVisible(bool visible) {

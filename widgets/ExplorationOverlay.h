@@ -116,6 +116,8 @@ class ExplorationOverlay {
 
   private:
     void redrawRibbons();
+    /// Draws the halo under highlighted_ (none when empty) into halo_.
+    void drawHalo();
     /// Puts the compared minima's tinted bodies at moment_.
     void placeComparedBodies();
 
@@ -130,6 +132,7 @@ class ExplorationOverlay {
     /// The ribbons drawn, with what each shows, in tie order (see ribbonAt).
     std::vector<std::pair<osg::ref_ptr<osg::Node>, RibbonHit>> pickable_;
     Path highlighted_;
+    osg::Node* halo_ = nullptr;  ///< Owned by the builder's ribbons.
     double moment_ = 0.0;
     bool ribbonVisible_ = true, siblingsVisible_ = true, roadmapVisible_ = false;
 };
