@@ -38,7 +38,9 @@ add_library(mex_core
   roadmap/DenseRoadmap.cpp
   minima/Comparison.cpp
   minima/Cycling.cpp
+  minima/Winding.cpp
   minima/Deformation.cpp
+  minima/KnownClasses.cpp
   minima/PathOptimizer.cpp
   minima/LocalMinimaTree.cpp
   io/JsonExport.cpp

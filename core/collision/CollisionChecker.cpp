@@ -42,7 +42,8 @@ struct CollisionChecker::Body {
     }
 };
 
-CollisionChecker::CollisionChecker(const Scene& scene, const Level& level) : scene_(scene) {
+CollisionChecker::CollisionChecker(const Scene& scene, const Level& level, double erosion)
+    : scene_(scene) {
     for (const Obstacle& o : scene.obstacles)
         obstacles_.push_back(CollisionGeometry::make(o.shape));
     for (const LevelComponent& c : level.components) {
@@ -74,6 +75,12 @@ CollisionChecker::CollisionChecker(const Scene& scene, const Level& level) : sce
                     continue;
                 body->selfPairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
             }
+        if (erosion > 0.0) {
+            size_t k = 0;
+            for (size_t l = 0; l < m.links().size(); ++l)
+                for (const Shape& s : m.links()[l].collisions)
+                    body->shapes[k++].geometry = CollisionGeometry::make(eroded(s, erosion));
+        }
         if (m.links().size() == 1 && body->shapes.size() > 1)
             for (const Placed& p : body->shapes)
                 body->radius =

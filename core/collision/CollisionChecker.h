@@ -24,7 +24,11 @@ struct CollisionGeometry;
 class CollisionChecker {
   public:
     /// Prepares geometry for \p level of \p scene (both must outlive the checker).
-    CollisionChecker(const Scene& scene, const Level& level);
+    /// With \p erosion > 0 every robot shape is eroded by that fraction of its
+    /// thinnest half extent (see eroded()); obstacles stay as they are, and
+    /// the self-collision pairs are those of the full geometry, so every
+    /// configuration valid for the full robots is valid here too.
+    CollisionChecker(const Scene& scene, const Level& level, double erosion = 0.0);
     ~CollisionChecker();
     CollisionChecker(const CollisionChecker&) = delete;
     CollisionChecker& operator=(const CollisionChecker&) = delete;

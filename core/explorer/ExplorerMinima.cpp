@@ -9,6 +9,7 @@
 #include "explorer/Explorer.h"
 #include "minima/Cycling.h"
 #include "minima/Deformation.h"
+#include "minima/KnownClasses.h"
 #include "minima/PathOptimizer.h"
 #include "roadmap/AlternativePaths.h"
 
@@ -34,20 +35,16 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     int optimized = 0;
     // Known minima of this parent, and the cycling ones hidden: new ones
     // must not deform into them.
-    std::vector<Path> known = e.hidden;
-    for (int child : tree_.node(id).children)
-        known.push_back(tree_.node(child).path);
     // Minima of one class converge to nearly one path (the optimizer keeps
     // classes and runs to a fixed point), so the tube only absorbs what its
     // tolerance leaves: wider, it merged an arm passing in front of the other
     // with one passing behind it.
-    const double tube = kSameMinimumTube * c.measure();
-    auto isKnown = [&](const Path& p) {
-        for (const Path& q : known)
-            if (deformable(c, p, q, 48, tube))
-                return true;
-        return false;
-    };
+    KnownClasses known(*scene_, c, kSameMinimumTube * c.measure());
+    for (const Path& p : e.hidden)
+        known.add(p);
+    for (int child : tree_.node(id).children)
+        known.add(tree_.node(child).path);
+    auto isKnown = [&](const Path& p) { return known.contains(p); };
     // Projection test: the minimum, projected, must deform into the parent.
     auto projectsOntoParent = [&](const Path& p) {
         if (k == 0)
@@ -110,11 +107,15 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
             done.push_back(job.get());  // all finished before `known` changes
         for (size_t i = 0; i < done.size(); ++i) {
             const Path& opt = done[i];
-            if (opt.empty() || added >= wanted || isKnown(opt))
+            if (opt.empty() || added >= wanted)
                 continue;
+            if (const int cls = known.find(opt); cls >= 0) {
+                known.addVariant(cls, opt);
+                continue;
+            }
             const bool loops = cycles(*scene_, c, opt);
             if (loops && !params_.showCycling) {
-                known.push_back(opt);  // hidden, but its variants need no optimizing
+                known.add(opt);  // hidden, but its variants need no optimizing
                 e.hidden.push_back(opt);
                 ++result.cyclingHidden;
                 continue;
@@ -124,7 +125,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
             const int nid = tree_.add(id, k, opt, cost, t, e.samples);
             tree_.node(nid).cycling = loops;
-            known.push_back(opt);
+            known.add(opt);
             result.added.push_back(nid);
             ++added;
             if (onMinimum)

@@ -114,4 +114,60 @@ bool Shape::contains(const Eigen::Vector3d& pOwner) const {
     return false;
 }
 
+Shape eroded(const Shape& shape, double fraction) {
+    Shape out = shape;
+    if (fraction <= 0.0)
+        return out;
+    switch (shape.type) {
+        case ShapeType::Sphere:
+        case ShapeType::Capsule:
+            out.radius *= 1.0 - fraction;
+            break;
+        case ShapeType::Box: {
+            const double depth = fraction * 0.5 * shape.size.minCoeff();
+            out.size = (shape.size.array() - 2.0 * depth).matrix();
+            break;
+        }
+        case ShapeType::Cylinder:
+        case ShapeType::Disk: {
+            // A disk moves in the plane of its robot: only its radius meets
+            // anything, however flat it is drawn.
+            const double thinnest = shape.type == ShapeType::Disk
+                                        ? shape.radius
+                                        : std::min(shape.radius, 0.5 * shape.length);
+            const double depth = fraction * thinnest;
+            out.radius -= depth;
+            out.length = std::max(0.0, shape.length - 2.0 * depth);
+            break;
+        }
+        case ShapeType::Mesh: {
+            if (!shape.mesh || shape.mesh->vertices.empty())
+                break;
+            Eigen::Vector3d lo = shape.mesh->vertices.front(), hi = lo;
+            for (const auto& v : shape.mesh->vertices) {
+                lo = lo.cwiseMin(v);
+                hi = hi.cwiseMax(v);
+            }
+            const Eigen::Vector3d centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+            // Flat meshes (a plate of zero thickness) erode along their other axes.
+            double thinnest = 0.0;
+            for (int i = 0; i < 3; ++i)
+                if (half[i] > 0.0 && (thinnest == 0.0 || half[i] < thinnest))
+                    thinnest = half[i];
+            const double depth = fraction * thinnest;
+            Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+            for (int i = 0; i < 3; ++i)
+                if (half[i] > 0.0)
+                    scale[i] = (half[i] - depth) / half[i];
+            auto mesh = std::make_shared<TriangleMesh>(*shape.mesh);
+            for (auto& v : mesh->vertices)
+                v = centre + (v - centre).cwiseProduct(scale);
+            mesh->scale = shape.mesh->scale.cwiseProduct(scale);
+            out.mesh = std::move(mesh);
+            break;
+        }
+    }
+    return out;
+}
+
 }  // namespace mex

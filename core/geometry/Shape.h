@@ -65,4 +65,10 @@ struct Shape {
     bool contains(const Eigen::Vector3d& p) const;
 };
 
+/// \p shape eroded by \p fraction (in [0, 1)) of its thinnest half extent
+/// (a disk's radius: it moves in its plane): each dimension shrinks by the same depth,
+/// so a thin part thins as much as a thick one and none vanishes. A mesh is
+/// scaled about its bounding box centre, axis by axis, by that depth.
+Shape eroded(const Shape& shape, double fraction);
+
 }  // namespace mex

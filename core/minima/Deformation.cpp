@@ -76,7 +76,8 @@ double frechetDistance(const LevelContext& context, const Path& a, const Path& b
 }
 
 bool deformable(const LevelContext& context, const Path& a, const Path& b, int maxPoints,
-                double tube) {
+                double tube, const ompl::base::SpaceInformationPtr& si) {
+    const ompl::base::SpaceInformationPtr& rungs = si ? si : context.si();
     // Canonical order: the lexicographically smaller path goes first, so the
     // answer is exactly symmetric.
     const bool swap = b < a;
@@ -99,7 +100,7 @@ bool deformable(const LevelContext& context, const Path& a, const Path& b, int m
     auto freeRung = [&](int i, int j) {
         signed char& c = cell[static_cast<size_t>(i) * n + j];
         if (c < 0)
-            c = context.checkMotion(rp[i], rq[j]) ? 1 : 0;
+            c = context.checkMotion(rp[i], rq[j], rungs) ? 1 : 0;
         return c == 1;
     };
     std::vector<bool> seen(static_cast<size_t>(n) * n, false);
@@ -125,6 +126,35 @@ bool deformable(const LevelContext& context, const Path& a, const Path& b, int m
         }
     }
     return tube > 0.0 && frechetDistance(context, rp, rq) < tube;
+}
+
+bool deformableThroughMixes(const LevelContext& context, const Path& a, const Path& b,
+                            int maxPoints, const ompl::base::SpaceInformationPtr& si) {
+    const auto& parts = context.level().components;
+    const int r = static_cast<int>(parts.size());
+    if (r < 2)
+        return false;
+    const int n = std::min(deformationRungs(context, a, b), std::max(maxPoints, 4));
+    const Path ra = resample(context, a, n);
+    const Path rb = resample(context, b, n);
+    // One robot from b and the rest from a, then one from a and the rest from
+    // b: 2r intermediate paths (both are the same two for r = 2).
+    for (int k = 0; k < (r == 2 ? 2 : 2 * r); ++k) {
+        const int moved = k % r;
+        const bool fromB = k < r;
+        Path mix = ra;
+        for (int c = 0; c < r; ++c) {
+            if ((c == moved) != fromB)
+                continue;
+            const int from = parts[c].offset, to = from + parts[c].space.reals();
+            for (int i = 0; i < n; ++i)
+                std::copy(rb[i].begin() + from, rb[i].begin() + to, mix[i].begin() + from);
+        }
+        if (context.pathValid(mix, si) && deformable(context, a, mix, maxPoints, 0.0, si) &&
+            deformable(context, mix, b, maxPoints, 0.0, si))
+            return true;
+    }
+    return false;
 }
 
 }  // namespace mex

@@ -27,8 +27,20 @@ int deformationRungs(const LevelContext& context, const Path& a, const Path& b);
 /// deformable too: two minima pressed against the same convex obstacle have
 /// chords between them that cut into it, so straight rungs alone would call
 /// one class two. 0 disables this.
+/// Rungs are checked in \p si (context.si() when null).
 bool deformable(const LevelContext& context, const Path& a, const Path& b, int maxPoints = 48,
-                double tube = 0.0);
+                double tube = 0.0, const ompl::base::SpaceInformationPtr& si = nullptr);
+
+/// Whether \p a deforms into \p b through one intermediate path that takes
+/// some robots' motions from a and the others' from b (at equal fractions of
+/// arc length), both steps by deformable() in \p si. Straight rungs alone
+/// fail where the robots of a and b take turns differently: one disk waits
+/// in a pocket while the other passes, or the other way round, though both
+/// deform into the path in which both step aside. Tries each robot's motion
+/// from b with the others' from a, and the other way round (2r paths for r
+/// robots); false for one robot.
+bool deformableThroughMixes(const LevelContext& context, const Path& a, const Path& b,
+                            int maxPoints, const ompl::base::SpaceInformationPtr& si);
 
 /// Whether \p a sweeps into \p b through free space along one fixed
 /// matching: \p points rungs between the points at equal fractions of their

@@ -79,9 +79,19 @@ LevelContext::LevelContext(const Scene& scene, const Level& level, double resolu
       checker_(std::make_shared<CollisionChecker>(scene, level)),
       si_(makeSi(scene, level, checker_, resolution)),
       fineSi_(makeSi(scene, level, checker_, resolution / 10.0)),
+      resolution_(resolution),
       sampler_(scene, level) {
     measure_ = si_->getMaximumExtent();
     id_ = nextContextId.fetch_add(1);
+}
+
+const ob::SpaceInformationPtr& LevelContext::erodedSi() const {
+    std::call_once(erodedOnce_, [this] {
+        erodedSi_ =
+            makeSi(scene_, level_, std::make_shared<CollisionChecker>(scene_, level_, kErosion),
+                   resolution_);
+    });
+    return erodedSi_;
 }
 
 bool LevelContext::isValid(const std::vector<double>& x) const {

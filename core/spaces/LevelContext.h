@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "bundle/Level.h"
@@ -33,6 +34,14 @@ class LevelContext {
     const ompl::base::SpaceInformationPtr& si() const { return si_; }
     /// The same space checked ten times finer, to certify minima.
     const ompl::base::SpaceInformationPtr& fineSi() const { return fineSi_; }
+    /// Robots eroded by this fraction of their thinnest extent in erodedSi().
+    static constexpr double kErosion = 0.1;
+    /// The same space with every robot eroded by kErosion (obstacles as they
+    /// are), built on first use. The deformation test checks its rungs here:
+    /// two taut minima wrapping one corner have rungs that graze it, while
+    /// no hole of the free space closes (each C-obstacle only thins), so
+    /// paths of different classes still do not deform into each other.
+    const ompl::base::SpaceInformationPtr& erodedSi() const;
     /// The collision checker.
     const CollisionChecker& checker() const { return *checker_; }
     /// Uniform sampler.
@@ -78,6 +87,9 @@ class LevelContext {
     const Level& level_;
     std::shared_ptr<CollisionChecker> checker_;
     ompl::base::SpaceInformationPtr si_, fineSi_;
+    double resolution_ = 0.01;
+    mutable std::once_flag erodedOnce_;
+    mutable ompl::base::SpaceInformationPtr erodedSi_;
     ConfigurationSampler sampler_;
     double measure_ = 1.0;
     std::uint64_t id_ = 0;  ///< Unique over the process: keys the scratch states.

@@ -32,3 +32,5 @@ mex_add_test(test_architecture SOURCES test_architecture.cpp LIBS Qt5::Core)
 mex_add_test(test_fidelity SOURCES test_fidelity.cpp LIBS mex_core)
 # The stopping rule: expansions that end by themselves, caps, overrides.
 mex_add_test(test_stopping_rule SOURCES test_stopping_rule.cpp LIBS mex_core)
+# The explorer's equivalence test: eroded rungs, windings, mixes, variants.
+mex_add_test(test_equivalence SOURCES test_equivalence.cpp LIBS mex_core)

@@ -139,11 +139,9 @@ void TestDemonstrations::soloveyTee321() {
                  qPrintable(QString("minimum %1 never enters the stem (top %2)").arg(id).arg(top)));
         deepest.insert(disk);
     }
-    // Known gap (issue #14): the class with disk 2 deepest is a real minimum
-    // (cost 1.726 when the old explorer's path for it is optimized by the
-    // class-keeping optimizer) but is not reached under the cheapest
-    // level-2 minimum with seed 1.
-    QEXPECT_FAIL("", "issue #14: the minimum with disk 2 deepest is not found (seed 1)", Continue);
+    // Both classes (issue #14: the one with disk 2 deepest was missed with
+    // seed 1 until pocket variants of one class were merged, which left
+    // room under the minima cap for it).
     QVERIFY2(deepest.count(2) && deepest.count(3),
              qPrintable(QString("%1 of the 2 minima").arg(deepest.size())));
 }

@@ -1,0 +1,55 @@
+#pragma once
+/// \file KnownClasses.h
+/// The explorer's equivalence test: the classes one expansion has found so
+/// far, their members, and whether a new path belongs to one of them: when
+/// it deforms into a member by straight rungs (Deformation.h) or stays
+/// within a tube of it.
+///
+/// Where every robot moves in the plane, their winding angles tell classes
+/// apart for certain and cheaply, and under that guard the deformation is
+/// looser: rungs are checked for eroded robots (two taut minima wrapping
+/// one corner graze it) and may pass through a path mixing the two paths'
+/// robots (one disk waits in a pocket, or the other). Elsewhere nothing
+/// certifies a difference, and rungs for eroded arms slipped between links
+/// and merged an arm passing in front of the other with one passing behind
+/// it, so the rungs are straight and checked for the full robots.
+
+#include "minima/Winding.h"
+#include "spaces/LevelContext.h"
+
+namespace mex {
+
+/// Representatives of the classes found on one level under one parent.
+class KnownClasses {
+  public:
+    /// Classes of paths on \p context's level of \p scene; paths closer than
+    /// \p tube (discrete Frechet distance) are one class.
+    KnownClasses(const Scene& scene, const LevelContext& context, double tube);
+
+    /// Adds \p path as the representative of a new class; returns its index.
+    int add(const Path& path);
+    /// Adds \p path to class \p index as one more of its members: a path
+    /// that deforms into any member is of the class, so variants found on
+    /// the way make the test transitive where one deformation does not
+    /// reach from one end of a class to the other. Kept on planar levels
+    /// only (see the file's note); elsewhere a class is its representative.
+    void addVariant(int index, const Path& path);
+    /// The class \p path belongs to, or -1 when it is none of those added.
+    int find(const Path& path) const;
+    /// Whether \p path belongs to a class already added.
+    bool contains(const Path& path) const { return find(path) >= 0; }
+    /// Number of classes added.
+    int size() const { return classes_; }
+
+  private:
+    const Scene& scene_;
+    const LevelContext& context_;
+    double tube_;
+    bool planar_ = false;  ///< Whether the windings guard a looser deformation.
+    int classes_ = 0;
+    std::vector<Path> paths_;         ///< Members of all classes.
+    std::vector<Windings> windings_;  ///< Of each member.
+    std::vector<int> classOf_;        ///< Class of each member.
+};
+
+}  // namespace mex

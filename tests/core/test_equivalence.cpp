@@ -1,0 +1,220 @@
+// The explorer's equivalence test (minima/KnownClasses): eroded robots for
+// the rungs, the planar winding certificate, deformation through a path
+// mixing two paths' robots, and transitivity through variants. Hand-made
+// paths in the two-pocket corridor, whose classes are known by
+// construction: which disk steps aside, into which pocket, is one class for
+// each side disk 1 passes disk 2 on.
+#include <QtTest>
+
+#include "TestUtil.h"
+#include "exploration/Exploration.h"
+#include "geometry/Shape.h"
+#include "minima/Deformation.h"
+#include "minima/KnownClasses.h"
+#include "minima/PathOptimizer.h"
+#include "minima/Winding.h"
+
+using namespace mex;
+
+namespace {
+
+/// Two disks (radius 0.1) at (x1, y1) and (x2, y2), one waypoint of a path.
+std::vector<double> at(double x1, double y1, double x2, double y2) {
+    return {x1, y1, x2, y2};
+}
+
+/// Disk \p mover passes while disk \p waiter waits in the pocket on side
+/// \p side (+1 north, -1 south) of x = 0. Disk 1 goes west to east, disk 2
+/// east to west.
+Path waitInPocket(int waiter, double side) {
+    const double depth = 0.22 * side;  // deep enough for the other to pass at y = 0
+    Path p;
+    auto put = [&](double xw, double yw, double xm) {
+        // Disk 1 heads east, disk 2 west: the waiter's x keeps its own sign.
+        if (waiter == 1)
+            p.push_back(at(xw, yw, xm, 0.0));
+        else
+            p.push_back(at(xm, 0.0, xw, yw));
+    };
+    const double w = waiter == 1 ? -1.0 : 1.0;  // the waiter's start side
+    put(0.7 * w, 0.0, -0.7 * w);
+    put(0.05 * w, 0.0, -0.45 * w);
+    put(0.0, depth, -0.35 * w);
+    put(0.0, depth, 0.35 * w);
+    put(-0.05 * w, 0.0, 0.45 * w);
+    put(-0.7 * w, 0.0, 0.7 * w);
+    return p;
+}
+
+/// Both disks step aside, disk 1 into the pocket on side \p side (+1 north)
+/// and disk 2 into the other, and pass each other there.
+Path bothStepAside(double side) {
+    Path p = {at(-0.7, 0, 0.7, 0),      at(-0.03, 0, 0.3, 0),         at(-0.03, 0.2, 0.3, 0),
+              at(-0.03, 0.2, 0.03, 0),  at(-0.03, 0.11, 0.03, -0.11), at(0.03, 0.11, -0.03, -0.11),
+              at(0.03, 0, -0.03, -0.2), at(0.3, 0, -0.03, -0.2),      at(0.3, 0, -0.03, 0),
+              at(0.7, 0, -0.7, 0)};
+    for (auto& x : p) {
+        x[1] *= side;
+        x[3] *= side;
+    }
+    return p;
+}
+
+struct Corridor {
+    Exploration e;
+    std::unique_ptr<LevelContext> context;
+};
+
+std::unique_ptr<Corridor> corridor() {
+    auto c = std::make_unique<Corridor>();
+    Diagnostics d;
+    if (!openScene(test::sourcePath("scenes/fidelity/corridor_two_pockets.yaml"), {}, &c->e, d) ||
+        !openBundle(c->e.scene, c->e.scene->fullBundle(), &c->e, d))
+        qFatal("%s", d.format().c_str());
+    c->context = std::make_unique<LevelContext>(*c->e.scene, c->e.bundle->levels().back(), 0.01);
+    return c;
+}
+
+}  // namespace
+
+class TestEquivalence : public QObject {
+    Q_OBJECT
+  private slots:
+    void erosionThinsEveryPartAlike() {
+        Shape box;
+        box.type = ShapeType::Box;
+        box.size = {1.0, 0.2, 0.4};
+        const Shape b = eroded(box, 0.1);
+        // 10 % of the thinnest half extent (0.1) off every face.
+        QVERIFY(std::abs(b.size.x() - 0.98) < 1e-12);
+        QVERIFY(std::abs(b.size.y() - 0.18) < 1e-12);
+        QVERIFY(std::abs(b.size.z() - 0.38) < 1e-12);
+        Shape disk;
+        disk.type = ShapeType::Disk;
+        disk.radius = 0.1;
+        disk.length = 0.02;  // drawn flat; only its radius meets anything
+        QVERIFY(std::abs(eroded(disk, 0.1).radius - 0.09) < 1e-12);
+        auto mesh = std::make_shared<TriangleMesh>();
+        mesh->vertices = {{0, 0, 0}, {2, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+        mesh->faces = {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}};
+        Shape m;
+        m.type = ShapeType::Mesh;
+        m.mesh = mesh;
+        const Shape e = eroded(m, 0.2);
+        // Depth 0.1 (20 % of the thinnest half extent, 0.5) off each side of its box.
+        QVERIFY((e.mesh->vertices[1] - Eigen::Vector3d(1.9, 0.1, 0.1)).norm() < 1e-12);
+        QVERIFY((e.mesh->vertices[0] - Eigen::Vector3d(0.1, 0.1, 0.1)).norm() < 1e-12);
+        QCOMPARE(m.mesh->vertices[1], Eigen::Vector3d(2, 0, 0));  // the source is untouched
+    }
+
+    void erodedRobotsAcceptWhatFullOnesDo() {
+        auto c = corridor();
+        const auto& eroded = c->context->erodedSi();
+        // Touching by 0.005 (centres 0.195 apart): a collision for the
+        // full disks, none for the eroded ones (0.18 apart suffices).
+        const auto touching = c->context->state(at(-0.3, 0.0, -0.105, 0.0));
+        QVERIFY(!c->context->si()->isValid(touching.get()));
+        QVERIFY(eroded->isValid(touching.get()));
+        // Walls stay: a disk in the wall is invalid for both.
+        const auto inWall = c->context->state(at(-0.5, 0.3, 0.5, 0.0));
+        QVERIFY(!eroded->isValid(inWall.get()));
+        for (const Path& p : {waitInPocket(1, 1), waitInPocket(2, -1), bothStepAside(1)}) {
+            QVERIFY(c->context->pathValid(p, c->context->si()));
+            QVERIFY(c->context->pathValid(p, eroded));
+        }
+    }
+
+    void windingsCertifyOnlyDifferences() {
+        auto c = corridor();
+        const Scene& s = *c->e.scene;
+        const Windings north = windings(s, *c->context, waitInPocket(1, 1));
+        const Windings alsoNorth = windings(s, *c->context, waitInPocket(2, -1));
+        const Windings south = windings(s, *c->context, waitInPocket(1, -1));
+        // Disks hold their roots, so the pair's winding is an invariant.
+        QCOMPARE(north.pairInvariant.size(), size_t(1));
+        QVERIFY(north.pairInvariant[0]);
+        QVERIFY(std::abs(std::abs(north.pairs[0]) - M_PI) < 0.05);
+        QVERIFY(std::abs(north.pairs[0] + south.pairs[0]) < 0.05);
+        QVERIFY(windingsDiffer(north, south));
+        QVERIFY(!windingsDiffer(north, alsoNorth));
+        // A disk passes under a box hung above its plane: winding about that
+        // box's centre proves nothing; about the one in the plane it does.
+        const Scene hung = test::sceneFromText(R"(
+workspace: {min: [-2, -2, -1], max: [2, 2, 1]}
+robots:
+  - {name: a, shape: {type: disk, radius: 0.1, height: 0.1}, space: R2, start: [-1, 0], goal: [1, 0]}
+obstacles:
+  - {name: above, shape: {type: box, size: [0.2, 0.2, 0.2]}, pose: {xyz: [0, 0.5, 0.6]}}
+  - {name: in plane, shape: {type: box, size: [0.2, 0.2, 0.2]}, pose: {xyz: [0, -0.5, 0]}}
+)");
+        auto scene = std::make_shared<Scene>(hung);
+        Exploration e;
+        Diagnostics d;
+        QVERIFY(openBundle(scene, scene->fullBundle(), &e, d));
+        LevelContext hc(*scene, e.bundle->levels().back(), 0.01);
+        const Windings w = windings(*scene, hc, {{-1, 0}, {1, 0}});
+        QCOMPARE(w.obstacleInvariant, std::vector<bool>({false, true}));
+        QVERIFY(allRigidPlanar(e.bundle->levels().back()));
+    }
+
+    void pocketMinimaAreOneClassPerSide() {
+        auto c = corridor();
+        const double tube = 0.015 * c->context->measure();
+        const PathOptimizer optimizer(*c->context);
+        // The three ways disk 1 passes north (disk 1 waits, disk 2 waits, both
+        // step aside), then their mirror images, optimized to minima: one
+        // class per side. Several optimizer seeds, several minima.
+        for (unsigned long seed : {7ul, 11ul, 13ul}) {
+            std::vector<Path> north, south;
+            for (double side : {1.0, -1.0}) {
+                auto& out = side > 0 ? north : south;
+                for (const Path& p :
+                     {waitInPocket(1, side), waitInPocket(2, -side), bothStepAside(side)})
+                    out.push_back(
+                        optimizer.optimize(p, seed, ompl::base::plannerNonTerminatingCondition()));
+            }
+            // As the explorer goes: each minimum joins the class it deforms
+            // into, as a variant, or starts one. Seed 13's "disk 1 waits" and
+            // "both step aside" deform into each other only through "disk 2
+            // waits": the variants make the test transitive.
+            KnownClasses known(*c->e.scene, *c->context, tube);
+            std::vector<int> classes;
+            for (size_t i = 0; i < 3; ++i)
+                for (const auto* side : {&north, &south}) {
+                    const Path& p = (*side)[i];
+                    const int cls = known.find(p);
+                    if (cls >= 0)
+                        known.addVariant(cls, p);
+                    classes.push_back(cls >= 0 ? cls : known.add(p));
+                }
+            QCOMPARE(known.size(), 2);
+            QCOMPARE(classes, std::vector<int>({0, 1, 0, 1, 0, 1}));
+            int straightFails = 0;
+            for (const auto* side : {&north, &south})
+                for (size_t i = 0; i < side->size(); ++i)
+                    for (size_t k = 0; k < side->size(); ++k)
+                        straightFails +=
+                            deformable(*c->context, (*side)[i], (*side)[k], 48, tube) ? 0 : 1;
+            // What the looser test is for: straight rungs for the full disks
+            // part minima of one class.
+            QVERIFY(straightFails > 0);
+        }
+    }
+
+    void variantsAreMembers() {
+        auto c = corridor();
+        const double tube = 0.015 * c->context->measure();
+        KnownClasses known(*c->e.scene, *c->context, tube);
+        QCOMPARE(known.add(bothStepAside(1)), 0);
+        QCOMPARE(known.find(bothStepAside(-1)), -1);
+        // A member, once added, answers for its class.
+        known.addVariant(0, bothStepAside(-1));
+        QCOMPARE(known.find(bothStepAside(-1)), 0);
+        QCOMPARE(known.size(), 1);
+        QCOMPARE(known.add(waitInPocket(1, -1)), 1);
+        QCOMPARE(known.size(), 2);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestEquivalence)
+#include "test_equivalence.moc"
