@@ -122,14 +122,16 @@ int explore(const std::vector<std::string>& args) {
             std::cout << "expand node " << node << " (level "
                       << explorer.tree().node(node).level + 2 << "): " << statusName(r.status)
                       << ", " << r.message << ", " << r.samples << " samples (" << stopName(r.stop)
-                      << "), " << r.candidates << " paths optimized, " << r.collisionChecks
-                      << " collision checks, " << r.seconds << " s (sampling " << r.samplingSeconds
-                      << " s)\n";
+                      << "), " << r.candidates << " paths optimized, " << r.improved.size()
+                      << " minima shortened, " << r.collisionChecks << " collision checks, "
+                      << r.seconds << " s (sampling " << r.samplingSeconds << " s)\n";
     };
     auto run = [&](int node) {
         // Saved after every new minimum: a crash loses at most the expansion in flight.
         const auto r = explorer.expand(node, params, ompl::base::plannerNonTerminatingCondition(),
                                        {}, [&](int) { save(); });
+        if (!r.improved.empty())
+            save();  // shorter minima replaced listed ones after the last new one
         report(node, r);
         return r;
     };

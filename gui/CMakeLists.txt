@@ -4,6 +4,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(mex_gui STATIC
   MainWindow.cpp
   MainWindowExplorer.cpp
+  MainWindowExport.cpp
   MainWindowSession.cpp
   MainWindowActions.cpp
   MainWindowRecord.cpp

@@ -59,9 +59,12 @@ void ExplorerRunner::expand(int id, const ExplorerParams& params) {
     if (any)
         emit progress(generation, latest);
 
-    // The node as the explorer left it (its expansion count, if it ran).
+    // The node as the explorer left it (its expansion count, if it ran), and
+    // the minima that a shorter one of their class replaced.
     if (id >= 0 && id < explorer_->tree().size())
         emit nodeUpdated(generation, recordOf(*explorer_, id));
+    for (int improved : result.improved)
+        emit nodeUpdated(generation, recordOf(*explorer_, improved));
     RoadmapSnapshot snapshot;
     if (roadmapOf(*explorer_, id, &snapshot))
         emit roadmapGrown(generation, snapshot);

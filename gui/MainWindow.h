@@ -243,6 +243,8 @@ class MainWindow : public QMainWindow {
     void onStarted(int id);
     void onProgress(const ExplorerProgress& p);
     void onMinimum(const MinimumRecord& record);
+    /// A node changed in the explorer: its expansion count, or a shorter path.
+    void onNodeUpdated(const MinimumRecord& record);
     void onRoadmap(const RoadmapSnapshot& roadmap);
     void onFinished(int id, const ExpansionResult& result);
     /// Expand to Full Problem's next step after \p id's expansion finished.

@@ -24,6 +24,10 @@ struct Explorer::Expansion {
     long taken = 0;  ///< Free samples the sparse roadmap took (guard, connector, cycle).
     int candidatesTried = 0;
     std::vector<Path> hidden;  ///< Cycling minima found and not listed.
+    /// Routes a round left for the last (longer than kRoundRouteSlack times
+    /// its shortest), cheapest round first: the roadmap only grows, so they
+    /// stay valid, and some classes are reached only by such detours.
+    std::vector<Path> deferred;
     /// A sample drawn ahead of its turn, with the roadmap's checks for it.
     struct Drawn {
         std::vector<double> x;

@@ -217,7 +217,7 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
         report("minima");
         e.sparse.removeReducibleFaces(cancel);
         const size_t known = result.added.size();
-        findMinima(e, id, cancel, result, onMinimum);
+        findMinima(e, id, cancel, result, onMinimum, false);
         minimaDone = true;
         pr.idleRounds = result.added.size() > known ? 0 : pr.idleRounds + 1;
         if (static_cast<int>(result.added.size()) >= params_.minimaPerExpansion) {
@@ -226,6 +226,8 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
         }
         if (pr.idleRounds >= kSettleRounds) {
             result.stop = ExpansionResult::Stop::Settled;
+            // The last round: the long routes left for later get their turn.
+            findMinima(e, id, cancel, result, onMinimum, true);
             break;
         }
     }
@@ -248,7 +250,7 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
         }
         // 3. Update the tree (line 7).
         report("minima");
-        findMinima(e, id, cancel, result, onMinimum);
+        findMinima(e, id, cancel, result, onMinimum, true);
     }
     // 3. Update the tree (line 7).
     result.seconds = elapsed();

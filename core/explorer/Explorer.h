@@ -115,8 +115,19 @@ class Explorer {
     /// round's minima to be sought and, if none is new, for it to count as
     /// idle (below it, saturation is near and decides).
     static constexpr double kSettleTakeRate = 0.2;
+    /// Longest route optimized in a round of sampling that is not the last,
+    /// as a multiple of the round's shortest route: a young roadmap reaches
+    /// some classes only by long detours, and their minima would fill N
+    /// before the roadmap's later rounds give the short routes of others
+    /// (four crossing disks: orders in which a disk backs up through the
+    /// centre took the places of plain passing orders).
+    static constexpr double kRoundRouteSlack = 1.5;
+    /// Finds the minima of node \p id's roadmap (see ExplorerMinima.cpp).
+    /// Routes longer than kRoundRouteSlack times the shortest are left for
+    /// a later round unless this is the \p lastRound, where they come after
+    /// the shorter ones: where N minima are wanted, short classes first.
     void findMinima(Expansion& e, int id, const ompl::base::PlannerTerminationCondition& cancel,
-                    ExpansionResult& result, const MinimumCallback& onMinimum);
+                    ExpansionResult& result, const MinimumCallback& onMinimum, bool lastRound);
 
     std::shared_ptr<const Scene> scene_;
     std::shared_ptr<const FiberBundle> bundle_;

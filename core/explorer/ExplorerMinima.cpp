@@ -3,7 +3,9 @@
 /// sparse roadmap, optimized two at a time, kept when they are new minima
 /// that project onto the expanded one. Apart from Explorer.cpp, which grows
 /// the roadmaps, because it is the other half of an expansion.
+#include <algorithm>
 #include <future>
+#include <optional>
 
 #include "explorer/Expansion.h"
 #include "explorer/Explorer.h"
@@ -23,7 +25,8 @@ constexpr double kSameMinimumTube = 0.015;
 }  // namespace
 
 void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCondition& cancel,
-                          ExpansionResult& result, const MinimumCallback& onMinimum) {
+                          ExpansionResult& result, const MinimumCallback& onMinimum,
+                          bool lastRound) {
     const int k = tree_.node(id).level + 1;
     const LevelContext& c = *contexts_[k];
     const PathOptimizer optimizer(c);
@@ -40,10 +43,29 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     // tolerance leaves: wider, it merged an arm passing in front of the other
     // with one passing behind it.
     KnownClasses known(*scene_, c, kSameMinimumTube * c.measure());
-    for (const Path& p : e.hidden)
+    std::vector<int> nodeOfClass;  // the listed minimum of each class, or -1 when hidden
+    for (const Path& p : e.hidden) {
         known.add(p);
-    for (int child : tree_.node(id).children)
+        nodeOfClass.push_back(-1);
+    }
+    for (int child : tree_.node(id).children) {
         known.add(tree_.node(child).path);
+        nodeOfClass.push_back(child);
+    }
+    // A shorter minimum of a listed class takes its node's place, unless the
+    // node has been expanded: its children project onto the path it has.
+    auto improve = [&](int cls, const Path& opt) {
+        const int nid = nodeOfClass[cls];
+        if (nid < 0)
+            return;
+        MinimumNode& n = tree_.node(nid);
+        if (n.expansions > 0 || !n.children.empty() || cycles(*scene_, c, opt) != n.cycling)
+            return;
+        n.path = opt;
+        n.cost = c.length(opt);
+        if (std::find(result.improved.begin(), result.improved.end(), nid) == result.improved.end())
+            result.improved.push_back(nid);
+    };
     auto isKnown = [&](const Path& p) { return known.contains(p); };
     // Projection test: the minimum, projected, must deform into the parent.
     auto projectsOntoParent = [&](const Path& p) {
@@ -73,6 +95,36 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     // with many variants of one route still reaches its other routes.
     const int maxRoutes = 50 * params_.minimaPerExpansion;
     int routes = 0;
+    // Routes come about cheapest first (via-edge routes, then Yen's), so the
+    // first is the shortest; longer ones than kRoundRouteSlack times it wait
+    // for the last round, where they come after the shorter ones, then those
+    // earlier rounds left.
+    double shortest = -1.0;
+    std::vector<Path> longer;
+    size_t nextLonger = 0, nextDeferred = 0;
+    auto nextRoute = [&]() -> std::optional<Path> {
+        while (routes < maxRoutes) {
+            const auto v = paths.next();
+            if (v.empty())
+                break;
+            ++routes;
+            Path raw = e.sparse.graph().toPath(v);
+            const double length = c.length(raw);
+            if (shortest < 0.0)
+                shortest = length;
+            if (length <= kRoundRouteSlack * shortest)
+                return raw;
+            if (lastRound)
+                longer.push_back(std::move(raw));
+            else if (e.deferred.size() < static_cast<size_t>(maxRoutes))
+                e.deferred.push_back(std::move(raw));
+        }
+        if (nextLonger < longer.size())
+            return std::move(longer[nextLonger++]);
+        if (lastRound && nextDeferred < e.deferred.size())
+            return e.deferred[nextDeferred++];
+        return std::nullopt;
+    };
     int added = 0;
     bool exhausted = false;
     while (added < wanted && optimized < maxCandidates && !exhausted && !cancel) {
@@ -80,15 +132,13 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
         // so the tree does not depend on which thread finished first.
         std::vector<Path> raws;
         while (raws.size() < 2 && !cancel) {
-            const auto v = routes < maxRoutes ? paths.next() : std::vector<int>{};
-            if (v.empty()) {
+            std::optional<Path> raw = nextRoute();
+            if (!raw) {
                 exhausted = true;
                 break;
             }
-            ++routes;
-            Path raw = e.sparse.graph().toPath(v);
-            if (!isKnown(raw))
-                raws.push_back(std::move(raw));
+            if (!isKnown(*raw))
+                raws.push_back(std::move(*raw));
         }
         if (raws.empty())
             break;
@@ -110,12 +160,14 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
             if (opt.empty() || added >= wanted)
                 continue;
             if (const int cls = known.find(opt); cls >= 0) {
-                known.addVariant(cls, opt);
+                if (known.addVariant(cls, opt))
+                    improve(cls, opt);
                 continue;
             }
             const bool loops = cycles(*scene_, c, opt);
             if (loops && !params_.showCycling) {
                 known.add(opt);  // hidden, but its variants need no optimizing
+                nodeOfClass.push_back(-1);
                 e.hidden.push_back(opt);
                 ++result.cyclingHidden;
                 continue;
@@ -126,6 +178,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
             const int nid = tree_.add(id, k, opt, cost, t, e.samples);
             tree_.node(nid).cycling = loops;
             known.add(opt);
+            nodeOfClass.push_back(nid);
             result.added.push_back(nid);
             ++added;
             if (onMinimum)

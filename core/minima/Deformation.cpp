@@ -75,34 +75,23 @@ double frechetDistance(const LevelContext& context, const Path& a, const Path& b
     return prev[m - 1];
 }
 
-bool deformable(const LevelContext& context, const Path& a, const Path& b, int maxPoints,
-                double tube, const ompl::base::SpaceInformationPtr& si) {
-    const ompl::base::SpaceInformationPtr& rungs = si ? si : context.si();
-    // Canonical order: the lexicographically smaller path goes first, so the
-    // answer is exactly symmetric.
-    const bool swap = b < a;
-    const Path& p = swap ? b : a;
-    const Path& q = swap ? a : b;
-    const int n = std::min(deformationRungs(context, p, q), std::max(maxPoints, 4));
-    const Path rp = resample(context, p, n);
-    const Path rq = resample(context, q, n);
-    // Search a monotone matching i <-> j of the two resampled paths whose
-    // rungs rp[i] -> rq[j] are all free (a discrete free-space diagram): the
-    // paths deform into each other by straight lines under some re-timing of
-    // one against the other. Strict same-time rungs would call two paths of
-    // one class different just because robots move in another rhythm.
+namespace {
+
+/// Whether the free-space diagram of \p n by \p n rungs, each tested by
+/// \p freeRung(i, j) when the search reaches it, holds a chain of free
+/// rungs from (0, 0) to (n - 1, n - 1) within a band about the diagonal:
+/// monotone, or, with \p backwards, one that may also step back along
+/// either path. Either is a homotopy: the path that follows a up to i, the
+/// rung, then b from j on, moves continuously along the chain from b to a.
+/// Monotone chains are re-timings of one path against the other; going
+/// back lets one minimum's robots undo a move the other never made.
+template <class FreeRung>
+bool chainThroughDiagram(int n, FreeRung&& freeRung, bool backwards) {
     // Depth first, diagonal first, each rung checked only when the search
     // reaches it: similar paths cost about n rung checks, not the 3n of
     // checking every neighbour on discovery. The answer is reachability in
     // the diagram, so the order changes the cost only.
     const int band = std::max(2, n / 4);
-    std::vector<signed char> cell(static_cast<size_t>(n) * n, -1);  // -1 unknown, 0 blocked, 1 free
-    auto freeRung = [&](int i, int j) {
-        signed char& c = cell[static_cast<size_t>(i) * n + j];
-        if (c < 0)
-            c = context.checkMotion(rp[i], rq[j], rungs) ? 1 : 0;
-        return c == 1;
-    };
     std::vector<bool> seen(static_cast<size_t>(n) * n, false);
     std::vector<std::pair<int, int>> stack{{0, 0}};
     seen[0] = true;
@@ -114,9 +103,12 @@ bool deformable(const LevelContext& context, const Path& a, const Path& b, int m
         if (i == n - 1 && j == n - 1)
             return true;
         // Pushed in reverse preference: the diagonal is explored first.
-        const std::pair<int, int> moves[3] = {{i + 1, j}, {i, j + 1}, {i + 1, j + 1}};
-        for (const auto& [u, v] : moves) {
-            if (u >= n || v >= n || std::abs(u - v) > band)
+        const std::pair<int, int> moves[8] = {{i - 1, j - 1}, {i - 1, j + 1}, {i + 1, j - 1},
+                                              {i - 1, j},     {i, j - 1},     {i + 1, j},
+                                              {i, j + 1},     {i + 1, j + 1}};
+        for (int m = backwards ? 0 : 5; m < 8; ++m) {
+            const auto [u, v] = moves[m];
+            if (u < 0 || v < 0 || u >= n || v >= n || std::abs(u - v) > band)
                 continue;
             const size_t k = static_cast<size_t>(u) * n + v;
             if (seen[k])
@@ -125,7 +117,79 @@ bool deformable(const LevelContext& context, const Path& a, const Path& b, int m
             stack.emplace_back(u, v);
         }
     }
+    return false;
+}
+
+/// The canonical order of a pair (the lexicographically smaller path
+/// first), both resampled at the rung count of deformable().
+std::pair<Path, Path> canonicalResampled(const LevelContext& context, const Path& a, const Path& b,
+                                         int maxPoints) {
+    const bool swap = b < a;
+    const Path& p = swap ? b : a;
+    const Path& q = swap ? a : b;
+    const int n = std::min(deformationRungs(context, p, q), std::max(maxPoints, 4));
+    return {resample(context, p, n), resample(context, q, n)};
+}
+
+}  // namespace
+
+bool deformable(const LevelContext& context, const Path& a, const Path& b, int maxPoints,
+                double tube, const ompl::base::SpaceInformationPtr& si) {
+    const ompl::base::SpaceInformationPtr& rungs = si ? si : context.si();
+    // Canonical order, so that the answer is exactly symmetric.
+    const auto [rp, rq] = canonicalResampled(context, a, b, maxPoints);
+    const int n = static_cast<int>(rp.size());
+    // Search a monotone matching i <-> j of the two resampled paths whose
+    // rungs rp[i] -> rq[j] are all free (a discrete free-space diagram): the
+    // paths deform into each other by straight lines under some re-timing of
+    // one against the other. Strict same-time rungs would call two paths of
+    // one class different just because robots move in another rhythm.
+    std::vector<signed char> cell(static_cast<size_t>(n) * n, -1);  // -1 unknown, 0 blocked, 1 free
+    auto freeRung = [&](int i, int j) {
+        signed char& c = cell[static_cast<size_t>(i) * n + j];
+        if (c < 0)
+            c = context.checkMotion(rp[i], rq[j], rungs) ? 1 : 0;
+        return c == 1;
+    };
+    if (chainThroughDiagram(n, freeRung, false))
+        return true;
     return tube > 0.0 && frechetDistance(context, rp, rq) < tube;
+}
+
+bool deformableStaggered(const LevelContext& context, const Path& a, const Path& b, int maxPoints,
+                         const ompl::base::SpaceInformationPtr& si) {
+    const auto& parts = context.level().components;
+    const int r = static_cast<int>(parts.size());
+    const auto [rp, rq] = canonicalResampled(context, a, b, maxPoints);
+    const int n = static_cast<int>(rp.size());
+    // Rung kinds: robot k moves first (k < r), or last (k >= r); for two
+    // robots "first" and "last" are the same two kinds. One kind per
+    // diagram: a rung of one kind moves continuously with its ends, while
+    // "1 first" and "2 first" between the same ends may enclose the set
+    // where the robots touch, so mixing kinds could change the class.
+    // Straight rungs come first (kind -1), the chain free to go back.
+    for (int kind = -1; kind < (r < 2 ? 0 : r == 2 ? 2 : 2 * r); ++kind) {
+        if (kind < 0) {
+            auto straight = [&](int i, int j) { return context.checkMotion(rp[i], rq[j], si); };
+            if (chainThroughDiagram(n, straight, true))
+                return true;
+            continue;
+        }
+        const int moved = kind % r;
+        const bool first = kind < r;
+        const int from = parts[moved].offset, to = from + parts[moved].space.reals();
+        auto freeRung = [&](int i, int j) {
+            // The corner: robot `moved` already at rq[j] (first), or still
+            // at rp[i] (last), the others where the other end has them.
+            std::vector<double> corner = first ? rp[i] : rq[j];
+            const std::vector<double>& source = first ? rq[j] : rp[i];
+            std::copy(source.begin() + from, source.begin() + to, corner.begin() + from);
+            return context.checkMotion(rp[i], corner, si) && context.checkMotion(corner, rq[j], si);
+        };
+        if (chainThroughDiagram(n, freeRung, true))
+            return true;
+    }
+    return false;
 }
 
 bool deformableThroughMixes(const LevelContext& context, const Path& a, const Path& b,

@@ -31,6 +31,18 @@ int deformationRungs(const LevelContext& context, const Path& a, const Path& b);
 bool deformable(const LevelContext& context, const Path& a, const Path& b, int maxPoints = 48,
                 double tube = 0.0, const ompl::base::SpaceInformationPtr& si = nullptr);
 
+/// Whether \p a deforms into \p b by a chain of rungs that may also step
+/// back along either path (one minimum's robots undo a move the other never
+/// made), checked in \p si: straight rungs, then staggered ones, which move
+/// one robot on its own first (or last) and the others together, all rungs
+/// of one chain alike. Straight rungs fail where robots would have to pass
+/// through each other on the way from one minimum's timing to the other's:
+/// one disk waits in a pocket while the other is in the opposite one, and
+/// the deformation must let one of them out first. Tries each robot first
+/// and each robot last (2r kinds for r robots, 2 for two). Symmetric, as
+/// deformable() is; no tube.
+bool deformableStaggered(const LevelContext& context, const Path& a, const Path& b, int maxPoints,
+                         const ompl::base::SpaceInformationPtr& si);
 /// Whether \p a deforms into \p b through one intermediate path that takes
 /// some robots' motions from a and the others' from b (at equal fractions of
 /// arc length), both steps by deformable() in \p si. Straight rungs alone

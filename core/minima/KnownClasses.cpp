@@ -2,6 +2,8 @@
 
 #include "minima/Deformation.h"
 
+#include <algorithm>
+
 namespace mex {
 
 namespace {
@@ -13,18 +15,40 @@ KnownClasses::KnownClasses(const Scene& scene, const LevelContext& context, doub
     : scene_(scene), context_(context), tube_(tube), planar_(allRigidPlanar(context.level())) {}
 
 int KnownClasses::add(const Path& path) {
-    addVariant(classes_, path);
+    representative_.push_back(static_cast<int>(paths_.size()));
+    cost_.push_back(context_.length(path));
+    paths_.push_back(path);
+    windings_.push_back(planar_ ? windings(scene_, context_, path) : Windings{});
+    classOf_.push_back(classes_);
     return classes_++;
 }
 
-void KnownClasses::addVariant(int index, const Path& path) {
-    // Only where the windings spare most tests: elsewhere every member costs
-    // a deformation test per route, and the arm levels ran three times longer.
-    if (!planar_ && index < classes_)
-        return;
+bool KnownClasses::addVariant(int index, const Path& path) {
+    const double cost = context_.length(path);
+    const bool shorter = cost < cost_[index];
+    // Variants are kept only where the windings spare most tests: elsewhere
+    // every member costs a deformation test per route, and the arm levels
+    // ran three times longer. There the class is its shortest member.
+    if (!planar_) {
+        if (shorter) {
+            paths_[representative_[index]] = path;
+            cost_[index] = cost;
+        }
+        return shorter;
+    }
+    if (shorter) {
+        representative_[index] = static_cast<int>(paths_.size());
+        cost_[index] = cost;
+    }
     paths_.push_back(path);
-    windings_.push_back(planar_ ? windings(scene_, context_, path) : Windings{});
+    windings_.push_back(windings(scene_, context_, path));
     classOf_.push_back(index);
+    return shorter;
+}
+
+bool KnownClasses::withinTube(const Path& a, const Path& b) const {
+    const int n = std::min(deformationRungs(context_, a, b), kPoints);
+    return frechetDistance(context_, resample(context_, a, n), resample(context_, b, n)) < tube_;
 }
 
 int KnownClasses::find(const Path& path) const {
@@ -39,7 +63,8 @@ int KnownClasses::find(const Path& path) const {
     for (size_t i = 0; i < paths_.size(); ++i) {
         if (windingsDiffer(w, windings_[i]))
             continue;
-        if (deformable(context_, path, paths_[i], kPoints, tube_, eroded) ||
+        if (deformableStaggered(context_, path, paths_[i], kPoints, eroded) ||
+            withinTube(path, paths_[i]) ||
             deformableThroughMixes(context_, path, paths_[i], kPoints, eroded))
             return classOf_[i];
     }

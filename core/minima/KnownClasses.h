@@ -8,8 +8,11 @@
 /// Where every robot moves in the plane, their winding angles tell classes
 /// apart for certain and cheaply, and under that guard the deformation is
 /// looser: rungs are checked for eroded robots (two taut minima wrapping
-/// one corner graze it) and may pass through a path mixing the two paths'
-/// robots (one disk waits in a pocket, or the other). Elsewhere nothing
+/// one corner graze it), may move one robot before the others and step back
+/// along a path (a dance in which the disks step into opposite pockets and
+/// undo it), and may pass through a path mixing the two paths' robots (one
+/// disk waits in a pocket, or the other). Each class is shown by its
+/// shortest member. Elsewhere nothing
 /// certifies a difference, and rungs for eroded arms slipped between links
 /// and merged an arm passing in front of the other with one passing behind
 /// it, so the rungs are straight and checked for the full robots.
@@ -32,8 +35,13 @@ class KnownClasses {
     /// that deforms into any member is of the class, so variants found on
     /// the way make the test transitive where one deformation does not
     /// reach from one end of a class to the other. Kept on planar levels
-    /// only (see the file's note); elsewhere a class is its representative.
-    void addVariant(int index, const Path& path);
+    /// only (see the file's note); elsewhere a class is its representative,
+    /// replaced by \p path when that is shorter.
+    /// Returns whether \p path is now the class's shortest member, the one
+    /// a front end should show for it.
+    bool addVariant(int index, const Path& path);
+    /// The shortest member of class \p index.
+    const Path& representative(int index) const { return paths_[representative_[index]]; }
     /// The class \p path belongs to, or -1 when it is none of those added.
     int find(const Path& path) const;
     /// Whether \p path belongs to a class already added.
@@ -42,14 +50,19 @@ class KnownClasses {
     int size() const { return classes_; }
 
   private:
+    /// Whether \p a and \p b lie within the tube of each other.
+    bool withinTube(const Path& a, const Path& b) const;
+
     const Scene& scene_;
     const LevelContext& context_;
     double tube_;
     bool planar_ = false;  ///< Whether the windings guard a looser deformation.
     int classes_ = 0;
-    std::vector<Path> paths_;         ///< Members of all classes.
-    std::vector<Windings> windings_;  ///< Of each member.
-    std::vector<int> classOf_;        ///< Class of each member.
+    std::vector<Path> paths_;          ///< Members of all classes.
+    std::vector<Windings> windings_;   ///< Of each member.
+    std::vector<int> classOf_;         ///< Class of each member.
+    std::vector<int> representative_;  ///< Shortest member of each class.
+    std::vector<double> cost_;         ///< Its length.
 };
 
 }  // namespace mex

@@ -6,6 +6,10 @@
 // each side disk 1 passes disk 2 on.
 #include <QtTest>
 
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+
 #include "TestUtil.h"
 #include "exploration/Exploration.h"
 #include "geometry/Shape.h"
@@ -58,6 +62,19 @@ Path bothStepAside(double side) {
         x[3] *= side;
     }
     return p;
+}
+
+/// The two minima of tests/data/corridor_dance.json (see its note).
+std::pair<Path, Path> listedDance() {
+    std::ifstream in(test::sourcePath("tests/data/corridor_dance.json"));
+    const nlohmann::json j = nlohmann::json::parse(in);
+    auto path = [&](const char* key) {
+        Path p;
+        for (const auto& w : j.at(key))
+            p.push_back(w.get<std::vector<double>>());
+        return p;
+    };
+    return {path("minimum"), path("dance")};
 }
 
 struct Corridor {
@@ -213,6 +230,84 @@ obstacles:
         QCOMPARE(known.size(), 1);
         QCOMPARE(known.add(waitInPocket(1, -1)), 1);
         QCOMPARE(known.size(), 2);
+    }
+
+    void aDanceDeformsByStaggeredRungs() {
+        auto c = corridor();
+        const LevelContext& lc = *c->context;
+        const auto [minimum, dance] = listedDance();
+        QVERIFY(lc.pathValid(minimum, lc.si()));
+        QVERIFY(lc.pathValid(dance, lc.si()));
+        const Windings w = windings(*c->e.scene, lc, dance);
+        QVERIFY(!windingsDiffer(w, windings(*c->e.scene, lc, minimum)));
+        // Straight rungs, even for eroded disks and through mixed paths, would
+        // swap the disks through each other while both are in their pockets.
+        QVERIFY(!deformable(lc, dance, minimum, 48, 0.0, lc.erodedSi()));
+        QVERIFY(!deformableThroughMixes(lc, dance, minimum, 48, lc.erodedSi()));
+        // Letting one out first, and stepping back along the dance, does not.
+        QVERIFY(deformableStaggered(lc, dance, minimum, 48, lc.erodedSi()));
+        QVERIFY(deformableStaggered(lc, minimum, dance, 48, lc.erodedSi()));
+        KnownClasses known(*c->e.scene, lc, 0.015 * lc.measure());
+        known.add(minimum);
+        QCOMPARE(known.find(dance), 0);
+        // Staggered rungs do not join the two sides: the mirror images of
+        // both minima are of the other class, and none deforms into them.
+        auto mirror = [](Path p) {
+            for (auto& x : p) {
+                x[1] = -x[1];
+                x[3] = -x[3];
+            }
+            return p;
+        };
+        for (const Path& other : {mirror(minimum), mirror(dance)}) {
+            QVERIFY(lc.pathValid(other, lc.si()));
+            QVERIFY(!deformableStaggered(lc, dance, other, 48, lc.erodedSi()));
+            QVERIFY(!deformableStaggered(lc, minimum, other, 48, lc.erodedSi()));
+        }
+    }
+
+    void aClassShowsItsShortestMember() {
+        auto c = corridor();
+        KnownClasses known(*c->e.scene, *c->context, 0.015 * c->context->measure());
+        // Two ways of one class (disk 1 passes north), the longer found first.
+        Path shorter = waitInPocket(1, 1), longer = bothStepAside(1);
+        if (c->context->length(longer) < c->context->length(shorter))
+            std::swap(shorter, longer);
+        QVERIFY(c->context->length(longer) > c->context->length(shorter));
+        QCOMPARE(known.add(longer), 0);
+        QVERIFY(known.representative(0) == longer);
+        QVERIFY(known.addVariant(0, shorter));
+        QVERIFY(known.representative(0) == shorter);
+        // A longer variant joins the class but does not stand for it.
+        QVERIFY(!known.addVariant(0, longer));
+        QVERIFY(known.representative(0) == shorter);
+        QCOMPARE(known.find(longer), 0);
+        QCOMPARE(known.size(), 1);
+    }
+
+    void theExplorerListsTheShortestMinimumOfAClass() {
+        // In the corridor a class's later minima are often shorter than its
+        // first: the listed node takes the shorter path, and says so.
+        for (unsigned seed : {1u, 2u, 3u}) {
+            auto c = corridor();
+            ExplorerParams params = c->e.scene->params;
+            params.seed = seed;
+            c->e.params = params;
+            std::string error;
+            auto explorer = c->e.makeExplorer(&error);
+            QVERIFY2(explorer, error.c_str());
+            std::map<int, double> firstCost;
+            const ExpansionResult r =
+                explorer->expand(0, params, ompl::base::plannerNonTerminatingCondition(), {},
+                                 [&](int id) { firstCost[id] = explorer->tree().node(id).cost; });
+            QVERIFY2(!r.improved.empty(), qPrintable(QString("seed %1").arg(seed)));
+            for (int id : r.improved) {
+                const MinimumNode& n = explorer->tree().node(id);
+                QVERIFY(n.cost < firstCost.at(id));
+                QCOMPARE(n.cost, explorer->level(0).length(n.path));
+                QVERIFY(c->context->pathValid(n.path, c->context->si()));
+            }
+        }
     }
 };
 

@@ -442,14 +442,15 @@ class TestMainWindow : public QObject {
         QVERIFY(!table->isVisibleTo(w.comparePanel()));
     }
 
-    // #16: nothing in the view could be picked. The Bhattacharya square's
-    // two base minima pass on either side of each other, so their ribbons
-    // part: hovering the sibling's ribbon gives it a halo and names it,
+    // #16: nothing in the view could be picked. The disk passes below or
+    // above the pillar, so the two minima's ribbons part (the Bhattacharya
+    // square's base minima do not: once both are taut, disk 1's route in
+    // one is disk 2's in the other): hovering the sibling's ribbon gives it a halo and names it,
     // clicking it selects it (its ribbon then takes the robots' colours),
     // Ctrl+click on the other adds that one to the comparison.
     void hoverAndClickARibbonInTheView() {
         MainWindow w;
-        QVERIFY(showAndExpandRoot(w, "bhattacharya_square.yaml", QSize(1600, 1000)));
+        QVERIFY(showAndExpandRoot(w, "fidelity/pillar_beside.yaml", QSize(1600, 1000)));
         const MinimaTreeModel& m = *w.minimaModel();
         QVERIFY(m.children(0).size() >= 2);
         const int a = m.children(0)[0], b = m.children(0)[1];
@@ -480,17 +481,26 @@ class TestMainWindow : public QObject {
             for (int x = 0; x < view->width(); x += 4)
                 if (w.minimumAt(QPointF(x, y)) == a)
                     onA.emplace_back(x, y);
-        for (int y = 20; y < view->height() - 20 && onB.x() < 0; y += 2)
-            for (int x = 20; x < view->width() - 20 && onB.x() < 0; x += 2) {
+        // Of the points where b's ribbon shows, the one half-way in distance
+        // from a's: the farthest lie under b's name tag (its teal text hides
+        // the halo), the nearest where both ribbons meet.
+        std::vector<std::pair<double, QPointF>> farFromA;
+        for (int y = 20; y < view->height() - 20; y += 2)
+            for (int x = 20; x < view->width() - 20; x += 2) {
                 if (countNear(before, QPointF(x, y), 1, teal) == 0 ||
                     w.minimumAt(QPointF(x, y)) != b)
                     continue;
-                bool far = true;
+                double d = 1e9;
                 for (const QPointF& q : onA)
-                    far = far && (q - QPointF(x, y)).manhattanLength() > 12;
-                if (far)
-                    onB = QPointF(x, y);
+                    d = std::min(d, (q - QPointF(x, y)).manhattanLength());
+                if (d > 12)
+                    farFromA.emplace_back(d, QPointF(x, y));
             }
+        if (!farFromA.empty()) {
+            std::sort(farFromA.begin(), farFromA.end(),
+                      [](const auto& u, const auto& v) { return u.first < v.first; });
+            onB = farFromA[farFromA.size() / 2].second;
+        }
         QVERIFY2(onB.x() >= 0, "no part of the sibling's ribbon apart from the selected one's");
         const QColor halo = QColor::fromRgbF(ExplorationOverlay::kHighlightColor.r(),
                                              ExplorationOverlay::kHighlightColor.g(),
