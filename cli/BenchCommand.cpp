@@ -30,6 +30,7 @@ const char* kUsage =
     "                                [--json FILE] [--markdown FILE] [--csv DIR] [--plot DIR]\n"
     "                                [--shard I/N]\n"
     "       motion-explorer-cli bench --merge FILE... [--json FILE] [--markdown FILE]\n"
+    "       motion-explorer-cli bench --peer-table FILE... [--json FILE] [--markdown FILE]\n"
     "       motion-explorer-cli bench --collision SCENE [--configs N]\n"
     "       motion-explorer-cli bench --fidelity [--seeds K] [--watchdog S] [--case TEXT]\n"
     "                                [--json FILE] [--markdown FILE]\n"
@@ -40,7 +41,9 @@ const char* kUsage =
     "  problems against their known classes (default 20 seeds).\n"
     "  --shard I/N runs only the I-th of N slices of the (scene, seed) runs and writes\n"
     "  their records with --json; --merge makes the tables from such files (or from\n"
-    "  whole runs' --json), the same tables as one run over all of them.\n";
+    "  whole runs' --json), the same tables as one run over all of them. --peer-table\n"
+    "  prints, from such files, each level's time to its first minimum against the paper's\n"
+    "  table and the paper's code on this machine, with the ratios and the 10x goal.\n";
 
 std::string cpuModel() {
     std::ifstream in("/proc/cpuinfo");
@@ -66,18 +69,12 @@ bool writeTables(const BenchTables& t, const std::string& json, const std::strin
     return true;
 }
 
-/// `bench --merge FILE...`: the tables of the records in bench JSON files.
-int mergeBench(const std::vector<std::string>& args) {
-    Options opt(args, {"--merge"}, {"--json", "--markdown"});
-    if (!opt.ok() || opt.positional().empty()) {
-        std::cerr << (opt.ok() ? "motion-explorer-cli: --merge needs bench JSON files\n"
-                               : opt.error())
-                  << kUsage;
-        return 2;
-    }
-    std::vector<nlohmann::json> records;
+/// Reads the records of bench JSON files \p files; false, with a message
+/// naming the file, if one is not such a file.
+bool readRecords(const std::vector<std::string>& files, std::vector<nlohmann::json>* records,
+                 std::string* header) {
     std::vector<std::string> headers;
-    for (const std::string& file : opt.positional()) {
+    for (const std::string& file : files) {
         std::ifstream in(file);
         nlohmann::json doc;
         try {
@@ -90,21 +87,46 @@ int mergeBench(const std::vector<std::string>& args) {
                 for (const char* key : {"file", "bundle", "seed", "explorer", "baseline_a"})
                     if (!r.contains(key))
                         throw std::runtime_error(std::string("a record lacks '") + key + "'");
-                records.push_back(r);
+                records->push_back(r);
                 const std::string h = r.value("header", std::string());
                 if (std::find(headers.begin(), headers.end(), h) == headers.end())
                     headers.push_back(h);
             }
         } catch (const std::exception& e) {
             std::cerr << "motion-explorer-cli: " << file << ": " << e.what() << "\n";
-            return 1;
+            return false;
         }
     }
-    std::string header;
+    header->clear();
     for (const std::string& h : headers)
-        header += (header.empty() ? "" : "; ") + h;
+        *header += (header->empty() ? "" : "; ") + h;
+    return true;
+}
+
+/// `bench --merge FILE...`: the tables of the records in bench JSON files;
+/// with --peer-table, the side-by-side against the paper and its code.
+int mergeBench(const std::vector<std::string>& args) {
+    const bool peer = std::find(args.begin(), args.end(), "--peer-table") != args.end();
+    Options opt(args, {"--merge", "--peer-table"}, {"--json", "--markdown"});
+    if (!opt.ok() || opt.positional().empty()) {
+        std::cerr << (opt.ok()
+                          ? std::string("motion-explorer-cli: ") +
+                                (peer ? "--peer-table" : "--merge") + " needs bench JSON files\n"
+                          : opt.error())
+                  << kUsage;
+        return 2;
+    }
+    std::vector<nlohmann::json> records;
+    std::string header;
+    if (!readRecords(opt.positional(), &records, &header))
+        return 1;
     std::cout << records.size() << " runs from " << opt.positional().size() << " files\n";
     BenchTables tables = benchTables(records, header);
+    if (peer) {
+        tables.markdown = peerTable(tables.summary);
+        tables.summary = {{"header", header}, {"scenes", tables.summary["scenes"]}};
+        return writeTables(tables, opt.value("--json"), opt.value("--markdown")) ? 0 : 1;
+    }
     tables.summary["records"] = records;
     return writeTables(tables, opt.value("--json"), opt.value("--markdown")) ? 0 : 1;
 }
@@ -123,7 +145,8 @@ std::string scenesDir() {
 int bench(const std::vector<std::string>& args) {
     if (std::find(args.begin(), args.end(), "--fidelity") != args.end())
         return benchFidelity(args);
-    if (std::find(args.begin(), args.end(), "--merge") != args.end())
+    if (std::find(args.begin(), args.end(), "--merge") != args.end() ||
+        std::find(args.begin(), args.end(), "--peer-table") != args.end())
         return mergeBench(args);
     Options opt(args, {},
                 {"--bundle", "--seeds", "--budget", "--json", "--markdown", "--csv", "--plot",

@@ -54,6 +54,7 @@ add_library(mex_core
   bench/Benchmark.cpp
   bench/BundleRanking.cpp
   bench/Fidelity.cpp
+  bench/ReferenceTimes.cpp
 )
 target_include_directories(mex_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mex_core

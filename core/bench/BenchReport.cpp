@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include "bench/ReferenceTimes.h"
+
 namespace mex {
 
 namespace {
@@ -80,6 +82,25 @@ std::vector<double> column(const std::vector<const json*>& runs, size_t l, const
     return v;
 }
 
+/// \p s seconds as the tables write them; "–" where there is no value.
+std::string secondsText(double s) {
+    if (s < 0)
+        return "–";
+    std::ostringstream o;
+    o << s << " s";
+    return o.str();
+}
+
+/// A ratio as the tables write it: "12.3×"; "–" where there is none.
+std::string timesText(const json& ratio) {
+    if (ratio.is_null())
+        return "–";
+    std::ostringstream o;
+    o << std::fixed << std::setprecision(ratio.get<double>() < 10 ? 2 : 1) << ratio.get<double>()
+      << "×";
+    return o.str();
+}
+
 }  // namespace
 
 json benchRecord(const std::string& file, const Scene& scene, const BundleSpec& bundle,
@@ -121,8 +142,9 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
        << "| scene | bundle | level (dof) | minima found | expected | time to first | time to "
           "expected | samples | CPU/wall | oracle classes | baseline A minima | A: oracle classes "
           "| "
-          "baseline B minima | A: time to expected | ratio minima (ours/A) |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+          "baseline B minima | A: time to expected | ratio minima (ours/A) | paper: time | "
+          "first: paper/ours |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     t.summary["header"] = header;
     t.summary["scenes"] = json::array();
     for (const auto& runs : groups) {
@@ -189,7 +211,17 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
                 md << std::fixed << std::setprecision(2) << ratioMinima.get<double>();
             else if (top)
                 md << (sm.median > 0 ? "∞" : "-");
-            md << " |\n";
+            // The paper's time for the level over ours to its first minimum
+            // (> 1: we are sooner), and the same for the paper's code here.
+            const ReferenceTime ref =
+                referenceTime(stem(first), first["bundle"].get<std::string>(), static_cast<int>(l));
+            auto over = [&](double theirs) -> json {
+                if (theirs < 0 || first_.n == 0 || first_.median <= 0)
+                    return nullptr;
+                return theirs / first_.median;
+            };
+            const json ratioPaper = over(ref.paper), ratioPeer = over(ref.peer);
+            md << " | " << secondsText(ref.paper) << " | " << timesText(ratioPaper) << " |\n";
             json jl = {{"level", l},
                        {"dof", l0["dof"]},
                        {"expected", l0["expected"]},
@@ -207,7 +239,12 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
                          {"time_to_first", toJson(first_)},
                          {"time_to_expected", toJson(toExp)},
                          {"samples", toJson(samples)},
-                         {"cpu_per_wall", toJson(load)}}}};
+                         {"cpu_per_wall", toJson(load)}}},
+                       {"paper_seconds", ref.paper < 0 ? json(nullptr) : json(ref.paper)},
+                       {"ratio_first_paper_to_ours", ratioPaper},
+                       {"peer_seconds", ref.peer < 0 ? json(nullptr) : json(ref.peer)},
+                       {"peer_at_least", ref.peerAtLeast},
+                       {"ratio_first_peer_to_ours", ratioPeer}};
             if (top) {
                 jl["baseline_a_minima"] = toJson(sa);
                 jl["baseline_a_classes"] = toJson(sac);
@@ -223,6 +260,47 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
     t.summary["seeds"] = static_cast<int>(seeds.size());
     t.markdown = md.str();
     return t;
+}
+
+std::string peerTable(const json& summary, double goal) {
+    std::ostringstream md;
+    md << "<!-- " << summary.value("header", std::string()) << " -->\n"
+       << "| scene | bundle | level (dof) | ours: time to first | paper | paper/ours | peer | "
+          "peer/ours | both ≥ "
+       << goal << "× |\n"
+       << "|---|---|---|---|---|---|---|---|---|\n";
+    int met = 0, rows = 0;
+    for (const json& s : summary["scenes"])
+        for (const json& l : s["levels"]) {
+            const json& first = l["median"]["time_to_first"];
+            const double ours = first.is_null() ? -1.0 : first["median"].get<double>();
+            const double paper = l.value("paper_seconds", json()).is_number()
+                                     ? l["paper_seconds"].get<double>()
+                                     : -1.0;
+            const double peer = l.value("peer_seconds", json()).is_number()
+                                    ? l["peer_seconds"].get<double>()
+                                    : -1.0;
+            const bool atLeast = l.value("peer_at_least", false);
+            const json rPaper = l.value("ratio_first_paper_to_ours", json());
+            const json rPeer = l.value("ratio_first_peer_to_ours", json());
+            // A level meets the goal when every reference it has is beaten by
+            // it; one without a first minimum meets none.
+            const bool any = paper >= 0 || peer >= 0;
+            const bool ok = any && ours > 0 && (paper < 0 || rPaper.get<double>() >= goal) &&
+                            (peer < 0 || rPeer.get<double>() >= goal);
+            rows += any ? 1 : 0;
+            met += ok ? 1 : 0;
+            md << "| " << s["scene"].get<std::string>() << " | " << s["bundle"].get<std::string>()
+               << " | " << l["level"].get<int>() + 1 << " (" << l["dof"].get<int>() << ") | "
+               << (ours < 0 ? std::string("none") : secondsText(ours)) << " | "
+               << secondsText(paper) << " | " << timesText(rPaper) << " | " << (atLeast ? "> " : "")
+               << secondsText(peer) << " | " << (atLeast ? "> " : "") << timesText(rPeer) << " | "
+               << (any ? (ok ? "yes" : "no") : "–") << " |\n";
+        }
+    md << "\n"
+       << met << " of " << rows << " levels with a reference reach their first minimum at least "
+       << goal << "× sooner than every reference (" << referenceTimesSource() << ").\n";
+    return md.str();
 }
 
 bool inShard(size_t index, int shard, int shards) {

@@ -30,6 +30,12 @@ struct BenchTables {
 /// both (the machines and revisions the records came from).
 BenchTables benchTables(std::vector<nlohmann::json> records, const std::string& header);
 
+/// The side-by-side of `bench --peer-table` from benchTables()' summary: per
+/// level, our median time to the first minimum against the paper's table
+/// and the paper's code on this machine (ReferenceTimes.h), both ratios, and
+/// whether the level is \p goal times sooner than each reference it has.
+std::string peerTable(const nlohmann::json& summary, double goal = 10.0);
+
 /// Whether run \p index (scene-major over the seeds) belongs to shard
 /// \p shard of \p shards (1-based, as in `--shard 2/4`).
 bool inShard(size_t index, int shard, int shards);

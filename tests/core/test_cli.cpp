@@ -303,7 +303,35 @@ void TestCli::benchShardsMerge() {
     }
     QFile mf(md);
     QVERIFY(mf.open(QIODevice::ReadOnly));
-    QVERIFY(mf.readAll().contains("| Crossing disks | full | 1 (2) | 2.0 | 2 |"));
+    const QByteArray table = mf.readAll();
+    QVERIFY(table.contains("| Crossing disks | full | 1 (2) | 2.0 | 2 |"));
+    // The paper's time for the level is a column, and its ratio to ours is
+    // in the JSON.
+    QVERIFY(table.contains("| 0.47 s | "));
+    QCOMPARE(level["paper_seconds"].toDouble(), 0.47);
+    const double ours = level["median"].toObject()["time_to_first"].toObject()["median"].toDouble();
+    QCOMPARE(level["ratio_first_paper_to_ours"].toDouble(), 0.47 / ours);
+    // The side-by-side against the paper and its code on this machine.
+    const QString peerJson = dir.filePath("peer.json");
+    const Result p = run({"bench", "--peer-table", a, b, "--json", peerJson});
+    QVERIFY2(p.code == 0, qPrintable(p.out + p.err));
+    QVERIFY(p.out.contains("| Crossing disks | full | 1 (2) | "));
+    QVERIFY(p.out.contains("| 0.47 s | "));
+    QVERIFY(p.out.contains("| 0.51 s | "));
+    QVERIFY(p.out.contains(" of 1 levels with a reference"));
+    QFile pf(peerJson);
+    QVERIFY(pf.open(QIODevice::ReadOnly));
+    const QJsonObject peerLevel = QJsonDocument::fromJson(pf.readAll())
+                                      .object()["scenes"]
+                                      .toArray()
+                                      .at(0)
+                                      .toObject()["levels"]
+                                      .toArray()
+                                      .at(0)
+                                      .toObject();
+    QCOMPARE(peerLevel["peer_seconds"].toDouble(), 0.51);
+    QCOMPARE(peerLevel["ratio_first_peer_to_ours"].toDouble(), 0.51 / ours);
+    QCOMPARE(run({"bench", "--peer-table"}).code, 2);
     // Bad input: a slice that does not exist, a shard without a file, a
     // file that is not a bench record.
     QCOMPARE(run({"bench", scene, "--shard", "3/2", "--json", a}).code, 2);
