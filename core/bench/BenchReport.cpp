@@ -87,7 +87,7 @@ std::string secondsText(double s) {
     if (s < 0)
         return "–";
     std::ostringstream o;
-    o << s << " s";
+    o << std::setprecision(3) << s << " s";
     return o.str();
 }
 
