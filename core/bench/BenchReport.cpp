@@ -61,6 +61,7 @@ json levelJson(const LevelStats& s) {
             {"seconds", s.seconds},
             {"cpu_seconds", s.cpuSeconds},
             {"samples", s.samples},
+            {"samples_to_first", s.samplesToFirst},
             {"collision_checks", s.collisionChecks},
             {"status", s.status}};
 }
@@ -76,8 +77,8 @@ std::vector<double> column(const std::vector<const json*>& runs, size_t l, const
     std::vector<double> v;
     for (const json* r : runs) {
         const json& levels = (*r)["explorer"]["levels"];
-        if (l < levels.size())
-            v.push_back(levels[l][key].get<double>());
+        if (l < levels.size())  // -1 (undefined) where an older record lacks the key
+            v.push_back(levels[l].value(key, -1.0));
     }
     return v;
 }
@@ -140,11 +141,12 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
     std::ostringstream md;
     md << "<!-- " << header << " -->\n"
        << "| scene | bundle | level (dof) | minima found | expected | time to first | time to "
-          "expected | samples | CPU/wall | oracle classes | baseline A minima | A: oracle classes "
+          "expected | samples | samples to first | CPU/wall | oracle classes | baseline A minima | "
+          "A: oracle classes "
           "| "
           "baseline B minima | A: time to expected | ratio minima (ours/A) | paper: time | "
           "first: paper/ours |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     t.summary["header"] = header;
     t.summary["scenes"] = json::array();
     for (const auto& runs : groups) {
@@ -182,6 +184,7 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
             const Summary first_ = summarize(column(runs, l, "time_to_first"));
             const Summary toExp = summarize(column(runs, l, "time_to_expected"));
             const Summary samples = summarize(column(runs, l, "samples"));
+            const Summary samplesFirst = summarize(column(runs, l, "samples_to_first"));
             const Summary load = summarize(cpuPerWall);
             std::vector<double> classes;
             for (const json* r : runs) {
@@ -203,10 +206,10 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
                << l0["dof"].get<int>() << ") | " << fmt(sm, 1) << " | "
                << (l0["expected"].get<int>() >= 0 ? std::to_string(l0["expected"].get<int>()) : "-")
                << " | " << fmt(first_, 3, " s") << " | " << fmt(toExp, 3, " s") << " | "
-               << fmt(samples, 0) << " | " << fmt(load, 2) << " | " << (sc.n ? fmt(sc, 1) : "")
-               << " | " << (top ? fmt(sa, 1) : "") << " | " << (top && sac.n ? fmt(sac, 1) : "")
-               << " | " << (top ? fmt(summarize(bMin), 1) : "") << " | "
-               << (top ? fmt(sExp, 3, " s") : "") << " | ";
+               << fmt(samples, 0) << " | " << fmt(samplesFirst, 0) << " | " << fmt(load, 2) << " | "
+               << (sc.n ? fmt(sc, 1) : "") << " | " << (top ? fmt(sa, 1) : "") << " | "
+               << (top && sac.n ? fmt(sac, 1) : "") << " | " << (top ? fmt(summarize(bMin), 1) : "")
+               << " | " << (top ? fmt(sExp, 3, " s") : "") << " | ";
             if (!ratioMinima.is_null())
                 md << std::fixed << std::setprecision(2) << ratioMinima.get<double>();
             else if (top)
@@ -230,6 +233,7 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
                        {"time_to_first", column(runs, l, "time_to_first")},
                        {"time_to_expected", column(runs, l, "time_to_expected")},
                        {"samples", column(runs, l, "samples")},
+                       {"samples_to_first", column(runs, l, "samples_to_first")},
                        {"collision_checks", checks},
                        {"checks_per_second", cps},
                        {"cpu_per_wall", cpuPerWall},
@@ -239,6 +243,7 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
                          {"time_to_first", toJson(first_)},
                          {"time_to_expected", toJson(toExp)},
                          {"samples", toJson(samples)},
+                         {"samples_to_first", toJson(samplesFirst)},
                          {"cpu_per_wall", toJson(load)}}},
                        {"paper_seconds", ref.paper < 0 ? json(nullptr) : json(ref.paper)},
                        {"ratio_first_paper_to_ours", ratioPaper},

@@ -92,8 +92,10 @@ ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& sp
         auto onMinimum = [&](int id) {
             const double t = since(tl);
             const int count = static_cast<int>(ex.tree().node(node).children.size());
-            if (st.timeToFirst < 0)
+            if (st.timeToFirst < 0) {
                 st.timeToFirst = t;
+                st.samplesToFirst = ex.tree().node(id).samplesWhenFound;
+            }
             if (st.expected > 0 && count >= st.expected && st.timeToExpected < 0)
                 st.timeToExpected = t;
             const double c = ex.tree().node(id).cost;

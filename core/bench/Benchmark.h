@@ -27,6 +27,7 @@ struct LevelStats {
     double seconds = 0.0;          ///< Duration of the expansion.
     double cpuSeconds = 0.0;       ///< Process CPU time during it (all threads).
     long samples = 0;              ///< Samples drawn.
+    long samplesToFirst = -1;      ///< Samples drawn when the first was found; -1 if none.
     int denseVertices = 0, sparseVertices = 0, sparseEdges = 0;
     std::uint64_t collisionChecks = 0;
     double bestCost = 0.0;                                ///< Cheapest minimum found.

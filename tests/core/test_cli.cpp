@@ -311,6 +311,12 @@ void TestCli::benchShardsMerge() {
     QCOMPARE(level["paper_seconds"].toDouble(), 0.47);
     const double ours = level["median"].toObject()["time_to_first"].toObject()["median"].toDouble();
     QCOMPARE(level["ratio_first_paper_to_ours"].toDouble(), 0.47 / ours);
+    // Samples drawn when the first minimum came: some, and no more than all.
+    const QJsonArray toFirst = level["samples_to_first"].toArray(),
+                     drawn = level["samples"].toArray();
+    QCOMPARE(toFirst.size(), 2);
+    for (int k = 0; k < 2; ++k)
+        QVERIFY(toFirst[k].toDouble() > 0 && toFirst[k].toDouble() <= drawn[k].toDouble());
     // The side-by-side against the paper and its code on this machine.
     const QString peerJson = dir.filePath("peer.json");
     const Result p = run({"bench", "--peer-table", a, b, "--json", peerJson});
