@@ -50,10 +50,12 @@ bundles:
     levels:
       - [disk1, disk2]
     expected: [2, 4]   # paper: 1 first / 2 first; disk 3 before/after 1 and 2
-# A sample budget overrides the stopping rule here: under the rule the bundle
-# level fills its N minima with variants of two or three classes before the
-# fourth appears (all four in 1 of seeds 1-10 with N = 5), since the
-# deformation test does not merge them yet (issue #14 item 4).
+# A sample budget overrides the stopping rule here. Under the rule (N = 5,
+# seeds 1-20, revision b5432e2) the bundle level no longer lists variants
+# (at most one extra minimum) but reaches all four classes in only 5 runs,
+# three in the others, and never settles: every run ends at the 200000-sample
+# cap. The fourth class is missing from the candidates, not merged away
+# (issue #14).
 explorer:
   minima: 8
   samples: 10000
