@@ -60,6 +60,8 @@ json levelJson(const LevelStats& s) {
             {"time_to_expected", s.timeToExpected},
             {"seconds", s.seconds},
             {"cpu_seconds", s.cpuSeconds},
+            {"sampling_seconds", s.samplingSeconds},
+            {"sampling_cpu_seconds", s.samplingCpuSeconds},
             {"samples", s.samples},
             {"samples_to_first", s.samplesToFirst},
             {"collision_checks", s.collisionChecks},
@@ -141,12 +143,13 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
     std::ostringstream md;
     md << "<!-- " << header << " -->\n"
        << "| scene | bundle | level (dof) | minima found | expected | time to first | time to "
-          "expected | samples | samples to first | CPU/wall | oracle classes | baseline A minima | "
+          "expected | samples | samples to first | CPU/wall | sampling CPU/wall | oracle classes | "
+          "baseline A minima | "
           "A: oracle classes "
           "| "
           "baseline B minima | A: time to expected | ratio minima (ours/A) | paper: time | "
           "first: paper/ours |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     t.summary["header"] = header;
     t.summary["scenes"] = json::array();
     for (const auto& runs : groups) {
@@ -176,6 +179,12 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
             std::vector<double> cpuPerWall;
             for (size_t k = 0; k < seconds.size(); ++k)
                 cpuPerWall.push_back(seconds[k] > 0 ? cpu[k] / seconds[k] : -1.0);
+            // The same while sampling alone (issue #15's goal: >= 1.7 there).
+            const auto sampling = column(runs, l, "sampling_seconds");
+            const auto samplingCpu = column(runs, l, "sampling_cpu_seconds");
+            std::vector<double> samplingLoad;
+            for (size_t k = 0; k < sampling.size(); ++k)
+                samplingLoad.push_back(sampling[k] > 0 ? samplingCpu[k] / sampling[k] : -1.0);
             std::vector<double> cps;
             const auto checks = column(runs, l, "collision_checks");
             for (size_t k = 0; k < seconds.size(); ++k)
@@ -186,6 +195,7 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
             const Summary samples = summarize(column(runs, l, "samples"));
             const Summary samplesFirst = summarize(column(runs, l, "samples_to_first"));
             const Summary load = summarize(cpuPerWall);
+            const Summary loadSampling = summarize(samplingLoad);
             std::vector<double> classes;
             for (const json* r : runs) {
                 const json& ls = (*r)["explorer"]["levels"];
@@ -207,9 +217,10 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
                << (l0["expected"].get<int>() >= 0 ? std::to_string(l0["expected"].get<int>()) : "-")
                << " | " << fmt(first_, 3, " s") << " | " << fmt(toExp, 3, " s") << " | "
                << fmt(samples, 0) << " | " << fmt(samplesFirst, 0) << " | " << fmt(load, 2) << " | "
-               << (sc.n ? fmt(sc, 1) : "") << " | " << (top ? fmt(sa, 1) : "") << " | "
-               << (top && sac.n ? fmt(sac, 1) : "") << " | " << (top ? fmt(summarize(bMin), 1) : "")
-               << " | " << (top ? fmt(sExp, 3, " s") : "") << " | ";
+               << fmt(loadSampling, 2) << " | " << (sc.n ? fmt(sc, 1) : "") << " | "
+               << (top ? fmt(sa, 1) : "") << " | " << (top && sac.n ? fmt(sac, 1) : "") << " | "
+               << (top ? fmt(summarize(bMin), 1) : "") << " | " << (top ? fmt(sExp, 3, " s") : "")
+               << " | ";
             if (!ratioMinima.is_null())
                 md << std::fixed << std::setprecision(2) << ratioMinima.get<double>();
             else if (top)
@@ -237,6 +248,7 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
                        {"collision_checks", checks},
                        {"checks_per_second", cps},
                        {"cpu_per_wall", cpuPerWall},
+                       {"sampling_cpu_per_wall", samplingLoad},
                        {"median",
                         {{"minima", toJson(sm)},
                          {"classes", toJson(sc)},
@@ -244,7 +256,8 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
                          {"time_to_expected", toJson(toExp)},
                          {"samples", toJson(samples)},
                          {"samples_to_first", toJson(samplesFirst)},
-                         {"cpu_per_wall", toJson(load)}}},
+                         {"cpu_per_wall", toJson(load)},
+                         {"sampling_cpu_per_wall", toJson(loadSampling)}}},
                        {"paper_seconds", ref.paper < 0 ? json(nullptr) : json(ref.paper)},
                        {"ratio_first_paper_to_ours", ratioPaper},
                        {"peer_seconds", ref.peer < 0 ? json(nullptr) : json(ref.peer)},

@@ -66,12 +66,6 @@ int oracleClasses(const Scene& scene, const Level& level, const std::vector<Path
     return static_cast<int>(classes.size());
 }
 
-double processCpuSeconds() {
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
 ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& spec,
                         ExplorerParams params, unsigned seed) {
     params.seed = seed;
@@ -106,6 +100,8 @@ ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& sp
         const auto r = ex.expand(node, ob::plannerNonTerminatingCondition(), {}, onMinimum);
         st.seconds = since(tl);
         st.cpuSeconds = processCpuSeconds() - cpu0;
+        st.samplingSeconds = r.samplingSeconds;
+        st.samplingCpuSeconds = r.samplingCpuSeconds;
         st.status = statusName(r.status);
         st.samples = r.samples;
         st.collisionChecks = r.collisionChecks;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bundle/FiberBundle.h"
+#include "explorer/CpuClock.h"
 #include "scene/Scene.h"
 #include "spaces/Path.h"
 
@@ -21,13 +22,15 @@ struct LevelStats {
     /// Distinct non-cycling classes among them as the fidelity oracle names
     /// them (windingClass()); -1 where the level is not planar.
     int classes = -1;
-    int expected = -1;             ///< Count the scene declares; -1 if none.
-    double timeToFirst = -1.0;     ///< Seconds from the expansion's start; -1 if none found.
-    double timeToExpected = -1.0;  ///< Seconds until `expected` minima; -1 if not reached.
-    double seconds = 0.0;          ///< Duration of the expansion.
-    double cpuSeconds = 0.0;       ///< Process CPU time during it (all threads).
-    long samples = 0;              ///< Samples drawn.
-    long samplesToFirst = -1;      ///< Samples drawn when the first was found; -1 if none.
+    int expected = -1;                ///< Count the scene declares; -1 if none.
+    double timeToFirst = -1.0;        ///< Seconds from the expansion's start; -1 if none found.
+    double timeToExpected = -1.0;     ///< Seconds until `expected` minima; -1 if not reached.
+    double seconds = 0.0;             ///< Duration of the expansion.
+    double cpuSeconds = 0.0;          ///< Process CPU time during it (all threads).
+    double samplingSeconds = 0.0;     ///< Of its wall time, growing the roadmaps.
+    double samplingCpuSeconds = 0.0;  ///< Process CPU time while growing them.
+    long samples = 0;                 ///< Samples drawn.
+    long samplesToFirst = -1;         ///< Samples drawn when the first was found; -1 if none.
     int denseVertices = 0, sparseVertices = 0, sparseEdges = 0;
     std::uint64_t collisionChecks = 0;
     double bestCost = 0.0;                                ///< Cheapest minimum found.
@@ -75,9 +78,6 @@ bool oracleApplies(const Scene& scene, const Level& level);
 
 /// Distinct non-cycling oracle classes among \p paths on \p level.
 int oracleClasses(const Scene& scene, const Level& level, const std::vector<Path>& paths);
-
-/// Process CPU time so far (all threads), seconds.
-double processCpuSeconds();
 
 /// Validity checks per second through our checker, against the same
 /// configurations checked as raw FCL calls, for the full level of \p scene.

@@ -51,14 +51,15 @@ struct ExpansionResult {
         Cancelled,  ///< The caller stopped it.
     };
     Status status = Status::NoneNew;
-    Stop stop = Stop::Budget;      ///< Why sampling ended.
-    std::vector<int> added;        ///< Ids of the new minima.
-    std::vector<int> improved;     ///< Ids of listed minima given a shorter path of their class.
-    long samples = 0;              ///< Samples drawn.
-    int candidates = 0;            ///< Paths optimized.
-    int cyclingHidden = 0;         ///< Cycling minima found and not listed.
-    double seconds = 0.0;          ///< Wall time.
-    double samplingSeconds = 0.0;  ///< Of which growing the roadmaps.
+    Stop stop = Stop::Budget;         ///< Why sampling ended.
+    std::vector<int> added;           ///< Ids of the new minima.
+    std::vector<int> improved;        ///< Ids of listed minima given a shorter path of their class.
+    long samples = 0;                 ///< Samples drawn.
+    int candidates = 0;               ///< Paths optimized.
+    int cyclingHidden = 0;            ///< Cycling minima found and not listed.
+    double seconds = 0.0;             ///< Wall time.
+    double samplingSeconds = 0.0;     ///< Of which growing the roadmaps.
+    double samplingCpuSeconds = 0.0;  ///< Process CPU time while growing them (all threads).
     std::uint64_t collisionChecks = 0;  ///< Collision checks made.
     std::string message;                ///< For the user.
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "explorer/CpuClock.h"
 #include "explorer/Expansion.h"
 #include "roadmap/DenseRoadmap.h"
 #include "roadmap/SparseRoadmap.h"
@@ -194,10 +195,11 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
     bool minimaDone = false;
     long roundEnd = byRule ? kFirstRound : -1;
     for (;;) {
-        const double before = elapsed();
+        const double before = elapsed(), cpuBefore = processCpuSeconds();
         const long valid0 = e.valid, taken0 = e.taken;
         const auto stop = grow(e, id, samplesWanted, roundEnd, t0, cancel, result, pr, report);
         result.samplingSeconds += elapsed() - before;
+        result.samplingCpuSeconds += processCpuSeconds() - cpuBefore;
         minimaDone = false;
         if (stop) {
             result.stop = *stop;

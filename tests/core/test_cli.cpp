@@ -300,6 +300,13 @@ void TestCli::benchShardsMerge() {
         const QJsonObject l0 =
             records[k].toObject()["explorer"].toObject()["levels"].toArray().at(0).toObject();
         QCOMPARE(load[k].toDouble(), l0["cpu_seconds"].toDouble() / l0["seconds"].toDouble());
+        // Sampling is a part of the expansion, and its CPU time a part of
+        // the expansion's.
+        const double sampling = l0["sampling_seconds"].toDouble();
+        QVERIFY(sampling > 0 && sampling <= l0["seconds"].toDouble());
+        QVERIFY(l0["sampling_cpu_seconds"].toDouble() <= l0["cpu_seconds"].toDouble());
+        QCOMPARE(level["sampling_cpu_per_wall"].toArray()[k].toDouble(),
+                 l0["sampling_cpu_seconds"].toDouble() / sampling);
     }
     QFile mf(md);
     QVERIFY(mf.open(QIODevice::ReadOnly));
