@@ -33,6 +33,7 @@ add_library(mex_core
   explorer/Snapshots.cpp
   roadmap/Roadmap.cpp
   roadmap/AlternativePaths.cpp
+  roadmap/WindingRoutes.cpp
   roadmap/KShortestPaths.cpp
   roadmap/SparseRoadmap.cpp
   roadmap/DenseRoadmap.cpp

@@ -51,15 +51,18 @@ struct ExpansionResult {
         Cancelled,  ///< The caller stopped it.
     };
     Status status = Status::NoneNew;
-    Stop stop = Stop::Budget;         ///< Why sampling ended.
-    std::vector<int> added;           ///< Ids of the new minima.
-    std::vector<int> improved;        ///< Ids of listed minima given a shorter path of their class.
-    long samples = 0;                 ///< Samples drawn.
-    int candidates = 0;               ///< Paths optimized.
-    int cyclingHidden = 0;            ///< Cycling minima found and not listed.
-    double seconds = 0.0;             ///< Wall time.
-    double samplingSeconds = 0.0;     ///< Of which growing the roadmaps.
-    double samplingCpuSeconds = 0.0;  ///< Process CPU time while growing them (all threads).
+    Stop stop = Stop::Budget;  ///< Why sampling ended.
+    std::vector<int> added;    ///< Ids of the new minima.
+    /// Ids of listed minima given a shorter path of their class: a shorter
+    /// member found later, or their own path polished as the expansion ends
+    /// (minima it added among them).
+    std::vector<int> improved;
+    long samples = 0;                   ///< Samples drawn.
+    int candidates = 0;                 ///< Paths optimized.
+    int cyclingHidden = 0;              ///< Cycling minima found and not listed.
+    double seconds = 0.0;               ///< Wall time.
+    double samplingSeconds = 0.0;       ///< Of which growing the roadmaps.
+    double samplingCpuSeconds = 0.0;    ///< Process CPU time while growing them (all threads).
     std::uint64_t collisionChecks = 0;  ///< Collision checks made.
     std::string message;                ///< For the user.
 };

@@ -254,7 +254,8 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
         report("minima");
         findMinima(e, id, cancel, result, onMinimum, true);
     }
-    // 3. Update the tree (line 7).
+    report("polishing");
+    polishListed(id, cancel, result);
     result.seconds = elapsed();
     if (cancel && result.added.empty()) {
         result.status = ExpansionResult::Status::Cancelled;

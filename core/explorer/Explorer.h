@@ -128,6 +128,13 @@ class Explorer {
     /// the shorter ones: where N minima are wanted, short classes first.
     void findMinima(Expansion& e, int id, const ompl::base::PlannerTerminationCondition& cancel,
                     ExpansionResult& result, const MinimumCallback& onMinimum, bool lastRound);
+    /// Polishes (PathOptimizer::polish) the minima the expansion of \p id
+    /// listed or shortened, once it has found them all: polished earlier,
+    /// taut minima would make the screen of later routes stricter (straight
+    /// rungs from a loose route to a path hugging an obstacle clip it), and
+    /// the drone tree's first level lost a class to variants that way.
+    void polishListed(int id, const ompl::base::PlannerTerminationCondition& cancel,
+                      ExpansionResult& result);
 
     std::shared_ptr<const Scene> scene_;
     std::shared_ptr<const FiberBundle> bundle_;

@@ -13,7 +13,9 @@
 #include "minima/Deformation.h"
 #include "minima/KnownClasses.h"
 #include "minima/PathOptimizer.h"
+#include "minima/Winding.h"
 #include "roadmap/AlternativePaths.h"
+#include "roadmap/WindingRoutes.h"
 
 namespace ob = ompl::base;
 
@@ -66,11 +68,9 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
         if (std::find(result.improved.begin(), result.improved.end(), nid) == result.improved.end())
             result.improved.push_back(nid);
     };
-    auto isKnown = [&](const Path& p) { return known.contains(p); };
+    auto isKnown = [&](const Path& p) { return known.containsByStraightRungs(p); };
     // Projection test: the minimum, projected, must deform into the parent.
-    auto projectsOntoParent = [&](const Path& p) {
-        if (k == 0)
-            return true;
+    auto projected = [&](const Path& p) {
         const LevelContext& base = *contexts_[k - 1];
         Path proj;
         for (const auto& x : p) {
@@ -78,7 +78,24 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
             bundle_->project(k - 1, x.data(), y.data());
             proj.push_back(std::move(y));
         }
-        return deformable(base, proj, tree_.node(id).path, 48, params_.biasFactor * base.measure());
+        return proj;
+    };
+    auto projectsOntoParent = [&](const Path& p) {
+        if (k == 0)
+            return true;
+        const LevelContext& base = *contexts_[k - 1];
+        return deformable(base, projected(p), tree_.node(id).path, 48,
+                          params_.biasFactor * base.measure());
+    };
+    // A route whose projection winds otherwise than the parent cannot
+    // deform into it, nor can its minimum (windings are invariants of a
+    // class, and the projection test's tube is far thinner than the robots):
+    // certain, and cheap enough to skip such routes before optimizing them.
+    const Windings parentWindings =
+        k > 0 ? windings(*scene_, *contexts_[k - 1], tree_.node(id).path) : Windings{};
+    auto offParent = [&](const Path& p) {
+        return k > 0 &&
+               windingsDiffer(windings(*scene_, *contexts_[k - 1], projected(p)), parentWindings);
     };
     // Optimizes one candidate; empty when it is rejected.
     auto process = [&](const Path& raw, unsigned long seed) -> Path {
@@ -102,9 +119,19 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     double shortest = -1.0;
     std::vector<Path> longer;
     size_t nextLonger = 0, nextDeferred = 0;
+    // First the shortest route of each winding signature (planar levels):
+    // certainly distinct classes, which Yen's variants would crowd out. One
+    // signature alone tells nothing, and its route is the shortest, which
+    // the via-edge routes begin with anyway.
+    const WindingRoutes windingRoutes(
+        *scene_, e.sparse.graph(), e.sparse.start(), e.sparse.goal(),
+        params_.showCycling ? std::numeric_limits<double>::infinity() : kCyclingWinding);
+    size_t nextWinding = windingRoutes.routes().size() > 1 ? 0 : windingRoutes.routes().size();
     auto nextRoute = [&]() -> std::optional<Path> {
         while (routes < maxRoutes) {
-            const auto v = paths.next();
+            const auto v = nextWinding < windingRoutes.routes().size()
+                               ? windingRoutes.routes()[nextWinding++]
+                               : paths.next();
             if (v.empty())
                 break;
             ++routes;
@@ -137,7 +164,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
                 exhausted = true;
                 break;
             }
-            if (!isKnown(*raw))
+            if (!offParent(*raw) && !isKnown(*raw))
                 raws.push_back(std::move(*raw));
         }
         if (raws.empty())
@@ -183,6 +210,40 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
             ++added;
             if (onMinimum)
                 onMinimum(nid);
+        }
+    }
+}
+
+void Explorer::polishListed(int id, const ob::PlannerTerminationCondition& cancel,
+                            ExpansionResult& result) {
+    const LevelContext& c = *contexts_[tree_.node(id).level + 1];
+    const PathOptimizer optimizer(c);
+    std::vector<int> nodes = result.added;
+    for (int n : result.improved)
+        if (std::find(nodes.begin(), nodes.end(), n) == nodes.end())
+            nodes.push_back(n);
+    // Two at a time, one per core, each with its own seed: the tree does not
+    // depend on which finished first.
+    for (size_t i = 0; i < nodes.size() && !cancel; i += 2) {
+        std::vector<std::future<Path>> jobs;
+        for (size_t j = i; j < std::min(i + 2, nodes.size()); ++j)
+            jobs.push_back(std::async(j == i ? std::launch::deferred : std::launch::async, [&, j] {
+                const MinimumNode& n = tree_.node(nodes[j]);
+                return optimizer.polish(n.path, 7919ul * static_cast<unsigned long>(n.id + 1),
+                                        cancel);
+            }));
+        for (size_t j = i; j < std::min(i + 2, nodes.size()); ++j) {
+            const Path polished = jobs[j - i].get();
+            MinimumNode& n = tree_.node(nodes[j]);
+            const double cost = c.length(polished);
+            if (cancel || cost >= n.cost)
+                continue;
+            n.path = polished;
+            n.cost = cost;
+            // Front ends were told of the node as found: they update it.
+            if (std::find(result.improved.begin(), result.improved.end(), n.id) ==
+                result.improved.end())
+                result.improved.push_back(n.id);
         }
     }
 }

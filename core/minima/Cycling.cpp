@@ -8,7 +8,7 @@ namespace mex {
 
 bool cycles(const Scene& scene, const LevelContext& context, const Path& path) {
     const Windings w = windings(scene, context, path);
-    const double limit = 1.75 * M_PI;
+    const double limit = kCyclingWinding;
     for (double t : w.pairs)
         if (std::abs(t) > limit)
             return true;

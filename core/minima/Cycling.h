@@ -9,11 +9,17 @@
 /// Decided for robots that move in the plane (R1-line, R2, SE2, SE2xRn):
 /// their positions give exact winding angles. Elsewhere nothing cycles.
 
+#include <cmath>
+
 #include "bundle/Level.h"
 #include "scene/Scene.h"
 #include "spaces/LevelContext.h"
 
 namespace mex {
+
+/// Winding (radians) beyond which a pair of robots, or a robot about an
+/// obstacle, loops.
+constexpr double kCyclingWinding = 1.75 * M_PI;
 
 /// Whether \p path on \p context's level loops: some pair of planar robots
 /// turns about each other by more than 1.75 pi (a swap takes pi, a loop

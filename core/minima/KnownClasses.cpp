@@ -71,4 +71,17 @@ int KnownClasses::find(const Path& path) const {
     return -1;
 }
 
+bool KnownClasses::containsByStraightRungs(const Path& path) const {
+    if (!planar_)
+        return find(path) >= 0;
+    const Windings w = windings(scene_, context_, path);
+    const auto& eroded = context_.erodedSi();
+    for (size_t i = 0; i < paths_.size(); ++i)
+        if (!windingsDiffer(w, windings_[i]) &&
+            (withinTube(path, paths_[i]) ||
+             deformable(context_, path, paths_[i], kPoints, 0.0, eroded)))
+            return true;
+    return false;
+}
+
 }  // namespace mex

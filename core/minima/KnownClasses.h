@@ -46,6 +46,12 @@ class KnownClasses {
     int find(const Path& path) const;
     /// Whether \p path belongs to a class already added.
     bool contains(const Path& path) const { return find(path) >= 0; }
+    /// find()'s cheap half: the windings guard, straight rungs and the tube,
+    /// without the staggered rungs and mixes that a wiggly unoptimized route
+    /// makes costly (with three disks they took two thirds of an
+    /// expansion's time). It may miss a class that find() sees, never the
+    /// other way round: the screen for routes before they are optimized.
+    bool containsByStraightRungs(const Path& path) const;
     /// Number of classes added.
     int size() const { return classes_; }
 

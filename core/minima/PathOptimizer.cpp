@@ -294,4 +294,24 @@ Path PathOptimizer::optimize(const Path& input, unsigned long seed,
     return lastFine;
 }
 
+Path PathOptimizer::polish(const Path& path, unsigned long seed,
+                           const ob::PlannerTerminationCondition& ptc) const {
+    Path best = path;
+    double length = context_.length(best);
+    for (int run = 1; run <= kPolishRuns && !ptc; ++run) {
+        Path again = optimize(best, seed + 7919ul * static_cast<unsigned long>(run), ptc);
+        if (again.empty() || ptc)
+            break;
+        const double now = context_.length(again);
+        const bool quiet = length - now < kQuiet * length;
+        if (now < length) {
+            best = std::move(again);
+            length = now;
+        }
+        if (quiet)
+            break;
+    }
+    return best;
+}
+
 }  // namespace mex

@@ -31,8 +31,24 @@ class PathOptimizer {
                   const ompl::base::PlannerTerminationCondition& ptc =
                       ompl::base::plannerNonTerminatingCondition()) const;
 
+    /// Runs optimize() again from \p path's result, with fresh random
+    /// choices, until a run gains less than kQuiet (at most kPolishRuns
+    /// runs): a single run can stall where its random moves found no
+    /// shorter neighbour, and a fresh run then still gains a percent. A
+    /// listed minimum is polished, so re-optimizing it gains (nearly)
+    /// nothing; candidates that turn out to be known classes are not, which
+    /// keeps the cost to one run per candidate. Returns \p path if no run
+    /// returns a valid path.
+    Path polish(const Path& path, unsigned long seed,
+                const ompl::base::PlannerTerminationCondition& ptc =
+                    ompl::base::plannerNonTerminatingCondition()) const;
+
     /// Relative length change below which optimization has converged.
     static constexpr double kConverged = 1e-3;
+    /// Relative gain of a fresh run below which polish() stops.
+    static constexpr double kQuiet = 5e-4;
+    /// Most fresh runs polish() makes.
+    static constexpr int kPolishRuns = 4;
 
   private:
     /// One descent: rounds of shortcuts, partial shortcuts and tightening,

@@ -9,11 +9,10 @@
 # which disk backs up tells them apart (their windings cannot: they give
 # only 2 sign combinations). No pair winds more than pi, so none cycles by
 # the explorer's rule. Longer words (two back-ups, costlier) are real
-# classes too; minima caps the expansion at the 12. Measured with 20 (room
-# past the truth, bench --fidelity --seeds 20): full recall in 19 of 20 runs
-# where 12 gives 11, but the minima of the longer words end up to 1.7 % from
-# a fixed point (12: 1.0 %), past the 0.5 % that test_fidelity asserts; the
-# cap goes once the optimizer converges there (issue #14).
+# classes too and are listed past the truth ("beyond truth" in the table):
+# minima leaves room for them (at most 18 listed over seeds 1-20), so that a
+# costlier class found early cannot take a truth class's place. With 12, a
+# cap that fills, full recall came in 11 of 20 runs.
 name: Three crossing disks
 workspace: {min: [-1, -1, -0.2], max: [1, 1, 0.2]}
 robots:
@@ -36,5 +35,5 @@ robots:
     start: [0.4, -0.69282]
     goal: [-0.4, 0.69282]
 explorer:
-  minima: 12        # the 12 classes; no sample budget (the stopping rule)
+  minima: 20        # room past the 12; no sample budget (the stopping rule)
   resolution: 0.01
