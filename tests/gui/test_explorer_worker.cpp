@@ -2,6 +2,7 @@
 // cancel returns within 100 ms, a second expansion is refused, and closing
 // during an expansion joins the thread cleanly.
 #include <QtTest>
+#include <map>
 
 #include <QElapsedTimer>
 #include <QSignalSpy>
@@ -132,7 +133,24 @@ class TestExplorerWorker : public QObject {
         QVERIFY(worker.expand(0, scene_->params));
         QVERIFY(finished.wait(60000));
         QVERIFY(updated.count() >= 1);
-        const auto root = updated.last().at(0).value<MinimumRecord>();
+        // The root's latest copy; the minima that the expansion polished as
+        // it ended come after it, each one found before and now shorter.
+        std::map<int, double> found;
+        for (const QList<QVariant>& m : minima) {
+            const auto r = m.at(0).value<MinimumRecord>();
+            found[r.id] = r.cost;
+        }
+        MinimumRecord root;
+        root.id = -1;
+        for (const QList<QVariant>& u : updated) {
+            const auto r = u.at(0).value<MinimumRecord>();
+            if (r.id == 0) {
+                root = r;
+                continue;
+            }
+            QVERIFY(found.count(r.id));
+            QVERIFY(r.cost < found[r.id]);
+        }
         QCOMPARE(root.id, 0);
         QCOMPARE(root.expansions, 1);
         QVERIFY(minima.count() >= 1);
