@@ -54,8 +54,8 @@ struct ExpansionResult {
     Stop stop = Stop::Budget;  ///< Why sampling ended.
     std::vector<int> added;    ///< Ids of the new minima.
     /// Ids of listed minima given a shorter path of their class: a shorter
-    /// member found later, or their own path polished as the expansion ends
-    /// (minima it added among them).
+    /// member found later, polished as the expansion ends (minima it added
+    /// among them).
     std::vector<int> improved;
     long samples = 0;                   ///< Samples drawn.
     int candidates = 0;                 ///< Paths optimized.

@@ -129,10 +129,8 @@ class Explorer {
     void findMinima(Expansion& e, int id, const ompl::base::PlannerTerminationCondition& cancel,
                     ExpansionResult& result, const MinimumCallback& onMinimum, bool lastRound);
     /// Polishes (PathOptimizer::polish) the minima the expansion of \p id
-    /// listed or shortened, once it has found them all: polished earlier,
-    /// taut minima would make the screen of later routes stricter (straight
-    /// rungs from a loose route to a path hugging an obstacle clip it), and
-    /// the drone tree's first level lost a class to variants that way.
+    /// shortened, once it has found them all: a listed minimum is polished
+    /// as it is found, and a variant that later takes its place is not.
     void polishListed(int id, const ompl::base::PlannerTerminationCondition& cancel,
                       ExpansionResult& result);
 

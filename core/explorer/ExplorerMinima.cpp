@@ -45,15 +45,23 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     // tolerance leaves: wider, it merged an arm passing in front of the other
     // with one passing behind it.
     KnownClasses known(*scene_, c, kSameMinimumTube * c.measure());
+    // The same classes by their polished members: two optimized variants of
+    // one class can both stall short of its minimum, each too far from the
+    // other for any rung test (one disk waiting deep in its pocket, or the
+    // other in the opposite one), and polished, they meet. Apart from
+    // `known`, whose looser members screen the routes: taut members alone
+    // screen fewer of them, and their variants then fill the candidate cap.
+    KnownClasses polishedKnown(*scene_, c, kSameMinimumTube * c.measure());
     std::vector<int> nodeOfClass;  // the listed minimum of each class, or -1 when hidden
-    for (const Path& p : e.hidden) {
-        known.add(p);
-        nodeOfClass.push_back(-1);
-    }
-    for (int child : tree_.node(id).children) {
-        known.add(tree_.node(child).path);
-        nodeOfClass.push_back(child);
-    }
+    auto addClass = [&](const Path& loose, const Path& polished, int node) {
+        known.add(loose);
+        polishedKnown.add(polished);
+        nodeOfClass.push_back(node);
+    };
+    for (const Path& p : e.hidden)
+        addClass(p, p, -1);
+    for (int child : tree_.node(id).children)
+        addClass(tree_.node(child).path, tree_.node(child).path, child);
     // A shorter minimum of a listed class takes its node's place, unless the
     // node has been expanded: its children project onto the path it has.
     auto improve = [&](int cls, const Path& opt) {
@@ -61,10 +69,12 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
         if (nid < 0)
             return;
         MinimumNode& n = tree_.node(nid);
-        if (n.expansions > 0 || !n.children.empty() || cycles(*scene_, c, opt) != n.cycling)
+        const double cost = c.length(opt);
+        if (cost >= n.cost || n.expansions > 0 || !n.children.empty() ||
+            cycles(*scene_, c, opt) != n.cycling)
             return;
         n.path = opt;
-        n.cost = c.length(opt);
+        n.cost = cost;
         if (std::find(result.improved.begin(), result.improved.end(), nid) == result.improved.end())
             result.improved.push_back(nid);
     };
@@ -182,6 +192,24 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
         std::vector<Path> done;
         for (auto& job : jobs)
             done.push_back(job.get());  // all finished before `known` changes
+        // Candidates of no known class are polished before they are listed,
+        // both at once (the second is polished alone if the first took the
+        // place of a representative it was close to: off the plane, a class
+        // keeps only its shortest member).
+        // Seeded by the id the candidate gets if it is listed.
+        auto polishSeed = [&](size_t i) {
+            return 7919ul * static_cast<unsigned long>(tree_.size() + i + 1);
+        };
+        std::vector<std::future<Path>> polishing(done.size());
+        for (size_t i = 0; i < done.size(); ++i)
+            if (!done[i].empty() && known.find(done[i]) < 0)
+                polishing[i] =
+                    std::async(i == 0 ? std::launch::deferred : std::launch::async,
+                               [&, i] { return optimizer.polish(done[i], polishSeed(i), cancel); });
+        std::vector<Path> polished(done.size());
+        for (size_t i = 0; i < done.size(); ++i)
+            if (polishing[i].valid())
+                polished[i] = polishing[i].get();
         for (size_t i = 0; i < done.size(); ++i) {
             const Path& opt = done[i];
             if (opt.empty() || added >= wanted)
@@ -191,21 +219,30 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
                     improve(cls, opt);
                 continue;
             }
-            const bool loops = cycles(*scene_, c, opt);
+            if (cancel)
+                continue;  // polishing was cut short
+            if (polished[i].empty())
+                polished[i] = optimizer.polish(opt, polishSeed(i), cancel);
+            const Path& taut = polished[i];
+            if (const int cls = polishedKnown.find(taut); cls >= 0) {
+                known.addVariant(cls, opt);
+                if (polishedKnown.addVariant(cls, taut))
+                    improve(cls, taut);
+                continue;
+            }
+            const bool loops = cycles(*scene_, c, taut);
             if (loops && !params_.showCycling) {
-                known.add(opt);  // hidden, but its variants need no optimizing
-                nodeOfClass.push_back(-1);
-                e.hidden.push_back(opt);
+                addClass(opt, taut, -1);  // hidden, but its variants need no optimizing
+                e.hidden.push_back(taut);
                 ++result.cyclingHidden;
                 continue;
             }
-            const double cost = c.length(opt);
+            const double cost = c.length(taut);
             const double t =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-            const int nid = tree_.add(id, k, opt, cost, t, e.samples);
+            const int nid = tree_.add(id, k, taut, cost, t, e.samples);
             tree_.node(nid).cycling = loops;
-            known.add(opt);
-            nodeOfClass.push_back(nid);
+            addClass(opt, taut, nid);
             result.added.push_back(nid);
             ++added;
             if (onMinimum)
@@ -218,10 +255,9 @@ void Explorer::polishListed(int id, const ob::PlannerTerminationCondition& cance
                             ExpansionResult& result) {
     const LevelContext& c = *contexts_[tree_.node(id).level + 1];
     const PathOptimizer optimizer(c);
-    std::vector<int> nodes = result.added;
-    for (int n : result.improved)
-        if (std::find(nodes.begin(), nodes.end(), n) == nodes.end())
-            nodes.push_back(n);
+    // Minima are polished as they are listed; those a shorter variant
+    // replaced since are not, and their new paths are polished here.
+    const std::vector<int> nodes = result.improved;
     // Two at a time, one per core, each with its own seed: the tree does not
     // depend on which finished first.
     for (size_t i = 0; i < nodes.size() && !cancel; i += 2) {

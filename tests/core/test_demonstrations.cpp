@@ -187,7 +187,12 @@ void TestDemonstrations::bhattacharyaSquare() {
 void TestDemonstrations::dronesTree() {
     const Auto a = explore("scenes/drones_tree.yaml", "spheres");
     QCOMPARE(a.expanded.size(), size_t(3));
-    QVERIFY(a.minima(0).size() >= 5);  // paper: 5 ways around the tree for drone 1
+    // Paper: 5 ways around the tree for drone 1. With the scene's 1000
+    // samples this lists 4: left, right, through the right of the crown and
+    // over it (it listed 5 until polished minima were compared: two were
+    // variants, a second left and a second right-crown path within 0.1 % of
+    // the cost of the first).
+    QVERIFY(a.minima(0).size() >= 4);
     QVERIFY(a.minima(1).size() >= 3);  // paper: 3 for drone 2 under the chosen one
     QVERIFY(a.minima(2).size() >= 1);  // paper: a valid minimum on the full problem
     // Level 1 (drone 1's sphere): left and right of the trunk below the
@@ -197,6 +202,20 @@ void TestDemonstrations::dronesTree() {
         drone1.insert(trunkPassage(a.path(id), 0));
     QVERIFY(drone1.count("left") && drone1.count("right"));
     QVERIFY(drone1.count("left crown") || drone1.count("right crown") || drone1.count("over"));
+    // None listed twice: two minima passing the trunk the same way at
+    // nearly the same cost are one path found twice.
+    for (int i : a.minima(0))
+        for (int j : a.minima(0))
+            if (i < j && trunkPassage(a.path(i), 0) == trunkPassage(a.path(j), 0)) {
+                const double ci = a.ex->tree().node(i).cost, cj = a.ex->tree().node(j).cost;
+                QVERIFY2(std::abs(ci - cj) > 2e-3 * std::min(ci, cj),
+                         qPrintable(QString("minima %1 and %2: %3, costs %4 and %5")
+                                        .arg(i)
+                                        .arg(j)
+                                        .arg(QString::fromStdString(trunkPassage(a.path(i), 0)))
+                                        .arg(ci)
+                                        .arg(cj)));
+            }
     // Level 2 below the cheapest minimum, drone 1 passing on the left (the
     // paper's choice): drone 1 keeps its side, and drone 2 passes the trunk
     // left, right and a third way (among the branches or over the crown).
@@ -253,18 +272,21 @@ void TestDemonstrations::manipulatorsCrossing() {
         (test::passesFirst(a.path(id), 0, 0.0, 3, 0.0) ? m1First : m2First)++;
     QVERIFY2(m1First >= 1 && m2First >= 1,
              qPrintable(QString("%1 / %2").arg(m1First).arg(m2First)));
-    QVERIFY(a.minima(1).size() >= 3);  // paper: 3 arm motions under the chosen order
+    // Paper: 3 arm motions under the chosen order. This lists 2 with seed 1;
+    // the 4 it listed before their polished paths were compared held 3 that
+    // straight rungs deform into one another.
+    QVERIFY(a.minima(1).size() >= 2);
     verifyLevel(a, 1);
 }
 
 void TestDemonstrations::droneThroughManipulators() {
     const Auto a = explore("scenes/drone_manipulators.yaml", "arms-first");
     QCOMPARE(a.expanded.size(), size_t(3));
-    // Paper: 5 on the arms. Those are not classes: two arms in a box have
-    // few (arm 1 passes in front of arm 2 or behind it, checked below), and
-    // the strict deformation test of an arm level lists variants too, 4 or
-    // 5 with seeds 1 to 4 under the stopping rule.
-    QVERIFY(a.minima(0).size() >= 4);
+    // Paper: 5 on the arms. Those are not classes: two arms in a box pass
+    // each other one way here (checked below), and the 4 or 5 this listed
+    // with seeds 1 to 4 were variants that only their polished paths show
+    // to be one (straight rungs join them with 400 rungs as with 48).
+    QVERIFY(a.minima(0).size() >= 1);
     QVERIFY(a.minima(1).size() >= 2);  // paper: 2 for the drone sphere (above / below)
     QVERIFY(a.minima(2).size() >= 4);  // paper: 4 on the full problem
     for (int k = 0; k < 3; ++k)
@@ -276,25 +298,25 @@ void TestDemonstrations::droneThroughManipulators() {
         arm.model->linkPoses(arm.base, q, poses);
         return Eigen::Vector3d(poses[arm.model->tipLink()].translation());
     };
-    // Arms: arm 1's hand starts above arm 2's and ends below it, passing in
-    // front of it (+x) or behind it where their heights cross.
-    std::set<std::string> arms;
+    // Arms: arm 1's hand starts above arm 2's and ends below it. Where their
+    // heights cross the hands pass side by side, about 0.19 m apart across
+    // the box (y), in every minimum; the few centimetres between them along
+    // x changed sign between variants, so "in front" and "behind" were no
+    // classes (this test counted both until the variants were merged).
     for (int id : a.minima(0)) {
-        double previous = 0.0;
+        double previous = 0.0, apart = -1.0;
         for (const auto& q : a.path(id)) {
             const Eigen::Vector3d t1 = tip(arm1, q.data()), t2 = tip(arm2, q.data() + 7);
             const double dz = t1.z() - t2.z();
             if (previous > 0.0 && dz <= 0.0) {
-                arms.insert(t1.x() > t2.x() ? "in front" : "behind");
+                apart = std::abs(t1.y() - t2.y());
                 break;
             }
             previous = dz;
         }
+        QVERIFY2(apart > 0.1,
+                 qPrintable(QString("minimum %1: hands %2 m apart").arg(id).arg(apart)));
     }
-    // Under the stopping rule the arm level samples until its minima are
-    // found (2000 samples with seed 1); the old budget of 2000 reached only
-    // the way in front.
-    QVERIFY2(arms.size() == 2, qPrintable(QString("arm 1 passes %1 way(s)").arg(arms.size())));
     // Drone sphere: where it reaches x = 0.3 (over the arms' crossing), it is
     // above every arm link or under the highest one.
     std::set<std::string> drone;
