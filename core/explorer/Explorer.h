@@ -122,6 +122,11 @@ class Explorer {
     /// (four crossing disks: orders in which a disk backs up through the
     /// centre took the places of plain passing orders).
     static constexpr double kRoundRouteSlack = 1.5;
+    /// Optimized candidates in a row without a new class, per minimum
+    /// wanted (N), that end a search for minima.
+    static constexpr int kIdleCandidates = 4;
+    /// Most candidates one search for minima optimizes, per minimum wanted.
+    static constexpr int kMostCandidates = 12;
     /// Finds the minima of node \p id's roadmap (see ExplorerMinima.cpp).
     /// Routes longer than kRoundRouteSlack times the shortest are left for
     /// a later round unless this is the \p lastRound, where they come after

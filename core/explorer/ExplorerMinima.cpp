@@ -36,8 +36,14 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     // An expansion that runs in rounds calls this once per round: N holds
     // for the expansion as a whole, the candidate cap for each round.
     const int wanted = params_.minimaPerExpansion - static_cast<int>(result.added.size());
-    const int maxCandidates = 4 * params_.minimaPerExpansion;
-    int optimized = 0;
+    // Candidates end once kIdleCandidates N in a row brought no new class
+    // (the "K candidates without a new class"), or after
+    // kMostCandidates N in all: a roadmap's routes bring new classes in
+    // bursts (the tee's full level: candidates 4, 6 and 20), and a fixed
+    // cap cut the late ones off.
+    const int idleCandidates = kIdleCandidates * params_.minimaPerExpansion;
+    const int maxCandidates = kMostCandidates * params_.minimaPerExpansion;
+    int optimized = 0, sinceNew = 0;
     // Known minima of this parent, and the cycling ones hidden: new ones
     // must not deform into them.
     // Minima of one class converge to nearly one path (the optimizer keeps
@@ -164,7 +170,8 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     };
     int added = 0;
     bool exhausted = false;
-    while (added < wanted && optimized < maxCandidates && !exhausted && !cancel) {
+    while (added < wanted && optimized < maxCandidates && sinceNew < idleCandidates && !exhausted &&
+           !cancel) {
         // Two candidates at a time, one per core; results are used in order,
         // so the tree does not depend on which thread finished first.
         std::vector<Path> raws;
@@ -186,6 +193,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
             ++e.candidatesTried;
             ++result.candidates;
             ++optimized;
+            ++sinceNew;
             jobs.push_back(std::async(i == 0 ? std::launch::deferred : std::launch::async, process,
                                       raws[i], seed));
         }
@@ -235,6 +243,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
                 addClass(opt, taut, -1);  // hidden, but its variants need no optimizing
                 e.hidden.push_back(taut);
                 ++result.cyclingHidden;
+                sinceNew = 0;
                 continue;
             }
             const double cost = c.length(taut);
@@ -245,6 +254,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
             addClass(opt, taut, nid);
             result.added.push_back(nid);
             ++added;
+            sinceNew = 0;
             if (onMinimum)
                 onMinimum(nid);
         }
