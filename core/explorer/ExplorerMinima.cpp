@@ -36,11 +36,10 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     // An expansion that runs in rounds calls this once per round: N holds
     // for the expansion as a whole, the candidate cap for each round.
     const int wanted = params_.minimaPerExpansion - static_cast<int>(result.added.size());
-    // Candidates end once kIdleCandidates N in a row brought no new class
-    // (the "K candidates without a new class"), or after
-    // kMostCandidates N in all: a roadmap's routes bring new classes in
-    // bursts (the tee's full level: candidates 4, 6 and 20), and a fixed
-    // cap cut the late ones off.
+    // The search ends once kIdleCandidates * N optimized candidates in a row
+    // brought no new class, or after kMostCandidates * N in all: a roadmap's
+    // routes bring new classes in bursts (the tee's full level: candidates
+    // 4, 6 and 20), and a fixed cap cut the late ones off.
     const int idleCandidates = kIdleCandidates * params_.minimaPerExpansion;
     const int maxCandidates = kMostCandidates * params_.minimaPerExpansion;
     int optimized = 0, sinceNew = 0;
@@ -203,8 +202,8 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
         // Candidates of no known class are polished before they are listed,
         // both at once (the second is polished alone if the first took the
         // place of a representative it was close to: off the plane, a class
-        // keeps only its shortest member).
-        // Seeded by the id the candidate gets if it is listed.
+        // keeps only its shortest member), each seeded by the id it gets if
+        // it is listed.
         auto polishSeed = [&](size_t i) {
             return 7919ul * static_cast<unsigned long>(tree_.size() + i + 1);
         };
