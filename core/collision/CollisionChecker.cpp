@@ -24,21 +24,33 @@ struct CollisionChecker::Body {
     /// and single shapes (their own bounding sphere does the same).
     double radius = 0.0;
 
-    /// World pose of every shape for level configuration x; returns the
-    /// root's position.
-    Eigen::Vector3d place(const double* x, std::vector<Eigen::Isometry3d>& links,
-                          std::vector<Eigen::Isometry3d>& out) const {
+    /// Whether the body is one rigid link, whose shapes follow its root pose.
+    bool rigid() const { return component->model->links().size() == 1; }
+    /// The root pose for level configuration x; for a chain, also the world
+    /// pose of every shape in \p out (a rigid body's come from placeRigid(),
+    /// when a test needs them).
+    Eigen::Isometry3d root(const double* x, std::vector<Eigen::Isometry3d>& links,
+                           std::vector<Eigen::Isometry3d>& out) const {
+        if (rigid())
+            return component->rootPose(*scene, x);
+        const Eigen::Isometry3d r = component->linkPoses(*scene, x, links);
         out.resize(shapes.size());
-        if (component->model->links().size() == 1) {  // rigid body: no kinematics to run
-            const Eigen::Isometry3d b = component->rootPose(*scene, x);
-            for (size_t i = 0; i < shapes.size(); ++i)
-                out[i] = shapes[i].atLinkOrigin ? b : b * shapes[i].geometry->shape.origin;
-            return b.translation();
-        }
-        const Eigen::Isometry3d root = component->linkPoses(*scene, x, links);
         for (size_t i = 0; i < shapes.size(); ++i)
             out[i] = links[shapes[i].link] * shapes[i].geometry->shape.origin;
-        return root.translation();
+        return r;
+    }
+    /// The world pose of every shape of a rigid body at root pose \p b.
+    void placeRigid(const Eigen::Isometry3d& b, std::vector<Eigen::Isometry3d>& out) const {
+        out.resize(shapes.size());
+        for (size_t i = 0; i < shapes.size(); ++i)
+            out[i] = shapes[i].atLinkOrigin ? b : b * shapes[i].geometry->shape.origin;
+    }
+    /// World pose of every shape for level configuration x.
+    void place(const double* x, std::vector<Eigen::Isometry3d>& links,
+               std::vector<Eigen::Isometry3d>& out) const {
+        const Eigen::Isometry3d b = root(x, links, out);
+        if (rigid())
+            placeRigid(b, out);
     }
 };
 
@@ -123,27 +135,43 @@ bool CollisionChecker::collide(const double* x, std::string* who) const {
     // Per-thread scratch space: no allocation after the first call.
     thread_local std::vector<std::vector<Eigen::Isometry3d>> poses;
     thread_local std::vector<Eigen::Isometry3d> links;
-    thread_local std::vector<Eigen::Vector3d> roots;
-    thread_local std::vector<char> near;
+    thread_local std::vector<Eigen::Isometry3d> roots;
+    thread_local std::vector<char> near, placed;
     if (poses.size() < bodies_.size())
         poses.resize(bodies_.size());
     roots.resize(bodies_.size());
+    placed.assign(bodies_.size(), 0);
     near.resize(obstacles_.size());
     auto linkName = [&](const Body& b, int shape) {
         const auto& m = *b.component->model;
         return b.robot->name +
                (m.links().size() > 1 ? "." + m.links()[b.shapes[shape].link].name : "");
     };
+    // A rigid body's shapes are placed only once a test needs them: the
+    // body's sphere spares most (a drone far from the tree and the other
+    // drone), and placing them was the checker's largest cost there.
+    auto shapesOf = [&](size_t i) -> const std::vector<Eigen::Isometry3d>& {
+        if (!placed[i]) {
+            bodies_[i]->placeRigid(roots[i], poses[i]);
+            placed[i] = 1;
+        }
+        return poses[i];
+    };
     for (size_t bi = 0; bi < bodies_.size(); ++bi) {
         const Body& b = *bodies_[bi];
-        roots[bi] = b.place(x, links, poses[bi]);
-        const auto& P = poses[bi];
+        roots[bi] = b.root(x, links, poses[bi]);
+        placed[bi] = b.rigid() ? 0 : 1;
+        const Eigen::Vector3d centre = roots[bi].translation();
         // Broad phase for rigid bodies: obstacles out of the body's sphere
         // need none of its shape pairs tested.
-        const bool rigid = b.radius > 0.0;
-        for (size_t o = 0; o < obstacles_.size(); ++o)
-            near[o] = !rigid || sphereMayTouch(roots[bi], b.radius, *obstacles_[o],
-                                               obstacles_[o]->shape.origin);
+        const bool sphered = b.radius > 0.0;
+        bool anyNear = false;
+        for (size_t o = 0; o < obstacles_.size(); ++o) {
+            near[o] = !sphered ||
+                      sphereMayTouch(centre, b.radius, *obstacles_[o], obstacles_[o]->shape.origin);
+            anyNear = anyNear || near[o];
+        }
+        const auto& P = anyNear || !b.selfPairs.empty() ? shapesOf(bi) : poses[bi];
         for (size_t s = 0; s < b.shapes.size(); ++s)
             for (size_t o = 0; o < obstacles_.size(); ++o)
                 if (near[o] && shapesCollide(*b.shapes[s].geometry, P[s], *obstacles_[o],
@@ -160,11 +188,12 @@ bool CollisionChecker::collide(const double* x, std::string* who) const {
             }
         for (size_t ci = 0; ci < bi; ++ci) {
             const Body& c = *bodies_[ci];
-            if (rigid && c.radius > 0.0 &&
-                (roots[bi] - roots[ci]).squaredNorm() >
+            if (sphered && c.radius > 0.0 &&
+                (centre - roots[ci].translation()).squaredNorm() >
                     (b.radius + c.radius) * (b.radius + c.radius))
                 continue;
-            const auto& Q = poses[ci];
+            shapesOf(bi);
+            const auto& Q = shapesOf(ci);
             for (size_t s = 0; s < b.shapes.size(); ++s)
                 for (size_t t = 0; t < c.shapes.size(); ++t)
                     if (shapesCollide(*b.shapes[s].geometry, P[s], *c.shapes[t].geometry, Q[t])) {
