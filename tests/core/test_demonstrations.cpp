@@ -188,10 +188,10 @@ void TestDemonstrations::dronesTree() {
     const Auto a = explore("scenes/drones_tree.yaml", "spheres");
     QCOMPARE(a.expanded.size(), size_t(3));
     // Paper: 5 ways around the tree for drone 1. With the scene's 1000
-    // samples this lists 4: left, right, through the right of the crown and
-    // over it (it listed 5 until polished minima were compared: two were
-    // variants, a second left and a second right-crown path within 0.1 % of
-    // the cost of the first).
+    // samples this lists at least 4: left, right, through the right of the
+    // crown and over it (5 with seed 1). Before polished minima were
+    // compared it listed 5 of which two were variants, a second left and a
+    // second right-crown path within 0.1 % of the cost of the first.
     QVERIFY(a.minima(0).size() >= 4);
     QVERIFY(a.minima(1).size() >= 3);  // paper: 3 for drone 2 under the chosen one
     QVERIFY(a.minima(2).size() >= 1);  // paper: a valid minimum on the full problem
