@@ -167,8 +167,13 @@ bool CollisionChecker::collide(const double* x, std::string* who) const {
         const bool sphered = b.radius > 0.0;
         bool anyNear = false;
         for (size_t o = 0; o < obstacles_.size(); ++o) {
+            const CollisionGeometry& g = *obstacles_[o];
+            // Two spheres first: most obstacles are far from the body, and
+            // that spares the exact test's change of frame.
+            const double reach = b.radius + g.boundingRadius;
             near[o] = !sphered ||
-                      sphereMayTouch(centre, b.radius, *obstacles_[o], obstacles_[o]->shape.origin);
+                      ((centre - g.shape.origin.translation()).squaredNorm() <= reach * reach &&
+                       sphereMayTouch(centre, b.radius, g, g.shape.origin));
             anyNear = anyNear || near[o];
         }
         const auto& P = anyNear || !b.selfPairs.empty() ? shapesOf(bi) : poses[bi];
