@@ -7,10 +7,11 @@
 # two minima: disk 1 passes disk 2 on one side or the other (equivalently:
 # disk 1 or disk 2 goes through the centre first). On the full problem each
 # has up to four children: disk 3 goes before or after disk 1 and before or
-# after disk 2 (the paper found only two of the four: narrow passages). With
-# 10000 samples and 8 minima per expansion this seed reaches all four; the
-# shortest candidates are mostly variants of the first class, so fewer
-# minima per expansion stop before the last class comes up.
+# after disk 2 (the paper found only two of the four: narrow passages).
+# No sample budget: under the stopping rule with N = 5 the bundle level
+# reaches all four with 19 of seeds 1-20 (7d073e0; three with seed 3, where
+# two other minima of known classes took two of the five places). Its
+# sampling ends at the 200000-sample cap, in about 10 s.
 name: Bhattacharya square
 workspace: {min: [0.0, 0.0, -0.1], max: [1.0, 1.0, 0.1]}
 robots:
@@ -50,14 +51,6 @@ bundles:
     levels:
       - [disk1, disk2]
     expected: [2, 4]   # paper: 1 first / 2 first; disk 3 before/after 1 and 2
-# A sample budget overrides the stopping rule here. Under the rule (N = 5,
-# seeds 1-20, revision b5432e2) the bundle level no longer lists variants
-# (at most one extra minimum) but reaches all four classes in only 5 runs,
-# three in the others, and never settles: every run ends at the 200000-sample
-# cap. The fourth class is missing from the candidates, not merged away
-# (issue #14).
 explorer:
-  minima: 8
-  samples: 10000
   seed: 1
   resolution: 0.01

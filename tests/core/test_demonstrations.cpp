@@ -22,14 +22,19 @@ struct Auto {
     const Path& path(int id) const { return ex->tree().node(id).path; }
 };
 
-Auto explore(const std::string& file, const std::string& bundle) {
+/// Explores \p bundle of scene \p file with its parameters, and with \p seed in
+/// place of its seed when that is not 0.
+Auto explore(const std::string& file, const std::string& bundle, unsigned seed = 0) {
     Diagnostics d;
     auto scene = std::make_shared<Scene>(loadScene(test::sourcePath(file), d));
     auto fb = FiberBundle::build(*scene, *scene->bundle(bundle), d);
     if (!fb)
         qFatal("%s", d.format().c_str());
     Auto a;
-    a.ex = std::make_unique<Explorer>(scene, fb, scene->params);
+    ExplorerParams params = scene->params;
+    if (seed != 0)
+        params.seed = seed;
+    a.ex = std::make_unique<Explorer>(scene, fb, params);
     int node = 0;
     for (;;) {
         a.ex->expand(node);
@@ -147,41 +152,53 @@ void TestDemonstrations::soloveyTee321() {
 }
 
 void TestDemonstrations::bhattacharyaSquare() {
-    const Auto a = explore("scenes/bhattacharya_square.yaml", "disks12");
-    verifyLevel(a, 0);
-    // Base: disks 1 and 2 swap along a diagonal, passing each other on one
-    // side or the other: the vector from 1 to 2 turns by +pi or -pi.
-    int left = 0, right = 0;
-    for (int id : a.minima(0)) {
-        const double w = relativeWinding(a.path(id), 0, 2);
-        if (std::abs(w - M_PI) < 0.5)
-            ++left;
-        if (std::abs(w + M_PI) < 0.5)
-            ++right;
+    // No sample budget: the stopping rule and N = 5. Measured over seeds
+    // 1-20 at 7d073e0 (`explore --auto --seed S`): all four bundle classes in
+    // 19, three with seed 3, where two variants of listed classes took two
+    // of the five places. Every seed here must reach three, two of the
+    // three seeds all four.
+    int seedsWithAll = 0;
+    for (unsigned seed : {1u, 2u, 3u}) {
+        const Auto a = explore("scenes/bhattacharya_square.yaml", "disks12", seed);
+        verifyLevel(a, 0);
+        // Base: disks 1 and 2 swap along a diagonal, passing each other on
+        // one side or the other: the vector from 1 to 2 turns by +pi or -pi.
+        int left = 0, right = 0;
+        for (int id : a.minima(0)) {
+            const double w = relativeWinding(a.path(id), 0, 2);
+            if (std::abs(w - M_PI) < 0.5)
+                ++left;
+            if (std::abs(w + M_PI) < 0.5)
+                ++right;
+        }
+        QVERIFY2(left >= 1 && right >= 1,
+                 qPrintable(QString("seed %1: left %2 right %3").arg(seed).arg(left).arg(right)));
+        // Bundle: the minima project onto the selected base minimum, so
+        // disks 1 and 2 still pass each other on its side. The paper's four
+        // classes are told apart by the side on which disk 3 passes disk 1
+        // and disk 2 (the windings 1->3 and 2->3, each +-pi).
+        QVERIFY(a.minima(1).size() >= 1);
+        verifyLevel(a, 1);
+        const double parentSide = relativeWinding(a.path(a.expanded[1]), 0, 2);
+        std::set<std::pair<int, int>> classes;
+        for (int id : a.minima(1)) {
+            const Path& p = a.path(id);
+            QVERIFY(std::abs(relativeWinding(p, 0, 2) - parentSide) < 0.5);
+            const double w13 = relativeWinding(p, 0, 4), w23 = relativeWinding(p, 2, 4);
+            QVERIFY2(std::abs(std::abs(w13) - M_PI) < 0.5 && std::abs(std::abs(w23) - M_PI) < 0.5,
+                     qPrintable(QString("seed %1: windings %2 %3").arg(seed).arg(w13).arg(w23)));
+            classes.emplace(w13 > 0 ? 1 : -1, w23 > 0 ? 1 : -1);
+        }
+        // Disk 3 passes disk 1 on the left or right and disk 2 on the left
+        // or right (the paper found two of the four).
+        QVERIFY2(classes.size() >= 3,
+                 qPrintable(QString("seed %1: %2 of the 4 classes").arg(seed).arg(classes.size())));
+        seedsWithAll += classes.size() == 4 ? 1 : 0;
+        qInfo("Bhattacharya bundle level, seed %u: %d minima in %d of the 4 classes", seed,
+              int(a.minima(1).size()), int(classes.size()));
     }
-    QVERIFY2(left >= 1 && right >= 1, qPrintable(QString("left %1 right %2").arg(left).arg(right)));
-    // Bundle: the minima project onto the selected base minimum, so disks 1
-    // and 2 still pass each other on its side. The paper's four classes are
-    // told apart by the side on which disk 3 passes disk 1 and disk 2 (the
-    // windings 1->3 and 2->3, each +-pi).
-    QVERIFY(a.minima(1).size() >= 1);
-    verifyLevel(a, 1);
-    const double parentSide = relativeWinding(a.path(a.expanded[1]), 0, 2);
-    std::set<std::pair<int, int>> classes;
-    for (int id : a.minima(1)) {
-        const Path& p = a.path(id);
-        QVERIFY(std::abs(relativeWinding(p, 0, 2) - parentSide) < 0.5);
-        const double w13 = relativeWinding(p, 0, 4), w23 = relativeWinding(p, 2, 4);
-        QVERIFY2(std::abs(std::abs(w13) - M_PI) < 0.5 && std::abs(std::abs(w23) - M_PI) < 0.5,
-                 qPrintable(QString("windings %1 %2").arg(w13).arg(w23)));
-        classes.emplace(w13 > 0 ? 1 : -1, w23 > 0 ? 1 : -1);
-    }
-    // All four: disk 3 passes disk 1 on the left or right and disk 2 on the
-    // left or right (before or after each of them), with the scene's 10000
-    // samples and 8 minima per expansion (the paper found two of the four).
-    QVERIFY2(classes.size() == 4, qPrintable(QString("%1 of the 4 classes").arg(classes.size())));
-    qInfo("Bhattacharya bundle level: %d minima in %d of the 4 classes", int(a.minima(1).size()),
-          int(classes.size()));
+    QVERIFY2(seedsWithAll >= 2,
+             qPrintable(QString("all four classes with %1 of 3 seeds").arg(seedsWithAll)));
 }
 
 void TestDemonstrations::dronesTree() {
