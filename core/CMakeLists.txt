@@ -41,7 +41,6 @@ add_library(mex_core
   minima/Cycling.cpp
   minima/Winding.cpp
   minima/Deformation.cpp
-  minima/Attraction.cpp
   minima/KnownClasses.cpp
   minima/PathOptimizer.cpp
   minima/LocalMinimaTree.cpp

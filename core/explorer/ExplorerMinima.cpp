@@ -9,7 +9,6 @@
 
 #include "explorer/Expansion.h"
 #include "explorer/Explorer.h"
-#include "minima/Attraction.h"
 #include "minima/Cycling.h"
 #include "minima/Deformation.h"
 #include "minima/KnownClasses.h"
@@ -84,11 +83,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
         if (std::find(result.improved.begin(), result.improved.end(), nid) == result.improved.end())
             result.improved.push_back(nid);
     };
-    // Classes held back (see below), one per held candidate.
-    KnownClasses heldKnown(*scene_, c, kSameMinimumTube * c.measure());
-    auto isKnown = [&](const Path& p) {
-        return known.containsByStraightRungs(p) || heldKnown.containsByStraightRungs(p);
-    };
+    auto isKnown = [&](const Path& p) { return known.containsByStraightRungs(p); };
     // Projection test: the minimum, projected, must deform into the parent.
     auto projected = [&](const Path& p) {
         const LevelContext& base = *contexts_[k - 1];
@@ -173,53 +168,9 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
         return std::nullopt;
     };
     int added = 0;
-    // A candidate of no known class: listed, or hidden where it cycles.
-    auto list = [&](const Path& opt, const Path& taut) {
-        const bool loops = cycles(*scene_, c, taut);
-        if (loops && !params_.showCycling) {
-            addClass(opt, taut, -1);  // hidden, but its variants need no optimizing
-            e.hidden.push_back(taut);
-            ++result.cyclingHidden;
-            sinceNew = 0;
-            return;
-        }
-        const double cost = c.length(taut);
-        const double t =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-        const int nid = tree_.add(id, k, taut, cost, t, e.samples);
-        tree_.node(nid).cycling = loops;
-        addClass(opt, taut, nid);
-        result.added.push_back(nid);
-        ++added;
-        sinceNew = 0;
-        if (onMinimum)
-            onMinimum(nid);
-    };
-    // A polished candidate of class cls (found with its optimized path opt).
-    auto joinClass = [&](int cls, const Path& opt, const Path& taut) {
-        known.addVariant(cls, opt);
-        if (polishedKnown.addVariant(cls, taut))
-            improve(cls, taut);
-    };
-    // Candidates that no rung test joins to a class but whose windings are
-    // those of one: held back until the search ends, when members found
-    // since may join them to it (the two-pocket corridor, seeds 12 and 13: a
-    // dance of disk 2 between the pockets deforms into the polished path of
-    // disk 2 waiting in the north pocket, which comes later, and into no
-    // earlier member), and a search for a deformation has the last word
-    // (seed 13: the dance, walked around the collisions, reaches the minimum
-    // that no rung reaches). They count as new minima for the search's stop
-    // and against N, so that the search runs as long as if they were listed;
-    // their variants join them in heldKnown (or they take places of N).
-    struct Held {
-        Path loose, taut;
-        unsigned long seed;  ///< Of the search for a deformation.
-    };
-    std::vector<Held> held;
-    auto places = [&] { return added + static_cast<int>(held.size()); };
     bool exhausted = false;
-    while (places() < wanted && optimized < maxCandidates && sinceNew < idleCandidates &&
-           !exhausted && !cancel) {
+    while (added < wanted && optimized < maxCandidates && sinceNew < idleCandidates && !exhausted &&
+           !cancel) {
         // Two candidates at a time, one per core; results are used in order,
         // so the tree does not depend on which thread finished first.
         std::vector<Path> raws;
@@ -268,15 +219,11 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
                 polished[i] = polishing[i].get();
         for (size_t i = 0; i < done.size(); ++i) {
             const Path& opt = done[i];
-            if (opt.empty() || places() >= wanted)
+            if (opt.empty() || added >= wanted)
                 continue;
             if (const int cls = known.find(opt); cls >= 0) {
                 if (known.addVariant(cls, opt))
                     improve(cls, opt);
-                continue;
-            }
-            if (const int h = heldKnown.find(opt); h >= 0) {
-                heldKnown.addVariant(h, opt);
                 continue;
             }
             if (cancel)
@@ -285,51 +232,31 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
                 polished[i] = optimizer.polish(opt, polishSeed(i), cancel);
             const Path& taut = polished[i];
             if (const int cls = polishedKnown.find(taut); cls >= 0) {
-                joinClass(cls, opt, taut);
+                known.addVariant(cls, opt);
+                if (polishedKnown.addVariant(cls, taut))
+                    improve(cls, taut);
                 continue;
             }
-            if (const int h = heldKnown.find(taut); h >= 0) {
-                heldKnown.addVariant(h, taut);
-                if (c.length(taut) < c.length(held[h].taut))
-                    held[h] = {opt, taut, held[h].seed};
-                continue;
-            }
-            if (polishedKnown.windingsKnown(taut)) {
-                heldKnown.add(taut);
-                held.push_back({opt, taut, polishSeed(i)});
+            const bool loops = cycles(*scene_, c, taut);
+            if (loops && !params_.showCycling) {
+                addClass(opt, taut, -1);  // hidden, but its variants need no optimizing
+                e.hidden.push_back(taut);
+                ++result.cyclingHidden;
                 sinceNew = 0;
                 continue;
             }
-            list(opt, taut);
+            const double cost = c.length(taut);
+            const double t =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+            const int nid = tree_.add(id, k, taut, cost, t, e.samples);
+            tree_.node(nid).cycling = loops;
+            addClass(opt, taut, nid);
+            result.added.push_back(nid);
+            ++added;
+            sinceNew = 0;
+            if (onMinimum)
+                onMinimum(nid);
         }
-    }
-    // The paths held back, cheapest first: each may now join a class through
-    // a member found after it, or by the search. Minima that a shorter variant replaced are
-    // polished first (as polishListed will, with its seed): the corridor's
-    // dance joins the polished path of disk 2 waiting in the north pocket,
-    // not the variant it was polished from.
-    for (size_t i = 0; i < result.improved.size() && !held.empty() && !cancel; ++i) {
-        const int nid = result.improved[i];
-        const auto cls = std::find(nodeOfClass.begin(), nodeOfClass.end(), nid);
-        if (cls == nodeOfClass.end())
-            continue;
-        const Path p = optimizer.polish(tree_.node(nid).path, 7919ul * (nid + 1ul), cancel);
-        if (!cancel)
-            polishedKnown.addVariant(static_cast<int>(cls - nodeOfClass.begin()), p);
-    }
-    std::stable_sort(held.begin(), held.end(), [&](const Held& a, const Held& b) {
-        return c.length(a.taut) < c.length(b.taut);
-    });
-    for (const Held& h : held) {
-        if (cancel)
-            break;
-        int cls = polishedKnown.find(h.taut);
-        if (cls < 0)
-            cls = polishedKnown.findByAttraction(h.taut, kAttractionMoves, h.seed);
-        if (cls >= 0)
-            joinClass(cls, h.loose, h.taut);
-        else
-            list(h.loose, h.taut);
     }
 }
 

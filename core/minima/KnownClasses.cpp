@@ -1,6 +1,5 @@
 #include "minima/KnownClasses.h"
 
-#include "minima/Attraction.h"
 #include "minima/Deformation.h"
 
 #include <algorithm>
@@ -68,28 +67,6 @@ int KnownClasses::find(const Path& path) const {
             withinTube(path, paths_[i]) ||
             deformableThroughMixes(context_, path, paths_[i], kPoints, eroded))
             return classOf_[i];
-    }
-    return -1;
-}
-
-bool KnownClasses::windingsKnown(const Path& path) const {
-    if (!planar_)
-        return false;
-    const Windings w = windings(scene_, context_, path);
-    return std::any_of(windings_.begin(), windings_.end(),
-                       [&](const Windings& m) { return !windingsDiffer(w, m); });
-}
-
-int KnownClasses::findByAttraction(const Path& path, int moves, unsigned long seed) const {
-    if (!planar_)
-        return -1;
-    const Windings w = windings(scene_, context_, path);
-    for (int cls = 0; cls < classes_; ++cls) {
-        const int member = representative_[cls];
-        if (!windingsDiffer(w, windings_[member]) &&
-            deformableByAttraction(context_, path, paths_[member], moves, seed + cls,
-                                   context_.erodedSi()))
-            return cls;
     }
     return -1;
 }

@@ -52,16 +52,6 @@ class KnownClasses {
     /// expansion's time). It may miss a class that find() sees, never the
     /// other way round: the screen for routes before they are optimized.
     bool containsByStraightRungs(const Path& path) const;
-    /// Whether the windings leave open that \p path is of a class added: on a
-    /// planar level, some member winds as it does; elsewhere, where nothing
-    /// certifies a difference, false (find() has the only word there).
-    bool windingsKnown(const Path& path) const;
-    /// The class \p path joins by a search (deformableByAttraction, at most
-    /// \p moves moves toward each class's shortest member whose windings are
-    /// \p path's, seeded by \p seed), or -1. On planar levels only, where the
-    /// windings name the classes worth the search; -1 elsewhere. Far
-    /// costlier than find(): for a path find() left out, before it is listed.
-    int findByAttraction(const Path& path, int moves, unsigned long seed) const;
     /// Number of classes added.
     int size() const { return classes_; }
 

@@ -13,7 +13,6 @@
 #include "TestUtil.h"
 #include "exploration/Exploration.h"
 #include "geometry/Shape.h"
-#include "minima/Attraction.h"
 #include "minima/Deformation.h"
 #include "minima/KnownClasses.h"
 #include "minima/PathOptimizer.h"
@@ -65,19 +64,17 @@ Path bothStepAside(double side) {
     return p;
 }
 
-/// Path \p key of the JSON file \p file under tests/data (see its note).
-Path dataPath(const char* file, const char* key) {
-    std::ifstream in(test::sourcePath(std::string("tests/data/") + file));
-    const nlohmann::json j = nlohmann::json::parse(in);
-    Path p;
-    for (const auto& w : j.at(key))
-        p.push_back(w.get<std::vector<double>>());
-    return p;
-}
-
-/// The two minima of tests/data/corridor_dance.json.
+/// The two minima of tests/data/corridor_dance.json (see its note).
 std::pair<Path, Path> listedDance() {
-    return {dataPath("corridor_dance.json", "minimum"), dataPath("corridor_dance.json", "dance")};
+    std::ifstream in(test::sourcePath("tests/data/corridor_dance.json"));
+    const nlohmann::json j = nlohmann::json::parse(in);
+    auto path = [&](const char* key) {
+        Path p;
+        for (const auto& w : j.at(key))
+            p.push_back(w.get<std::vector<double>>());
+        return p;
+    };
+    return {path("minimum"), path("dance")};
 }
 
 struct Corridor {
@@ -267,43 +264,6 @@ obstacles:
             QVERIFY(!deformableStaggered(lc, dance, other, 48, lc.erodedSi()));
             QVERIFY(!deformableStaggered(lc, minimum, other, 48, lc.erodedSi()));
         }
-    }
-
-    void disksGivingWayJoinBySearch() {
-        Exploration e;
-        Diagnostics d;
-        if (!openScene(test::sourcePath("scenes/bhattacharya_square.yaml"), "disks12", &e, d))
-            QFAIL(d.format().c_str());
-        const LevelContext lc(*e.scene, e.bundle->levels().back(), 0.01);
-        const char* file = "bhattacharya_give_way.json";
-        const Path minimum = dataPath(file, "minimum"), variant = dataPath(file, "variant"),
-                   other = dataPath(file, "other");
-        for (const Path* p : {&minimum, &variant, &other})
-            QVERIFY(lc.pathValid(*p, lc.si()));
-        const Scene& scene = *e.scene;
-        QVERIFY(!windingsDiffer(windings(scene, lc, variant), windings(scene, lc, minimum)));
-        QVERIFY(windingsDiffer(windings(scene, lc, variant), windings(scene, lc, other)));
-        // Every straight family of paths between the two collides: the disks
-        // must give way to each other in turn.
-        const auto& eroded = lc.erodedSi();
-        QVERIFY(!deformable(lc, variant, minimum, 48, 0.0, eroded));
-        QVERIFY(!deformableStaggered(lc, variant, minimum, 48, eroded));
-        QVERIFY(!deformableThroughMixes(lc, variant, minimum, 48, eroded));
-        KnownClasses known(scene, lc, 0.015 * lc.measure());
-        QCOMPARE(known.add(minimum), 0);
-        QCOMPARE(known.find(variant), -1);
-        QVERIFY(known.windingsKnown(variant));
-        QVERIFY(!known.windingsKnown(other));
-        // The search walks around the collisions, with every seed tried.
-        for (unsigned long seed : {1ul, 2ul, 3ul})
-            QCOMPARE(known.findByAttraction(variant, kAttractionMoves, seed), 0);
-        // Its moves sweep through free space, so it never joins the other
-        // class, asked directly (findByAttraction leaves it to the windings).
-        for (unsigned long seed : {1ul, 2ul, 3ul}) {
-            QVERIFY(!deformableByAttraction(lc, variant, other, kAttractionMoves, seed, eroded));
-            QVERIFY(!deformableByAttraction(lc, minimum, other, kAttractionMoves, seed, eroded));
-        }
-        QCOMPARE(known.findByAttraction(other, kAttractionMoves, 1), -1);
     }
 
     void aClassShowsItsShortestMember() {

@@ -316,21 +316,6 @@ class TestFidelity : public QObject {
         }
     }
 
-    void twoPocketsEachClassOnceWhereAVariantCameFirst() {
-        // With seeds 12 and 13 the corridor listed a dance of disk 2 between
-        // the pockets beside disk 2 waiting in the north pocket, whose
-        // polished path, found later, is the only one the dance deforms
-        // into: held back until the search ends, the dance joins it.
-        const FidelityCase* c = findFidelityCase("fidelity/corridor_two_pockets.yaml");
-        QVERIFY(c);
-        for (unsigned seed : {12u, 13u}) {
-            const FidelityRun r = runFidelity(*c, test::sourcePath("scenes"), seed);
-            const QString what = QString("seed %1").arg(seed);
-            QVERIFY2(r.found == static_cast<int>(c->truth.size()), qPrintable(what));
-            QVERIFY2(r.duplicates == 0, qPrintable(what));
-        }
-    }
-
     void noExplorationHangsOverAHundredSeeds() {
         // Every run under a watchdog: the crossing disks take a tenth of a
         // second; one still running after 30 s counts as a hang.
