@@ -192,7 +192,7 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
     // under the stopping rule, until more sampling stops paying: the sparse
     // roadmap saturates, or rounds of doubling size give no new minimum
     // (their minima are found as they end, steps 2-3 below).
-    bool minimaDone = false, firstSought = false;
+    bool minimaDone = false;
     long roundEnd = byRule ? kFirstRound : -1;
     for (;;) {
         const double before = elapsed(), cpuBefore = processCpuSeconds();
@@ -200,6 +200,7 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
         const auto stop = grow(e, id, samplesWanted, roundEnd, t0, cancel, result, pr, report);
         result.samplingSeconds += elapsed() - before;
         result.samplingCpuSeconds += processCpuSeconds() - cpuBefore;
+        minimaDone = false;
         if (stop) {
             result.stop = *stop;
             break;
@@ -209,35 +210,26 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
         // samples: in high dimension it never saturates, and rounds without
         // a new minimum are the only end. Where it nears saturation,
         // saturation decides (the tee's second level finds its second
-        // minimum at 5x the samples of its first) and minima wait for it,
-        // but for the level's first: the Bhattacharya square's bundle level
-        // saturates at its sample cap, 9 s in (median, seeds 1-20), where
-        // its first minimum came at 0.9 s with a tuned budget.
+        // minimum at 5x the samples of its first) and minima wait for it.
         const long valid = e.valid - valid0;
         const bool farFromSaturation =
             valid > 0 && static_cast<double>(e.taken - taken0) >= kSettleTakeRate * valid;
-        const bool noneYet = tree_.node(id).children.empty() && e.hidden.empty();
-        if (!e.sparse.solved() || (!farFromSaturation && (firstSought || !noneYet)))
+        if (!e.sparse.solved() || !farFromSaturation)
             continue;
         report("minima");
         e.sparse.removeReducibleFaces(cancel);
         const size_t known = result.added.size();
-        firstSought = firstSought || !farFromSaturation;
-        findMinima(e, id, cancel, result, onMinimum,
-                   farFromSaturation ? Search::Round : Search::First);
+        findMinima(e, id, cancel, result, onMinimum, false);
+        minimaDone = true;
+        pr.idleRounds = result.added.size() > known ? 0 : pr.idleRounds + 1;
         if (static_cast<int>(result.added.size()) >= params_.minimaPerExpansion) {
             result.stop = ExpansionResult::Stop::Enough;
-            minimaDone = true;
             break;
         }
-        if (!farFromSaturation)
-            continue;  // idle or not, saturation decides
-        pr.idleRounds = result.added.size() > known ? 0 : pr.idleRounds + 1;
         if (pr.idleRounds >= kSettleRounds) {
             result.stop = ExpansionResult::Stop::Settled;
-            minimaDone = true;
             // The last round: the long routes left for later get their turn.
-            findMinima(e, id, cancel, result, onMinimum, Search::Last);
+            findMinima(e, id, cancel, result, onMinimum, true);
             break;
         }
     }
@@ -260,7 +252,7 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
         }
         // 3. Update the tree (line 7).
         report("minima");
-        findMinima(e, id, cancel, result, onMinimum, Search::Last);
+        findMinima(e, id, cancel, result, onMinimum, true);
     }
     report("polishing");
     polishListed(id, cancel, result);

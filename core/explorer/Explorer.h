@@ -127,18 +127,12 @@ class Explorer {
     static constexpr int kIdleCandidates = 4;
     /// Most candidates one search for minima optimizes, per minimum wanted.
     static constexpr int kMostCandidates = 12;
-    /// Which search for minima findMinima() runs.
-    enum class Search {
-        Round,  ///< At the end of a round of sampling that is not the last.
-        First,  ///< Near saturation, before it: the level's first minimum only.
-        Last    ///< When sampling has ended: the long routes get their turn.
-    };
     /// Finds the minima of node \p id's roadmap (see ExplorerMinima.cpp).
     /// Routes longer than kRoundRouteSlack times the shortest are left for
-    /// the Search::Last, where they come after the shorter ones: where N
-    /// minima are wanted, short classes first.
+    /// a later round unless this is the \p lastRound, where they come after
+    /// the shorter ones: where N minima are wanted, short classes first.
     void findMinima(Expansion& e, int id, const ompl::base::PlannerTerminationCondition& cancel,
-                    ExpansionResult& result, const MinimumCallback& onMinimum, Search search);
+                    ExpansionResult& result, const MinimumCallback& onMinimum, bool lastRound);
     /// Polishes (PathOptimizer::polish) the minima the expansion of \p id
     /// shortened, once it has found them all: a listed minimum is polished
     /// as it is found, and a variant that later takes its place is not.

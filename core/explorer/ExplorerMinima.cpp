@@ -28,18 +28,14 @@ constexpr double kSameMinimumTube = 0.015;
 
 void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCondition& cancel,
                           ExpansionResult& result, const MinimumCallback& onMinimum,
-                          Search search) {
+                          bool lastRound) {
     const int k = tree_.node(id).level + 1;
     const LevelContext& c = *contexts_[k];
     const PathOptimizer optimizer(c);
     AlternativePaths paths(e.sparse.graph(), e.sparse.start(), e.sparse.goal());
     // An expansion that runs in rounds calls this once per round: N holds
     // for the expansion as a whole, the candidate cap for each round.
-    // The first search of a level near saturation lists one minimum, so
-    // that one shows early; the others wait for the roadmap to saturate.
-    const int left = params_.minimaPerExpansion - static_cast<int>(result.added.size());
-    const int wanted = search == Search::First ? std::min(1, left) : left;
-    const bool lastRound = search == Search::Last;
+    const int wanted = params_.minimaPerExpansion - static_cast<int>(result.added.size());
     // The search ends once kIdleCandidates * N optimized candidates in a row
     // brought no new class, or after kMostCandidates * N in all: a roadmap's
     // routes bring new classes in bursts (the tee's full level: candidates
@@ -162,7 +158,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
                 return raw;
             if (lastRound)
                 longer.push_back(std::move(raw));
-            else if (search == Search::Round && e.deferred.size() < static_cast<size_t>(maxRoutes))
+            else if (e.deferred.size() < static_cast<size_t>(maxRoutes))
                 e.deferred.push_back(std::move(raw));
         }
         if (nextLonger < longer.size())
