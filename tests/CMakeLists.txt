@@ -1,7 +1,10 @@
 # QtTest suites, one executable each, registered with CTest.
-#   mex_add_test(NAME SOURCES... [LIBS ...] [XVFB] [LABELS ...])
+#   mex_add_test(NAME SOURCES... [LIBS ...] [XVFB] [LABELS ...] [FUNCTIONS ...])
 # XVFB runs the test under xvfb-run (for tests that need a GL context);
-# every other test runs with QT_QPA_PLATFORM=offscreen.
+# every other test runs with QT_QPA_PLATFORM=offscreen. FUNCTIONS registers
+# one CTest test per QtTest function (NAME.FUNCTION) in place of one for the
+# whole suite (offscreen suites), so that CTest spreads a long suite's
+# functions over the cores.
 set(MEX_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Shared test inputs (robots, paper)")
 find_program(XVFB_RUN xvfb-run)
 set(MEX_TESTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -31,7 +34,7 @@ if(MEX_SANITIZE OR MEX_TSAN)
 endif()
 
 function(mex_add_test name)
-  cmake_parse_arguments(T "XVFB" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "XVFB" "" "SOURCES;LIBS;LABELS;FUNCTIONS" ${ARGN})
   add_executable(${name} ${T_SOURCES} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE Qt5::Test ${T_LIBS})
   target_compile_definitions(${name} PRIVATE
@@ -40,6 +43,14 @@ function(mex_add_test name)
     MEX_TEST_DATA="${MEX_TESTS_DIR}/data"
     MEX_TEST_TIME_SCALE=${MEX_TEST_TIME_SCALE})
   target_include_directories(${name} PRIVATE ${MEX_TESTS_DIR})
+  if(T_FUNCTIONS)
+    foreach(fn ${T_FUNCTIONS})
+      add_test(NAME ${name}.${fn} COMMAND ${name} ${fn})
+      set_tests_properties(${name}.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                                                    LABELS "${T_LABELS}")
+    endforeach()
+    return()
+  endif()
   if(T_XVFB AND XVFB_RUN)
     add_test(NAME ${name} COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${MEX_XVFB_ENV}
                                   $<TARGET_FILE:${name}>)

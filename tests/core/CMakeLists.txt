@@ -22,14 +22,21 @@ mex_add_test(test_session SOURCES test_session.cpp LIBS mex_core Qt5::Core)
 target_compile_definitions(test_session PRIVATE MEX_CLI="$<TARGET_FILE:motion-explorer-cli>")
 add_dependencies(test_session motion-explorer-cli)
 mex_add_test(test_fuzz_regressions SOURCES test_fuzz_regressions.cpp LIBS mex_core)
-mex_add_test(test_demonstrations SOURCES test_demonstrations.cpp LIBS mex_core)
+# One CTest test per demonstration, each over three seeds, so that CTest
+# runs them on both cores (and the longest first: COST).
+set(demonstrations soloveyTee123 soloveyTee321 bhattacharyaSquare dronesTree twoArmTorso
+    manipulatorsCrossing droneThroughManipulators)
+mex_add_test(test_demonstrations SOURCES test_demonstrations.cpp LIBS mex_core
+             FUNCTIONS ${demonstrations})
 math(EXPR demonstrations_timeout "1200 * ${MEX_TEST_TIME_SCALE}")
 # QtTest stops a test function after 300 s of its own; the whole-scene runs
-# (53 s for the drone through two arms alone, over 300 s once on CI while
-# other suites shared the cores) get CTest's limit instead.
+# (53 s for one seed of the drone through two arms alone, over 300 s once on
+# CI while other suites shared the cores) get CTest's limit instead.
 math(EXPR demonstrations_timeout_ms "${demonstrations_timeout} * 1000")
-set_tests_properties(test_demonstrations PROPERTIES TIMEOUT ${demonstrations_timeout}
-  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=${demonstrations_timeout_ms}")
+foreach(fn ${demonstrations})
+  set_tests_properties(test_demonstrations.${fn} PROPERTIES TIMEOUT ${demonstrations_timeout}
+    COST 1000 ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=${demonstrations_timeout_ms}")
+endforeach()
 mex_add_test(test_exploration SOURCES test_exploration.cpp LIBS mex_core)
 # The code's shape: layering, no Qt in core, file sizes.
 mex_add_test(test_architecture SOURCES test_architecture.cpp LIBS Qt5::Core)
