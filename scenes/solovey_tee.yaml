@@ -13,7 +13,12 @@
 # paper reports two similar minima on the full problem.
 # Sample budgets per expansion are given per level: one disk needs few, the
 # full level about 20000 to connect start and goal and 40000 for '321' to
-# reach both of its minima (disk 2 or disk 3 deepest in the stem).
+# reach both of its minima (disk 2 or disk 3 deepest in the stem, or disks 1
+# and 3 under the other second-level minimum). Under the stopping rule
+# instead (`explore --bundle 321 --auto --samples 0 --budget 60`, seeds 1 to
+# 10, measured at 3d4a6db) the full level runs to the 200000-sample cap and
+# fills its 5 places, 30 to 51 s a run, and seed 6 shows one way into the
+# stem; with these budgets seeds 1 to 6 show two, in about 12 s.
 name: Solovey tee
 workspace: {min: [-0.8, -0.18, -0.1], max: [0.8, 0.93, 0.1]}
 robots:
