@@ -1,6 +1,7 @@
 #include "ExplorerWorker.h"
 
 #include "ExplorerRunner.h"
+#include "spaces/ThreadScratch.h"
 
 namespace mex {
 
@@ -21,6 +22,9 @@ ExplorerWorker::ExplorerWorker(QObject* parent)
     connect(runner_, &ExplorerRunner::nodeUpdated, this, &ExplorerWorker::onNodeUpdated);
     connect(runner_, &ExplorerRunner::roadmapGrown, this, &ExplorerWorker::onRoadmap);
     connect(runner_, &ExplorerRunner::finished, this, &ExplorerWorker::onFinished);
+    // Run in the ending thread, before wait() returns (see ThreadScratch.h).
+    connect(
+        thread_, &QThread::finished, thread_, [] { releaseThreadScratch(); }, Qt::DirectConnection);
     thread_->start();
 }
 

@@ -5,6 +5,7 @@
 
 #include "spaces/LevelSpace.h"
 #include "spaces/MotionValidator.h"
+#include "spaces/ThreadScratch.h"
 
 namespace ob = ompl::base;
 
@@ -60,8 +61,13 @@ struct Scratch {
 /// This thread's scratch states for context \p id and \p space (a few at
 /// once: an expansion works on its level, finely and coarsely, and the one
 /// below). A caller holds them only while it makes no other call here.
-Scratch& scratch(std::uint64_t id, const ob::StateSpacePtr& space) {
+std::array<Scratch, 8>& threadScratch() {
     thread_local std::array<Scratch, 8> cache;
+    return cache;
+}
+
+Scratch& scratch(std::uint64_t id, const ob::StateSpacePtr& space) {
+    std::array<Scratch, 8>& cache = threadScratch();
     thread_local unsigned next = 0;
     for (Scratch& s : cache)
         if (s.owner == id && s.key == space.get())
@@ -72,6 +78,14 @@ Scratch& scratch(std::uint64_t id, const ob::StateSpacePtr& space) {
 }
 
 }  // namespace
+
+void releaseThreadScratch() {
+    for (Scratch& s : threadScratch()) {
+        s.release();
+        s.owner = 0;
+        s.key = nullptr;
+    }
+}
 
 LevelContext::LevelContext(const Scene& scene, const Level& level, double resolution)
     : scene_(scene),
