@@ -222,8 +222,14 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
             if (opt.empty() || added >= wanted)
                 continue;
             if (const int cls = known.find(opt); cls >= 0) {
-                if (known.addVariant(cls, opt))
+                // A shorter member is the class's listed path from now on:
+                // later candidates are tested against it too, polished or
+                // not (it was no member of `polishedKnown`, and a fold that
+                // did not deform into the old path was listed beside it).
+                if (known.addVariant(cls, opt)) {
+                    polishedKnown.addVariant(cls, opt);
                     improve(cls, opt);
+                }
                 continue;
             }
             if (cancel)

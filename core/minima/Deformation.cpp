@@ -201,22 +201,40 @@ bool deformableThroughMixes(const LevelContext& context, const Path& a, const Pa
     const int n = std::min(deformationRungs(context, a, b), std::max(maxPoints, 4));
     const Path ra = resample(context, a, n);
     const Path rb = resample(context, b, n);
-    // One robot from b and the rest from a, then one from a and the rest from
-    // b: 2r intermediate paths (both are the same two for r = 2).
-    for (int k = 0; k < (r == 2 ? 2 : 2 * r); ++k) {
-        const int moved = k % r;
-        const bool fromB = k < r;
-        Path mix = ra;
-        for (int c = 0; c < r; ++c) {
-            if ((c == moved) != fromB)
-                continue;
-            const int from = parts[c].offset, to = from + parts[c].space.reals();
-            for (int i = 0; i < n; ++i)
-                std::copy(rb[i].begin() + from, rb[i].begin() + to, mix[i].begin() + from);
+    // b at warped fractions: \p warp moves its midpoint by that much.
+    auto warpedB = [&](double warp) {
+        Path out(n);
+        for (int i = 0; i < n; ++i) {
+            const double s = static_cast<double>(i) / (n - 1);
+            const double at = (s + 4.0 * warp * s * (1.0 - s)) * (n - 1);
+            const int lo = std::clamp(static_cast<int>(at), 0, n - 2);
+            out[i] = context.interpolate(rb[lo], rb[lo + 1], std::clamp(at - lo, 0.0, 1.0));
         }
-        if (context.pathValid(mix, si) && deformable(context, a, mix, maxPoints, 0.0, si) &&
-            deformable(context, mix, b, maxPoints, 0.0, si))
-            return true;
+        return out;
+    };
+    // One robot from b and the rest from a, then one from a and the rest from
+    // b: 2r intermediate paths (both are the same two for r = 2). The robots
+    // from b keep their timing, or go ahead of it or behind by up to a
+    // sixteenth of the path: where one disk waits in a pocket in a and the other
+    // in the other pocket in b, both step aside in the mix only if they reach
+    // the pockets at about one time.
+    for (double warp : {0.0, 1.0 / 64, -1.0 / 64, 1.0 / 32, -1.0 / 32, 1.0 / 16, -1.0 / 16}) {
+        const Path wb = warp == 0.0 ? rb : warpedB(warp);
+        for (int k = 0; k < (r == 2 ? 2 : 2 * r); ++k) {
+            const int moved = k % r;
+            const bool fromB = k < r;
+            Path mix = ra;
+            for (int c = 0; c < r; ++c) {
+                if ((c == moved) != fromB)
+                    continue;
+                const int from = parts[c].offset, to = from + parts[c].space.reals();
+                for (int i = 0; i < n; ++i)
+                    std::copy(wb[i].begin() + from, wb[i].begin() + to, mix[i].begin() + from);
+            }
+            if (context.pathValid(mix, si) && deformable(context, a, mix, maxPoints, 0.0, si) &&
+                deformable(context, mix, b, maxPoints, 0.0, si))
+                return true;
+        }
     }
     return false;
 }

@@ -50,7 +50,10 @@ bool deformableStaggered(const LevelContext& context, const Path& a, const Path&
 /// in a pocket while the other passes, or the other way round, though both
 /// deform into the path in which both step aside. Tries each robot's motion
 /// from b with the others' from a, and the other way round (2r paths for r
-/// robots); false for one robot.
+/// robots), each with the motions from b on their own timing or warped
+/// ahead of it or behind by up to a sixteenth of the path (one disk reaches
+/// its pocket a little later in b than the other does in a, and the mix of
+/// the two on their own timings grazes); false for one robot.
 bool deformableThroughMixes(const LevelContext& context, const Path& a, const Path& b,
                             int maxPoints, const ompl::base::SpaceInformationPtr& si);
 

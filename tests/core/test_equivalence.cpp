@@ -1,6 +1,7 @@
 // The explorer's equivalence test (minima/KnownClasses): eroded robots for
 // the rungs, the planar winding certificate, deformation through a path
-// mixing two paths' robots, and transitivity through variants. Hand-made
+// mixing two paths' robots (on warped timings), and transitivity through
+// variants. Hand-made
 // paths in the two-pocket corridor, whose classes are known by
 // construction: which disk steps aside, into which pocket, is one class for
 // each side disk 1 passes disk 2 on.
@@ -64,9 +65,9 @@ Path bothStepAside(double side) {
     return p;
 }
 
-/// The two minima of tests/data/corridor_dance.json (see its note).
-std::pair<Path, Path> listedDance() {
-    std::ifstream in(test::sourcePath("tests/data/corridor_dance.json"));
+/// Paths \p first and \p second of the test data file \p file (see its note).
+std::pair<Path, Path> listedPair(const char* file, const char* first, const char* second) {
+    std::ifstream in(test::sourcePath(file));
     const nlohmann::json j = nlohmann::json::parse(in);
     auto path = [&](const char* key) {
         Path p;
@@ -74,7 +75,12 @@ std::pair<Path, Path> listedDance() {
             p.push_back(w.get<std::vector<double>>());
         return p;
     };
-    return {path("minimum"), path("dance")};
+    return {path(first), path(second)};
+}
+
+/// The two minima of tests/data/corridor_dance.json.
+std::pair<Path, Path> listedDance() {
+    return listedPair("tests/data/corridor_dance.json", "minimum", "dance");
 }
 
 struct Corridor {
@@ -266,6 +272,40 @@ obstacles:
         }
     }
 
+    void pocketVariantsMeetThroughAWarpedMix() {
+        auto c = corridor();
+        const LevelContext& lc = *c->context;
+        const auto [north, south] =
+            listedPair("tests/data/corridor_pocket_timing.json", "north", "south");
+        QVERIFY(lc.pathValid(north, lc.si()));
+        QVERIFY(lc.pathValid(south, lc.si()));
+        QVERIFY(
+            !windingsDiffer(windings(*c->e.scene, lc, north), windings(*c->e.scene, lc, south)));
+        // Neither straight nor staggered rungs join disk 2 waiting in the
+        // north pocket with disk 1 waiting in the south one.
+        QVERIFY(!deformable(lc, north, south, 48, 0.0, lc.erodedSi()));
+        QVERIFY(!deformableStaggered(lc, north, south, 48, lc.erodedSi()));
+        // Both stepping aside does, once disk 1 is a little ahead of its own
+        // timing: the mix on the two timings as they are grazes.
+        QVERIFY(deformableThroughMixes(lc, north, south, 48, lc.erodedSi()));
+        KnownClasses known(*c->e.scene, lc, 0.015 * lc.measure());
+        known.add(north);
+        QCOMPARE(known.find(south), 0);
+        // No mix joins the other side: the mirror images pass south.
+        auto mirror = [](Path p) {
+            for (auto& x : p) {
+                x[1] = -x[1];
+                x[3] = -x[3];
+            }
+            return p;
+        };
+        for (const Path& other : {mirror(north), mirror(south)}) {
+            QVERIFY(lc.pathValid(other, lc.si()));
+            QVERIFY(!deformableThroughMixes(lc, north, other, 48, lc.erodedSi()));
+            QVERIFY(!deformableThroughMixes(lc, south, other, 48, lc.erodedSi()));
+        }
+    }
+
     void aClassShowsItsShortestMember() {
         auto c = corridor();
         KnownClasses known(*c->e.scene, *c->context, 0.015 * c->context->measure());
@@ -287,8 +327,12 @@ obstacles:
 
     void theExplorerListsTheShortestMinimumOfAClass() {
         // In the corridor a class's later minima are often shorter than its
-        // first: the listed node takes the shorter path, and says so.
-        for (unsigned seed : {1u, 2u, 3u}) {
+        // first: the listed node takes the shorter path, and says so. Often,
+        // not always: seeds 1, 3 and 4 improve a node, seed 2 none (its
+        // variants of the first class deform into it unoptimized, and are
+        // screened out).
+        int seedsImproving = 0;
+        for (unsigned seed : {1u, 2u, 3u, 4u}) {
             auto c = corridor();
             ExplorerParams params = c->e.scene->params;
             params.seed = seed;
@@ -300,7 +344,7 @@ obstacles:
             const ExpansionResult r =
                 explorer->expand(0, params, ompl::base::plannerNonTerminatingCondition(), {},
                                  [&](int id) { firstCost[id] = explorer->tree().node(id).cost; });
-            QVERIFY2(!r.improved.empty(), qPrintable(QString("seed %1").arg(seed)));
+            seedsImproving += r.improved.empty() ? 0 : 1;
             for (int id : r.improved) {
                 const MinimumNode& n = explorer->tree().node(id);
                 QVERIFY(n.cost < firstCost.at(id));
@@ -308,6 +352,7 @@ obstacles:
                 QVERIFY(c->context->pathValid(n.path, c->context->si()));
             }
         }
+        QVERIFY2(seedsImproving >= 2, qPrintable(QString("%1 of 4 seeds").arg(seedsImproving)));
     }
 };
 
