@@ -65,6 +65,15 @@ Path bothStepAside(double side) {
     return p;
 }
 
+/// \p p mirrored in the corridor's axis (y = 0): the other class.
+Path mirror(Path p) {
+    for (auto& x : p) {
+        x[1] = -x[1];
+        x[3] = -x[3];
+    }
+    return p;
+}
+
 /// Paths \p first and \p second of the test data file \p file (see its note).
 std::pair<Path, Path> listedPair(const char* file, const char* first, const char* second) {
     std::ifstream in(test::sourcePath(file));
@@ -258,13 +267,6 @@ obstacles:
         QCOMPARE(known.find(dance), 0);
         // Staggered rungs do not join the two sides: the mirror images of
         // both minima are of the other class, and none deforms into them.
-        auto mirror = [](Path p) {
-            for (auto& x : p) {
-                x[1] = -x[1];
-                x[3] = -x[3];
-            }
-            return p;
-        };
         for (const Path& other : {mirror(minimum), mirror(dance)}) {
             QVERIFY(lc.pathValid(other, lc.si()));
             QVERIFY(!deformableStaggered(lc, dance, other, 48, lc.erodedSi()));
@@ -292,13 +294,6 @@ obstacles:
         known.add(north);
         QCOMPARE(known.find(south), 0);
         // No mix joins the other side: the mirror images pass south.
-        auto mirror = [](Path p) {
-            for (auto& x : p) {
-                x[1] = -x[1];
-                x[3] = -x[3];
-            }
-            return p;
-        };
         for (const Path& other : {mirror(north), mirror(south)}) {
             QVERIFY(lc.pathValid(other, lc.si()));
             QVERIFY(!deformableThroughMixes(lc, north, other, 48, lc.erodedSi()));
