@@ -41,6 +41,7 @@ add_library(mex_core
   minima/Cycling.cpp
   minima/Winding.cpp
   minima/Deformation.cpp
+  minima/Pulling.cpp
   minima/KnownClasses.cpp
   minima/PathOptimizer.cpp
   minima/LocalMinimaTree.cpp

@@ -1,6 +1,7 @@
 #include "minima/KnownClasses.h"
 
 #include "minima/Deformation.h"
+#include "minima/Pulling.h"
 
 #include <algorithm>
 
@@ -65,7 +66,8 @@ int KnownClasses::find(const Path& path) const {
             continue;
         if (deformableStaggered(context_, path, paths_[i], kPoints, eroded) ||
             withinTube(path, paths_[i]) ||
-            deformableThroughMixes(context_, path, paths_[i], kPoints, eroded))
+            deformableThroughMixes(context_, path, paths_[i], kPoints, eroded) ||
+            deformableByPulling(context_, path, paths_[i], kPoints, eroded))
             return classOf_[i];
     }
     return -1;

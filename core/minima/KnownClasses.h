@@ -11,7 +11,9 @@
 /// one corner graze it), may move one robot before the others and step back
 /// along a path (a dance in which the disks step into opposite pockets and
 /// undo it), and may pass through a path mixing the two paths' robots (one
-/// disk waits in a pocket, or the other). Each class is shown by its
+/// disk waits in a pocket, or the other), or be pulled onto each other
+/// step by step with the robots pushed apart (three disks passing pair
+/// after pair, or nearly at once: Pulling.h). Each class is shown by its
 /// shortest member. Elsewhere nothing
 /// certifies a difference, and rungs for eroded arms slipped between links
 /// and merged an arm passing in front of the other with one passing behind

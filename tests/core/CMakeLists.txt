@@ -46,5 +46,7 @@ mex_add_test(test_fidelity SOURCES test_fidelity.cpp LIBS mex_core)
 mex_add_test(test_stopping_rule SOURCES test_stopping_rule.cpp LIBS mex_core)
 # The explorer's equivalence test: eroded rungs, windings, mixes, variants.
 mex_add_test(test_equivalence SOURCES test_equivalence.cpp LIBS mex_core)
+# Pulling one path onto another, robots pushed apart: braid-relation variants are one class.
+mex_add_test(test_pulling SOURCES test_pulling.cpp LIBS mex_core)
 # Candidate routes by winding signature: each once, cheapest first, no loops.
 mex_add_test(test_winding_routes SOURCES test_winding_routes.cpp LIBS mex_core)
