@@ -114,8 +114,16 @@ std::optional<ExpansionResult::Stop> Explorer::grow(Expansion& e, int id, long s
         ++e.samples;
         if (d.valid) {
             e.dense.add(d.x);
-            const bool took = e.sparse.add(d.x, &d.probe) != SparseRoadmap::Added::Nothing;
-            quiet = took ? 0 : quiet + 1;
+            // Guards and connectors reset the count, useful cycles do not: the
+            // set where two robots touch is a cylinder that the roadmap can
+            // circle anywhere along its length, and the three disks of the
+            // Bhattacharya square took such cycles until the sample cap, long
+            // after every class was in.
+            const SparseRoadmap::Added what = e.sparse.add(d.x, &d.probe);
+            const bool took = what != SparseRoadmap::Added::Nothing;
+            quiet = what == SparseRoadmap::Added::Guard || what == SparseRoadmap::Added::Connector
+                        ? 0
+                        : quiet + 1;
             pr.quietSamples = quiet;
             ++e.valid;
             e.taken += took ? 1 : 0;

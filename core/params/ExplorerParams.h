@@ -13,9 +13,10 @@ struct ExplorerParams {
     /// one (and no sample budget) it is the budget; 0 = no cap / until cancelled.
     double budgetSeconds = 60.0;
     int budgetSamples = 0;  ///< Fixed sample budget per expansion; 0 = none.
-    /// Stopping rule (SPARS's): sampling ends once start and goal are joined
-    /// and the sparse roadmap took no guard, connector or useful cycle for
-    /// this many consecutive valid samples. 0 = off. A sample budget overrides it.
+    /// Stopping rule (SPARS's, less its cycles): sampling ends once start and
+    /// goal are joined and the sparse roadmap took no guard or connector for
+    /// this many consecutive valid samples (useful cycles are taken but do
+    /// not reset the count). 0 = off. A sample budget overrides it.
     int saturation = 1000;
     /// Most samples an expansion draws under the stopping rule; 0 = no cap.
     int sampleCap = 200000;

@@ -31,7 +31,8 @@ const std::vector<ParameterSpec> kTable = {
     {"saturation", "saturation", "--saturation", "Stop after quiet samples", Type::Integer, 0, 1e9,
      100, "samples", "off",
      "Stopping rule: sampling ends once start and goal are joined and the sparse roadmap took "
-     "nothing new (guard, connector, useful cycle) for this many consecutive valid samples. A "
+     "no new guard or connector for this many consecutive valid samples (useful cycles do not "
+     "count). A "
      "sample budget overrides it; 0 turns it off.",
      false, [](const ExplorerParams& p) { return double(p.saturation); },
      [](ExplorerParams& p, double v) { p.saturation = int(std::lround(v)); }},
