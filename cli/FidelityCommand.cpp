@@ -28,7 +28,7 @@ int benchFidelity(const std::vector<std::string>& args) {
     valued.insert({"--seeds", "--watchdog", "--case", "--json", "--markdown"});
     Options opt(args, {"--fidelity"}, valued);
     int seeds = 20;
-    int watchdog = 60;
+    int watchdog = 240;
     ExplorerParams probe;  // the parameter options are checked once, here
     if (!opt.ok() || !opt.integer("--seeds", seeds, 1) || !opt.integer("--watchdog", watchdog, 1) ||
         !opt.positional().empty() || !opt.parameters(probe)) {

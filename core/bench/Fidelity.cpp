@@ -250,7 +250,10 @@ FidelityRun runFidelity(const FidelityCase& c, const std::string& scenesDir, uns
     FidelityRun run;
     run.seed = seed;
     run.seconds = r.seconds;
-    run.hung = r.status == ExpansionResult::Status::Cancelled;
+    // Stopped with minima listed is a hang as much as stopped with none: the
+    // list is cut short (four crossing disks, seed 4, once listed 36 minima
+    // where the run to its end lists 70).
+    run.hung = r.status == ExpansionResult::Status::Cancelled || r.seconds >= watchdogSeconds;
     run.samples = r.samples;
     run.stop = stopName(r.stop);
     const Level& level = e.bundle->levels().back();

@@ -95,11 +95,13 @@ struct FidelityRun {
 /// Opens \p c from \p scenesDir, expands the root of its full problem with
 /// the scene's parameters and \p seed, and judges the minima by the oracle.
 /// A watchdog cancels an expansion still running after \p watchdogSeconds
-/// (FidelityRun::hung). \p adjust, when given, changes the scene's
+/// (FidelityRun::hung, whether or not minima were listed by then; longer
+/// than the 60 s time cap on sampling, after which the search for minima
+/// still runs). \p adjust, when given, changes the scene's
 /// parameters before the run (the command line's overrides). Throws
 /// LoadError when the scene cannot be opened.
 FidelityRun runFidelity(const FidelityCase& c, const std::string& scenesDir, unsigned seed,
-                        double watchdogSeconds = 60.0,
+                        double watchdogSeconds = 240.0,
                         const std::function<void(ExplorerParams&)>& adjust = {});
 
 }  // namespace mex
