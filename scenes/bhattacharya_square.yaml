@@ -9,9 +9,11 @@
 # has up to four children: disk 3 goes before or after disk 1 and before or
 # after disk 2 (the paper found only two of the four: narrow passages).
 # No sample budget: under the stopping rule with N = 5 the bundle level
-# reaches all four with 19 of seeds 1-20 (7d073e0; three with seed 3, where
-# two other minima of known classes took two of the five places). Its
-# sampling ends at the 200000-sample cap, in about 10 s.
+# lists the four, each once, with every one of seeds 1-20 (explore --auto
+# --bundle disks12; 8 to 16 s a run, the first bundle minimum a median 5.6 s
+# in). Its sampling saturates (28000-109000 samples) since useful cycles no
+# longer hold the rule open, and minima that differ by the braid relation
+# merge (minima/Pulling.h).
 name: Bhattacharya square
 workspace: {min: [0.0, 0.0, -0.1], max: [1.0, 1.0, 0.1]}
 robots:
