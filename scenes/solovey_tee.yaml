@@ -16,9 +16,12 @@
 # reach both of its minima (disk 2 or disk 3 deepest in the stem, or disks 1
 # and 3 under the other second-level minimum). Under the stopping rule
 # instead (`explore --bundle 321 --auto --samples 0 --budget 60`, seeds 1 to
-# 10, measured at 3d4a6db) the full level runs to the 200000-sample cap and
-# fills its 5 places, 30 to 51 s a run, and seed 6 shows one way into the
-# stem; with these budgets seeds 1 to 6 show two, in about 12 s.
+# 6, measured with the pulling of 2026-12-21) the full level saturates after
+# 88000 to 186000 samples, 19 to 35 s a run, and lists 3 to 5 minima of 2 to
+# 4 classes by the pairwise windings: 8 minima over the 6 seeds repeat a
+# class, where one waits for the other in another order, which no
+# deformation test joins yet; with these budgets seeds 1 to 6 show two, in
+# about 12 s.
 name: Solovey tee
 workspace: {min: [-0.8, -0.18, -0.1], max: [0.8, 0.93, 0.1]}
 robots:

@@ -120,8 +120,8 @@ bool chainThroughDiagram(int n, FreeRung&& freeRung, bool backwards) {
     return false;
 }
 
-/// The canonical order of a pair (the lexicographically smaller path
-/// first), both resampled at the rung count of deformable().
+}  // namespace
+
 std::pair<Path, Path> canonicalResampled(const LevelContext& context, const Path& a, const Path& b,
                                          int maxPoints) {
     const bool swap = b < a;
@@ -130,8 +130,6 @@ std::pair<Path, Path> canonicalResampled(const LevelContext& context, const Path
     const int n = std::min(deformationRungs(context, p, q), std::max(maxPoints, 4));
     return {resample(context, p, n), resample(context, q, n)};
 }
-
-}  // namespace
 
 bool deformable(const LevelContext& context, const Path& a, const Path& b, int maxPoints,
                 double tube, const ompl::base::SpaceInformationPtr& si) {

@@ -8,6 +8,8 @@
 /// number of points, at most 48), never with a timed sub-planner, so the
 /// answer depends on the inputs only.
 
+#include <utility>
+
 #include "spaces/LevelContext.h"
 
 namespace mex {
@@ -18,6 +20,12 @@ Path resample(const LevelContext& context, const Path& path, int count);
 /// Number of rungs used for paths \p a and \p b: one per checker resolution
 /// step along the longer path, between 8 and 512.
 int deformationRungs(const LevelContext& context, const Path& a, const Path& b);
+
+/// The pair \p a, \p b in canonical order (the lexicographically smaller
+/// path first), both resampled at the rung count of the tests below (at
+/// most \p maxPoints, at least 4): what makes every test exactly symmetric.
+std::pair<Path, Path> canonicalResampled(const LevelContext& context, const Path& a, const Path& b,
+                                         int maxPoints);
 
 /// Whether \p a deforms into \p b by straight lines. Both must share start
 /// and goal. Symmetric: the pair is put in a canonical order first, so

@@ -46,9 +46,10 @@ std::vector<Body> bodies(const Level& level) {
 }
 
 /// Pushes every pair of \p bodies closer than their radii apart along the
-/// line between them, each by half the overlap (a few sweeps: one push may
-/// make another overlap).
-void pushApart(const std::vector<Body>& bodies, std::vector<double>& x) {
+/// line between them, each by half the overlap, or the other one by all of
+/// it where one of the pair is body \p pinned (a few sweeps: one push may
+/// make another overlap). A pinned body stays where a wall would stop it.
+void pushApart(const std::vector<Body>& bodies, std::vector<double>& x, int pinned) {
     for (int sweep = 0; sweep < kPushSweeps; ++sweep) {
         bool pushed = false;
         for (size_t i = 0; i < bodies.size(); ++i)
@@ -63,13 +64,67 @@ void pushApart(const std::vector<Body>& bodies, std::vector<double>& x) {
                 Eigen::VectorXd u = Eigen::VectorXd::Unit(dims, 0);
                 if (len > 1e-12)
                     u = d / len;
-                xp -= u * (0.5 * (need - len));
-                xq += u * (0.5 * (need - len));
+                const double shareP = static_cast<int>(i) == pinned   ? 0.0
+                                      : static_cast<int>(j) == pinned ? 1.0
+                                                                      : 0.5;
+                xp -= u * (shareP * (need - len));
+                xq += u * ((1.0 - shareP) * (need - len));
                 pushed = true;
             }
         if (!pushed)
             return;
     }
+}
+
+/// Sets of robots that move in one step: all of them, all but one, or one
+/// alone (every subset for up to three robots; linear in their number).
+std::vector<std::vector<bool>> movingSets(int robots) {
+    std::vector<std::vector<bool>> sets{std::vector<bool>(robots, true)};
+    if (robots > 2)
+        for (int i = 0; i < robots; ++i) {
+            sets.emplace_back(robots, true);
+            sets.back()[i] = false;
+        }
+    for (int i = 0; i < robots; ++i) {
+        sets.emplace_back(robots, false);
+        sets.back()[i] = true;
+    }
+    return sets;
+}
+
+/// The moves that waypoint \p from may make towards \p toward, nearest to
+/// \p target first: some robots take their share of the step (every
+/// coordinate, or one axis only, which slides a body along a wall it would
+/// cut a corner of), the others wait, and robots that would touch are
+/// pushed apart (evenly, or one of them pinned).
+std::vector<std::vector<double>> moves(const LevelContext& context, const std::vector<Body>& bodies,
+                                       const std::vector<double>& from,
+                                       const std::vector<double>& toward,
+                                       const std::vector<double>& target) {
+    const int robots = static_cast<int>(bodies.size());
+    int dims = 0;
+    for (const Body& b : bodies)
+        dims = std::max(dims, b.dims);
+    std::vector<std::pair<double, std::vector<double>>> out;
+    for (int axis = -1; axis < dims; ++axis)
+        for (const std::vector<bool>& moving : movingSets(robots))
+            for (int pinned = -1; pinned < robots; ++pinned) {
+                std::vector<double> x = from;
+                for (int i = 0; i < robots; ++i)
+                    for (int c = 0; moving[i] && c < bodies[i].dims; ++c)
+                        if (axis < 0 || axis == c)
+                            x[bodies[i].offset + c] = toward[bodies[i].offset + c];
+                pushApart(bodies, x, pinned);
+                out.emplace_back(context.distance(x, target), std::move(x));
+            }
+    // Stable: among equally near moves the first kind tried wins, so the
+    // answer does not depend on the sort's implementation.
+    std::stable_sort(out.begin(), out.end(),
+                     [](const auto& p, const auto& q) { return p.first < q.first; });
+    std::vector<std::vector<double>> sorted;
+    for (auto& m : out)
+        sorted.push_back(std::move(m.second));
+    return sorted;
 }
 
 /// Pulls \p path onto \p to (equal point counts, shared ends) round by round;
@@ -96,31 +151,27 @@ bool pullOnto(const LevelContext& context, const std::vector<Body>& bodies, Path
         } else if (++stalled > kStalledRounds) {
             return false;
         }
-        Path next = path;
+        // One waypoint after the other (Gauss-Seidel): a move is taken when
+        // it is a valid motion and keeps the motions from the waypoint before
+        // (already moved) and to the one after (not yet) valid, so every
+        // path of the chain is a valid path.
         for (size_t k = 1; k + 1 < n; ++k) {
             const double d = context.distance(path[k], to[k]);
             if (d <= 0.0)
                 continue;
-            std::vector<double> x =
+            const std::vector<double> toward =
                 context.interpolate(path[k], to[k], std::min(1.0, std::max(kPull, step / d)));
-            pushApart(bodies, x);
-            if (context.checkMotion(path[k], x, si))
-                next[k] = std::move(x);
-        }
-        // A motion between two waypoints that moved apart, or one that moved
-        // and one that did not, may be blocked: both keep their places, until
-        // every motion is valid (at worst the path of the round before).
-        for (bool reverted = true; reverted;) {
-            reverted = false;
-            for (size_t k = 0; k + 1 < n; ++k)
-                if ((next[k] != path[k] || next[k + 1] != path[k + 1]) &&
-                    !context.checkMotion(next[k], next[k + 1], si)) {
-                    next[k] = path[k];
-                    next[k + 1] = path[k + 1];
-                    reverted = true;
+            for (std::vector<double>& x : moves(context, bodies, path[k], toward, to[k])) {
+                if (context.distance(x, to[k]) >= d)
+                    break;
+                if (context.checkMotion(path[k], x, si) &&
+                    context.checkMotion(path[k - 1], x, si) &&
+                    context.checkMotion(x, path[k + 1], si)) {
+                    path[k] = std::move(x);
+                    break;
                 }
+            }
         }
-        path = std::move(next);
     }
     return false;
 }
@@ -140,11 +191,7 @@ bool deformableByPulling(const LevelContext& context, const Path& a, const Path&
     if (!pullable(context.level()))
         return false;
     // Canonical order, so that the answer is exactly symmetric.
-    const bool swap = b < a;
-    const Path& p = swap ? b : a;
-    const Path& q = swap ? a : b;
-    const int n = std::min(deformationRungs(context, p, q), std::max(maxPoints, 4));
-    const Path rp = resample(context, p, n), rq = resample(context, q, n);
+    const auto [rp, rq] = canonicalResampled(context, a, b, maxPoints);
     const std::vector<Body> robots = bodies(context.level());
     return pullOnto(context, robots, rp, rq, si) || pullOnto(context, robots, rq, rp, si);
 }

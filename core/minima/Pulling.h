@@ -18,13 +18,15 @@ bool pullable(const Level& level);
 
 /// Whether \p a deforms into \p b by pulling: a chain of paths from one to
 /// the other, each waypoint moved a step towards its match on the other
-/// path and robots closer than their bounding radii pushed apart along the
-/// line between their centres (a waypoint whose step stays invalid, or
-/// whose step is not a valid motion, keeps its place this round). Every
-/// path of the chain is checked as a path and every step of every waypoint
-/// as a motion, in \p si, and the last path joins the other by straight
-/// same-time rungs: a homotopy in the sense of deformable(), wherever the
-/// pushes take it. False where the chain stops getting closer, or after a
+/// path. A step may move every robot or only some (the others wait), along
+/// every axis or one (a disk at a wall's corner slides past it), and robots
+/// closer than their bounding radii are pushed apart along the line between
+/// their centres (evenly, or the one at a wall left in place); the valid
+/// step nearest the match is taken, and a waypoint with none keeps its
+/// place this round. Every path of the chain is checked as a path and every
+/// step of every waypoint as a motion, in \p si, and the last path joins
+/// the other by straight same-time rungs: a homotopy in the sense of
+/// deformable(), wherever the steps take it. False where the chain stops getting closer, or after a
 /// bounded number of steps; false unless pullable(). Tries a into b and b
 /// into a; symmetric, as deformable() is.
 bool deformableByPulling(const LevelContext& context, const Path& a, const Path& b, int maxPoints,

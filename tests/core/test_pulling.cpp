@@ -2,7 +2,9 @@
 // Bhattacharya square that pass each other pair after pair, and the same
 // three passing nearly at once, are one class (the braid relation), which
 // no straight rung, staggered rung or mix joins. Pairs listed twice by the
-// explorer (tests/data/bhattacharya_braid.json says where from); their
+// explorer (tests/data/bhattacharya_braid.json says where from), and disks
+// in single file in the Solovey tee that wait for each other differently
+// (tests/data/solovey_tee_waits.json); their
 // classes are checked here by the pairwise windings, an invariant that no
 // deformation test shares.
 #include <QtTest>
@@ -121,6 +123,29 @@ class TestPulling : public QObject {
                 QVERIFY(lc.pathValid(other, lc.si()));
                 QVERIFY(!deformableByPulling(lc, same, other, 48, lc.erodedSi()));
             }
+    }
+    void teeWaitsMeetOnlyWithinTheirClass() {
+        // Disks in single file in the Solovey tee: one minimum lets disk 3
+        // wait deep in the stem, the other moves disk 2 aside. A step that
+        // moves every disk at once cuts a wall's corner or pushes a disk into
+        // a wall; moving some disks while the others wait, or sliding one
+        // along a wall, joins them. The pair across classes stays apart.
+        auto c = fullLevel("scenes/solovey_tee.yaml");
+        const LevelContext& lc = *c->context;
+        const auto& eroded = lc.erodedSi();
+        const char* file = "tests/data/solovey_tee_waits.json";
+        const Path deep = listed("deep", file), aside = listed("aside", file),
+                   other = listed("other", file);
+        for (const Path* p : {&deep, &aside, &other})
+            QVERIFY(lc.pathValid(*p, lc.si()));
+        const Scene& scene = *c->e.scene;
+        QVERIFY(!windingsDiffer(windings(scene, lc, deep), windings(scene, lc, aside)));
+        QVERIFY(windingsDiffer(windings(scene, lc, deep), windings(scene, lc, other)));
+        QVERIFY(!deformableStaggered(lc, deep, aside, 48, eroded));
+        QVERIFY(!deformableThroughMixes(lc, deep, aside, 48, eroded));
+        QVERIFY(deformableByPulling(lc, deep, aside, 48, eroded));
+        QVERIFY(!deformableByPulling(lc, deep, other, 48, eroded));
+        QVERIFY(!deformableByPulling(lc, aside, other, 48, eroded));
     }
     void onlyTranslatingBodiesArePulled() {
         // One robot has nothing to be pushed from; a mobile manipulator
