@@ -88,10 +88,15 @@ class Explorer {
   private:
     struct Expansion;
     Expansion& expansionOf(int id);
+    /// Draws one sample of node \p id's expansion into \p out: uniform on
+    /// level 1 at the root, else a free base sample near the minimum lifted
+    /// with a uniform fiber (paper Alg. 3). False when the base sample
+    /// collided, leaving nothing to lift; the lift is not checked here
+    /// (drawBatch checks the lifts on every core).
     bool sampleBundle(Expansion& e, int id, std::vector<double>& out);
     /// Draws the next kBatch samples of node \p id's expansion into
-    /// Expansion::drawn and probes the sparse roadmap for them on every core
-    /// (probing stops at \p cancel).
+    /// Expansion::drawn, then checks them and probes the sparse roadmap for
+    /// them on every core (probing stops at \p cancel).
     void drawBatch(Expansion& e, int id, const ompl::base::PlannerTerminationCondition& cancel);
     /// Samples drawn, and probed in parallel, at a time.
     static constexpr int kBatch = 64;

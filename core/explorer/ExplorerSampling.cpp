@@ -19,6 +19,28 @@ namespace ob = ompl::base;
 
 namespace mex {
 
+namespace {
+
+/// Calls \p f(k) for k = 0 .. n-1, in fixed slices, one per core (this
+/// thread takes the first): which k a thread gets depends on n only.
+template <class F>
+void onCores(size_t n, const F& f) {
+    const size_t threads = std::clamp<size_t>(std::thread::hardware_concurrency(), 1, 8);
+    const size_t per = (n + threads - 1) / threads;
+    auto slice = [&](size_t from, size_t to) {
+        for (size_t k = from; k < to; ++k)
+            f(k);
+    };
+    std::vector<std::future<void>> jobs;
+    for (size_t from = per; from < n; from += per)
+        jobs.push_back(std::async(std::launch::async, slice, from, std::min(n, from + per)));
+    slice(0, std::min(per, n));
+    for (auto& j : jobs)
+        j.get();
+}
+
+}  // namespace
+
 bool Explorer::sampleBundle(Expansion& e, int id, std::vector<double>& x) {
     const MinimumNode& node = tree_.node(id);
     const int k = node.level + 1;
@@ -26,7 +48,7 @@ bool Explorer::sampleBundle(Expansion& e, int id, std::vector<double>& x) {
     x.resize(top.level().reals());
     if (node.parent < 0 && k == 0) {  // the root: uniform on level 1
         top.sampler().sample(e.rng, x.data());
-        return top.isValid(x) || bridge(e, top, x);
+        return true;
     }
     // Component restriction sampling (paper Alg. 3): a base sample near the
     // selected minimum, a uniform fiber, lifted component by component.
@@ -64,7 +86,7 @@ bool Explorer::sampleBundle(Expansion& e, int id, std::vector<double>& x) {
     top.sampler().sample(e.rng, any.data());
     bundle_->fiber(k - 1, any.data(), fiber.data());
     bundle_->lift(k - 1, b.data(), fiber.data(), x.data());
-    return top.isValid(x) || bridge(e, top, x);
+    return true;
 }
 
 std::optional<ExpansionResult::Stop> Explorer::grow(Expansion& e, int id, long samplesWanted,
@@ -135,15 +157,25 @@ std::optional<ExpansionResult::Stop> Explorer::grow(Expansion& e, int id, long s
 
 void Explorer::drawBatch(Expansion& e, int id, const ob::PlannerTerminationCondition& cancel) {
     // Drawn in order with the expansion's generator, so the samples are those
-    // of drawing one at a time; the probes are checks only, split over the
-    // cores in fixed slices, so neither the machine nor the thread count
-    // changes what the roadmaps become.
-    const size_t first = e.drawn.size();
+    // of drawing one at a time; the checks of the lifts and the probes are
+    // checks only, split over the cores in fixed slices, so neither the
+    // machine nor the thread count changes what the roadmaps become. The
+    // bridge test draws from the generator after a lift collided: with it on,
+    // each lift is checked as it is drawn.
+    const LevelContext& top = *contexts_[tree_.node(id).level + 1];
+    const bool bridging = params_.bridgeFactor > 0.0;
+    std::vector<Expansion::Drawn*> lifted;  // deque elements stay where they are
     for (int k = 0; k < kBatch; ++k) {
-        Expansion::Drawn d;
-        d.valid = sampleBundle(e, id, d.x);
-        e.drawn.push_back(std::move(d));
+        Expansion::Drawn& d = e.drawn.emplace_back();
+        if (!sampleBundle(e, id, d.x))
+            continue;
+        if (bridging)
+            d.valid = top.isValid(d.x) || bridge(e, top, d.x);
+        else
+            lifted.push_back(&d);
     }
+    onCores(lifted.size(), [&](size_t k) { lifted[k]->valid = top.isValid(lifted[k]->x); });
+    const size_t first = e.drawn.size() - kBatch;
     std::vector<Expansion::Drawn*> probed;
     std::vector<std::vector<int>> near;
     for (size_t k = first; k < e.drawn.size(); ++k)
@@ -151,20 +183,11 @@ void Explorer::drawBatch(Expansion& e, int id, const ob::PlannerTerminationCondi
             probed.push_back(&e.drawn[k]);
             near.push_back(e.sparse.near(e.drawn[k].x));  // the index is not thread-safe
         }
-    auto work = [&](size_t from, size_t to) {
-        // A probe left out on cancel only means that add() checks it all.
-        for (size_t k = from; k < to && !cancel; ++k)
+    // A probe left out on cancel only means that add() checks it all.
+    onCores(probed.size(), [&](size_t k) {
+        if (!cancel)
             probed[k]->probe = e.sparse.probe(probed[k]->x, std::move(near[k]));
-    };
-    const size_t threads = std::clamp<size_t>(std::thread::hardware_concurrency(), 1, 8);
-    const size_t per = (probed.size() + threads - 1) / std::max<size_t>(threads, 1);
-    std::vector<std::future<void>> jobs;
-    for (size_t from = per; from < probed.size(); from += per)
-        jobs.push_back(
-            std::async(std::launch::async, work, from, std::min(probed.size(), from + per)));
-    work(0, std::min(per, probed.size()));
-    for (auto& j : jobs)
-        j.get();
+    });
 }
 
 bool Explorer::bridge(Expansion& e, const LevelContext& c, std::vector<double>& x) {
