@@ -251,8 +251,9 @@ FidelityRun runFidelity(const FidelityCase& c, const std::string& scenesDir, uns
     run.seed = seed;
     run.seconds = r.seconds;
     // Stopped with minima listed is a hang as much as stopped with none: the
-    // list is cut short (four crossing disks, seed 4, once listed 36 minima
-    // where the run to its end lists 70).
+    // list is cut short (most likely what four crossing disks, seed 4, met
+    // when it once listed 36 minima where a run to its end lists 70: the
+    // timings point there, the run was not repeated).
     run.hung = r.status == ExpansionResult::Status::Cancelled || r.seconds >= watchdogSeconds;
     run.samples = r.samples;
     run.stop = stopName(r.stop);
