@@ -23,6 +23,20 @@ Path stretch(const Path& path, size_t i, size_t j) {
     return Path(path.begin() + static_cast<long>(i), path.begin() + static_cast<long>(j) + 1);
 }
 
+/// i+1 .. j, middle first, then alternately toward either end: a bump
+/// moves the middle waypoints most, so a collision is found there first.
+std::vector<size_t> middleOut(size_t i, size_t j) {
+    std::vector<size_t> order;
+    const size_t lo = i + 1, mid = (lo + j) / 2;
+    for (size_t d = 0; order.size() < j - i; ++d) {
+        if (mid + d <= j)
+            order.push_back(mid + d);
+        if (d > 0 && mid >= lo + d)
+            order.push_back(mid - d);
+    }
+    return order;
+}
+
 }  // namespace
 
 PathOptimizer::PathOptimizer(const LevelContext& context) : context_(context) {}
@@ -43,7 +57,7 @@ bool PathOptimizer::shortcut(Path& path, std::mt19937_64& rng,
     const double before = stretchLength(context_, path, i, j);
     if (context_.distance(path[i], path[j]) >= before - 1e-9 * before)
         return false;
-    if (!context_.checkMotion(path[i], path[j], si))
+    if (!context_.checkBetween(path[i], path[j], si))  // waypoints are valid
         return false;
     // A valid straight line can still jump across an obstacle (the free line
     // through a gap is a shortcut of the route around a pillar): the old
@@ -69,30 +83,38 @@ bool PathOptimizer::partialShortcut(Path& path, std::mt19937_64& rng,
     const LevelComponent& c =
         comps[std::uniform_int_distribution<size_t>(0, comps.size() - 1)(rng)];
     const int lo = c.offset, hi = c.offset + c.space.reals();
-    Path candidate = path;
-    for (size_t k = i + 1; k < j; ++k) {
-        const double t = double(k - i) / double(j - i);
+    Path sub = stretch(path, i, j);
+    for (size_t k = 1; k + 1 < sub.size(); ++k) {
+        const double t = double(k) / double(j - i);
         const std::vector<double> line = context_.interpolate(path[i], path[j], t);
         for (int r = lo; r < hi; ++r)
-            candidate[k][r] = line[r];
+            sub[k][r] = line[r];
     }
     // The robot's straight motion may pass another robot on its other side:
     // the sweep test sees to that.
-    return replaceStretch(path, std::move(candidate), i, j, si);
+    return replaceStretch(path, sub, i, si);
 }
 
-bool PathOptimizer::replaceStretch(Path& path, Path candidate, size_t i, size_t j,
+bool PathOptimizer::replaceStretch(Path& path, const Path& sub, size_t i,
                                    const ob::SpaceInformationPtr& si) const {
+    const size_t m = sub.size() - 1, j = i + m;
     const double before = stretchLength(context_, path, i, j);
-    if (stretchLength(context_, candidate, i, j) >= before - 1e-9 * before)
+    if (context_.length(sub) >= before - 1e-9 * before)
         return false;
-    for (size_t k = i + 1; k <= j; ++k)  // checkMotion checks the end state too
-        if (!context_.checkMotion(candidate[k - 1], candidate[k], si))
+    // The moved waypoints first, then the motions between them, each middle
+    // first: the verdict is the same in any order, the checks to a refusal
+    // are fewer. sub's ends are path's, valid already.
+    const std::vector<size_t> order = middleOut(0, m);  // 1 .. m
+    for (size_t k : order)
+        if (k < m && !context_.isValid(sub[k]))
+            return false;
+    for (size_t k : order)
+        if (!context_.checkBetween(sub[k - 1], sub[k], si))
             return false;
     const Path was = stretch(path, i, j);
-    if (!sweepsFree(context_, was, stretch(candidate, i, j), sweepRungs(was), si))
+    if (!sweepsFree(context_, was, sub, sweepRungs(was), si))
         return false;
-    path = std::move(candidate);
+    std::copy(sub.begin(), sub.end(), path.begin() + static_cast<long>(i));
     return true;
 }
 
@@ -122,14 +144,14 @@ bool PathOptimizer::bend(Path& path, std::mt19937_64& rng,
     const int hi = pick < 0 ? static_cast<int>(d.size()) : lo + comps[pick].space.reals();
     for (int r = lo; r < hi; ++r)
         d[r] = gauss(rng);
-    Path candidate = path;
-    for (size_t k = i + 1; k < j; ++k) {
-        const double w = std::sin(M_PI * double(k - i) / double(j - i));
+    Path sub = stretch(path, i, j);
+    for (size_t k = 1; k + 1 < sub.size(); ++k) {
+        const double w = std::sin(M_PI * double(k) / double(j - i));
         for (size_t r = 0; r < d.size(); ++r)
-            candidate[k][r] += w * d[r];
-        context_.sampler().normalize(candidate[k].data());
+            sub[k][r] += w * d[r];
+        context_.sampler().normalize(sub[k].data());
     }
-    return replaceStretch(path, std::move(candidate), i, j, si);
+    return replaceStretch(path, sub, i, si);
 }
 
 void PathOptimizer::dropRedundant(Path& path, const ob::SpaceInformationPtr& si) const {
@@ -138,7 +160,7 @@ void PathOptimizer::dropRedundant(Path& path, const ob::SpaceInformationPtr& si)
     const double step = 2.0 * context_.si()->getStateSpace()->getLongestValidSegmentLength();
     for (size_t i = 1; i + 1 < path.size();) {
         if (context_.distance(path[i - 1], path[i + 1]) < step &&
-            context_.checkMotion(path[i - 1], path[i + 1], si))
+            context_.checkBetween(path[i - 1], path[i + 1], si))
             path.erase(path.begin() + static_cast<long>(i));
         else
             ++i;
@@ -174,6 +196,13 @@ void PathOptimizer::tighten(Path& path, const ob::SpaceInformationPtr& si,
             fine.push_back(path[i]);
     }
     std::normal_distribution<double> gauss(0.0, 1.0);
+    // A waypoint whose fixed moves (the first three below) all failed fails
+    // them again while neither it nor a neighbour moves: it then gets only
+    // the random moves, which draw what they drew before, so the result is
+    // the same. lastMove[k] numbers waypoint k's latest move, stuck[k] the
+    // moves made when its fixed ones last failed (-1: not yet).
+    long moves = 0;
+    std::vector<long> lastMove(fine.size(), 0), stuck(fine.size(), -1);
     for (int pass = 0; pass < maxPasses && !ptc; ++pass) {
         bool moved = false;
         for (size_t i = 1; i + 1 < fine.size(); ++i) {
@@ -188,7 +217,11 @@ void PathOptimizer::tighten(Path& path, const ob::SpaceInformationPtr& si,
             // The midpoint, then part way, then three random moves about the
             // half-way point: where a contact blocks the way to the midpoint,
             // those slide the corner along it.
-            for (int attempt = 0; attempt < 6; ++attempt) {
+            const bool fixedFail = stuck[i] >= 0 && lastMove[i - 1] <= stuck[i] &&
+                                   lastMove[i] <= stuck[i] && lastMove[i + 1] <= stuck[i];
+            for (int attempt = fixedFail ? 3 : 0; attempt < 6; ++attempt) {
+                if (attempt == 3)
+                    stuck[i] = moves;
                 std::vector<double> cand;
                 if (attempt == 0)
                     cand = mid;
@@ -207,11 +240,13 @@ void PathOptimizer::tighten(Path& path, const ob::SpaceInformationPtr& si,
                 if (after >= before - 1e-9 * length)
                     continue;
                 // The move itself must be free too, or a thin obstacle could
-                // pass between the old and the new corner.
-                if (context_.isValid(cand) && context_.checkMotion(fine[i - 1], cand, si) &&
-                    context_.checkMotion(cand, fine[i + 1], si) &&
-                    context_.checkMotion(fine[i], cand, si)) {
+                // pass between the old and the new corner. The waypoints are
+                // valid, so the motions' ends need no check.
+                if (context_.isValid(cand) && context_.checkBetween(fine[i - 1], cand, si) &&
+                    context_.checkBetween(cand, fine[i + 1], si) &&
+                    context_.checkBetween(fine[i], cand, si)) {
                     fine[i] = std::move(cand);
+                    lastMove[i] = ++moves;
                     // Only a real gain earns another pass: creeping moves cost
                     // checks and change nothing that matters.
                     moved = moved || before - after > 1e-5 * length;
@@ -227,7 +262,7 @@ void PathOptimizer::tighten(Path& path, const ob::SpaceInformationPtr& si,
 
 void PathOptimizer::descend(Path& path, const ob::SpaceInformationPtr& si, std::mt19937_64& rng,
                             int maxRounds, const ob::PlannerTerminationCondition& ptc,
-                            Path* lastFine) const {
+                            std::vector<Path>* rounds) const {
     double length = context_.length(path);
     for (int round = 0; round < maxRounds && !ptc; ++round) {
         const int attempts = std::clamp(3 * static_cast<int>(path.size()), 30, 300);
@@ -241,8 +276,8 @@ void PathOptimizer::descend(Path& path, const ob::SpaceInformationPtr& si, std::
         for (int k = 0; k < 400 && !ptc; ++k)
             bend(path, rng, si);
         dropRedundant(path, si);
-        if (lastFine && context_.pathValid(path, context_.fineSi()))
-            *lastFine = path;
+        if (rounds)
+            rounds->push_back(path);
         const double now = context_.length(path);
         const bool converged = length - now < kConverged * length;
         length = now;
@@ -278,10 +313,19 @@ Path PathOptimizer::optimize(const Path& input, unsigned long seed,
     // obstacles, so if the fine resolution rejects the result, descend
     // again with fine checks from the last path that the fine check passed.
     Path path = input;
-    Path lastFine = context_.pathValid(input, fine) ? input : Path{};
-    descend(path, context_.si(), rng, 30, ptc, &lastFine);
+    std::vector<Path> rounds;
+    descend(path, context_.si(), rng, 30, ptc, &rounds);
     if (context_.pathValid(path, fine))
         return path;
+    // The latest round's path that the fine check passes, else the input if
+    // it does: checked only now, when it is needed (the last round's is
+    // `path`).
+    Path lastFine;
+    for (size_t r = rounds.size(); r >= 2 && lastFine.empty(); --r)
+        if (context_.pathValid(rounds[r - 2], fine))
+            lastFine = std::move(rounds[r - 2]);
+    if (lastFine.empty() && context_.pathValid(input, fine))
+        lastFine = input;
     if (lastFine.empty())
         lastFine = backOff(input, path);
     if (lastFine.empty()) {

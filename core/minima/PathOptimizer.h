@@ -53,11 +53,11 @@ class PathOptimizer {
   private:
     /// One descent: rounds of shortcuts, partial shortcuts and tightening,
     /// every motion checked in \p si, until a round gains less than
-    /// kConverged. \p lastFine, when given, keeps the latest round's path
-    /// that is valid at the fine resolution too.
+    /// kConverged. \p rounds, when given, gets each round's path (the last
+    /// is \p path's result).
     void descend(Path& path, const ompl::base::SpaceInformationPtr& si, std::mt19937_64& rng,
                  int maxRounds, const ompl::base::PlannerTerminationCondition& ptc,
-                 Path* lastFine) const;
+                 std::vector<Path>* rounds) const;
     /// Replaces a random stretch of \p path by a straight line when that is
     /// shorter, valid, and swept onto freely; returns whether it did.
     bool shortcut(Path& path, std::mt19937_64& rng,
@@ -79,9 +79,10 @@ class PathOptimizer {
     /// waypoints (two robots in contact sliding together) that tightening,
     /// one waypoint at a time, makes only in tiny steps.
     bool bend(Path& path, std::mt19937_64& rng, const ompl::base::SpaceInformationPtr& si) const;
-    /// Puts \p candidate's stretch i..j (the rest equal to \p path's) in
-    /// place when it is shorter, valid in \p si and swept onto freely.
-    bool replaceStretch(Path& path, Path candidate, size_t i, size_t j,
+    /// Puts \p sub in place of \p path's stretch from waypoint \p i on (as
+    /// many waypoints, the same ends) when it is shorter, valid in \p si and
+    /// swept onto freely.
+    bool replaceStretch(Path& path, const Path& sub, size_t i,
                         const ompl::base::SpaceInformationPtr& si) const;
     /// Removes waypoints whose neighbours are closer than two check steps.
     void dropRedundant(Path& path, const ompl::base::SpaceInformationPtr& si) const;

@@ -164,8 +164,9 @@ bool pullOnto(const LevelContext& context, const std::vector<Body>& bodies, Path
             for (std::vector<double>& x : moves(context, bodies, path[k], toward, to[k])) {
                 if (context.distance(x, to[k]) >= d)
                     break;
+                // The first check checks x itself, the second need not.
                 if (context.checkMotion(path[k], x, si) &&
-                    context.checkMotion(path[k - 1], x, si) &&
+                    context.checkBetween(path[k - 1], x, si) &&
                     context.checkMotion(x, path[k + 1], si)) {
                     path[k] = std::move(x);
                     break;

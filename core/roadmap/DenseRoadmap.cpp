@@ -10,8 +10,9 @@ int DenseRoadmap::add(const std::vector<double>& x) {
         near = graph_.nearestK(graph_.context().state(x).get(), static_cast<size_t>(k_));
     }
     const int id = graph_.addVertex(x);
+    // x is valid, as are the vertices: the motions' ends need no check.
     for (int v : near)
-        if (graph_.context().checkMotion(graph_.config(v), x))
+        if (graph_.context().checkBetween(graph_.config(v), x, graph_.context().si()))
             graph_.addEdge(id, v);
     return id;
 }

@@ -71,8 +71,9 @@ SparseRoadmap::Probe SparseRoadmap::probe(const std::vector<double>& x,
     Probe p;
     p.near = std::move(near);
     std::vector<int> visible;
+    // x is valid, as are the vertices: the motions' ends need no check.
     for (int v : p.near) {
-        p.visible.push_back(c.checkMotion(graph_.config(v), x) ? 1 : 0);
+        p.visible.push_back(c.checkBetween(graph_.config(v), x, c.si()) ? 1 : 0);
         if (p.visible.back())
             visible.push_back(v);
     }
@@ -108,8 +109,8 @@ SparseRoadmap::Added SparseRoadmap::add(const std::vector<double>& x, const Prob
             for (size_t k = 0; k < probe->near.size() && known < 0; ++k)
                 if (probe->near[k] == v)
                     known = probe->visible[k];
-        if (known < 0)
-            known = c.checkMotion(graph_.config(v), x) ? 1 : 0;
+        if (known < 0)  // x is valid: the motion's ends need no check
+            known = c.checkBetween(graph_.config(v), x, c.si()) ? 1 : 0;
         if (known)
             visible.push_back(v);
     }

@@ -51,9 +51,9 @@ class SparseRoadmap {
     /// Vertices within delta of \p x, nearest first (not thread-safe: the
     /// nearest-neighbour index keeps its query).
     std::vector<int> near(const std::vector<double>& x) const;
-    /// The checks add() would make for \p x, whose neighbours are \p near,
-    /// against the roadmap as it is. Safe to call from several threads at
-    /// once while nothing changes the roadmap.
+    /// The checks add() would make for the valid configuration \p x, whose
+    /// neighbours are \p near, against the roadmap as it is. Safe to call
+    /// from several threads at once while nothing changes the roadmap.
     Probe probe(const std::vector<double>& x, std::vector<int> near) const;
     /// Removes reducible faces (paper Alg. 1 line 6): for an edge s-t with a
     /// common neighbour n whose detour s-n-t deforms into s-t, the detour is

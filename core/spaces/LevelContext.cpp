@@ -136,6 +136,19 @@ bool LevelContext::checkMotion(const std::vector<double>& a, const std::vector<d
     return si->checkMotion(s.a, s.b);
 }
 
+bool LevelContext::checkBetween(const std::vector<double>& a, const std::vector<double>& b,
+                                const ob::SpaceInformationPtr& si) const {
+    const ob::StateSpacePtr& space = si->getStateSpace();
+    Scratch& s = scratch(id_, space);
+    space->copyFromReals(s.a, a);
+    space->copyFromReals(s.b, b);
+    // Every space information of a level has our validator (makeSi); any
+    // other checks b too, which is still right.
+    if (const auto* v = dynamic_cast<const MotionValidator*>(si->getMotionValidator().get()))
+        return v->checkInterior(s.a, s.b);
+    return si->checkMotion(s.a, s.b);
+}
+
 std::vector<double> LevelContext::interpolate(const std::vector<double>& a,
                                               const std::vector<double>& b, double t) const {
     const ob::StateSpacePtr& space = si_->getStateSpace();

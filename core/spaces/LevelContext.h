@@ -59,6 +59,10 @@ class LevelContext {
     /// Whether a -> b is valid in \p si (si() or fineSi()).
     bool checkMotion(const std::vector<double>& a, const std::vector<double>& b,
                      const ompl::base::SpaceInformationPtr& si) const;
+    /// Whether a -> b is valid in \p si between its ends: checkMotion() less
+    /// its check of \p b, for ends the caller knows to be valid in \p si.
+    bool checkBetween(const std::vector<double>& a, const std::vector<double>& b,
+                      const ompl::base::SpaceInformationPtr& si) const;
     /// Interpolates a -> b at t in [0, 1] (geodesic for rotations).
     std::vector<double> interpolate(const std::vector<double>& a, const std::vector<double>& b,
                                     double t) const;

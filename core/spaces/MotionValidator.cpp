@@ -45,8 +45,10 @@ MotionValidator::MotionValidator(ob::SpaceInformation* si)
     : ob::MotionValidator(si), id_(nextValidatorId.fetch_add(1)) {}
 
 bool MotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
-    if (!si_->isValid(s2))
-        return false;
+    return si_->isValid(s2) && checkInterior(s1, s2);
+}
+
+bool MotionValidator::checkInterior(const ob::State* s1, const ob::State* s2) const {
     const unsigned n = si_->getStateSpace()->validSegmentCount(s1, s2);
     if (n < 2)
         return true;

@@ -19,6 +19,10 @@ class MotionValidator : public ompl::base::MotionValidator {
     bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
     bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                      std::pair<ompl::base::State*, double>& lastValid) const override;
+    /// Whether the points checkMotion() visits strictly between \p s1 and
+    /// \p s2 are valid, in the same order: checkMotion() less its check of
+    /// \p s2, for callers that know both ends are valid (a path's waypoints).
+    bool checkInterior(const ompl::base::State* s1, const ompl::base::State* s2) const;
 
   private:
     std::uint64_t id_;  ///< Unique over the process: keys the per-thread scratch state.

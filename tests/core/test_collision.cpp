@@ -8,6 +8,7 @@
 #include "bundle/FiberBundle.h"
 #include "collision/CollisionChecker.h"
 #include "collision/CollisionGeometry.h"
+#include "spaces/LevelContext.h"
 
 using namespace mex;
 
@@ -48,6 +49,7 @@ class TestCollision : public QObject {
     void absentRobotNeverChecked();
     void chainSelfCollision();
     void separatingAxesAgreeWithFcl();
+    void motionBetweenLeavesTheEndToTheCaller();
 };
 
 void TestCollision::disksAtDistance_data() {
@@ -217,6 +219,41 @@ void TestCollision::separatingAxesAgreeWithFcl() {
     QVERIFY(!shapesCollide(*box, Eigen::Isometry3d::Identity(), *box, near));
     near.translation().x() = 1.0 - 1e-6;
     QVERIFY(shapesCollide(*box, Eigen::Isometry3d::Identity(), *box, near));
+}
+
+void TestCollision::motionBetweenLeavesTheEndToTheCaller() {
+    // checkBetween() is checkMotion() less the check of the end: for a valid
+    // end both agree, for an invalid one checkBetween() says whether the
+    // points strictly between are free, each checked by hand here at the
+    // validator's own points.
+    const Scene s = test::sceneFromText(kTwoDisks);
+    Diagnostics d;
+    auto fb = FiberBundle::build(s, *s.bundle("a-only"), d);
+    QVERIFY2(fb, d.format().c_str());
+    const LevelContext c(s, fb->levels()[0], 0.01);
+    const auto& space = c.si()->getStateSpace();
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-2.0, 2.0);
+    int endOnly = 0, free = 0, blocked = 0;
+    for (int i = 0; i < 4000; ++i) {
+        const std::vector<double> a{u(rng), u(rng)};
+        // Ends near the wall at (-1.5, 0), where some collide alone.
+        const std::vector<double> b{-1.5 + 0.25 * u(rng), 0.25 * u(rng)};
+        if (!c.isValid(a))
+            continue;
+        const auto sa = c.state(a), sb = c.state(b);
+        const unsigned n = space->validSegmentCount(sa.get(), sb.get());
+        bool interior = true;
+        for (unsigned k = 1; k < n && interior; ++k)
+            interior = c.isValid(c.interpolate(a, b, double(k) / n));
+        QCOMPARE(c.checkBetween(a, b, c.si()), interior);
+        QCOMPARE(c.checkMotion(a, b), interior && c.isValid(b));
+        endOnly += interior && !c.isValid(b) ? 1 : 0;
+        (interior ? free : blocked)++;
+    }
+    QVERIFY(endOnly > 10);
+    QVERIFY(free > 100);
+    QVERIFY(blocked > 100);
 }
 
 QTEST_APPLESS_MAIN(TestCollision)
