@@ -111,15 +111,15 @@ const ob::SpaceInformationPtr& LevelContext::erodedSi() const {
 bool LevelContext::isValid(const std::vector<double>& x) const {
     const ob::StateSpacePtr& space = si_->getStateSpace();
     Scratch& s = scratch(id_, space);
-    space->copyFromReals(s.a, x);
+    fromReals(*space, x, s.a);
     return si_->isValid(s.a);
 }
 
 double LevelContext::distance(const std::vector<double>& a, const std::vector<double>& b) const {
     const ob::StateSpacePtr& space = si_->getStateSpace();
     Scratch& s = scratch(id_, space);
-    space->copyFromReals(s.a, a);
-    space->copyFromReals(s.b, b);
+    fromReals(*space, a, s.a);
+    fromReals(*space, b, s.b);
     return space->distance(s.a, s.b);
 }
 
@@ -131,8 +131,8 @@ bool LevelContext::checkMotion(const std::vector<double>& a, const std::vector<d
                                const ob::SpaceInformationPtr& si) const {
     const ob::StateSpacePtr& space = si->getStateSpace();
     Scratch& s = scratch(id_, space);
-    space->copyFromReals(s.a, a);
-    space->copyFromReals(s.b, b);
+    fromReals(*space, a, s.a);
+    fromReals(*space, b, s.b);
     return si->checkMotion(s.a, s.b);
 }
 
@@ -140,8 +140,8 @@ bool LevelContext::checkBetween(const std::vector<double>& a, const std::vector<
                                 const ob::SpaceInformationPtr& si) const {
     const ob::StateSpacePtr& space = si->getStateSpace();
     Scratch& s = scratch(id_, space);
-    space->copyFromReals(s.a, a);
-    space->copyFromReals(s.b, b);
+    fromReals(*space, a, s.a);
+    fromReals(*space, b, s.b);
     // Every space information of a level has our validator (makeSi); any
     // other checks b too, which is still right.
     if (const auto* v = dynamic_cast<const MotionValidator*>(si->getMotionValidator().get()))
@@ -153,8 +153,8 @@ std::vector<double> LevelContext::interpolate(const std::vector<double>& a,
                                               const std::vector<double>& b, double t) const {
     const ob::StateSpacePtr& space = si_->getStateSpace();
     Scratch& s = scratch(id_, space);
-    space->copyFromReals(s.a, a);
-    space->copyFromReals(s.b, b);
+    fromReals(*space, a, s.a);
+    fromReals(*space, b, s.b);
     space->interpolate(s.a, s.b, t, s.a);
     return reals(s.a);
 }
@@ -180,13 +180,13 @@ bool LevelContext::pathValid(const Path& path, const ob::SpaceInformationPtr& si
 
 LevelContext::OwnedState LevelContext::state(const std::vector<double>& x) const {
     OwnedState s(si_->allocState(), StateDeleter{si_.get()});
-    si_->getStateSpace()->copyFromReals(s.get(), x);
+    fromReals(*si_->getStateSpace(), x, s.get());
     return s;
 }
 
 std::vector<double> LevelContext::reals(const ob::State* s) const {
     std::vector<double> x;
-    si_->getStateSpace()->copyToReals(x, s);
+    toReals(*si_->getStateSpace(), s, x);
     return x;
 }
 

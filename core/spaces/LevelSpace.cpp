@@ -5,7 +5,9 @@
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 
+#include <algorithm>
 #include <cmath>
+#include <typeinfo>
 
 namespace ob = ompl::base;
 
@@ -100,6 +102,62 @@ namespace {
 /// Component-wise interpolation stays the geodesic of this product metric.
 class RobotProductSpace : public ob::CompoundStateSpace {
   public:
+    void setup() override {
+        ob::CompoundStateSpace::setup();
+        // OMPL copies reals value by value, each found through its chain of
+        // components and a virtual call: millions of copies (every distance,
+        // interpolation and check of the explorer's flat paths) made that a
+        // seventh of an expansion. The values of one leaf space lie side by
+        // side in a state, so each leaf's are copied as one block, in the
+        // order of OMPL's value locations, and a real vector's or an angle's
+        // are found without the virtual call; all checked on a test state.
+        blocks_.clear();
+        ob::State* test = allocState();
+        const auto& locations = getValueLocations();
+        const double* next = nullptr;
+        for (std::size_t i = 0; i < locations.size(); ++i) {
+            const ValueLocation& l = locations[i];
+            const double* at = getValueAddressAtLocation(test, l);
+            if (blocks_.empty() || at != next || blocks_.back().leaf != l.stateLocation.space ||
+                blocks_.back().chain != l.stateLocation.chain) {
+                Block b{l.stateLocation.chain,
+                        l.stateLocation.space,
+                        static_cast<unsigned>(l.index),
+                        i,
+                        0,
+                        Leaf::Other};
+                const int type = b.leaf->getType();
+                b.kind = type == ob::STATE_SPACE_REAL_VECTOR ? Leaf::RealVector
+                         : type == ob::STATE_SPACE_SO2       ? Leaf::SO2
+                                                             : Leaf::Other;
+                if (valuesAt(b, leafOf(test, b)) != at)
+                    b.kind = Leaf::Other;
+                blocks_.push_back(std::move(b));
+            }
+            ++blocks_.back().count;
+            next = at + 1;
+        }
+        freeState(test);
+        reals_ = locations.size();
+    }
+    /// copyFromReals(), a block at a time.
+    void fromReals(const double* in, ob::State* s) const {
+        for (const Block& b : blocks_) {
+            double* v = valuesAt(b, leafOf(s, b));
+            // Blocks are short (a position, an angle): a loop, not memmove.
+            for (std::size_t k = 0; k < b.count; ++k)
+                v[k] = in[b.offset + k];
+        }
+    }
+    /// copyToReals(), a block at a time.
+    void toReals(const ob::State* s, std::vector<double>& out) const {
+        out.resize(reals_);
+        for (const Block& b : blocks_) {
+            const double* v = valuesAt(b, const_cast<ob::State*>(leafOf(s, b)));
+            for (std::size_t k = 0; k < b.count; ++k)
+                out[b.offset + k] = v[k];
+        }
+    }
     double distance(const ob::State* a, const ob::State* b) const override {
         const auto* ca = a->as<ob::CompoundState>();
         const auto* cb = b->as<ob::CompoundState>();
@@ -119,6 +177,40 @@ class RobotProductSpace : public ob::CompoundStateSpace {
         }
         return std::sqrt(sum);
     }
+
+  private:
+    /// Leaf spaces whose values are found without a virtual call.
+    enum class Leaf { RealVector, SO2, Other };
+    /// Values of one leaf space that lie side by side in every state.
+    struct Block {
+        std::vector<std::size_t> chain;  ///< Components from the root to the leaf.
+        const ob::StateSpace* leaf;
+        unsigned index;      ///< The leaf's index of the first value.
+        std::size_t offset;  ///< Its place among the reals.
+        std::size_t count;
+        Leaf kind;
+    };
+    /// The address of block \p b's first value in its leaf state \p leaf.
+    static double* valuesAt(const Block& b, ob::State* leaf) {
+        switch (b.kind) {
+            case Leaf::RealVector:
+                return leaf->as<ob::RealVectorStateSpace::StateType>()->values + b.index;
+            case Leaf::SO2:
+                return &leaf->as<ob::SO2StateSpace::StateType>()->value;
+            case Leaf::Other:
+                break;
+        }
+        return b.leaf->getValueAddressAtIndex(leaf, b.index);
+    }
+    /// The leaf state of \p s that holds block \p b (State or const State).
+    template <typename S>
+    static S* leafOf(S* s, const Block& b) {
+        for (std::size_t c : b.chain)
+            s = s->template as<ob::CompoundState>()->components[c];
+        return s;
+    }
+    std::vector<Block> blocks_;
+    std::size_t reals_ = 0;
 };
 
 }  // namespace
@@ -152,11 +244,19 @@ ob::SpaceInformationPtr makeSpaceInformation(const Scene& scene, const Level& le
 }
 
 void toReals(const ob::StateSpace& space, const ob::State* s, std::vector<double>& out) {
-    space.copyToReals(out, s);
+    // typeid, not dynamic_cast: this runs for every check, and a level's
+    // space is a RobotProductSpace exactly.
+    if (typeid(space) == typeid(RobotProductSpace))
+        static_cast<const RobotProductSpace&>(space).toReals(s, out);
+    else
+        space.copyToReals(out, s);
 }
 
 void fromReals(const ob::StateSpace& space, const std::vector<double>& in, ob::State* s) {
-    space.copyFromReals(s, in);
+    if (typeid(space) == typeid(RobotProductSpace))
+        static_cast<const RobotProductSpace&>(space).fromReals(in.data(), s);
+    else
+        space.copyFromReals(s, in);
 }
 
 }  // namespace mex
