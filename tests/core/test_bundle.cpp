@@ -1,11 +1,13 @@
 // Fiber bundles: every projection type of DESIGN.md's table, and
-// lift(project(x), fiber(x)) == x for each.
+// lift(project(x), fiber(x)) == x for each; the level spaces of every kind
+// copy flat reals as OMPL's own copy does.
 #include <QtTest>
 #include <random>
 #include <set>
 
 #include "TestUtil.h"
 #include "bundle/FiberBundle.h"
+#include "spaces/LevelSpace.h"
 
 using namespace mex;
 
@@ -56,6 +58,7 @@ class TestBundle : public QObject {
     void startAndGoalProjected();
     void robotMustStay();
     void aLevelMustSimplify();
+    void levelSpacesCopyRealsAsOmplDoes();
 };
 
 void TestBundle::everyProjectionType() {
@@ -168,6 +171,39 @@ void TestBundle::aLevelMustSimplify() {
         "grown.yaml", MEX_TEST_DATA, d);
     Diagnostics fine;
     QVERIFY2(FiberBundle::build(grown, *grown.bundle("grown"), fine), fine.format().c_str());
+}
+
+void TestBundle::levelSpacesCopyRealsAsOmplDoes() {
+    // fromReals()/toReals() copy a block of values per leaf space; OMPL's
+    // copyFromReals()/copyToReals() go value by value. Both must agree on
+    // every level, the full one holding every kind of space.
+    const Scene s = test::sceneFromText(kAllSpaces);
+    Diagnostics d;
+    auto fb = FiberBundle::build(s, *s.bundle("first"), d);
+    QVERIFY2(fb, d.format().c_str());
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    for (const Level& level : fb->levels()) {
+        const auto si = makeSpaceInformation(s, level, nullptr, 0.01);
+        const auto& space = *si->getStateSpace();
+        QCOMPARE(static_cast<int>(space.getValueLocations().size()), level.reals());
+        ompl::base::State* ours = space.allocState();
+        ompl::base::State* theirs = space.allocState();
+        for (int trial = 0; trial < 20; ++trial) {
+            std::vector<double> x(static_cast<size_t>(level.reals()));
+            for (double& v : x)
+                v = u(rng);
+            fromReals(space, x, ours);
+            space.copyFromReals(theirs, x);
+            std::vector<double> back, omplBack;
+            space.copyToReals(omplBack, ours);
+            QVERIFY(omplBack == x);  // every value where OMPL looks for it
+            toReals(space, theirs, back);
+            QVERIFY(back == x);
+        }
+        space.freeState(ours);
+        space.freeState(theirs);
+    }
 }
 
 QTEST_APPLESS_MAIN(TestBundle)
