@@ -96,6 +96,7 @@ LevelContext::LevelContext(const Scene& scene, const Level& level, double resolu
       resolution_(resolution),
       sampler_(scene, level) {
     measure_ = si_->getMaximumExtent();
+    distanceOnReals_ = distanceOnReals(*si_->getStateSpace());
     id_ = nextContextId.fetch_add(1);
 }
 
@@ -117,6 +118,8 @@ bool LevelContext::isValid(const std::vector<double>& x) const {
 
 double LevelContext::distance(const std::vector<double>& a, const std::vector<double>& b) const {
     const ob::StateSpacePtr& space = si_->getStateSpace();
+    if (distanceOnReals_)  // disks, spheres, joints: no copies into states
+        return realsDistance(*space, a.data(), b.data());
     Scratch& s = scratch(id_, space);
     fromReals(*space, a, s.a);
     fromReals(*space, b, s.b);

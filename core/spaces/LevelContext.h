@@ -96,7 +96,8 @@ class LevelContext {
     mutable ompl::base::SpaceInformationPtr erodedSi_;
     ConfigurationSampler sampler_;
     double measure_ = 1.0;
-    std::uint64_t id_ = 0;  ///< Unique over the process: keys the scratch states.
+    bool distanceOnReals_ = false;  ///< distance() needs no states (LevelSpace.h).
+    std::uint64_t id_ = 0;          ///< Unique over the process: keys the scratch states.
 };
 
 }  // namespace mex

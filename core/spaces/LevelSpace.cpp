@@ -139,6 +139,31 @@ class RobotProductSpace : public ob::CompoundStateSpace {
         }
         freeState(test);
         reals_ = locations.size();
+        realDims_.clear();
+        for (unsigned i = 0; i < componentCount_; ++i)
+            if (components_[i]->getType() == ob::STATE_SPACE_REAL_VECTOR &&
+                dynamic_cast<const ob::RealVectorStateSpace*>(components_[i].get()))
+                realDims_.push_back(components_[i]->getDimension());
+        if (realDims_.size() != componentCount_)
+            realDims_.clear();
+    }
+    /// Whether every component is a real vector space.
+    bool onReals() const { return !realDims_.empty(); }
+    /// distance() on flat reals, for onReals() spaces: each component's as
+    /// RealVectorStateSpace::distance() computes it, combined as distance()
+    /// combines them, in the same order of operations.
+    double realsDistance(const double* a, const double* b) const {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < realDims_.size(); ++i) {
+            double squares = 0.0;
+            for (unsigned k = 0; k < realDims_[i]; ++k) {
+                const double diff = *a++ - *b++;
+                squares += diff * diff;
+            }
+            const double d = weights_[i] * std::sqrt(squares);
+            sum += d * d;
+        }
+        return std::sqrt(sum);
     }
     /// copyFromReals(), a block at a time.
     void fromReals(const double* in, ob::State* s) const {
@@ -211,6 +236,7 @@ class RobotProductSpace : public ob::CompoundStateSpace {
     }
     std::vector<Block> blocks_;
     std::size_t reals_ = 0;
+    std::vector<unsigned> realDims_;  ///< Of each component, when all are real vectors.
 };
 
 }  // namespace
@@ -250,6 +276,15 @@ void toReals(const ob::StateSpace& space, const ob::State* s, std::vector<double
         static_cast<const RobotProductSpace&>(space).toReals(s, out);
     else
         space.copyToReals(out, s);
+}
+
+bool distanceOnReals(const ob::StateSpace& space) {
+    return typeid(space) == typeid(RobotProductSpace) &&
+           static_cast<const RobotProductSpace&>(space).onReals();
+}
+
+double realsDistance(const ob::StateSpace& space, const double* a, const double* b) {
+    return static_cast<const RobotProductSpace&>(space).realsDistance(a, b);
 }
 
 void fromReals(const ob::StateSpace& space, const std::vector<double>& in, ob::State* s) {

@@ -45,4 +45,13 @@ void toReals(const ompl::base::StateSpace& space, const ompl::base::State* s,
 void fromReals(const ompl::base::StateSpace& space, const std::vector<double>& in,
                ompl::base::State* s);
 
+/// Whether \p space, a level's (makeLevelSpace()), measures distances on
+/// flat reals alone: every robot's space is a real vector space (disks,
+/// spheres, lines, joint vectors).
+bool distanceOnReals(const ompl::base::StateSpace& space);
+/// The distance of \p space between flat configurations \p a and \p b,
+/// for spaces distanceOnReals() accepts: OMPL's distance operation for
+/// operation, so equal to the last bit, without copying into states.
+double realsDistance(const ompl::base::StateSpace& space, const double* a, const double* b);
+
 }  // namespace mex

@@ -59,6 +59,7 @@ class TestBundle : public QObject {
     void robotMustStay();
     void aLevelMustSimplify();
     void levelSpacesCopyRealsAsOmplDoes();
+    void realsDistanceIsOmplsToTheLastBit();
 };
 
 void TestBundle::everyProjectionType() {
@@ -204,6 +205,42 @@ void TestBundle::levelSpacesCopyRealsAsOmplDoes() {
         space.freeState(ours);
         space.freeState(theirs);
     }
+}
+
+void TestBundle::realsDistanceIsOmplsToTheLastBit() {
+    // Levels of real vector spaces only measure distances on the reals;
+    // the result must be OMPL's own, bit for bit, or a seed's tree would
+    // change with the path taken to a distance.
+    const Scene s = test::sceneFromText(kAllSpaces);
+    Diagnostics d;
+    auto third = FiberBundle::build(s, *s.bundle("third"), d);
+    auto first = FiberBundle::build(s, *s.bundle("first"), d);
+    QVERIFY2(third && first, d.format().c_str());
+    const auto full = makeSpaceInformation(s, first->levels().back(), nullptr, 0.01);
+    QVERIFY(!distanceOnReals(*full->getStateSpace()));  // SE2, SE3, SO2 among them
+    const Level& level = third->levels()[0];            // a disk in R2, a sphere in R3
+    const auto si = makeSpaceInformation(s, level, nullptr, 0.01);
+    const auto& space = *si->getStateSpace();
+    QVERIFY(distanceOnReals(space));
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    ompl::base::State* sa = space.allocState();
+    ompl::base::State* sb = space.allocState();
+    for (int trial = 0; trial < 1000; ++trial) {
+        std::vector<double> a(static_cast<size_t>(level.reals())), b(a.size());
+        for (size_t i = 0; i < a.size(); ++i) {
+            a[i] = u(rng);
+            b[i] = trial % 2 ? a[i] + 1e-7 * u(rng) : u(rng);  // near and far
+        }
+        fromReals(space, a, sa);
+        fromReals(space, b, sb);
+        const double ours = realsDistance(space, a.data(), b.data());
+        const double ompl = space.distance(sa, sb);
+        QVERIFY2(ours == ompl,
+                 qPrintable(QString("%1 vs %2").arg(ours, 0, 'g', 17).arg(ompl, 0, 'g', 17)));
+    }
+    space.freeState(sa);
+    space.freeState(sb);
 }
 
 QTEST_APPLESS_MAIN(TestBundle)
