@@ -47,7 +47,7 @@ Windings windings(const Scene& scene, const LevelContext& context, const Path& p
     // centre inside an obstacle without a collision.
     std::vector<double> inside(m);
     for (size_t a = 0; a < m; ++a)
-        inside[a] = inscribedSphereRadius(*level.components[movers[a]].model);
+        inside[a] = context.inscribedRadii()[movers[a]];
     for (size_t a = 0; a < m; ++a) {
         for (size_t b = a + 1; b < m; ++b)
             w.pairInvariant.push_back(inside[a] > 0.0 && inside[b] > 0.0 &&

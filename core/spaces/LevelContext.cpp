@@ -77,6 +77,15 @@ Scratch& scratch(std::uint64_t id, const ob::StateSpacePtr& space) {
     return s;
 }
 
+/// This thread's scratch states of \p space (context \p id), holding a and b.
+Scratch& holding(std::uint64_t id, const ob::StateSpacePtr& space, const std::vector<double>& a,
+                 const std::vector<double>& b) {
+    Scratch& s = scratch(id, space);
+    fromReals(*space, a, s.a);
+    fromReals(*space, b, s.b);
+    return s;
+}
+
 }  // namespace
 
 void releaseThreadScratch() {
@@ -109,6 +118,14 @@ const ob::SpaceInformationPtr& LevelContext::erodedSi() const {
     return erodedSi_;
 }
 
+const std::vector<double>& LevelContext::inscribedRadii() const {
+    std::call_once(radiiOnce_, [this] {
+        for (const LevelComponent& c : level_.components)
+            radii_.push_back(c.model ? inscribedSphereRadius(*c.model) : 0.0);
+    });
+    return radii_;
+}
+
 bool LevelContext::isValid(const std::vector<double>& x) const {
     const ob::StateSpacePtr& space = si_->getStateSpace();
     Scratch& s = scratch(id_, space);
@@ -120,9 +137,7 @@ double LevelContext::distance(const std::vector<double>& a, const std::vector<do
     const ob::StateSpacePtr& space = si_->getStateSpace();
     if (distanceOnReals_)  // disks, spheres, joints: no copies into states
         return realsDistance(*space, a.data(), b.data());
-    Scratch& s = scratch(id_, space);
-    fromReals(*space, a, s.a);
-    fromReals(*space, b, s.b);
+    Scratch& s = holding(id_, space, a, b);
     return space->distance(s.a, s.b);
 }
 
@@ -133,18 +148,14 @@ bool LevelContext::checkMotion(const std::vector<double>& a, const std::vector<d
 bool LevelContext::checkMotion(const std::vector<double>& a, const std::vector<double>& b,
                                const ob::SpaceInformationPtr& si) const {
     const ob::StateSpacePtr& space = si->getStateSpace();
-    Scratch& s = scratch(id_, space);
-    fromReals(*space, a, s.a);
-    fromReals(*space, b, s.b);
+    Scratch& s = holding(id_, space, a, b);
     return si->checkMotion(s.a, s.b);
 }
 
 bool LevelContext::checkBetween(const std::vector<double>& a, const std::vector<double>& b,
                                 const ob::SpaceInformationPtr& si) const {
     const ob::StateSpacePtr& space = si->getStateSpace();
-    Scratch& s = scratch(id_, space);
-    fromReals(*space, a, s.a);
-    fromReals(*space, b, s.b);
+    Scratch& s = holding(id_, space, a, b);
     // Every space information of a level has our validator (makeSi); any
     // other checks b too, which is still right.
     if (const auto* v = dynamic_cast<const MotionValidator*>(si->getMotionValidator().get()))
@@ -155,9 +166,7 @@ bool LevelContext::checkBetween(const std::vector<double>& a, const std::vector<
 std::vector<double> LevelContext::interpolate(const std::vector<double>& a,
                                               const std::vector<double>& b, double t) const {
     const ob::StateSpacePtr& space = si_->getStateSpace();
-    Scratch& s = scratch(id_, space);
-    fromReals(*space, a, s.a);
-    fromReals(*space, b, s.b);
+    Scratch& s = holding(id_, space, a, b);
     space->interpolate(s.a, s.b, t, s.a);
     return reals(s.a);
 }

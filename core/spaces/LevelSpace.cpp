@@ -140,10 +140,11 @@ class RobotProductSpace : public ob::CompoundStateSpace {
         freeState(test);
         reals_ = locations.size();
         realDims_.clear();
-        for (unsigned i = 0; i < componentCount_; ++i)
-            if (components_[i]->getType() == ob::STATE_SPACE_REAL_VECTOR &&
-                dynamic_cast<const ob::RealVectorStateSpace*>(components_[i].get()))
-                realDims_.push_back(components_[i]->getDimension());
+        for (unsigned i = 0; i < componentCount_; ++i) {
+            const ob::StateSpace& component = *components_[i];
+            if (typeid(component) == typeid(ob::RealVectorStateSpace))  // not a subclass
+                realDims_.push_back(component.getDimension());
+        }
         if (realDims_.size() != componentCount_)
             realDims_.clear();
     }
