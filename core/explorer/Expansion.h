@@ -23,7 +23,11 @@ struct Explorer::Expansion {
     long valid = 0;  ///< Samples that were free.
     long taken = 0;  ///< Free samples the sparse roadmap took (guard, connector, cycle).
     int candidatesTried = 0;
+    int firstTried = 0;        ///< Candidates of first searches (Explorer::Search::First).
     std::vector<Path> hidden;  ///< Cycling minima found and not listed.
+    /// Minima listed by a first search (Explorer::Search::First) and not
+    /// replaced by a shorter member since: they do not screen routes.
+    std::vector<int> firstListed;
     /// Routes a round left for the last (longer than kRoundRouteSlack times
     /// its shortest), cheapest round first: the roadmap only grows, so they
     /// stay valid, and some classes are reached only by such detours.

@@ -194,16 +194,38 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
     // (their minima are found as they end, steps 2-3 below).
     bool minimaDone = false;
     long roundEnd = byRule ? kFirstRound : -1;
+    // A node without minima gets a first search (Search::First) as soon as
+    // the roadmap joins start and goal, and again each time the samples
+    // double while it finds none (a route of a young roadmap may optimize
+    // into another class than the parent's): a few candidates each, so the
+    // level shows a minimum long before its sampling ends. The rounds and
+    // the budget go on as before.
+    long firstAt = tree_.node(id).children.empty() ? 0 : -1;
+    size_t addedAtRound = 0;
     for (;;) {
         const double before = elapsed(), cpuBefore = processCpuSeconds();
         const long valid0 = e.valid, taken0 = e.taken;
-        const auto stop = grow(e, id, samplesWanted, roundEnd, t0, cancel, result, pr, report);
+        const auto stop =
+            grow(e, id, samplesWanted, roundEnd, firstAt, t0, cancel, result, pr, report);
         result.samplingSeconds += elapsed() - before;
         result.samplingCpuSeconds += processCpuSeconds() - cpuBefore;
         minimaDone = false;
         if (stop) {
             result.stop = *stop;
             break;
+        }
+        if (firstAt >= 0 && result.samples >= firstAt && e.sparse.solved()) {
+            // The roadmap is left as it is (its reducible faces too): the
+            // rounds after see the roadmap they would have seen without it.
+            report("minima");
+            findMinima(e, id, cancel, result, onMinimum, Search::First);
+            firstAt = result.added.empty() ? 2 * std::max(result.samples, 1l) : -1;
+            if (static_cast<int>(result.added.size()) >= params_.minimaPerExpansion) {
+                result.stop = ExpansionResult::Stop::Enough;
+                minimaDone = true;
+                break;
+            }
+            continue;
         }
         roundEnd = 2 * result.samples;
         // Rounds decide only while the roadmap still takes many of its
@@ -218,10 +240,12 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
             continue;
         report("minima");
         e.sparse.removeReducibleFaces(cancel);
-        const size_t known = result.added.size();
-        findMinima(e, id, cancel, result, onMinimum, false);
+        findMinima(e, id, cancel, result, onMinimum, Search::Round);
         minimaDone = true;
-        pr.idleRounds = result.added.size() > known ? 0 : pr.idleRounds + 1;
+        // New since the last round that counted, first searches included:
+        // a first minimum makes its round a paying one.
+        pr.idleRounds = result.added.size() > addedAtRound ? 0 : pr.idleRounds + 1;
+        addedAtRound = result.added.size();
         if (static_cast<int>(result.added.size()) >= params_.minimaPerExpansion) {
             result.stop = ExpansionResult::Stop::Enough;
             break;
@@ -229,14 +253,21 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
         if (pr.idleRounds >= kSettleRounds) {
             result.stop = ExpansionResult::Stop::Settled;
             // The last round: the long routes left for later get their turn.
-            findMinima(e, id, cancel, result, onMinimum, true);
+            findMinima(e, id, cancel, result, onMinimum, Search::Last);
             break;
         }
     }
-    if (cancel && result.added.empty()) {
+    // Cancelled is cancelled, whatever was listed by then (a first search
+    // may have): those minima stay in the tree, and the message says so.
+    auto kept = [&] {
+        return result.added.empty()
+                   ? std::string()
+                   : "; " + std::to_string(result.added.size()) + " new minima kept";
+    };
+    if (cancel) {
         result.status = ExpansionResult::Status::Cancelled;
         result.seconds = elapsed();
-        result.message = "cancelled after " + std::to_string(result.samples) + " samples";
+        result.message = "cancelled after " + std::to_string(result.samples) + " samples" + kept();
         return result;
     }
     if (!minimaDone) {
@@ -252,14 +283,14 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
         }
         // 3. Update the tree (line 7).
         report("minima");
-        findMinima(e, id, cancel, result, onMinimum, true);
+        findMinima(e, id, cancel, result, onMinimum, Search::Last);
     }
     report("polishing");
     polishListed(id, cancel, result);
     result.seconds = elapsed();
-    if (cancel && result.added.empty()) {
+    if (cancel) {
         result.status = ExpansionResult::Status::Cancelled;
-        result.message = "cancelled while optimizing paths";
+        result.message = "cancelled while optimizing paths" + kept();
     } else {
         result.status = result.added.empty() ? ExpansionResult::Status::NoneNew
                                              : ExpansionResult::Status::Found;

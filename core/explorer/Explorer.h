@@ -104,10 +104,12 @@ class Explorer {
     /// Reports progress in a phase ("sampling", "minima", ...).
     using Reporter = std::function<void(const char*)>;
     /// Samples until the budget or the stopping rule ends sampling (its
-    /// reason) or, under the rule, until \p roundEnd samples (nullopt). Time
-    /// budgets count from \p since, the expansion's start.
+    /// reason) or, under the rule, until \p roundEnd samples (nullopt); with
+    /// \p firstAt >= 0, also as soon as the sparse roadmap joins start and
+    /// goal after at least \p firstAt samples (nullopt). Time budgets count
+    /// from \p since, the expansion's start.
     std::optional<ExpansionResult::Stop> grow(Expansion& e, int id, long samplesWanted,
-                                              long roundEnd,
+                                              long roundEnd, long firstAt,
                                               std::chrono::steady_clock::time_point since,
                                               const ompl::base::PlannerTerminationCondition& cancel,
                                               ExpansionResult& result, ExplorerProgress& pr,
@@ -132,12 +134,24 @@ class Explorer {
     static constexpr int kIdleCandidates = 4;
     /// Most candidates one search for minima optimizes, per minimum wanted.
     static constexpr int kMostCandidates = 12;
+    /// Which search for minima findMinima runs.
+    enum class Search {
+        /// As soon as the roadmap first joins start and goal: its
+        /// kFirstCandidates shortest routes only, so that a level shows a
+        /// minimum long before its sampling ends (the paper's explorer lists
+        /// its first as soon as it has one). Longer routes are not kept.
+        First,
+        Round,  ///< At the end of a round of sampling that is not the last.
+        Last    ///< Once sampling has ended: the routes left for later too.
+    };
+    /// Candidates the first search optimizes: one per core.
+    static constexpr int kFirstCandidates = 2;
     /// Finds the minima of node \p id's roadmap (see ExplorerMinima.cpp).
     /// Routes longer than kRoundRouteSlack times the shortest are left for
-    /// a later round unless this is the \p lastRound, where they come after
+    /// a later round unless this is the last \p search, where they come after
     /// the shorter ones: where N minima are wanted, short classes first.
     void findMinima(Expansion& e, int id, const ompl::base::PlannerTerminationCondition& cancel,
-                    ExpansionResult& result, const MinimumCallback& onMinimum, bool lastRound);
+                    ExpansionResult& result, const MinimumCallback& onMinimum, Search search);
     /// Polishes (PathOptimizer::polish) the minima the expansion of \p id
     /// shortened, once it has found them all: a listed minimum is polished
     /// as it is found, and a variant that later takes its place is not.

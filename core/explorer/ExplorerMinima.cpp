@@ -28,7 +28,8 @@ constexpr double kSameMinimumTube = 0.015;
 
 void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCondition& cancel,
                           ExpansionResult& result, const MinimumCallback& onMinimum,
-                          bool lastRound) {
+                          Search search) {
+    const bool lastRound = search == Search::Last;
     const int k = tree_.node(id).level + 1;
     const LevelContext& c = *contexts_[k];
     const PathOptimizer optimizer(c);
@@ -41,7 +42,8 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     // routes bring new classes in bursts (the tee's full level: candidates
     // 4, 6 and 20), and a fixed cap cut the late ones off.
     const int idleCandidates = kIdleCandidates * params_.minimaPerExpansion;
-    const int maxCandidates = kMostCandidates * params_.minimaPerExpansion;
+    const int maxCandidates =
+        search == Search::First ? kFirstCandidates : kMostCandidates * params_.minimaPerExpansion;
     int optimized = 0, sinceNew = 0;
     // Known minima of this parent, and the cycling ones hidden: new ones
     // must not deform into them.
@@ -58,8 +60,16 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     // screen fewer of them, and their variants then fill the candidate cap.
     KnownClasses polishedKnown(*scene_, c, kSameMinimumTube * c.measure());
     std::vector<int> nodeOfClass;  // the listed minimum of each class, or -1 when hidden
+    // Minima of a first search come from a young roadmap's wiggly routes
+    // and may be a poor member of their class: they do not screen routes,
+    // so that the class's routes of the grown roadmap are still optimized,
+    // as they would be without a first search, and a shorter member takes
+    // their place. The first such member that joins the class screens.
+    auto firstListed = [&](int node) {
+        return std::find(e.firstListed.begin(), e.firstListed.end(), node) != e.firstListed.end();
+    };
     auto addClass = [&](const Path& loose, const Path& polished, int node) {
-        known.add(loose);
+        known.add(loose, !firstListed(node));
         polishedKnown.add(polished);
         nodeOfClass.push_back(node);
     };
@@ -80,6 +90,8 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
             return;
         n.path = opt;
         n.cost = cost;
+        e.firstListed.erase(std::remove(e.firstListed.begin(), e.firstListed.end(), nid),
+                            e.firstListed.end());
         if (std::find(result.improved.begin(), result.improved.end(), nid) == result.improved.end())
             result.improved.push_back(nid);
     };
@@ -158,7 +170,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
                 return raw;
             if (lastRound)
                 longer.push_back(std::move(raw));
-            else if (e.deferred.size() < static_cast<size_t>(maxRoutes))
+            else if (search == Search::Round && e.deferred.size() < static_cast<size_t>(maxRoutes))
                 e.deferred.push_back(std::move(raw));
         }
         if (nextLonger < longer.size())
@@ -187,9 +199,13 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
             break;
         std::vector<std::future<Path>> jobs;
         for (size_t i = 0; i < raws.size(); ++i) {
-            const unsigned long seed =
-                1000003ul * static_cast<unsigned long>(e.candidatesTried + 1) + id;
-            ++e.candidatesTried;
+            // First searches count their own seeds: the later searches'
+            // candidates get the seeds they would get without them.
+            int& tried = search == Search::First ? e.firstTried : e.candidatesTried;
+            const unsigned long seed = (search == Search::First ? 2000003ul : 1000003ul) *
+                                           static_cast<unsigned long>(tried + 1) +
+                                       id;
+            ++tried;
             ++result.candidates;
             ++optimized;
             ++sinceNew;
@@ -256,6 +272,8 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
             const int nid = tree_.add(id, k, taut, cost, t, e.samples);
             tree_.node(nid).cycling = loops;
+            if (search == Search::First)
+                e.firstListed.push_back(nid);
             addClass(opt, taut, nid);
             result.added.push_back(nid);
             ++added;

@@ -90,7 +90,7 @@ bool Explorer::sampleBundle(Expansion& e, int id, std::vector<double>& x) {
 }
 
 std::optional<ExpansionResult::Stop> Explorer::grow(Expansion& e, int id, long samplesWanted,
-                                                    long roundEnd,
+                                                    long roundEnd, long firstAt,
                                                     std::chrono::steady_clock::time_point since,
                                                     const ob::PlannerTerminationCondition& cancel,
                                                     ExpansionResult& result, ExplorerProgress& pr,
@@ -149,6 +149,8 @@ std::optional<ExpansionResult::Stop> Explorer::grow(Expansion& e, int id, long s
             pr.quietSamples = quiet;
             ++e.valid;
             e.taken += took ? 1 : 0;
+            if (firstAt >= 0 && result.samples >= firstAt && e.sparse.solved())
+                return std::nullopt;
         }
         if (result.samples % 64 == 0)
             report("sampling");

@@ -15,8 +15,9 @@ constexpr int kPoints = 48;
 KnownClasses::KnownClasses(const Scene& scene, const LevelContext& context, double tube)
     : scene_(scene), context_(context), tube_(tube), planar_(allRigidPlanar(context.level())) {}
 
-int KnownClasses::add(const Path& path) {
+int KnownClasses::add(const Path& path, bool screens) {
     representative_.push_back(static_cast<int>(paths_.size()));
+    screens_.push_back(screens);
     cost_.push_back(context_.length(path));
     paths_.push_back(path);
     windings_.push_back(planar_ ? windings(scene_, context_, path) : Windings{});
@@ -33,6 +34,7 @@ bool KnownClasses::addVariant(int index, const Path& path) {
     if (!planar_) {
         if (shorter) {
             paths_[representative_[index]] = path;
+            screens_[representative_[index]] = true;
             cost_[index] = cost;
         }
         return shorter;
@@ -42,6 +44,7 @@ bool KnownClasses::addVariant(int index, const Path& path) {
         cost_[index] = cost;
     }
     paths_.push_back(path);
+    screens_.push_back(true);
     windings_.push_back(windings(scene_, context_, path));
     classOf_.push_back(index);
     return shorter;
@@ -74,12 +77,16 @@ int KnownClasses::find(const Path& path) const {
 }
 
 bool KnownClasses::containsByStraightRungs(const Path& path) const {
-    if (!planar_)
-        return find(path) >= 0;
+    if (!planar_) {  // find()'s test, on the members that screen
+        for (size_t i = 0; i < paths_.size(); ++i)
+            if (screens_[i] && deformable(context_, path, paths_[i], kPoints, tube_))
+                return true;
+        return false;
+    }
     const Windings w = windings(scene_, context_, path);
     const auto& eroded = context_.erodedSi();
     for (size_t i = 0; i < paths_.size(); ++i)
-        if (!windingsDiffer(w, windings_[i]) &&
+        if (screens_[i] && !windingsDiffer(w, windings_[i]) &&
             (withinTube(path, paths_[i]) ||
              deformable(context_, path, paths_[i], kPoints, 0.0, eroded)))
             return true;

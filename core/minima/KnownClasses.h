@@ -32,7 +32,10 @@ class KnownClasses {
     KnownClasses(const Scene& scene, const LevelContext& context, double tube);
 
     /// Adds \p path as the representative of a new class; returns its index.
-    int add(const Path& path);
+    /// A path that does not \p screens is left out of
+    /// containsByStraightRungs() (the explorer's first minima: see
+    /// Explorer::Search::First) until a member that does joins its class.
+    int add(const Path& path, bool screens = true);
     /// Adds \p path to class \p index as one more of its members: a path
     /// that deforms into any member is of the class, so variants found on
     /// the way make the test transitive where one deformation does not
@@ -53,6 +56,7 @@ class KnownClasses {
     /// makes costly (with three disks they took two thirds of an
     /// expansion's time). It may miss a class that find() sees, never the
     /// other way round: the screen for routes before they are optimized.
+    /// Members added as not screening are left out.
     bool containsByStraightRungs(const Path& path) const;
     /// Number of classes added.
     int size() const { return classes_; }
@@ -69,6 +73,7 @@ class KnownClasses {
     std::vector<Path> paths_;          ///< Members of all classes.
     std::vector<Windings> windings_;   ///< Of each member.
     std::vector<int> classOf_;         ///< Class of each member.
+    std::vector<bool> screens_;        ///< Whether each member screens routes.
     std::vector<int> representative_;  ///< Shortest member of each class.
     std::vector<double> cost_;         ///< Its length.
 };

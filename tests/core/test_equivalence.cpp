@@ -320,6 +320,27 @@ obstacles:
         QCOMPARE(known.size(), 1);
     }
 
+    void aFirstMinimumDoesNotScreenRoutes() {
+        // A member added as not screening (a first search's minimum) is left
+        // out of the screen for routes, not out of the class test; the first
+        // member that joins its class screens.
+        auto c = corridor();
+        KnownClasses known(*c->e.scene, *c->context, 0.015 * c->context->measure());
+        const Path first = waitInPocket(1, 1), route = bothStepAside(1);
+        QCOMPARE(known.add(first, false), 0);
+        QVERIFY(known.containsByStraightRungs(first) == false);
+        QCOMPARE(known.find(first), 0);
+        QVERIFY(!known.containsByStraightRungs(mirror(first)));
+        known.addVariant(0, first);
+        QVERIFY(known.containsByStraightRungs(first));
+        QVERIFY(!known.containsByStraightRungs(mirror(first)));
+        QCOMPARE(known.find(route), 0);
+        // A screening class screens from the start.
+        KnownClasses screening(*c->e.scene, *c->context, 0.015 * c->context->measure());
+        screening.add(first);
+        QVERIFY(screening.containsByStraightRungs(first));
+    }
+
     void theExplorerListsTheShortestMinimumOfAClass() {
         // In the corridor a class's later minima are often shorter than its
         // first: the listed node takes the shorter path, and says so. Often,
@@ -344,7 +365,10 @@ obstacles:
                 const MinimumNode& n = explorer->tree().node(id);
                 QVERIFY(n.cost < firstCost.at(id));
                 QCOMPARE(n.cost, explorer->level(0).length(n.path));
-                QVERIFY(c->context->pathValid(n.path, c->context->si()));
+                // Valid as every minimum is: at ten times the checker's
+                // resolution (whose steps do not fall on the coarse ones, so
+                // a path grazing a wall can pass the one and not the other).
+                QVERIFY(c->context->pathValid(n.path, c->context->fineSi()));
             }
         }
         QVERIFY2(seedsImproving >= 2, qPrintable(QString("%1 of 4 seeds").arg(seedsImproving)));

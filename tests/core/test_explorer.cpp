@@ -66,6 +66,8 @@ class TestExplorer : public QObject {
     void crossingDisksTwoMinima_data();
     void crossingDisksTwoMinima();
     void reExpandingAddsNone();
+    void firstMinimumBeforeTheBudget_data();
+    void firstMinimumBeforeTheBudget();
     void threeSpheresTreeShape();
     void snapshotsAreLossless();
     void perLevelSampleBudgets();
@@ -106,6 +108,30 @@ void TestExplorer::reExpandingAddsNone() {
     QCOMPARE(again.status, ExpansionResult::Status::NoneNew);
     QCOMPARE(r.explorer->tree().node(0).children.size(), size_t(2));
     QVERIFY(again.samples == 300);
+}
+
+void TestExplorer::firstMinimumBeforeTheBudget_data() {
+    QTest::addColumn<unsigned>("seed");
+    for (unsigned s : {1u, 2u, 3u})
+        QTest::newRow(qPrintable(QString("seed %1").arg(s))) << s;
+}
+
+void TestExplorer::firstMinimumBeforeTheBudget() {
+    // The first minimum is sought as soon as the roadmap joins start and
+    // goal, not once the budget is spent; the budget still brings the rest.
+    QFETCH(unsigned, seed);
+    const int budget = 3000;
+    Run r = makeRun(loadFile("scenes/crossing_disks.yaml"), "", budget, seed);
+    const auto res = r.explorer->expand(0);
+    QCOMPARE(res.samples, long(budget));
+    const auto& kids = r.explorer->tree().node(0).children;
+    QCOMPARE(kids.size(), size_t(2));
+    long earliest = budget;
+    for (int id : kids) {
+        verifyMinimum(*r.explorer, id);
+        earliest = std::min(earliest, r.explorer->tree().node(id).samplesWhenFound);
+    }
+    QVERIFY2(earliest < budget / 2, qPrintable(QString("first after %1 samples").arg(earliest)));
 }
 
 void TestExplorer::perLevelSampleBudgets() {

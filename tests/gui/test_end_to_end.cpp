@@ -217,11 +217,20 @@ class TestEndToEnd : public QObject {
         QTest::qWait(200);
         QThread* thread = w->worker()->thread();
         QVERIFY(thread->isRunning());
+        // The first search may have listed minima by now (unsaved work): the
+        // window asks before it closes, and is told to discard them.
+        const bool listed = w->minimaModel()->nodeCount() > 1;
+        int asked = 0;
+        w->setUnsavedWorkQuestion([&](const QString&) {
+            ++asked;
+            return MainWindow::UnsavedChoice::Discard;
+        });
         QElapsedTimer clock;
         clock.start();
         w->close();
         delete w;
         QVERIFY2(clock.elapsed() < 2000, qPrintable(QString::number(clock.elapsed())));
+        QCOMPARE(asked, listed ? 1 : 0);
     }
 };
 

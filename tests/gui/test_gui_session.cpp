@@ -308,8 +308,10 @@ class TestGuiSession : public QObject {
     }
 
     void autosaveTimerWritesDuringALongExpansion() {
-        // A sample budget no test waits for: no minimum is reported while it
-        // samples, so every recovery write seen meanwhile is the timer's.
+        // A sample budget no test waits for. The first search lists the
+        // first minima as soon as the roadmap joins start and goal; after
+        // it, none is reported until the budget is spent, so every recovery
+        // write seen then is the timer's.
         const QString file = MainWindow::recoveryPath();
         QFile::remove(file);
         MainWindow w;
@@ -319,11 +321,20 @@ class TestGuiSession : public QObject {
         auto* samples = w.findChild<QDoubleSpinBox*>("budgetSamplesBox");
         QVERIFY(samples);
         samples->setValue(1000000000);
+        QSignalSpy progress(w.worker(), &ExplorerWorker::progress);
         QVERIFY(w.expandNode(0));
+        // Sampling again with a minimum listed: the first search is over
+        // (signals arrive in the order sent, its minima after its start).
+        QTRY_VERIFY_WITH_TIMEOUT(
+            w.minimaModel()->nodeCount() > 1 && !progress.isEmpty() &&
+                progress.last().at(0).value<ExplorerProgress>().phase == "sampling",
+            10000);
+        const int listed = w.minimaModel()->nodeCount();
+        QFile::remove(file);
         for (int round = 0; round < 3; ++round) {
             QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(file), 10000);
             QVERIFY(w.worker()->isBusy());
-            QCOMPARE(w.minimaModel()->nodeCount(), 1);
+            QCOMPARE(w.minimaModel()->nodeCount(), listed);
             const Session s = loadSession(QFile::encodeName(file).toStdString());
             QCOMPARE(s.bundle, w.bundle()->name());
             QVERIFY(QFile::remove(file));
