@@ -64,7 +64,9 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     // and may be a poor member of their class: they do not screen routes,
     // so that the class's routes of the grown roadmap are still optimized,
     // as they would be without a first search, and a shorter member takes
-    // their place. The first such member that joins the class screens.
+    // their place. On planar levels the first member that joins the class
+    // screens; elsewhere a class is its shortest member (KnownClasses), so
+    // it screens once a shorter one replaced the first minimum.
     auto firstListed = [&](int node) {
         return std::find(e.firstListed.begin(), e.firstListed.end(), node) != e.firstListed.end();
     };

@@ -34,7 +34,8 @@ class KnownClasses {
     /// Adds \p path as the representative of a new class; returns its index.
     /// A path that does not \p screens is left out of
     /// containsByStraightRungs() (the explorer's first minima: see
-    /// Explorer::Search::First) until a member that does joins its class.
+    /// Explorer::Search::First) until a member that does joins its class
+    /// (off the plane: until a shorter one replaces it).
     int add(const Path& path, bool screens = true);
     /// Adds \p path to class \p index as one more of its members: a path
     /// that deforms into any member is of the class, so variants found on
