@@ -56,7 +56,10 @@ class TestSoak : public QObject {
                 if (i % 4)
                     QTest::qWait(i % 4);
                 w.cancelExpansion();
-                QVERIFY2(finished.wait(10000) || finished.count() == i + 1,
+                // Counted first: an expansion that ends at once (a top-level
+                // child, listed by a root expansion's first search) finishes
+                // during the qWait above, and wait() would wait for another.
+                QVERIFY2(finished.count() == i + 1 || finished.wait(10000),
                          qPrintable(QString("cycle %1 did not finish").arg(i)));
                 QCOMPARE(finished.count(), i + 1);
                 QVERIFY(!w.worker()->isBusy());
