@@ -39,6 +39,30 @@ std::shared_ptr<const FiberBundle> buildOrThrow(const Scene& scene, const Bundle
     return fb;
 }
 
+/// What the time to a level's expected count counts: distinct non-cycling
+/// oracle classes where the fidelity oracle applies (a variant of a found
+/// class is no new way to solve the problem), minima elsewhere.
+class ClassCount {
+  public:
+    ClassCount(const Scene& scene, const Level& level)
+        : scene_(scene), level_(level), oracle_(oracleApplies(scene, level)) {}
+    /// The count once \p path has been listed as the \p minima-th minimum.
+    int count(int minima, const Path& path) {
+        if (!oracle_)
+            return minima;
+        const WindingClass w = windingClass(scene_, level_, path);
+        if (!w.cycling)
+            seen_.insert(w.signature);
+        return static_cast<int>(seen_.size());
+    }
+
+  private:
+    const Scene& scene_;
+    const Level& level_;
+    bool oracle_;
+    std::set<std::string> seen_;
+};
+
 }  // namespace
 
 bool oracleApplies(const Scene& scene, const Level& level) {
@@ -57,13 +81,11 @@ bool oracleApplies(const Scene& scene, const Level& level) {
 int oracleClasses(const Scene& scene, const Level& level, const std::vector<Path>& paths) {
     if (!oracleApplies(scene, level))
         return -1;
-    std::set<std::string> classes;
-    for (const Path& p : paths) {
-        const WindingClass w = windingClass(scene, level, p);
-        if (!w.cycling)
-            classes.insert(w.signature);
-    }
-    return static_cast<int>(classes.size());
+    ClassCount classes(scene, level);
+    int n = 0;
+    for (const Path& p : paths)
+        n = classes.count(0, p);
+    return n;
 }
 
 ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& spec,
@@ -83,9 +105,11 @@ ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& sp
         const auto tl = Clock::now();
         const double cpu0 = processCpuSeconds();
         double best = 0.0;
+        ClassCount classes(*scene, ex.bundle().levels()[st.level]);
         auto onMinimum = [&](int id) {
             const double t = since(tl);
-            const int count = static_cast<int>(ex.tree().node(node).children.size());
+            const int count = classes.count(static_cast<int>(ex.tree().node(node).children.size()),
+                                            ex.tree().node(id).path);
             if (st.timeToFirst < 0) {
                 st.timeToFirst = t;
                 st.samplesToFirst = ex.tree().node(id).samplesWhenFound;
@@ -135,6 +159,7 @@ BaselineRun runRrtRestarts(std::shared_ptr<const Scene> scene, const ExplorerPar
     BaselineRun run;
     run.seed = seed;
     std::vector<Path> kept;
+    ClassCount classes(*scene, c.level());
     const auto t0 = Clock::now();
     auto pdef = std::make_shared<ob::ProblemDefinition>(c.si());
     pdef->setStartAndGoalStates(c.state(c.level().start).get(), c.state(c.level().goal).get());
@@ -165,7 +190,8 @@ BaselineRun runRrtRestarts(std::shared_ptr<const Scene> scene, const ExplorerPar
         kept.push_back(opt);
         const double t = since(t0);
         run.minimaOverTime.emplace_back(t, static_cast<int>(kept.size()));
-        if (expected > 0 && static_cast<int>(kept.size()) >= expected && run.timeToExpected < 0)
+        const int count = classes.count(static_cast<int>(kept.size()), opt);
+        if (expected > 0 && count >= expected && run.timeToExpected < 0)
             run.timeToExpected = t;
     }
     run.distinctMinima = static_cast<int>(kept.size());

@@ -5,6 +5,7 @@
 
 #include "explorer/CpuClock.h"
 #include "explorer/Expansion.h"
+#include "minima/Winding.h"
 #include "roadmap/DenseRoadmap.h"
 #include "roadmap/SparseRoadmap.h"
 
@@ -194,17 +195,21 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
     // (their minima are found as they end, steps 2-3 below).
     bool minimaDone = false;
     long roundEnd = byRule ? kFirstRound : -1;
-    // A node without minima gets a first search (Search::First) as soon as
-    // the roadmap joins start and goal, and again each time the samples
-    // double while it finds none (a route of a young roadmap may optimize
-    // into another class than the parent's): a few candidates each, so the
-    // level shows a minimum long before its sampling ends. The rounds and
-    // the budget go on as before.
-    long firstAt = tree_.node(id).children.empty() ? 0 : -1;
+    long roundValid0 = e.valid, roundTaken0 = e.taken;  // at the round's start
+    // First searches (Search::First): as soon as the roadmap joins start and
+    // goal, then each time the samples double, a few candidates of no known
+    // class, so that a level shows its minima long before its sampling ends
+    // (a re-expansion waits for the samples it had to double). Off the plane
+    // only until one is listed: nothing there certifies that a young
+    // roadmap's minimum is another class than one listed (the torso's arms
+    // listed four minima of two classes), and the rounds' searches see more.
+    // The rounds and the budget go on as before, and a round that seeks
+    // minima makes the next first search wait for the next round's end.
+    const bool planar = allRigidPlanar(c.level());
+    long firstAt = tree_.node(id).children.empty() ? 0 : planar ? std::max(e.samples, 1l) : -1;
     size_t addedAtRound = 0;
     for (;;) {
         const double before = elapsed(), cpuBefore = processCpuSeconds();
-        const long valid0 = e.valid, taken0 = e.taken;
         const auto stop =
             grow(e, id, samplesWanted, roundEnd, firstAt, t0, cancel, result, pr, report);
         result.samplingSeconds += elapsed() - before;
@@ -214,12 +219,30 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
             result.stop = *stop;
             break;
         }
-        if (firstAt >= 0 && result.samples >= firstAt && e.sparse.solved()) {
+        bool roundSearch = false;
+        if (roundEnd >= 0 && result.samples >= roundEnd) {
+            // Rounds decide only while the roadmap still takes many of its
+            // samples: in high dimension it never saturates, and rounds
+            // without a new minimum are the only end. Where it nears
+            // saturation, saturation decides (the tee's second level finds
+            // its second minimum at 5x the samples of its first) and minima
+            // wait for it.
+            const long valid = e.valid - roundValid0;
+            const bool farFromSaturation =
+                valid > 0 && static_cast<double>(e.taken - roundTaken0) >= kSettleTakeRate * valid;
+            roundSearch = e.sparse.solved() && farFromSaturation;
+            roundEnd = 2 * result.samples;
+            roundValid0 = e.valid;
+            roundTaken0 = e.taken;
+        }
+        if (!roundSearch) {
+            if (firstAt < 0 || result.samples < firstAt || !e.sparse.solved())
+                continue;
             // The roadmap is left as it is (its reducible faces too): the
             // rounds after see the roadmap they would have seen without it.
             report("minima");
             findMinima(e, id, cancel, result, onMinimum, Search::First);
-            firstAt = result.added.empty() ? 2 * std::max(result.samples, 1l) : -1;
+            firstAt = planar || result.added.empty() ? 2 * std::max(result.samples, 1l) : -1;
             if (static_cast<int>(result.added.size()) >= params_.minimaPerExpansion) {
                 result.stop = ExpansionResult::Stop::Enough;
                 minimaDone = true;
@@ -227,21 +250,12 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
             }
             continue;
         }
-        roundEnd = 2 * result.samples;
-        // Rounds decide only while the roadmap still takes many of its
-        // samples: in high dimension it never saturates, and rounds without
-        // a new minimum are the only end. Where it nears saturation,
-        // saturation decides (the tee's second level finds its second
-        // minimum at 5x the samples of its first) and minima wait for it.
-        const long valid = e.valid - valid0;
-        const bool farFromSaturation =
-            valid > 0 && static_cast<double>(e.taken - taken0) >= kSettleTakeRate * valid;
-        if (!e.sparse.solved() || !farFromSaturation)
-            continue;
         report("minima");
         e.sparse.removeReducibleFaces(cancel);
         findMinima(e, id, cancel, result, onMinimum, Search::Round);
         minimaDone = true;
+        if (planar && firstAt >= 0)
+            firstAt = roundEnd;
         // New since the last round that counted, first searches included:
         // a first minimum makes its round a paying one.
         pr.idleRounds = result.added.size() > addedAtRound ? 0 : pr.idleRounds + 1;

@@ -106,7 +106,8 @@ class Explorer {
     /// Samples until the budget or the stopping rule ends sampling (its
     /// reason) or, under the rule, until \p roundEnd samples (nullopt); with
     /// \p firstAt >= 0, also as soon as the sparse roadmap joins start and
-    /// goal after at least \p firstAt samples (nullopt). Time budgets count
+    /// goal after at least \p firstAt samples (nullopt), both counted in
+    /// this expansion. Time budgets count
     /// from \p since, the expansion's start.
     std::optional<ExpansionResult::Stop> grow(Expansion& e, int id, long samplesWanted,
                                               long roundEnd, long firstAt,
@@ -136,16 +137,25 @@ class Explorer {
     static constexpr int kMostCandidates = 12;
     /// Which search for minima findMinima runs.
     enum class Search {
-        /// As soon as the roadmap first joins start and goal: its
-        /// kFirstCandidates shortest routes only, so that a level shows a
-        /// minimum long before its sampling ends (the paper's explorer lists
-        /// its first as soon as it has one). Longer routes are not kept.
+        /// As soon as the roadmap first joins start and goal, and again each
+        /// time the samples double (on planar levels until sampling ends,
+        /// elsewhere while it lists none): kFirstCandidates routes of no
+        /// known class (every minimum listed screens here; on planar levels
+        /// among its kFirstRoutes shortest, one per winding signature), so
+        /// that a level shows its first minimum, and the others its young
+        /// roadmap holds, long before its sampling ends (the paper's
+        /// explorer lists each as soon as it has it). Longer routes than
+        /// kRoundRouteSlack times the shortest are not kept.
         First,
         Round,  ///< At the end of a round of sampling that is not the last.
         Last    ///< Once sampling has ended: the routes left for later too.
     };
-    /// Candidates the first search optimizes: one per core.
+    /// Candidates a first search optimizes: one per core.
     static constexpr int kFirstCandidates = 2;
+    /// Routes a first search on a planar level screens for them, at most:
+    /// it runs at every doubling and must cost little beside the sampling
+    /// it interrupts.
+    static constexpr int kFirstRoutes = 16;
     /// Finds the minima of node \p id's roadmap (see ExplorerMinima.cpp).
     /// Routes longer than kRoundRouteSlack times the shortest are left for
     /// a later round unless this is the last \p search, where they come after

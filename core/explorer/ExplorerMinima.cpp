@@ -61,17 +61,21 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     KnownClasses polishedKnown(*scene_, c, kSameMinimumTube * c.measure());
     std::vector<int> nodeOfClass;  // the listed minimum of each class, or -1 when hidden
     // Minima of a first search come from a young roadmap's wiggly routes
-    // and may be a poor member of their class: they do not screen routes,
-    // so that the class's routes of the grown roadmap are still optimized,
-    // as they would be without a first search, and a shorter member takes
-    // their place. On planar levels the first member that joins the class
-    // screens; elsewhere a class is its shortest member (KnownClasses), so
-    // it screens once a shorter one replaced the first minimum.
+    // and may be a poor member of their class: they screen routes in first
+    // searches only, so that the class's routes of the grown roadmap are
+    // still optimized, as they would be without first searches, and a
+    // shorter member takes their place. On planar levels the first member
+    // that joins the class screens, from the next searches on too
+    // (rejoined below); elsewhere a class is its shortest member
+    // (KnownClasses), so it screens once a shorter one replaced the first
+    // minimum.
     auto firstListed = [&](int node) {
         return std::find(e.firstListed.begin(), e.firstListed.end(), node) != e.firstListed.end();
     };
+    const bool first = search == Search::First;
+    const bool planar = allRigidPlanar(c.level());
     auto addClass = [&](const Path& loose, const Path& polished, int node) {
-        known.add(loose, !firstListed(node));
+        known.add(loose, first || !firstListed(node));
         polishedKnown.add(polished);
         nodeOfClass.push_back(node);
     };
@@ -97,7 +101,21 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
         if (std::find(result.improved.begin(), result.improved.end(), nid) == result.improved.end())
             result.improved.push_back(nid);
     };
-    auto isKnown = [&](const Path& p) { return known.containsByStraightRungs(p); };
+    // A candidate of a first minimum's class in a round or the last search,
+    // on a planar level: the class screens in the next searches too, as the
+    // minimum this search would have listed without first searches would.
+    auto rejoined = [&](int cls) {
+        const int nid = nodeOfClass[cls];
+        if (first || !planar || nid < 0 || !firstListed(nid))
+            return;
+        e.firstListed.erase(std::find(e.firstListed.begin(), e.firstListed.end(), nid));
+    };
+    // A first search skips, on planar levels, the routes that wind as a
+    // known minimum does too: it would mostly optimize them into that
+    // minimum, and the rounds after test them in full.
+    auto isKnown = [&](const Path& p) {
+        return (first && known.sharesWindings(p)) || known.containsByStraightRungs(p);
+    };
     // Projection test: the minimum, projected, must deform into the parent.
     auto projected = [&](const Path& p) {
         const LevelContext& base = *contexts_[k - 1];
@@ -139,7 +157,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     // optimizing: they are cheap to test and would only come back as that
     // minimum. Only optimized candidates count against the cap, so a roadmap
     // with many variants of one route still reaches its other routes.
-    const int maxRoutes = 50 * params_.minimaPerExpansion;
+    const int maxRoutes = first && planar ? kFirstRoutes : 50 * params_.minimaPerExpansion;
     int routes = 0;
     // Routes come about cheapest first (via-edge routes, then Yen's), so the
     // first is the shortest; longer ones than kRoundRouteSlack times it wait
@@ -188,14 +206,23 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
         // Two candidates at a time, one per core; results are used in order,
         // so the tree does not depend on which thread finished first.
         std::vector<Path> raws;
+        std::vector<Windings> rawWindings;  // a first search's pair: two windings
         while (raws.size() < 2 && !cancel) {
             std::optional<Path> raw = nextRoute();
             if (!raw) {
                 exhausted = true;
                 break;
             }
-            if (!offParent(*raw) && !isKnown(*raw))
-                raws.push_back(std::move(*raw));
+            if (offParent(*raw) || isKnown(*raw))
+                continue;
+            if (first && planar) {
+                Windings w = windings(*scene_, c, *raw);
+                if (std::any_of(rawWindings.begin(), rawWindings.end(),
+                                [&](const Windings& o) { return !windingsDiffer(w, o); }))
+                    continue;
+                rawWindings.push_back(std::move(w));
+            }
+            raws.push_back(std::move(*raw));
         }
         if (raws.empty())
             break;
@@ -240,6 +267,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
             if (opt.empty() || added >= wanted)
                 continue;
             if (const int cls = known.find(opt); cls >= 0) {
+                rejoined(cls);
                 // A shorter member is the class's listed path from now on:
                 // later candidates are tested against it too, polished or
                 // not (it was no member of `polishedKnown`, and a fold that
@@ -256,6 +284,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
                 polished[i] = optimizer.polish(opt, polishSeed(i), cancel);
             const Path& taut = polished[i];
             if (const int cls = polishedKnown.find(taut); cls >= 0) {
+                rejoined(cls);
                 known.addVariant(cls, opt);
                 if (polishedKnown.addVariant(cls, taut))
                     improve(cls, taut);
@@ -274,7 +303,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
             const int nid = tree_.add(id, k, taut, cost, t, e.samples);
             tree_.node(nid).cycling = loops;
-            if (search == Search::First)
+            if (first)
                 e.firstListed.push_back(nid);
             addClass(opt, taut, nid);
             result.added.push_back(nid);

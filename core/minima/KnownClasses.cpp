@@ -93,4 +93,12 @@ bool KnownClasses::containsByStraightRungs(const Path& path) const {
     return false;
 }
 
+bool KnownClasses::sharesWindings(const Path& path) const {
+    if (!planar_)
+        return false;
+    const Windings w = windings(scene_, context_, path);
+    return std::any_of(windings_.begin(), windings_.end(),
+                       [&](const Windings& m) { return !windingsDiffer(w, m); });
+}
+
 }  // namespace mex

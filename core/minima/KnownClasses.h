@@ -59,6 +59,11 @@ class KnownClasses {
     /// other way round: the screen for routes before they are optimized.
     /// Members added as not screening are left out.
     bool containsByStraightRungs(const Path& path) const;
+    /// Whether, on a planar level, \p path winds as a member of a class
+    /// added does (no windingsDiffer()); false elsewhere. Not a proof of one
+    /// class, but the routes it passes are the likely new ones: the screen
+    /// of the explorer's first searches, which must cost little.
+    bool sharesWindings(const Path& path) const;
     /// Number of classes added.
     int size() const { return classes_; }
 

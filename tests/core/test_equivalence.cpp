@@ -341,6 +341,40 @@ obstacles:
         QVERIFY(screening.containsByStraightRungs(first));
     }
 
+    void aFirstSearchScreensByWindings() {
+        // On a planar level a route that winds as a known member does is
+        // what a first search skips, screening or not; a mirror is not.
+        auto c = corridor();
+        KnownClasses known(*c->e.scene, *c->context, 0.015 * c->context->measure());
+        known.add(waitInPocket(1, 1), false);
+        QVERIFY(known.sharesWindings(waitInPocket(2, -1)));  // disk 1 passes north too
+        QVERIFY(!known.sharesWindings(waitInPocket(1, -1)));
+        // Off the plane windings tell nothing, so nothing is skipped by them;
+        // a first minimum's class there screens once a shorter member
+        // replaces it (the class keeps its shortest member only).
+        const Scene open3d = test::sceneFromText(R"(
+workspace: {min: [-2, -2, -2], max: [2, 2, 2]}
+robots:
+  - {name: a, shape: {type: sphere, radius: 0.1}, space: R3, start: [-1, 0, 0], goal: [1, 0, 0]}
+)");
+        auto scene = std::make_shared<Scene>(open3d);
+        Exploration e;
+        Diagnostics d;
+        QVERIFY(openBundle(scene, scene->fullBundle(), &e, d));
+        LevelContext lc(*scene, e.bundle->levels().back(), 0.01);
+        KnownClasses offPlane(*scene, lc, 0.015 * lc.measure());
+        const Path straight{{-1, 0, 0}, {1, 0, 0}}, bent{{-1, 0, 0}, {0, 0, 0.3}, {1, 0, 0}},
+            moreBent{{-1, 0, 0}, {0, 0, 0.6}, {1, 0, 0}};
+        QCOMPARE(offPlane.add(bent, false), 0);
+        QVERIFY(!offPlane.sharesWindings(bent));
+        QVERIFY(!offPlane.containsByStraightRungs(straight));
+        QVERIFY(!offPlane.addVariant(0, moreBent));
+        QVERIFY(!offPlane.containsByStraightRungs(straight));
+        QVERIFY(offPlane.addVariant(0, straight));
+        QVERIFY(offPlane.representative(0) == straight);
+        QVERIFY(offPlane.containsByStraightRungs(bent));
+    }
+
     void theExplorerListsTheShortestMinimumOfAClass() {
         // In the corridor a class's later minima are often shorter than its
         // first: the listed node takes the shorter path, and says so. Often,

@@ -68,6 +68,8 @@ class TestExplorer : public QObject {
     void reExpandingAddsNone();
     void firstMinimumBeforeTheBudget_data();
     void firstMinimumBeforeTheBudget();
+    void everyMinimumBeforeSamplingEnds_data();
+    void everyMinimumBeforeSamplingEnds();
     void threeSpheresTreeShape();
     void snapshotsAreLossless();
     void perLevelSampleBudgets();
@@ -132,6 +134,30 @@ void TestExplorer::firstMinimumBeforeTheBudget() {
         earliest = std::min(earliest, r.explorer->tree().node(id).samplesWhenFound);
     }
     QVERIFY2(earliest < budget / 2, qPrintable(QString("first after %1 samples").arg(earliest)));
+}
+
+void TestExplorer::everyMinimumBeforeSamplingEnds_data() {
+    QTest::addColumn<unsigned>("seed");
+    for (unsigned s : {1u, 2u, 3u})
+        QTest::newRow(qPrintable(QString("seed %1").arg(s))) << s;
+}
+
+void TestExplorer::everyMinimumBeforeSamplingEnds() {
+    // First searches go on each time the samples double: the second class
+    // of the crossing disks comes while the stopping rule still samples,
+    // not from the search after it (the roadmap holds it long before).
+    QFETCH(unsigned, seed);
+    Run r = makeRun(loadFile("scenes/crossing_disks.yaml"), "", 0, seed);
+    const auto res = r.explorer->expand(0);
+    QCOMPARE(res.stop, ExpansionResult::Stop::Saturated);
+    const auto& kids = r.explorer->tree().node(0).children;
+    QCOMPARE(kids.size(), size_t(2));
+    for (int id : kids) {
+        verifyMinimum(*r.explorer, id);
+        const long at = r.explorer->tree().node(id).samplesWhenFound;
+        QVERIFY2(at < res.samples / 2,
+                 qPrintable(QString("found after %1 of %2 samples").arg(at).arg(res.samples)));
+    }
 }
 
 void TestExplorer::perLevelSampleBudgets() {
