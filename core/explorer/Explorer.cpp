@@ -201,8 +201,9 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
     // class, so that a level shows its minima long before its sampling ends
     // (a re-expansion waits for the samples it had to double). Off the plane
     // only until one is listed: nothing there certifies that a young
-    // roadmap's minimum is another class than one listed (the torso's arms
-    // listed four minima of two classes), and the rounds' searches see more.
+    // roadmap's minimum is another class than one listed (going on, the
+    // torso's level listed four minima where every other run lists two, the
+    // paper's count), and the rounds' searches see more.
     // The rounds and the budget go on as before, and a round that seeks
     // minima makes the next first search wait for the next round's end.
     const bool planar = allRigidPlanar(c.level());
