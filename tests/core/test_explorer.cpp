@@ -22,6 +22,13 @@ struct Run {
     std::unique_ptr<Explorer> explorer;
 };
 
+/// One data row per seed, named "seed N".
+void seedRows(std::initializer_list<unsigned> seeds) {
+    QTest::addColumn<unsigned>("seed");
+    for (unsigned s : seeds)
+        QTest::newRow(qPrintable(QString("seed %1").arg(s))) << s;
+}
+
 Run makeRun(const Scene& s, const std::string& bundle, int samples, unsigned seed) {
     Run r;
     r.scene = std::make_shared<Scene>(s);
@@ -81,9 +88,7 @@ class TestExplorer : public QObject {
 };
 
 void TestExplorer::crossingDisksTwoMinima_data() {
-    QTest::addColumn<unsigned>("seed");
-    for (unsigned s : {1u, 2u, 3u, 4u, 5u})
-        QTest::newRow(qPrintable(QString("seed %1").arg(s))) << s;
+    seedRows({1, 2, 3, 4, 5});
 }
 
 void TestExplorer::crossingDisksTwoMinima() {
@@ -113,9 +118,7 @@ void TestExplorer::reExpandingAddsNone() {
 }
 
 void TestExplorer::firstMinimumBeforeTheBudget_data() {
-    QTest::addColumn<unsigned>("seed");
-    for (unsigned s : {1u, 2u, 3u})
-        QTest::newRow(qPrintable(QString("seed %1").arg(s))) << s;
+    seedRows({1, 2, 3});
 }
 
 void TestExplorer::firstMinimumBeforeTheBudget() {
@@ -137,9 +140,7 @@ void TestExplorer::firstMinimumBeforeTheBudget() {
 }
 
 void TestExplorer::everyMinimumBeforeSamplingEnds_data() {
-    QTest::addColumn<unsigned>("seed");
-    for (unsigned s : {1u, 2u, 3u})
-        QTest::newRow(qPrintable(QString("seed %1").arg(s))) << s;
+    seedRows({1, 2, 3});
 }
 
 void TestExplorer::everyMinimumBeforeSamplingEnds() {
