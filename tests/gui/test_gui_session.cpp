@@ -308,10 +308,10 @@ class TestGuiSession : public QObject {
     }
 
     void autosaveTimerWritesDuringALongExpansion() {
-        // A sample budget no test waits for. The first search lists the
-        // first minima as soon as the roadmap joins start and goal; after
-        // it, none is reported until the budget is spent, so every recovery
-        // write seen then is the timer's.
+        // A sample budget no test waits for. First searches list the
+        // crossing disks' two minima as the roadmap grows; the problem has
+        // no third class, so after both none is reported until the budget
+        // is spent, and every recovery write seen then is the timer's.
         const QString file = MainWindow::recoveryPath();
         QFile::remove(file);
         MainWindow w;
@@ -323,10 +323,11 @@ class TestGuiSession : public QObject {
         samples->setValue(1000000000);
         QSignalSpy progress(w.worker(), &ExplorerWorker::progress);
         QVERIFY(w.expandNode(0));
-        // Sampling again with a minimum listed: the first search is over
-        // (signals arrive in the order sent, its minima after its start).
+        // Sampling again with both minima listed: their first searches are
+        // over (signals arrive in the order sent, minima after the search's
+        // start).
         QTRY_VERIFY_WITH_TIMEOUT(
-            w.minimaModel()->nodeCount() > 1 && !progress.isEmpty() &&
+            w.minimaModel()->nodeCount() == 3 && !progress.isEmpty() &&
                 progress.last().at(0).value<ExplorerProgress>().phase == "sampling",
             10000);
         const int listed = w.minimaModel()->nodeCount();
