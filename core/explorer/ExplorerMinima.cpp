@@ -112,10 +112,10 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     };
     // A first search skips, on planar levels, the routes that wind as a
     // known minimum does too: it would mostly optimize them into that
-    // minimum, and the rounds after test them in full.
-    auto isKnown = [&](const Path& p) {
-        return (first && known.sharesWindings(p)) || known.containsByStraightRungs(p);
-    };
+    // minimum, and the rounds after test them in full. There that screen
+    // holds every route the straight rungs would screen (their test needs
+    // the windings to agree), so it is the whole screen.
+    auto isKnown = [&](const Path& p) { return known.containsByStraightRungs(p); };
     // Projection test: the minimum, projected, must deform into the parent.
     auto projected = [&](const Path& p) {
         const LevelContext& base = *contexts_[k - 1];
@@ -213,14 +213,18 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
                 exhausted = true;
                 break;
             }
-            if (offParent(*raw) || isKnown(*raw))
+            if (offParent(*raw))
                 continue;
             if (first && planar) {
+                // One windings per route: the screen, then the pair's.
                 Windings w = windings(*scene_, c, *raw);
-                if (std::any_of(rawWindings.begin(), rawWindings.end(),
+                if (known.sharesWindings(w) ||
+                    std::any_of(rawWindings.begin(), rawWindings.end(),
                                 [&](const Windings& o) { return !windingsDiffer(w, o); }))
                     continue;
                 rawWindings.push_back(std::move(w));
+            } else if (isKnown(*raw)) {
+                continue;
             }
             raws.push_back(std::move(*raw));
         }

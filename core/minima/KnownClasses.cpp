@@ -94,9 +94,12 @@ bool KnownClasses::containsByStraightRungs(const Path& path) const {
 }
 
 bool KnownClasses::sharesWindings(const Path& path) const {
+    return planar_ && sharesWindings(windings(scene_, context_, path));
+}
+
+bool KnownClasses::sharesWindings(const Windings& w) const {
     if (!planar_)
         return false;
-    const Windings w = windings(scene_, context_, path);
     return std::any_of(windings_.begin(), windings_.end(),
                        [&](const Windings& m) { return !windingsDiffer(w, m); });
 }

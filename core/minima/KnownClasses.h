@@ -64,6 +64,8 @@ class KnownClasses {
     /// class, but the routes it passes are the likely new ones: the screen
     /// of the explorer's first searches, which must cost little.
     bool sharesWindings(const Path& path) const;
+    /// sharesWindings() for a path whose windings() are \p w.
+    bool sharesWindings(const Windings& w) const;
     /// Number of classes added.
     int size() const { return classes_; }
 
