@@ -26,6 +26,7 @@ add_library(mex_core
   spaces/MotionValidator.cpp
   spaces/LevelContext.cpp
   spaces/PathInterpolator.cpp
+  explorer/CorePool.cpp
   explorer/ExpansionResult.cpp
   explorer/Explorer.cpp
   explorer/ExplorerMinima.cpp

@@ -32,6 +32,9 @@ struct Explorer::Expansion {
     /// its shortest), cheapest round first: the roadmap only grows, so they
     /// stay valid, and some classes are reached only by such detours.
     std::vector<Path> deferred;
+    /// The selected minimum resampled to 65 evenly spaced points, towards
+    /// which sampleBundle draws base samples, and the path it was made from.
+    Path towards, towardsOf;
     /// A sample drawn ahead of its turn, with the roadmap's checks for it.
     struct Drawn {
         std::vector<double> x;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "explorer/CorePool.h"
 #include "explorer/CpuClock.h"
 #include "explorer/Expansion.h"
 #include "minima/Winding.h"

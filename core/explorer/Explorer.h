@@ -175,6 +175,8 @@ class Explorer {
     LocalMinimaTree tree_;
     std::map<int, std::unique_ptr<Expansion>> expansions_;
     std::chrono::steady_clock::time_point started_;
+    /// Threads for the sampling's checks, started by the first batch.
+    std::unique_ptr<class CorePool> cores_;
 };
 
 }  // namespace mex

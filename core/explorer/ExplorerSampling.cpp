@@ -5,10 +5,9 @@
 /// Explorer.cpp, which runs an expansion's rounds, because it is the
 /// expansion's other half with findMinima (ExplorerMinima.cpp).
 #include <algorithm>
-#include <future>
 #include <random>
-#include <thread>
 
+#include "explorer/CorePool.h"
 #include "explorer/Expansion.h"
 #include "explorer/Explorer.h"
 #include "minima/Deformation.h"
@@ -18,28 +17,6 @@
 namespace ob = ompl::base;
 
 namespace mex {
-
-namespace {
-
-/// Calls \p f(k) for k = 0 .. n-1, in fixed slices, one per core (this
-/// thread takes the first): which k a thread gets depends on n only.
-template <class F>
-void onCores(size_t n, const F& f) {
-    const size_t threads = std::clamp<size_t>(std::thread::hardware_concurrency(), 1, 8);
-    const size_t per = (n + threads - 1) / threads;
-    auto slice = [&](size_t from, size_t to) {
-        for (size_t k = from; k < to; ++k)
-            f(k);
-    };
-    std::vector<std::future<void>> jobs;
-    for (size_t from = per; from < n; from += per)
-        jobs.push_back(std::async(std::launch::async, slice, from, std::min(n, from + per)));
-    slice(0, std::min(per, n));
-    for (auto& j : jobs)
-        j.get();
-}
-
-}  // namespace
 
 bool Explorer::sampleBundle(Expansion& e, int id, std::vector<double>& x) {
     const MinimumNode& node = tree_.node(id);
@@ -63,8 +40,14 @@ bool Explorer::sampleBundle(Expansion& e, int id, std::vector<double>& x) {
         b = baseGraph->graph().config(pick(e.rng));
     } else {
         // Towards the minimum: a point along it, spread by rho.
-        const Path& p = node.path;
-        const Path one = resample(base, p, 65);
+        // The minimum resampled once per expansion, not per sample: resampling
+        // was a fifth of the sampling on the Bhattacharya square's bundle level,
+        // on the one thread.
+        if (e.towardsOf != node.path) {
+            e.towardsOf = node.path;
+            e.towards = resample(base, node.path, 65);
+        }
+        const Path& one = e.towards;
         const double s = u(e.rng) * 64.0;
         const int i = std::min(63, static_cast<int>(s));
         b = base.interpolate(one[i], one[i + 1], s - i);
@@ -160,8 +143,9 @@ std::optional<ExpansionResult::Stop> Explorer::grow(Expansion& e, int id, long s
 void Explorer::drawBatch(Expansion& e, int id, const ob::PlannerTerminationCondition& cancel) {
     // Drawn in order with the expansion's generator, so the samples are those
     // of drawing one at a time; the checks of the lifts and the probes are
-    // checks only, split over the cores in fixed slices, so neither the
-    // machine nor the thread count changes what the roadmaps become. The
+    // checks only, each a function of its sample and the roadmap as it is, so
+    // neither the machine nor the thread count changes what the roadmaps
+    // become. The
     // bridge test draws from the generator after a lift collided: with it on,
     // each lift is checked as it is drawn.
     const LevelContext& top = *contexts_[tree_.node(id).level + 1];
@@ -176,7 +160,9 @@ void Explorer::drawBatch(Expansion& e, int id, const ob::PlannerTerminationCondi
         else
             lifted.push_back(&d);
     }
-    onCores(lifted.size(), [&](size_t k) { lifted[k]->valid = top.isValid(lifted[k]->x); });
+    if (!cores_)
+        cores_ = std::make_unique<CorePool>();
+    cores_->forEach(lifted.size(), [&](size_t k) { lifted[k]->valid = top.isValid(lifted[k]->x); });
     const size_t first = e.drawn.size() - kBatch;
     std::vector<Expansion::Drawn*> probed;
     std::vector<std::vector<int>> near;
@@ -186,7 +172,7 @@ void Explorer::drawBatch(Expansion& e, int id, const ob::PlannerTerminationCondi
             near.push_back(e.sparse.near(e.drawn[k].x));  // the index is not thread-safe
         }
     // A probe left out on cancel only means that add() checks it all.
-    onCores(probed.size(), [&](size_t k) {
+    cores_->forEach(probed.size(), [&](size_t k) {
         if (!cancel)
             probed[k]->probe = e.sparse.probe(probed[k]->x, std::move(near[k]));
     });

@@ -2,7 +2,8 @@
 
 namespace mex {
 
-DenseRoadmap::DenseRoadmap(const LevelContext& context, int k) : graph_(context), k_(k) {}
+// Without edges nothing asks for neighbours: no index to keep up.
+DenseRoadmap::DenseRoadmap(const LevelContext& context, int k) : graph_(context, k > 0), k_(k) {}
 
 int DenseRoadmap::add(const std::vector<double>& x) {
     std::vector<int> near;

@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <limits>
 #include <queue>
+#include <stdexcept>
 
 namespace mex {
 
-Roadmap::Roadmap(const LevelContext& context)
-    : context_(context), index_(std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<int>>()) {
+Roadmap::Roadmap(const LevelContext& context, bool indexed) : context_(context) {
+    if (!indexed)
+        return;
+    index_ = std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<int>>();
     index_->setDistanceFunction([this](int a, int b) {
         const ompl::base::State* sa = a < 0 ? query_ : states_[a];
         const ompl::base::State* sb = b < 0 ? query_ : states_[b];
@@ -16,6 +19,8 @@ Roadmap::Roadmap(const LevelContext& context)
 }
 
 std::vector<int> Roadmap::nearestK(const ompl::base::State* s, size_t k) const {
+    if (!index_)
+        throw std::logic_error("Roadmap::nearestK on a graph without an index");
     std::vector<int> out;
     if (vertices_ == 0)
         return out;
@@ -26,6 +31,8 @@ std::vector<int> Roadmap::nearestK(const ompl::base::State* s, size_t k) const {
 }
 
 std::vector<int> Roadmap::nearestR(const ompl::base::State* s, double r) const {
+    if (!index_)
+        throw std::logic_error("Roadmap::nearestR on a graph without an index");
     std::vector<int> out;
     if (vertices_ == 0)
         return out;
@@ -47,7 +54,8 @@ int Roadmap::addVertex(const std::vector<double>& x) {
     alive_.push_back(true);
     ++vertices_;
     const int id = static_cast<int>(configs_.size()) - 1;
-    index_->add(id);
+    if (index_)
+        index_->add(id);
     return id;
 }
 
@@ -88,7 +96,8 @@ void Roadmap::removeVertex(int v) {
         removeEdge(v, n);
     alive_[v] = false;
     --vertices_;
-    index_->remove(v);
+    if (index_)
+        index_->remove(v);
 }
 
 double Roadmap::distance(int a, int b) const {

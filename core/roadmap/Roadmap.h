@@ -22,8 +22,10 @@ namespace mex {
 /// removals (removed vertices are only marked).
 class Roadmap {
   public:
-    /// A graph on \p context's level (which must outlive it).
-    explicit Roadmap(const LevelContext& context);
+    /// A graph on \p context's level (which must outlive it). Without
+    /// \p indexed it keeps no nearest-neighbour index: adding a vertex costs
+    /// no distances, and nearestK() and nearestR() throw std::logic_error.
+    explicit Roadmap(const LevelContext& context, bool indexed = true);
     ~Roadmap();
     Roadmap(const Roadmap&) = delete;
     Roadmap& operator=(const Roadmap&) = delete;
@@ -91,7 +93,8 @@ class Roadmap {
     std::vector<bool> alive_;
     int vertices_ = 0;
     int edges_ = 0;
-    /// Nearest-neighbour index over vertex ids; id -1 stands for query_.
+    /// Nearest-neighbour index over vertex ids (null when not indexed); id -1
+    /// stands for query_.
     std::unique_ptr<ompl::NearestNeighborsGNATNoThreadSafety<int>> index_;
     mutable const ompl::base::State* query_ = nullptr;
 };

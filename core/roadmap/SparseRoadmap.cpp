@@ -65,11 +65,37 @@ std::vector<int> SparseRoadmap::near(const std::vector<double>& x) const {
     return graph_.nearestR(graph_.context().state(x).get(), delta_);
 }
 
+std::vector<int> SparseRoadmap::nearNow(const std::vector<double>& x, const Probe* probe) const {
+    if (!probe || probe->capacity > graph_.capacity())
+        return near(x);
+    // The probe's neighbours still are (vertices never move), and the few
+    // vertices added since its batch are measured directly: a second index
+    // query per sample was a tenth of the one thread's share of sampling.
+    const ompl::base::SpaceInformationPtr& si = graph_.context().si();
+    const auto s = graph_.context().state(x);
+    std::vector<std::pair<double, int>> found;
+    for (int v : probe->near)
+        if (graph_.alive(v))
+            found.emplace_back(si->distance(graph_.state(v), s.get()), v);
+    for (int v = probe->capacity; v < graph_.capacity(); ++v)
+        if (graph_.alive(v)) {
+            const double d = si->distance(graph_.state(v), s.get());
+            if (d <= delta_)
+                found.emplace_back(d, v);
+        }
+    std::sort(found.begin(), found.end());
+    std::vector<int> out;
+    for (const auto& [d, v] : found)
+        out.push_back(v);
+    return out;
+}
+
 SparseRoadmap::Probe SparseRoadmap::probe(const std::vector<double>& x,
                                           std::vector<int> near) const {
     const LevelContext& c = graph_.context();
     Probe p;
     p.near = std::move(near);
+    p.capacity = graph_.capacity();
     std::vector<int> visible;
     // x is valid, as are the vertices: the motions' ends need no check.
     for (int v : p.near) {
@@ -101,7 +127,7 @@ SparseRoadmap::Added SparseRoadmap::add(const std::vector<double>& x, const Prob
     const LevelContext& c = graph_.context();
     // Alive vertices within delta, nearest first; motions the probe checked
     // are not checked again (vertices never move).
-    const std::vector<int> candidates = near(x);
+    const std::vector<int> candidates = nearNow(x, probe);
     std::vector<int> visible;
     for (int v : candidates) {
         int known = -1;

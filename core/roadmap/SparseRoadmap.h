@@ -32,6 +32,7 @@ class SparseRoadmap {
     /// cost of add(), never its answer.
     struct Probe {
         std::vector<int> near;      ///< Vertices within delta, as found then.
+        int capacity = 0;           ///< Vertex ids handed out then: later ones are new.
         std::vector<char> visible;  ///< Per vertex of near: the motion to it is free.
         /// A cycle tested: pair a, b, the route between them then, and whether
         /// the route deformed into the detour through the sample.
@@ -73,6 +74,9 @@ class SparseRoadmap {
     double delta() const { return delta_; }
 
   private:
+    /// Alive vertices within delta of \p x, nearest first: from \p probe's
+    /// list and the vertices added since, or from the index without one.
+    std::vector<int> nearNow(const std::vector<double>& x, const Probe* probe) const;
     int find(int v) const;
     /// find() without path compression: for probe(), which may run in parallel.
     int root(int v) const;
