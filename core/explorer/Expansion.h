@@ -44,6 +44,9 @@ struct Explorer::Expansion {
     /// Samples drawn and not offered yet, in the order drawn: the roadmaps
     /// take them one by one in that order, as if drawn one at a time.
     std::deque<Drawn> drawn;
+    /// Free samples and samples taken when the last batch was drawn: their
+    /// rate sets the next batch's size (Explorer::kBusyBatch).
+    long validAtBatch = 0, takenAtBatch = 0;
     /// The sampling parameters (bias, perturbation, bridge) they were drawn
     /// with: other parameters drop them.
     std::array<double, 3> drawnWith{};

@@ -94,12 +94,20 @@ class Explorer {
     /// collided, leaving nothing to lift; the lift is not checked here
     /// (drawBatch checks the lifts on every core).
     bool sampleBundle(Expansion& e, int id, std::vector<double>& out);
-    /// Draws the next kBatch samples of node \p id's expansion into
-    /// Expansion::drawn, then checks them and probes the sparse roadmap for
-    /// them on every core (probing stops at \p cancel).
+    /// Draws the next batch of node \p id's expansion into
+    /// Expansion::drawn (kBatch samples, kBusyBatch while the roadmap takes
+    /// many), then checks them and probes the sparse roadmap for them on
+    /// every core (probing stops at \p cancel).
     void drawBatch(Expansion& e, int id, const ompl::base::PlannerTerminationCondition& cancel);
     /// Samples drawn, and probed in parallel, at a time.
     static constexpr int kBatch = 64;
+    /// Samples drawn at a time after a batch of which the sparse roadmap took
+    /// more than a quarter: each sample it takes makes the later samples'
+    /// probes stale, and add() redoes their cycle tests on one thread (on
+    /// the drones' full level, 754 of them in 1000 samples, a fifth of the
+    /// sampling). The batch size changes what a sample costs, never what
+    /// the roadmaps become.
+    static constexpr int kBusyBatch = 16;
     bool bridge(Expansion& e, const LevelContext& c, std::vector<double>& x);
     /// Reports progress in a phase ("sampling", "minima", ...).
     using Reporter = std::function<void(const char*)>;

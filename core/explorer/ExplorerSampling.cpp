@@ -151,7 +151,11 @@ void Explorer::drawBatch(Expansion& e, int id, const ob::PlannerTerminationCondi
     const LevelContext& top = *contexts_[tree_.node(id).level + 1];
     const bool bridging = params_.bridgeFactor > 0.0;
     std::vector<Expansion::Drawn*> lifted;  // deque elements stay where they are
-    for (int k = 0; k < kBatch; ++k) {
+    const long valid = e.valid - e.validAtBatch, taken = e.taken - e.takenAtBatch;
+    const int batch = valid > 0 && 4 * taken > valid ? kBusyBatch : kBatch;
+    e.validAtBatch = e.valid;
+    e.takenAtBatch = e.taken;
+    for (int k = 0; k < batch; ++k) {
         Expansion::Drawn& d = e.drawn.emplace_back();
         if (!sampleBundle(e, id, d.x))
             continue;
@@ -163,7 +167,7 @@ void Explorer::drawBatch(Expansion& e, int id, const ob::PlannerTerminationCondi
     if (!cores_)
         cores_ = std::make_unique<CorePool>();
     cores_->forEach(lifted.size(), [&](size_t k) { lifted[k]->valid = top.isValid(lifted[k]->x); });
-    const size_t first = e.drawn.size() - kBatch;
+    const size_t first = e.drawn.size() - batch;
     std::vector<Expansion::Drawn*> probed;
     std::vector<std::vector<int>> near;
     for (size_t k = first; k < e.drawn.size(); ++k)
