@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <future>
 #include <optional>
+#include <tuple>
 
 #include "explorer/Expansion.h"
 #include "explorer/Explorer.h"
@@ -127,12 +128,14 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
         }
         return proj;
     };
+    // A copy: candidates are judged on another thread while minima are added
+    // to the tree here.
+    const Path parentPath = tree_.node(id).path;
     auto projectsOntoParent = [&](const Path& p) {
         if (k == 0)
             return true;
         const LevelContext& base = *contexts_[k - 1];
-        return deformable(base, projected(p), tree_.node(id).path, 48,
-                          params_.biasFactor * base.measure());
+        return deformable(base, projected(p), parentPath, 48, params_.biasFactor * base.measure());
     };
     // A route whose projection winds otherwise than the parent cannot
     // deform into it, nor can its minimum (windings are invariants of a
@@ -230,44 +233,45 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
         }
         if (raws.empty())
             break;
-        std::vector<std::future<Path>> jobs;
+        // First searches count their own seeds: the later searches'
+        // candidates get the seeds they would get without them.
+        std::vector<unsigned long> seeds;
         for (size_t i = 0; i < raws.size(); ++i) {
-            // First searches count their own seeds: the later searches'
-            // candidates get the seeds they would get without them.
             int& tried = search == Search::First ? e.firstTried : e.candidatesTried;
-            const unsigned long seed = (search == Search::First ? 2000003ul : 1000003ul) *
-                                           static_cast<unsigned long>(tried + 1) +
-                                       id;
+            seeds.push_back((search == Search::First ? 2000003ul : 1000003ul) *
+                                static_cast<unsigned long>(tried + 1) +
+                            id);
             ++tried;
             ++result.candidates;
             ++optimized;
             ++sinceNew;
-            jobs.push_back(std::async(i == 0 ? std::launch::deferred : std::launch::async, process,
-                                      raws[i], seed));
         }
-        std::vector<Path> done;
-        for (auto& job : jobs)
-            done.push_back(job.get());  // all finished before `known` changes
         // Candidates of no known class are polished before they are listed,
-        // both at once (the second is polished alone if the first took the
-        // place of a representative it was close to: off the plane, a class
-        // keeps only its shortest member), each seeded by the id it gets if
-        // it is listed.
+        // each seeded by the id it gets if it is listed.
         auto polishSeed = [&](size_t i) {
             return 7919ul * static_cast<unsigned long>(tree_.size() + i + 1);
         };
-        std::vector<std::future<Path>> polishing(done.size());
-        for (size_t i = 0; i < done.size(); ++i)
-            if (!done[i].empty() && known.find(done[i]) < 0)
-                polishing[i] =
-                    std::async(i == 0 ? std::launch::deferred : std::launch::async,
-                               [&, i] { return optimizer.polish(done[i], polishSeed(i), cancel); });
-        std::vector<Path> polished(done.size());
-        for (size_t i = 0; i < done.size(); ++i)
-            if (polishing[i].valid())
-                polished[i] = polishing[i].get();
-        for (size_t i = 0; i < done.size(); ++i) {
-            const Path& opt = done[i];
+        // The second candidate is optimized on the other core and, if it is
+        // of no class known as the pair began (a copy of `known` judges it
+        // there), polished there too, while the first is judged, polished
+        // and listed here: a search's first minimum does not wait for its
+        // partner. Seeds and decisions are those of taking both in step, so
+        // the tree does not depend on which thread finishes first.
+        std::future<std::pair<Path, Path>> partner;
+        if (raws.size() > 1)
+            partner = std::async(std::launch::async,
+                                 [&, then = known, seed = seeds[1], polishWith = polishSeed(1)] {
+                                     Path opt = process(raws[1], seed), taut;
+                                     if (!opt.empty() && then.find(opt) < 0)
+                                         taut = optimizer.polish(opt, polishWith, cancel);
+                                     return std::pair<Path, Path>(std::move(opt), std::move(taut));
+                                 });
+        for (size_t i = 0; i < raws.size(); ++i) {
+            Path opt, polished;
+            if (i == 0)
+                opt = process(raws[0], seeds[0]);
+            else
+                std::tie(opt, polished) = partner.get();
             if (opt.empty() || added >= wanted)
                 continue;
             if (const int cls = known.find(opt); cls >= 0) {
@@ -284,9 +288,9 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
             }
             if (cancel)
                 continue;  // polishing was cut short
-            if (polished[i].empty())
-                polished[i] = optimizer.polish(opt, polishSeed(i), cancel);
-            const Path& taut = polished[i];
+            if (polished.empty())
+                polished = optimizer.polish(opt, polishSeed(i), cancel);
+            const Path& taut = polished;
             if (const int cls = polishedKnown.find(taut); cls >= 0) {
                 rejoined(cls);
                 known.addVariant(cls, opt);
