@@ -145,9 +145,8 @@ void Explorer::drawBatch(Expansion& e, int id, const ob::PlannerTerminationCondi
     // of drawing one at a time; the checks of the lifts and the probes are
     // checks only, each a function of its sample and the roadmap as it is, so
     // neither the machine nor the thread count changes what the roadmaps
-    // become. The
-    // bridge test draws from the generator after a lift collided: with it on,
-    // each lift is checked as it is drawn.
+    // become. The bridge test draws from the generator after a lift
+    // collided: with it on, each lift is checked as it is drawn.
     const LevelContext& top = *contexts_[tree_.node(id).level + 1];
     const bool bridging = params_.bridgeFactor > 0.0;
     std::vector<Expansion::Drawn*> lifted;  // deque elements stay where they are

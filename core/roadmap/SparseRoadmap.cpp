@@ -71,15 +71,14 @@ std::vector<int> SparseRoadmap::nearNow(const std::vector<double>& x, const Prob
     // The probe's neighbours still are (vertices never move), and the few
     // vertices added since its batch are measured directly: a second index
     // query per sample was a tenth of the one thread's share of sampling.
-    const ompl::base::SpaceInformationPtr& si = graph_.context().si();
     const auto s = graph_.context().state(x);
     std::vector<std::pair<double, int>> found;
     for (int v : probe->near)
         if (graph_.alive(v))
-            found.emplace_back(si->distance(graph_.state(v), s.get()), v);
+            found.emplace_back(graph_.distance(v, s.get()), v);
     for (int v = probe->capacity; v < graph_.capacity(); ++v)
         if (graph_.alive(v)) {
-            const double d = si->distance(graph_.state(v), s.get());
+            const double d = graph_.distance(v, s.get());
             if (d <= delta_)
                 found.emplace_back(d, v);
         }
