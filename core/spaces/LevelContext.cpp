@@ -89,6 +89,7 @@ Scratch& holding(std::uint64_t id, const ob::StateSpacePtr& space, const std::ve
 }  // namespace
 
 void releaseThreadScratch() {
+    releaseValidatorScratch();
     for (Scratch& s : threadScratch()) {
         s.release();
         s.owner = 0;

@@ -1,4 +1,5 @@
 #include "spaces/MotionValidator.h"
+#include "spaces/ThreadScratch.h"
 
 #include <ompl/base/SpaceInformation.h>
 
@@ -25,8 +26,13 @@ struct Probe {
     }
 };
 
-ob::State* probeState(std::uint64_t id, const ob::StateSpacePtr& space) {
+std::array<Probe, 4>& probeCache() {
     thread_local std::array<Probe, 4> cache;
+    return cache;
+}
+
+ob::State* probeState(std::uint64_t id, const ob::StateSpacePtr& space) {
+    std::array<Probe, 4>& cache = probeCache();
     thread_local unsigned next = 0;
     for (Probe& p : cache)
         if (p.owner == id)
@@ -40,6 +46,16 @@ ob::State* probeState(std::uint64_t id, const ob::StateSpacePtr& space) {
     return p.state;
 }
 }  // namespace
+
+void releaseValidatorScratch() {
+    for (Probe& p : probeCache()) {
+        if (p.space)
+            p.space->freeState(p.state);
+        p.space.reset();
+        p.state = nullptr;
+        p.owner = 0;
+    }
+}
 
 MotionValidator::MotionValidator(ob::SpaceInformation* si)
     : ob::MotionValidator(si), id_(nextValidatorId.fetch_add(1)) {}

@@ -10,7 +10,10 @@
 
 namespace mex {
 
-/// Frees the calling thread's scratch states and drops their spaces.
+/// Frees the calling thread's scratch states and drops their spaces (the
+/// level contexts' and the motion validators').
 void releaseThreadScratch();
+/// The motion validators' part of releaseThreadScratch() (MotionValidator.cpp).
+void releaseValidatorScratch();
 
 }  // namespace mex
