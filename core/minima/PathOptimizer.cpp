@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "minima/Deformation.h"
+#include "minima/FineDetour.h"
+#include "minima/Winding.h"
 
 namespace ob = ompl::base;
 
@@ -39,7 +41,8 @@ std::vector<size_t> middleOut(size_t i, size_t j) {
 
 }  // namespace
 
-PathOptimizer::PathOptimizer(const LevelContext& context) : context_(context) {}
+PathOptimizer::PathOptimizer(const LevelContext& context)
+    : context_(context), detours_(allRigidPlanar(context.level())) {}
 
 int PathOptimizer::sweepRungs(const Path& sub) const {
     const double step = 4.0 * context_.si()->getStateSpace()->getLongestValidSegmentLength();
@@ -310,13 +313,21 @@ Path PathOptimizer::optimize(const Path& input, unsigned long seed,
     const auto& fine = context_.fineSi();
     std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ull);
     // Descend with coarse checks, which is cheap; a tightened path grazes
-    // obstacles, so if the fine resolution rejects the result, descend
-    // again with fine checks from the last path that the fine check passed.
+    // obstacles, so if the fine resolution rejects the result, it gets
+    // detours around its contacts (planar levels), else a descent with fine
+    // checks from the last path that the fine check passed.
     Path path = input;
     std::vector<Path> rounds;
     descend(path, context_.si(), rng, 30, ptc, &rounds);
     if (context_.pathValid(path, fine))
         return path;
+    // The detours' kinks, a fraction of a check step each, tightened away
+    // with fine checks: what a descent from an earlier path gains, at a
+    // fraction of its cost.
+    if (Path detoured = path; detours_ && detourFineContacts(context_, detoured, rng)) {
+        tighten(detoured, fine, ptc, 25, rng);
+        return detoured;
+    }
     // The latest round's path that the fine check passes, else the input if
     // it does: checked only now, when it is needed (the last round's is
     // `path`).

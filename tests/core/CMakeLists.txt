@@ -8,6 +8,8 @@ mex_add_test(test_robots SOURCES test_robots.cpp LIBS mex_core Qt5::Gui)
 mex_add_test(test_collision SOURCES test_collision.cpp LIBS mex_core)
 mex_add_test(test_bundle SOURCES test_bundle.cpp LIBS mex_core)
 mex_add_test(test_explorer SOURCES test_explorer.cpp LIBS mex_core)
+# The optimizer's detours around contacts that only the fine check sees.
+mex_add_test(test_fine_detour SOURCES test_fine_detour.cpp LIBS mex_core)
 # The explorer's sampling threads: each index once, on two threads at once.
 mex_add_test(test_core_pool SOURCES test_core_pool.cpp LIBS mex_core)
 mex_add_test(test_cli SOURCES test_cli.cpp LIBS Qt5::Gui)
