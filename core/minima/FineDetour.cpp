@@ -10,10 +10,13 @@ namespace {
 /// Waypoints drawn per contact before it counts as having no detour: a
 /// third at each spread.
 constexpr int kDraws = 48;
+/// Farthest a detour's waypoint may lie from its contact, in coarse check
+/// steps (twice the widest spread's).
+constexpr double kFarthest = 8.0;
 
 /// Where along a -> b the first refused state lies, as a fraction of the
-/// motion, stepping at the fine resolution; the middle if stepping finds
-/// none (the fine check may look at other points than these steps).
+/// motion, stepping at the fine resolution as the fine check does; the
+/// middle should it find none.
 double firstContact(const LevelContext& c, const std::vector<double>& a,
                     const std::vector<double>& b) {
     const double step = c.fineSi()->getStateSpace()->getLongestValidSegmentLength();
@@ -26,7 +29,8 @@ double firstContact(const LevelContext& c, const std::vector<double>& a,
 
 }  // namespace
 
-bool detourFineContacts(const LevelContext& c, Path& path, std::mt19937_64& rng) {
+bool detourFineContacts(const LevelContext& c, Path& path, std::mt19937_64& rng,
+                        const ompl::base::PlannerTerminationCondition& ptc) {
     const auto& fine = c.fineSi();
     const double step = c.si()->getStateSpace()->getLongestValidSegmentLength();
     std::normal_distribution<double> gauss(0.0, 1.0);
@@ -34,11 +38,14 @@ bool detourFineContacts(const LevelContext& c, Path& path, std::mt19937_64& rng)
     // iteration detours in turn; the budget ends a chase that gets nowhere.
     int detours = 2 * static_cast<int>(path.size()) + 8;
     for (size_t i = 0; i + 1 < path.size();) {
+        if (ptc)
+            return false;
         if (c.checkBetween(path[i], path[i + 1], fine)) {
             ++i;
             continue;
         }
-        if (--detours < 0)
+        // Through an obstacle, not grazing it: no repair of ours.
+        if (--detours < 0 || !c.checkBetween(path[i], path[i + 1], c.si()))
             return false;
         const std::vector<double> contact =
             c.interpolate(path[i], path[i + 1], firstContact(c, path[i], path[i + 1]));
@@ -54,7 +61,8 @@ bool detourFineContacts(const LevelContext& c, Path& path, std::mt19937_64& rng)
                 x += sigma * gauss(rng);
             c.sampler().normalize(v.data());
             // The leg to the detour must pass; the leg on is looked at next.
-            if (!c.isValid(v) || !c.checkBetween(path[i], v, fine))
+            if (c.distance(v, contact) > kFarthest * step || !c.isValid(v) ||
+                !c.checkBetween(path[i], v, fine))
                 continue;
             path.insert(path.begin() + static_cast<long>(i) + 1, std::move(v));
             placed = true;

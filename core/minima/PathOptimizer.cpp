@@ -323,10 +323,18 @@ Path PathOptimizer::optimize(const Path& input, unsigned long seed,
         return path;
     // The detours' kinks, a fraction of a check step each, tightened away
     // with fine checks: what a descent from an earlier path gains, at a
-    // fraction of its cost.
-    if (Path detoured = path; detours_ && detourFineContacts(context_, detoured, rng)) {
-        tighten(detoured, fine, ptc, 25, rng);
-        return detoured;
+    // fraction of its cost. The windings certify that no obstacle (nor
+    // robot) came to lie between the path and its detours.
+    if (detours_) {
+        Path detoured = path;
+        if (detourFineContacts(context_, detoured, rng, ptc)) {
+            tighten(detoured, fine, ptc, 25, rng);
+            dropRedundant(detoured, fine);
+            const Scene& scene = context_.scene();
+            if (!windingsDiffer(windings(scene, context_, path),
+                                windings(scene, context_, detoured)))
+                return detoured;
+        }
     }
     // The latest round's path that the fine check passes, else the input if
     // it does: checked only now, when it is needed (the last round's is

@@ -95,12 +95,10 @@ class PathOptimizer {
     const LevelContext& context_;
     /// Whether a descent's result that the fine check refuses gets detours
     /// around its contacts (FineDetour.h) before an earlier path is descended
-    /// again with fine checks. On planar levels only, where the fidelity
-    /// suite's oracle counts the classes of the minima it gives (same counts
-    /// over 20 seeds, full recall 1.4 to 2 times sooner). On the drone's
-    /// 17-dof level among two arms it listed five variants of one way past
-    /// the arms with seeds 3 and 4, where the old repair did with seed 6
-    /// (seeds 1 to 9): no oracle there tells which is the better.
+    /// again with fine checks: on planar levels only, whose windings certify
+    /// that a detour kept the class and where the fidelity suite's oracle
+    /// counts the classes of the minima it gives; off the plane nothing
+    /// checks either.
     bool detours_;
 };
 

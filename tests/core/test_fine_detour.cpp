@@ -1,7 +1,7 @@
 // The optimizer's repair of grazed contacts (minima/FineDetour): a motion
 // that the coarse check passes and the fine one refuses gets a short detour
 // that the fine check passes, on the same side of the obstacle; a motion
-// through the obstacle gets none.
+// through the obstacle gets none, and a stop request ends it.
 #include <QtTest>
 
 #include <cmath>
@@ -77,7 +77,7 @@ class TestFineDetour : public QObject {
         for (unsigned long seed : {1ul, 2ul, 3ul, 4ul, 5ul}) {
             Path path = *grazing;
             std::mt19937_64 rng(seed);
-            QVERIFY(detourFineContacts(c, path, rng));
+            QVERIFY(detourFineContacts(c, path, rng, ompl::base::plannerNonTerminatingCondition()));
             QVERIFY(path.size() > 2);
             QVERIFY(c.pathValid(path, c.fineSi()));
             QCOMPARE(path.front(), grazing->front());
@@ -91,12 +91,26 @@ class TestFineDetour : public QObject {
     }
 
     void noDetourThroughThePillar() {
+        // A motion that the coarse check refuses too is no grazed contact:
+        // left for the caller, however the detours would chase round it.
         auto p = pillar();
         const LevelContext& c = *p->context;
         Path path = {{-0.5, 0.0}, {0.5, 0.0}};
         QVERIFY(!c.checkMotion(path[0], path[1], c.si()));
         std::mt19937_64 rng(1);
-        QVERIFY(!detourFineContacts(c, path, rng));
+        QVERIFY(!detourFineContacts(c, path, rng, ompl::base::plannerNonTerminatingCondition()));
+        QCOMPARE(path.size(), size_t(2));
+    }
+
+    void stopsWhenTold() {
+        auto p = pillar();
+        const LevelContext& c = *p->context;
+        const std::optional<Path> grazing = grazingMotion(c);
+        QVERIFY(grazing);
+        Path path = *grazing;
+        std::mt19937_64 rng(1);
+        QVERIFY(!detourFineContacts(c, path, rng,
+                                    ompl::base::PlannerTerminationCondition([] { return true; })));
     }
 
     void optimizedPathsPassTheFineCheck() {
