@@ -15,8 +15,11 @@ constexpr int kDraws = 48;
 constexpr double kFarthest = 8.0;
 
 /// Where along a -> b the first refused state lies, as a fraction of the
-/// motion, stepping at the fine resolution as the fine check does; the
-/// middle should it find none.
+/// motion, stepping by the fine resolution's segment length; the middle
+/// should it find none. Not always the point the fine validator refuses
+/// (its checkMotion() with the last valid state placed some contacts
+/// elsewhere on the tee and the Bhattacharya square): only a point to draw
+/// detours about, which a fine step either way does not move much.
 double firstContact(const LevelContext& c, const std::vector<double>& a,
                     const std::vector<double>& b) {
     const double step = c.fineSi()->getStateSpace()->getLongestValidSegmentLength();
