@@ -34,6 +34,7 @@ add_library(mex_core
   explorer/Snapshots.cpp
   roadmap/Roadmap.cpp
   roadmap/AlternativePaths.cpp
+  roadmap/ConnectTrees.cpp
   roadmap/WindingRoutes.cpp
   roadmap/KShortestPaths.cpp
   roadmap/SparseRoadmap.cpp

@@ -4,8 +4,10 @@
 
 #include <array>
 #include <deque>
+#include <memory>
 
 #include "explorer/Explorer.h"
+#include "roadmap/ConnectTrees.h"
 #include "roadmap/DenseRoadmap.h"
 #include "roadmap/SparseRoadmap.h"
 
@@ -22,6 +24,13 @@ struct Explorer::Expansion {
     long samples = 0;
     long valid = 0;  ///< Samples that were free.
     long taken = 0;  ///< Free samples the sparse roadmap took (guard, connector, cycle).
+    /// Samples at which grow next runs connectByTrees while start and goal
+    /// are not joined, and at which it last did.
+    long connectAt = Explorer::kFirstRound, connectedAt = 0;
+    /// The tree search between start and goal, until it joined them, and
+    /// the generator of its targets.
+    std::unique_ptr<ConnectTrees> trees;
+    Rng treesRng;
     int candidatesTried = 0;
     int firstTried = 0;        ///< Candidates of first searches (Explorer::Search::First).
     std::vector<Path> hidden;  ///< Cycling minima found and not listed.

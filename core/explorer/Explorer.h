@@ -88,12 +88,27 @@ class Explorer {
   private:
     struct Expansion;
     Expansion& expansionOf(int id);
-    /// Draws one sample of node \p id's expansion into \p out: uniform on
-    /// level 1 at the root, else a free base sample near the minimum lifted
+    /// Draws one sample of node \p id's expansion from \p rng into \p out:
+    /// uniform on level 1 at the root, else a free base sample near the minimum lifted
     /// with a uniform fiber (paper Alg. 3). False when the base sample
     /// collided, leaving nothing to lift; the lift is not checked here
     /// (drawBatch checks the lifts on every core).
-    bool sampleBundle(Expansion& e, int id, std::vector<double>& out);
+    bool sampleBundle(Expansion& e, int id, Rng& rng, std::vector<double>& out);
+    /// Grows node \p id's tree search between start and goal (ConnectTrees)
+    /// toward \p targets more targets that sampleBundle draws. grow runs it
+    /// while the sparse roadmap has not joined start and goal, from
+    /// kFirstRound samples on and each time they double, with as many
+    /// targets as samples were drawn since: the search costs about what the
+    /// samples did. A path found joins the sparse roadmap as a chain and the
+    /// dense one vertex by vertex.
+    void connectByTrees(Expansion& e, int id, long targets,
+                        const ompl::base::PlannerTerminationCondition& cancel);
+    /// The tree search's step, a fraction of the visibility radius: steps
+    /// of the radius itself ended in collision in 97 of 100 extensions in
+    /// the Solovey tee's corridors, one disk wide; at a third of it the
+    /// trees met by 4000 samples with seeds 1, 2, 3 and 5 (seed 4's
+    /// roadmap joined start and goal on its own).
+    static constexpr double kTreeStep = 1.0 / 3.0;
     /// Draws the next batch of node \p id's expansion into
     /// Expansion::drawn (kBatch samples, kBusyBatch while the roadmap takes
     /// many), then checks them and probes the sparse roadmap for them on

@@ -11,6 +11,7 @@
 #include "explorer/Expansion.h"
 #include "explorer/Explorer.h"
 #include "minima/Deformation.h"
+#include "roadmap/ConnectTrees.h"
 #include "roadmap/DenseRoadmap.h"
 #include "roadmap/SparseRoadmap.h"
 
@@ -18,13 +19,13 @@ namespace ob = ompl::base;
 
 namespace mex {
 
-bool Explorer::sampleBundle(Expansion& e, int id, std::vector<double>& x) {
+bool Explorer::sampleBundle(Expansion& e, int id, Rng& rng, std::vector<double>& x) {
     const MinimumNode& node = tree_.node(id);
     const int k = node.level + 1;
     const LevelContext& top = *contexts_[k];
     x.resize(top.level().reals());
     if (node.parent < 0 && k == 0) {  // the root: uniform on level 1
-        top.sampler().sample(e.rng, x.data());
+        top.sampler().sample(rng, x.data());
         return true;
     }
     // Component restriction sampling (paper Alg. 3): a base sample near the
@@ -34,10 +35,10 @@ bool Explorer::sampleBundle(Expansion& e, int id, std::vector<double>& x) {
     std::vector<double> b;
     const DenseRoadmap* baseGraph = denseRoadmap(node.parent);
     const double graphShare = 0.2;
-    if (baseGraph && baseGraph->graph().vertexCount() > 2 && u(e.rng) < graphShare) {
+    if (baseGraph && baseGraph->graph().vertexCount() > 2 && u(rng) < graphShare) {
         // Graph sampling: any known free base configuration.
         std::uniform_int_distribution<int> pick(0, baseGraph->graph().capacity() - 1);
-        b = baseGraph->graph().config(pick(e.rng));
+        b = baseGraph->graph().config(pick(rng));
     } else {
         // Towards the minimum: a point along it, spread by rho.
         // The minimum resampled once per expansion, not per sample: resampling
@@ -48,7 +49,7 @@ bool Explorer::sampleBundle(Expansion& e, int id, std::vector<double>& x) {
             e.towards = resample(base, node.path, 65);
         }
         const Path& one = e.towards;
-        const double s = u(e.rng) * 64.0;
+        const double s = u(rng) * 64.0;
         const int i = std::min(63, static_cast<int>(s));
         b = base.interpolate(one[i], one[i + 1], s - i);
         // Spread by rho: wider spreads reach classes whose projections still
@@ -56,17 +57,17 @@ bool Explorer::sampleBundle(Expansion& e, int id, std::vector<double>& x) {
         std::normal_distribution<double> n(
             0.0, params_.biasFactor * base.measure() / std::sqrt(double(b.size())));
         for (double& v : b)
-            v += n(e.rng);
+            v += n(rng);
     }
     // The epsilon-neighbourhood perturbation helps through narrow passages.
     const double eps = params_.perturbationFactor * base.measure();
     for (double& v : b)
-        v += (2.0 * u(e.rng) - 1.0) * eps;
+        v += (2.0 * u(rng) - 1.0) * eps;
     base.sampler().normalize(b.data());
     if (!base.isValid(b))
         return false;  // admissible: its lifts would all collide
     std::vector<double> any(x.size()), fiber(bundle_->fiberReals(k - 1));
-    top.sampler().sample(e.rng, any.data());
+    top.sampler().sample(rng, any.data());
     bundle_->fiber(k - 1, any.data(), fiber.data());
     bundle_->lift(k - 1, b.data(), fiber.data(), x.data());
     return true;
@@ -110,6 +111,11 @@ std::optional<ExpansionResult::Stop> Explorer::grow(Expansion& e, int id, long s
             return Stop::TimeCap;
         } else if (result.samples >= roundEnd) {
             return std::nullopt;  // the round is over
+        }
+        if (!e.sparse.solved() && e.samples >= e.connectAt) {
+            connectByTrees(e, id, e.samples - e.connectedAt, cancel);
+            e.connectedAt = e.samples;
+            e.connectAt = 2 * e.samples;
         }
         if (e.drawn.empty())
             drawBatch(e, id, cancel);
@@ -156,7 +162,7 @@ void Explorer::drawBatch(Expansion& e, int id, const ob::PlannerTerminationCondi
     e.takenAtBatch = e.taken;
     for (int k = 0; k < batch; ++k) {
         Expansion::Drawn& d = e.drawn.emplace_back();
-        if (!sampleBundle(e, id, d.x))
+        if (!sampleBundle(e, id, e.rng, d.x))
             continue;
         if (bridging)
             d.valid = top.isValid(d.x) || bridge(e, top, d.x);
@@ -179,6 +185,32 @@ void Explorer::drawBatch(Expansion& e, int id, const ob::PlannerTerminationCondi
         if (!cancel)
             probed[k]->probe = e.sparse.probe(probed[k]->x, std::move(near[k]));
     });
+}
+
+void Explorer::connectByTrees(Expansion& e, int id, long targets,
+                              const ob::PlannerTerminationCondition& cancel) {
+    const LevelContext& c = *contexts_[tree_.node(id).level + 1];
+    if (!e.trees) {
+        e.trees = std::make_unique<ConnectTrees>(c, c.level().start, c.level().goal,
+                                                 kTreeStep * e.sparse.delta());
+        // A generator of its own, seeded by the node: the roadmap's samples
+        // stay those that the expansion's generator draws without it.
+        std::seed_seq seeds{static_cast<unsigned long>(params_.seed),
+                            static_cast<unsigned long>(id)};
+        e.treesRng.seed(seeds);
+    }
+    // Targets drawn as the roadmap's samples are (about the selected
+    // minimum), so that the path found projects onto it as theirs do.
+    const TargetSampler draw = [&](std::vector<double>& x) {
+        return sampleBundle(e, id, e.treesRng, x);
+    };
+    const Path path = e.trees->grow(draw, targets, cancel);
+    if (path.empty())
+        return;
+    e.sparse.addChain(path);
+    for (size_t i = 1; i + 1 < path.size(); ++i)
+        e.dense.add(path[i]);
+    e.trees.reset();  // joined: the roadmaps take it from here
 }
 
 bool Explorer::bridge(Expansion& e, const LevelContext& c, std::vector<double>& x) {

@@ -37,6 +37,21 @@ void SparseRoadmap::setStartGoal(const std::vector<double>& start,
     }
 }
 
+void SparseRoadmap::addChain(const Path& path) {
+    int previous = start();
+    for (size_t i = 1; i + 1 < path.size(); ++i) {
+        const int id = graph_.addVertex(path[i]);
+        component_.push_back(id);
+        graph_.addEdge(previous, id);
+        unite(previous, id);
+        previous = id;
+    }
+    if (path.size() >= 2) {
+        graph_.addEdge(previous, goal());
+        unite(previous, goal());
+    }
+}
+
 bool SparseRoadmap::solved() const {
     return graph_.capacity() >= 2 && find(0) == find(1);
 }

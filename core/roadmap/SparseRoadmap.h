@@ -49,6 +49,10 @@ class SparseRoadmap {
     /// Offers the valid configuration \p x to the roadmap.
     /// \p probe, when given, holds checks made ahead for \p x (see Probe).
     Added add(const std::vector<double>& x, const Probe* probe = nullptr);
+    /// Adds the waypoints of \p path, a path from start to goal whose motions
+    /// are valid (ConnectTrees), as a chain of vertices from start to goal:
+    /// guards where a tree search crossed a passage that no sample reached.
+    void addChain(const Path& path);
     /// Vertices within delta of \p x, nearest first (not thread-safe: the
     /// nearest-neighbour index keeps its query).
     std::vector<int> near(const std::vector<double>& x) const;

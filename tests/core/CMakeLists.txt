@@ -10,6 +10,8 @@ mex_add_test(test_bundle SOURCES test_bundle.cpp LIBS mex_core)
 mex_add_test(test_explorer SOURCES test_explorer.cpp LIBS mex_core)
 # The optimizer's detours around contacts that only the fine check sees.
 mex_add_test(test_fine_detour SOURCES test_fine_detour.cpp LIBS mex_core)
+# The tree search that joins start and goal across narrow passages.
+mex_add_test(test_connect_trees SOURCES test_connect_trees.cpp LIBS mex_core)
 # The explorer's sampling threads: each index once, on two threads at once.
 mex_add_test(test_core_pool SOURCES test_core_pool.cpp LIBS mex_core)
 mex_add_test(test_cli SOURCES test_cli.cpp LIBS Qt5::Gui)

@@ -1,0 +1,93 @@
+#include "roadmap/ConnectTrees.h"
+
+#include <algorithm>
+
+#include "roadmap/Roadmap.h"
+
+namespace mex {
+
+/// One tree: its vertices (indexed for nearest-neighbour queries) and each
+/// vertex's parent, -1 at the root.
+struct ConnectTrees::Tree {
+    explicit Tree(const LevelContext& context) : graph(context) {}
+    Roadmap graph;
+    std::vector<int> parent;
+
+    int add(const std::vector<double>& x, int from) {
+        parent.push_back(from);
+        return graph.addVertex(x);
+    }
+    /// Configurations from \p v up to the root.
+    Path branch(int v) const {
+        Path p;
+        for (; v >= 0; v = parent[v])
+            p.push_back(graph.config(v));
+        return p;
+    }
+};
+
+ConnectTrees::ConnectTrees(const LevelContext& context, const std::vector<double>& start,
+                           const std::vector<double>& goal, double range)
+    : context_(context),
+      range_(range),
+      fromStart_(std::make_unique<Tree>(context)),
+      fromGoal_(std::make_unique<Tree>(context)) {
+    fromStart_->add(start, -1);
+    fromGoal_->add(goal, -1);
+}
+
+ConnectTrees::~ConnectTrees() = default;
+
+int ConnectTrees::vertices() const {
+    return fromStart_->graph.vertexCount() + fromGoal_->graph.vertexCount();
+}
+
+ConnectTrees::Grown ConnectTrees::extend(Tree& tree, const std::vector<double>& target, int& at) {
+    const LevelContext& c = context_;
+    const int near = tree.graph.nearestK(c.state(target).get(), 1).front();
+    const std::vector<double>& from = tree.graph.config(near);
+    const double d = c.distance(from, target);
+    if (d <= 0.0) {
+        at = near;
+        return Grown::Reached;
+    }
+    const bool reaches = d <= range_;
+    std::vector<double> to = reaches ? target : c.interpolate(from, target, range_ / d);
+    // Both ends valid, so the motion's check between them decides.
+    if (!c.isValid(to) || !c.checkBetween(from, to, c.si()))
+        return Grown::Trapped;
+    at = tree.add(to, near);
+    return reaches ? Grown::Reached : Grown::Advanced;
+}
+
+Path ConnectTrees::grow(const TargetSampler& sample, long targets,
+                        const ompl::base::PlannerTerminationCondition& ptc) {
+    std::vector<double> target;
+    for (long i = 0; i < targets && !ptc; ++i) {
+        const bool startGrows = startGrows_;
+        startGrows_ = !startGrows_;
+        Tree& growing = startGrows ? *fromStart_ : *fromGoal_;
+        Tree& other = startGrows ? *fromGoal_ : *fromStart_;
+        int added = -1;
+        if (!sample(target) || extend(growing, target, added) == Grown::Trapped)
+            continue;
+        // The other tree steps toward the new vertex until it reaches it or
+        // is trapped (the "connect" of RRT-Connect).
+        const std::vector<double> reached = growing.graph.config(added);
+        int met = -1;
+        Grown g = Grown::Advanced;
+        while (g == Grown::Advanced && !ptc)
+            g = extend(other, reached, met);
+        if (g != Grown::Reached)
+            continue;
+        Path path = fromStart_->branch(startGrows ? added : met);
+        std::reverse(path.begin(), path.end());
+        const Path toGoal = fromGoal_->branch(startGrows ? met : added);
+        // Both branches hold the meeting configuration.
+        path.insert(path.end(), toGoal.begin() + 1, toGoal.end());
+        return path;
+    }
+    return {};
+}
+
+}  // namespace mex

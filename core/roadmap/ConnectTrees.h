@@ -1,0 +1,62 @@
+#pragma once
+/// \file ConnectTrees.h
+/// A bidirectional tree search between two configurations of one level
+/// (RRT-Connect, Kuffner & LaValle 2000) that draws its targets from the
+/// caller's sampler and keeps its trees between calls. A roadmap crosses a
+/// narrow passage only once samples land in it (the Solovey tee's full
+/// level joined start and goal after 3449 to 13513 samples with seeds 1 to
+/// 5), where two trees grow into it from either side; the explorer grows
+/// them while its roadmap has not joined start and goal
+/// (Explorer::connectByTrees).
+
+#include <ompl/base/PlannerTerminationCondition.h>
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "spaces/LevelContext.h"
+
+namespace mex {
+
+class Roadmap;
+
+/// Draws a target configuration into its argument (valid or not); false
+/// when it drew none.
+using TargetSampler = std::function<bool(std::vector<double>&)>;
+
+/// Two trees, one grown from a start and one from a goal configuration.
+class ConnectTrees {
+  public:
+    /// Trees on \p context's level rooted at \p start and \p goal (both
+    /// valid), grown by steps of at most \p range.
+    ConnectTrees(const LevelContext& context, const std::vector<double>& start,
+                 const std::vector<double>& goal, double range);
+    ~ConnectTrees();
+    ConnectTrees(const ConnectTrees&) = delete;
+    ConnectTrees& operator=(const ConnectTrees&) = delete;
+
+    /// Grows the trees toward \p targets more targets drawn by \p sample
+    /// (fewer when \p ptc stops it). Returns the path from start to goal
+    /// once the trees meet: valid waypoints, each motion at most the range
+    /// long and passed by context.checkMotion(); empty until then. Depends on
+    /// the sampler's draws only: the same draws give the same path.
+    Path grow(const TargetSampler& sample, long targets,
+              const ompl::base::PlannerTerminationCondition& ptc);
+    /// Vertices of both trees together.
+    int vertices() const;
+
+  private:
+    struct Tree;
+    enum class Grown { Trapped, Advanced, Reached };
+    /// One step of at most the range from \p tree's vertex nearest to
+    /// \p target toward it; \p at gets the vertex that the step ends on.
+    Grown extend(Tree& tree, const std::vector<double>& target, int& at);
+
+    const LevelContext& context_;
+    double range_;
+    std::unique_ptr<Tree> fromStart_, fromGoal_;
+    bool startGrows_ = true;  ///< Which tree the next target is for.
+};
+
+}  // namespace mex

@@ -1,0 +1,217 @@
+// The tree search that joins a roadmap's start and goal across a narrow
+// passage (roadmap/ConnectTrees), and the explorer's use of it: a path of
+// valid short motions from start to goal through a slit, the same path
+// whether the trees grow at once or in slices, none to an enclosed goal or
+// after a stop request; and the Solovey tee's full level, whose roadmap
+// alone joined start and goal after 7540 to 20176 samples with seeds 1, 3
+// and 6, lists its first minimum within 6000.
+#include <QtTest>
+
+#include "TestUtil.h"
+#include "exploration/Exploration.h"
+#include "explorer/Explorer.h"
+#include "roadmap/ConnectTrees.h"
+#include "roadmap/SparseRoadmap.h"
+
+using namespace mex;
+
+namespace {
+
+/// One disk (radius 0.08) in a square split by a wall with a slit 0.2 wide.
+const char* kSlit = R"(
+workspace: {min: [-1, -1, -0.1], max: [1, 1, 0.1]}
+robots:
+  - {name: disk, shape: {type: disk, radius: 0.08, height: 0.1}, space: R2, start: [-0.8, 0.6], goal: [0.8, -0.6]}
+obstacles:
+  - {name: upper, shape: {type: box, size: [0.1, 0.9, 0.2]}, pose: {xyz: [0, 0.55, 0]}}
+  - {name: lower, shape: {type: box, size: [0.1, 0.9, 0.2]}, pose: {xyz: [0, -0.55, 0]}}
+)";
+
+/// The same disk with its goal inside a closed box.
+const char* kEnclosed = R"(
+workspace: {min: [-1, -1, -0.1], max: [1, 1, 0.1]}
+robots:
+  - {name: disk, shape: {type: disk, radius: 0.08, height: 0.1}, space: R2, start: [-0.8, 0], goal: [0.6, 0]}
+obstacles:
+  - {name: west, shape: {type: box, size: [0.05, 0.5, 0.2]}, pose: {xyz: [0.4, 0, 0]}}
+  - {name: east, shape: {type: box, size: [0.05, 0.5, 0.2]}, pose: {xyz: [0.8, 0, 0]}}
+  - {name: north, shape: {type: box, size: [0.45, 0.05, 0.2]}, pose: {xyz: [0.6, 0.225, 0]}}
+  - {name: south, shape: {type: box, size: [0.45, 0.05, 0.2]}, pose: {xyz: [0.6, -0.225, 0]}}
+)";
+
+struct Level {
+    std::shared_ptr<Scene> scene;
+    Exploration e;
+    std::unique_ptr<LevelContext> context;
+};
+
+std::unique_ptr<Level> level(const char* yaml) {
+    auto l = std::make_unique<Level>();
+    l->scene = std::make_shared<Scene>(test::sceneFromText(yaml));
+    Diagnostics d;
+    if (!openBundle(l->scene, l->scene->fullBundle(), &l->e, d))
+        qFatal("%s", d.format().c_str());
+    l->context = std::make_unique<LevelContext>(*l->scene, l->e.bundle->levels().back(), 0.01);
+    return l;
+}
+
+/// Uniform targets from \p rng, counted in \p drawn.
+TargetSampler uniform(const LevelContext& c, Rng& rng, long& drawn) {
+    return [&c, &rng, &drawn](std::vector<double>& x) {
+        x.resize(c.level().reals());
+        c.sampler().sample(rng, x.data());
+        ++drawn;
+        return true;
+    };
+}
+
+constexpr double kRange = 0.1;
+
+}  // namespace
+
+class TestConnectTrees : public QObject {
+    Q_OBJECT
+
+  private slots:
+    void joinsThroughASlit() {
+        auto l = level(kSlit);
+        const LevelContext& c = *l->context;
+        const auto& start = c.level().start;
+        const auto& goal = c.level().goal;
+        QVERIFY(!c.checkMotion(start, goal));  // the wall is between them
+        for (unsigned long seed : {1ul, 2ul, 3ul}) {
+            ConnectTrees trees(c, start, goal, kRange);
+            Rng rng(seed);
+            long drawn = 0;
+            const Path path = trees.grow(uniform(c, rng, drawn), 20000,
+                                         ompl::base::plannerNonTerminatingCondition());
+            QVERIFY2(!path.empty(), qPrintable(QString("seed %1: not joined").arg(seed)));
+            QCOMPARE(path.front(), start);
+            QCOMPARE(path.back(), goal);
+            for (size_t i = 0; i < path.size(); ++i) {
+                QVERIFY(c.isValid(path[i]));
+                if (i == 0)
+                    continue;
+                QVERIFY(c.distance(path[i - 1], path[i]) <= kRange * (1 + 1e-9));
+                QVERIFY(c.checkMotion(path[i - 1], path[i]));
+            }
+            // Through the slit: some waypoint pair crosses the wall's plane
+            // between its two halves.
+            bool crossed = false;
+            for (size_t i = 1; i < path.size(); ++i)
+                if (path[i - 1][0] < 0.0 && path[i][0] >= 0.0 && std::abs(path[i][1]) < 0.1)
+                    crossed = true;
+            QVERIFY(crossed);
+        }
+    }
+
+    void slicesGiveTheSamePath() {
+        // The trees are kept between calls: growing by 50 targets at a time
+        // draws the same targets and ends on the same path as one call.
+        auto l = level(kSlit);
+        const LevelContext& c = *l->context;
+        const auto ptc = ompl::base::plannerNonTerminatingCondition();
+        ConnectTrees once(c, c.level().start, c.level().goal, kRange);
+        Rng rngOnce(7);
+        long drawnOnce = 0;
+        const Path whole = once.grow(uniform(c, rngOnce, drawnOnce), 20000, ptc);
+        QVERIFY(!whole.empty());
+        ConnectTrees sliced(c, c.level().start, c.level().goal, kRange);
+        Rng rngSliced(7);
+        long drawnSliced = 0;
+        Path path;
+        for (int call = 0; call < 400 && path.empty(); ++call)
+            path = sliced.grow(uniform(c, rngSliced, drawnSliced), 50, ptc);
+        QCOMPARE(drawnSliced, drawnOnce);
+        QCOMPARE(path, whole);
+        QCOMPARE(sliced.vertices(), once.vertices());
+    }
+
+    void noPathToAnEnclosedGoal() {
+        auto l = level(kEnclosed);
+        const LevelContext& c = *l->context;
+        ConnectTrees trees(c, c.level().start, c.level().goal, kRange);
+        Rng rng(1);
+        long drawn = 0;
+        QVERIFY(
+            trees.grow(uniform(c, rng, drawn), 3000, ompl::base::plannerNonTerminatingCondition())
+                .empty());
+        QCOMPARE(drawn, 3000l);
+        QVERIFY(trees.vertices() > 2);  // both trees grew, inside and outside
+    }
+
+    void stopsWhenAsked() {
+        auto l = level(kSlit);
+        const LevelContext& c = *l->context;
+        ConnectTrees trees(c, c.level().start, c.level().goal, kRange);
+        Rng rng(1);
+        long drawn = 0;
+        QVERIFY(trees
+                    .grow(uniform(c, rng, drawn), 20000,
+                          ompl::base::plannerAlwaysTerminatingCondition())
+                    .empty());
+        QCOMPARE(drawn, 0l);
+        QCOMPARE(trees.vertices(), 2);
+    }
+
+    void chainJoinsTheSparseRoadmap() {
+        auto l = level(kSlit);
+        const LevelContext& c = *l->context;
+        SparseRoadmap sparse(c, 0.3);
+        sparse.setStartGoal(c.level().start, c.level().goal);
+        QVERIFY(!sparse.solved());
+        ConnectTrees trees(c, c.level().start, c.level().goal, kRange);
+        Rng rng(2);
+        long drawn = 0;
+        const Path path =
+            trees.grow(uniform(c, rng, drawn), 20000, ompl::base::plannerNonTerminatingCondition());
+        QVERIFY(!path.empty());
+        sparse.addChain(path);
+        QVERIFY(sparse.solved());
+        const auto route = sparse.graph().shortestPath(sparse.start(), sparse.goal());
+        QCOMPARE(route.size(), path.size());
+        QCOMPARE(sparse.graph().toPath(route), path);
+    }
+
+    void teeFullLevelConnectsSooner() {
+        // Samples to the full level's first minimum over seeds 1 to 10
+        // (`bench scenes/solovey_tee.yaml --seeds 10`): a median 13082
+        // without the trees (7c9f7e0), 7194 with them. Seeds 1, 3 and 6 took
+        // 12651, 7540 and 20176 without, 4004 to 4005 with. (Not every seed
+        // gains: where the trees' path gives no minimum, the next search
+        // waits for the samples to double, and seed 10 went from 4360 to
+        // 8002.)
+        for (unsigned seed : {1u, 3u, 6u}) {
+            Diagnostics d;
+            auto scene =
+                std::make_shared<Scene>(loadScene(test::sourcePath("scenes/solovey_tee.yaml"), d));
+            auto fb = FiberBundle::build(*scene, *scene->bundle("123"), d);
+            QVERIFY2(fb, d.format().c_str());
+            ExplorerParams params = scene->params;
+            params.seed = seed;
+            Explorer ex(scene, fb, params);
+            int node = 0;
+            for (;;) {
+                ex.expand(node);
+                const int next = ex.tree().cheapestChild(node);
+                if (next < 0 || ex.tree().node(next).level + 1 >= fb->size())
+                    break;
+                node = next;
+            }
+            QCOMPARE(ex.tree().node(node).level + 2, fb->size());  // the full level expanded
+            const auto& children = ex.tree().node(node).children;
+            QVERIFY2(!children.empty(),
+                     qPrintable(QString("seed %1: no full-level minimum").arg(seed)));
+            long first = -1;
+            for (int child : children)
+                if (first < 0 || ex.tree().node(child).samplesWhenFound < first)
+                    first = ex.tree().node(child).samplesWhenFound;
+            QVERIFY2(first <= 6000,
+                     qPrintable(
+                         QString("seed %1: first minimum after %2 samples").arg(seed).arg(first)));
+        }
+    }
+};
+
+QTEST_APPLESS_MAIN(TestConnectTrees)
+#include "test_connect_trees.moc"
