@@ -25,8 +25,8 @@ struct Explorer::Expansion {
     long valid = 0;  ///< Samples that were free.
     long taken = 0;  ///< Free samples the sparse roadmap took (guard, connector, cycle).
     /// Samples at which grow next runs connectByTrees while start and goal
-    /// are not joined, and at which it last did.
-    long connectAt = Explorer::kFirstRound, connectedAt = 0;
+    /// are not joined.
+    long connectAt = Explorer::kFirstRound;
     /// The tree search between start and goal, until it joined them, and
     /// the generator of its targets.
     std::unique_ptr<ConnectTrees> trees;

@@ -95,14 +95,13 @@ class Explorer {
     /// (drawBatch checks the lifts on every core).
     bool sampleBundle(Expansion& e, int id, Rng& rng, std::vector<double>& out);
     /// Grows node \p id's tree search between start and goal (ConnectTrees)
-    /// toward \p targets more targets that sampleBundle draws. grow runs it
-    /// while the sparse roadmap has not joined start and goal, from
-    /// kFirstRound samples on and each time they double, with as many
-    /// targets as samples were drawn since: the search costs about what the
-    /// samples did. A path found joins the sparse roadmap as a chain and the
-    /// dense one vertex by vertex.
-    void connectByTrees(Expansion& e, int id, long targets,
-                        const ompl::base::PlannerTerminationCondition& cancel);
+    /// toward targets that sampleBundle draws, until it has drawn as many as
+    /// the expansion has samples, or \p stop. grow runs it while the sparse
+    /// roadmap has not joined start and goal, from kFirstRound samples on
+    /// and each time they double. A path found joins the sparse roadmap as
+    /// a chain and the dense one vertex by vertex. False when \p stop cut
+    /// it short: the targets owed are drawn the next time.
+    bool connectByTrees(Expansion& e, int id, const ompl::base::PlannerTerminationCondition& stop);
     /// The tree search's step, a fraction of the visibility radius: steps
     /// of the radius itself ended in collision in 97 of 100 extensions in
     /// the Solovey tee's corridors, one disk wide; at a third of it the

@@ -11,7 +11,6 @@
 #include "explorer/Expansion.h"
 #include "explorer/Explorer.h"
 #include "minima/Deformation.h"
-#include "roadmap/ConnectTrees.h"
 #include "roadmap/DenseRoadmap.h"
 #include "roadmap/SparseRoadmap.h"
 
@@ -113,9 +112,18 @@ std::optional<ExpansionResult::Stop> Explorer::grow(Expansion& e, int id, long s
             return std::nullopt;  // the round is over
         }
         if (!e.sparse.solved() && e.samples >= e.connectAt) {
-            connectByTrees(e, id, e.samples - e.connectedAt, cancel);
-            e.connectedAt = e.samples;
-            e.connectAt = 2 * e.samples;
+            // Under a time cap the search stops at it too: a late search has
+            // as many targets as half the samples drawn.
+            const double left = params_.budgetSeconds - elapsed();
+            const ob::PlannerTerminationCondition stop =
+                !bySamples && params_.budgetSeconds > 0.0
+                    ? ob::plannerOrTerminationCondition(cancel,
+                                                        ob::timedPlannerTerminationCondition(left))
+                    : cancel;
+            // Stopped part way, it goes on with the targets it owes when
+            // the expansion goes on.
+            if (connectByTrees(e, id, stop))
+                e.connectAt = 2 * e.samples;
         }
         if (e.drawn.empty())
             drawBatch(e, id, cancel);
@@ -187,30 +195,32 @@ void Explorer::drawBatch(Expansion& e, int id, const ob::PlannerTerminationCondi
     });
 }
 
-void Explorer::connectByTrees(Expansion& e, int id, long targets,
-                              const ob::PlannerTerminationCondition& cancel) {
+bool Explorer::connectByTrees(Expansion& e, int id, const ob::PlannerTerminationCondition& stop) {
     const LevelContext& c = *contexts_[tree_.node(id).level + 1];
     if (!e.trees) {
         e.trees = std::make_unique<ConnectTrees>(c, c.level().start, c.level().goal,
                                                  kTreeStep * e.sparse.delta());
-        // A generator of its own, seeded by the node: the roadmap's samples
-        // stay those that the expansion's generator draws without it.
+        // A generator of its own, seeded by the node (and the seed as the
+        // first search begins): the roadmap's samples stay those that the
+        // expansion's generator draws without it.
         std::seed_seq seeds{static_cast<unsigned long>(params_.seed),
                             static_cast<unsigned long>(id)};
         e.treesRng.seed(seeds);
     }
     // Targets drawn as the roadmap's samples are (about the selected
-    // minimum), so that the path found projects onto it as theirs do.
+    // minimum), so that the path found projects onto it as theirs do; as
+    // many in all as the roadmap has drawn samples.
     const TargetSampler draw = [&](std::vector<double>& x) {
         return sampleBundle(e, id, e.treesRng, x);
     };
-    const Path path = e.trees->grow(draw, targets, cancel);
+    const Path path = e.trees->grow(draw, e.samples - e.trees->targets(), stop);
     if (path.empty())
-        return;
+        return e.trees->targets() >= e.samples;
     e.sparse.addChain(path);
     for (size_t i = 1; i + 1 < path.size(); ++i)
         e.dense.add(path[i]);
     e.trees.reset();  // joined: the roadmaps take it from here
+    return true;
 }
 
 bool Explorer::bridge(Expansion& e, const LevelContext& c, std::vector<double>& x) {

@@ -38,8 +38,8 @@ ConnectTrees::ConnectTrees(const LevelContext& context, const std::vector<double
 
 ConnectTrees::~ConnectTrees() = default;
 
-int ConnectTrees::vertices() const {
-    return fromStart_->graph.vertexCount() + fromGoal_->graph.vertexCount();
+std::array<int, 2> ConnectTrees::vertices() const {
+    return {fromStart_->graph.vertexCount(), fromGoal_->graph.vertexCount()};
 }
 
 ConnectTrees::Grown ConnectTrees::extend(Tree& tree, const std::vector<double>& target, int& at) {
@@ -64,6 +64,7 @@ Path ConnectTrees::grow(const TargetSampler& sample, long targets,
                         const ompl::base::PlannerTerminationCondition& ptc) {
     std::vector<double> target;
     for (long i = 0; i < targets && !ptc; ++i) {
+        ++targets_;
         const bool startGrows = startGrows_;
         startGrows_ = !startGrows_;
         Tree& growing = startGrows ? *fromStart_ : *fromGoal_;
@@ -72,11 +73,13 @@ Path ConnectTrees::grow(const TargetSampler& sample, long targets,
         if (!sample(target) || extend(growing, target, added) == Grown::Trapped)
             continue;
         // The other tree steps toward the new vertex until it reaches it or
-        // is trapped (the "connect" of RRT-Connect).
+        // is trapped (the "connect" of RRT-Connect): at most the distance
+        // over the range steps, and never cut short, so that a call stopped
+        // by ptc leaves the trees as the draws so far make them.
         const std::vector<double> reached = growing.graph.config(added);
         int met = -1;
         Grown g = Grown::Advanced;
-        while (g == Grown::Advanced && !ptc)
+        while (g == Grown::Advanced)
             g = extend(other, reached, met);
         if (g != Grown::Reached)
             continue;

@@ -11,6 +11,7 @@
 
 #include <ompl/base/PlannerTerminationCondition.h>
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -18,8 +19,6 @@
 #include "spaces/LevelContext.h"
 
 namespace mex {
-
-class Roadmap;
 
 /// Draws a target configuration into its argument (valid or not); false
 /// when it drew none.
@@ -37,14 +36,17 @@ class ConnectTrees {
     ConnectTrees& operator=(const ConnectTrees&) = delete;
 
     /// Grows the trees toward \p targets more targets drawn by \p sample
-    /// (fewer when \p ptc stops it). Returns the path from start to goal
-    /// once the trees meet: valid waypoints, each motion at most the range
-    /// long and passed by context.checkMotion(); empty until then. Depends on
-    /// the sampler's draws only: the same draws give the same path.
+    /// (fewer when \p ptc stops it, between targets). Returns the path from
+    /// start to goal once the trees meet: valid waypoints, each motion at
+    /// most the range long and passed by context.checkMotion(); empty until
+    /// then. Depends on the sampler's draws only: the same draws give the
+    /// same path, in one call or in many.
     Path grow(const TargetSampler& sample, long targets,
               const ompl::base::PlannerTerminationCondition& ptc);
-    /// Vertices of both trees together.
-    int vertices() const;
+    /// Targets drawn so far, over all calls.
+    long targets() const { return targets_; }
+    /// Vertices of the tree from start and of the tree from goal.
+    std::array<int, 2> vertices() const;
 
   private:
     struct Tree;
@@ -57,6 +59,7 @@ class ConnectTrees {
     double range_;
     std::unique_ptr<Tree> fromStart_, fromGoal_;
     bool startGrows_ = true;  ///< Which tree the next target is for.
+    long targets_ = 0;
 };
 
 }  // namespace mex

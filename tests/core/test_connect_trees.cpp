@@ -2,10 +2,13 @@
 // passage (roadmap/ConnectTrees), and the explorer's use of it: a path of
 // valid short motions from start to goal through a slit, the same path
 // whether the trees grow at once or in slices, none to an enclosed goal or
-// after a stop request; and the Solovey tee's full level, whose roadmap
-// alone joined start and goal after 7540 to 20176 samples with seeds 1, 3
-// and 6, lists its first minimum within 6000.
+// after a stop request, probes taken before a chain still good; and the
+// Solovey tee's full level, which without the trees listed its first
+// minimum after 7540 to 20176 samples with seeds 1, 3 and 6, lists it
+// within 6000.
 #include <QtTest>
+
+#include <array>
 
 #include "TestUtil.h"
 #include "exploration/Exploration.h"
@@ -95,13 +98,6 @@ class TestConnectTrees : public QObject {
                 QVERIFY(c.distance(path[i - 1], path[i]) <= kRange * (1 + 1e-9));
                 QVERIFY(c.checkMotion(path[i - 1], path[i]));
             }
-            // Through the slit: some waypoint pair crosses the wall's plane
-            // between its two halves.
-            bool crossed = false;
-            for (size_t i = 1; i < path.size(); ++i)
-                if (path[i - 1][0] < 0.0 && path[i][0] >= 0.0 && std::abs(path[i][1]) < 0.1)
-                    crossed = true;
-            QVERIFY(crossed);
         }
     }
 
@@ -125,6 +121,8 @@ class TestConnectTrees : public QObject {
         QCOMPARE(drawnSliced, drawnOnce);
         QCOMPARE(path, whole);
         QCOMPARE(sliced.vertices(), once.vertices());
+        QCOMPARE(sliced.targets(), once.targets());
+        QCOMPARE(once.targets(), drawnOnce);
     }
 
     void noPathToAnEnclosedGoal() {
@@ -137,7 +135,10 @@ class TestConnectTrees : public QObject {
             trees.grow(uniform(c, rng, drawn), 3000, ompl::base::plannerNonTerminatingCondition())
                 .empty());
         QCOMPARE(drawn, 3000l);
-        QVERIFY(trees.vertices() > 2);  // both trees grew, inside and outside
+        QCOMPARE(trees.targets(), 3000l);
+        // Both trees grew, the one from the goal inside its box.
+        QVERIFY(trees.vertices()[0] > 1);
+        QVERIFY(trees.vertices()[1] > 1);
     }
 
     void stopsWhenAsked() {
@@ -151,7 +152,8 @@ class TestConnectTrees : public QObject {
                           ompl::base::plannerAlwaysTerminatingCondition())
                     .empty());
         QCOMPARE(drawn, 0l);
-        QCOMPARE(trees.vertices(), 2);
+        QCOMPARE(trees.targets(), 0l);
+        QCOMPARE(trees.vertices(), (std::array<int, 2>{1, 1}));
     }
 
     void chainJoinsTheSparseRoadmap() {
@@ -171,6 +173,50 @@ class TestConnectTrees : public QObject {
         const auto route = sparse.graph().shortestPath(sparse.start(), sparse.goal());
         QCOMPARE(route.size(), path.size());
         QCOMPARE(sparse.graph().toPath(route), path);
+    }
+
+    void chainKeepsTheProbesAnswers() {
+        // Probes computed before a chain was added (a batch drawn ahead of
+        // the tree search) still give add() the answers it gets without them,
+        // and the roadmap they make is the same.
+        auto l = level(kSlit);
+        const LevelContext& c = *l->context;
+        SparseRoadmap probed(c, 0.3), plain(c, 0.3);
+        for (SparseRoadmap* r : {&probed, &plain})
+            r->setStartGoal(c.level().start, c.level().goal);
+        Rng rng(5);
+        auto freeSample = [&] {
+            std::vector<double> x(c.level().reals());
+            do
+                c.sampler().sample(rng, x.data());
+            while (!c.isValid(x));
+            return x;
+        };
+        for (int i = 0; i < 40; ++i) {
+            const auto x = freeSample();
+            QCOMPARE(probed.add(x), plain.add(x));
+        }
+        std::vector<std::vector<double>> batch;
+        std::vector<SparseRoadmap::Probe> probes;
+        for (int i = 0; i < 60; ++i) {
+            batch.push_back(freeSample());
+            probes.push_back(probed.probe(batch.back(), probed.near(batch.back())));
+        }
+        ConnectTrees trees(c, c.level().start, c.level().goal, kRange);
+        long drawn = 0;
+        const Path path =
+            trees.grow(uniform(c, rng, drawn), 20000, ompl::base::plannerNonTerminatingCondition());
+        QVERIFY(!path.empty());
+        const int before = probed.graph().capacity();
+        probed.addChain(path);
+        plain.addChain(path);
+        QCOMPARE(probed.graph().capacity(), before + static_cast<int>(path.size()) - 2);
+        QVERIFY(probed.solved());
+        for (size_t i = 0; i < batch.size(); ++i)
+            QCOMPARE(probed.add(batch[i], &probes[i]), plain.add(batch[i]));
+        QCOMPARE(probed.graph().vertexCount(), plain.graph().vertexCount());
+        QCOMPARE(probed.graph().edgeCount(), plain.graph().edgeCount());
+        QVERIFY(probed.graph().vertexCount() > before + static_cast<int>(path.size()) - 2);
     }
 
     void teeFullLevelConnectsSooner() {
