@@ -16,6 +16,7 @@
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSignalSpy>
@@ -484,10 +485,15 @@ class TestMainWindow : public QObject {
         // Of the points where b's ribbon shows, the one half-way in distance
         // from a's: the farthest lie under b's name tag (its teal text hides
         // the halo), the nearest where both ribbons meet.
+        // Only where the pointer can go: the window (1600 wide) is wider than
+        // the test's screen (1280), and QTest moves the real cursor, which
+        // stops at the screen's edge.
+        const QRect screen = view->screen()->geometry();
         std::vector<std::pair<double, QPointF>> farFromA;
         for (int y = 20; y < view->height() - 20; y += 2)
             for (int x = 20; x < view->width() - 20; x += 2) {
-                if (countNear(before, QPointF(x, y), 1, teal) == 0 ||
+                if (!screen.contains(view->mapToGlobal(QPoint(x, y))) ||
+                    countNear(before, QPointF(x, y), 1, teal) == 0 ||
                     w.minimumAt(QPointF(x, y)) != b)
                     continue;
                 double d = 1e9;
@@ -533,7 +539,8 @@ class TestMainWindow : public QObject {
         QVERIFY(!onA.empty());
         QPointF aPoint(-1, -1);
         for (const QPointF& q : onA)
-            if (w.minimumAt(q) == a && q.x() > 10 && q.y() > 10) {
+            if (w.minimumAt(q) == a && q.x() > 10 && q.y() > 10 &&
+                screen.contains(view->mapToGlobal(q.toPoint()))) {
                 aPoint = q;
                 break;
             }
