@@ -167,7 +167,8 @@ class Explorer {
         /// that a level shows its first minimum, and the others its young
         /// roadmap holds, long before its sampling ends (the paper's
         /// explorer lists each as soon as it has it). Longer routes than
-        /// kRoundRouteSlack times the shortest are not kept.
+        /// kRoundRouteSlack times the shortest are not kept, except the
+        /// shortest route of each winding signature.
         First,
         Round,  ///< At the end of a round of sampling that is not the last.
         Last    ///< Once sampling has ended: the routes left for later too.

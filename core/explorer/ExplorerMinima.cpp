@@ -165,7 +165,11 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     // Routes come about cheapest first (via-edge routes, then Yen's), so the
     // first is the shortest; longer ones than kRoundRouteSlack times it wait
     // for the last round, where they come after the shorter ones, then those
-    // earlier rounds left.
+    // earlier rounds left. Not in a first search the shortest route of each
+    // winding signature: certainly another class than those listed, it is
+    // listed as soon as the roadmap holds it (the Bhattacharya square's
+    // fourth class, whose routes stay 1.7 times the shortest until the
+    // roadmap nears saturation, came at its last search).
     double shortest = -1.0;
     std::vector<Path> longer;
     size_t nextLonger = 0, nextDeferred = 0;
@@ -179,9 +183,8 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     size_t nextWinding = windingRoutes.routes().size() > 1 ? 0 : windingRoutes.routes().size();
     auto nextRoute = [&]() -> std::optional<Path> {
         while (routes < maxRoutes) {
-            const auto v = nextWinding < windingRoutes.routes().size()
-                               ? windingRoutes.routes()[nextWinding++]
-                               : paths.next();
+            const bool ofSignature = nextWinding < windingRoutes.routes().size();
+            const auto v = ofSignature ? windingRoutes.routes()[nextWinding++] : paths.next();
             if (v.empty())
                 break;
             ++routes;
@@ -189,7 +192,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
             const double length = c.length(raw);
             if (shortest < 0.0)
                 shortest = length;
-            if (length <= kRoundRouteSlack * shortest)
+            if (length <= kRoundRouteSlack * shortest || (first && ofSignature))
                 return raw;
             if (lastRound)
                 longer.push_back(std::move(raw));
