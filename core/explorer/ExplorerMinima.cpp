@@ -5,6 +5,7 @@
 /// the roadmaps, because it is the other half of an expansion.
 #include <algorithm>
 #include <future>
+#include <limits>
 #include <optional>
 #include <tuple>
 
@@ -171,6 +172,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     // fourth class, whose routes stay 1.7 times the shortest until the
     // roadmap nears saturation, came at its last search).
     double shortest = -1.0;
+    bool beyondSlack = false;  // of the route nextRoute returned last
     std::vector<Path> longer;
     size_t nextLonger = 0, nextDeferred = 0;
     // First the shortest route of each winding signature (planar levels):
@@ -192,7 +194,8 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
             const double length = c.length(raw);
             if (shortest < 0.0)
                 shortest = length;
-            if (length <= kRoundRouteSlack * shortest || (first && ofSignature))
+            beyondSlack = length > kRoundRouteSlack * shortest;
+            if (!beyondSlack || (first && ofSignature))
                 return raw;
             if (lastRound)
                 longer.push_back(std::move(raw));
@@ -205,6 +208,13 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
             return e.deferred[nextDeferred++];
         return std::nullopt;
     };
+    // The cheapest minimum listed under this parent (infinite while none is).
+    auto cheapestListed = [&] {
+        double least = std::numeric_limits<double>::infinity();
+        for (int child : tree_.node(id).children)
+            least = std::min(least, tree_.node(child).cost);
+        return least;
+    };
     int added = 0;
     bool exhausted = false;
     while (added < wanted && optimized < maxCandidates && sinceNew < idleCandidates && !exhausted &&
@@ -212,6 +222,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
         // Two candidates at a time, one per core; results are used in order,
         // so the tree does not depend on which thread finished first.
         std::vector<Path> raws;
+        std::vector<bool> long_;            // raws[i] is a signature's route beyond the slack
         std::vector<Windings> rawWindings;  // a first search's pair: two windings
         while (raws.size() < 2 && !cancel) {
             std::optional<Path> raw = nextRoute();
@@ -233,6 +244,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
                 continue;
             }
             raws.push_back(std::move(*raw));
+            long_.push_back(first && beyondSlack);
         }
         if (raws.empty())
             break;
@@ -310,6 +322,15 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
                 continue;
             }
             const double cost = c.length(taut);
+            // A long route's minimum may be a poor member of a class that a
+            // shorter route holds too, and stall where that one would not
+            // deform into it (the Bhattacharya square, seed 11: a 2.81
+            // minimum, then a 1.85 member of its windings listed beside it).
+            // Listed now only if its cost is within the slack of the
+            // cheapest minimum listed; else left to the later searches,
+            // unscreened.
+            if (long_[i] && cost > kRoundRouteSlack * cheapestListed())
+                continue;
             const double t =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
             const int nid = tree_.add(id, k, taut, cost, t, e.samples);
