@@ -56,3 +56,5 @@ mex_add_test(test_equivalence SOURCES test_equivalence.cpp LIBS mex_core)
 mex_add_test(test_pulling SOURCES test_pulling.cpp LIBS mex_core)
 # Candidate routes by winding signature: each once, cheapest first, no loops.
 mex_add_test(test_winding_routes SOURCES test_winding_routes.cpp LIBS mex_core)
+# First searches on a planar level: long signature routes listed early, their poor minima not.
+mex_add_test(test_first_searches SOURCES test_first_searches.cpp LIBS mex_core)

@@ -1,0 +1,118 @@
+// First searches (Explorer::Search::First) on a planar level: the shortest
+// route of each winding signature is a class not yet listed however long it
+// is, so a first search lists it as soon as the roadmap holds it, unless its
+// minimum costs more than the slack over the cheapest listed one (then a
+// poor member of a class that shorter routes hold too waits for the later
+// searches). Judged by the fidelity oracle's windings, not by the explorer's
+// own class test; nothing here depends on machine speed.
+#include <QtTest>
+
+#include <set>
+
+#include "TestUtil.h"
+#include "bench/Fidelity.h"
+#include "explorer/Explorer.h"
+
+using namespace mex;
+
+namespace {
+
+/// The Bhattacharya square's bundle level under its base level's cheapest
+/// minimum, explored with the scene's parameters and \p seed.
+struct BundleLevel {
+    std::unique_ptr<Explorer> ex;
+    int parent = -1;          ///< The expanded base minimum.
+    long samples = 0;         ///< Samples the bundle level's expansion drew.
+    std::vector<int> minima;  ///< Its minima.
+};
+
+BundleLevel exploreBundleLevel(unsigned seed) {
+    Diagnostics d;
+    auto scene =
+        std::make_shared<Scene>(loadScene(test::sourcePath("scenes/bhattacharya_square.yaml"), d));
+    auto bundle = FiberBundle::build(*scene, *scene->bundle("disks12"), d);
+    if (!bundle)
+        qFatal("%s", d.format().c_str());
+    ExplorerParams p = scene->params;
+    p.seed = seed;
+    BundleLevel b;
+    b.ex = std::make_unique<Explorer>(scene, bundle, p);
+    b.ex->expand(0);
+    b.parent = b.ex->tree().cheapestChild(0);
+    if (b.parent < 0)
+        return b;
+    b.samples = b.ex->expand(b.parent).samples;
+    b.minima = b.ex->tree().node(b.parent).children;
+    return b;
+}
+
+/// Distinct non-cycling oracle signatures of \p b's minima; \p cycling
+/// counts the cycling ones.
+std::set<std::string> signatures(const BundleLevel& b, int* cycling) {
+    std::set<std::string> found;
+    *cycling = 0;
+    const Level& level = b.ex->bundle().levels().back();
+    for (int id : b.minima) {
+        const WindingClass w = windingClass(b.ex->scene(), level, b.ex->tree().node(id).path);
+        if (w.cycling)
+            ++*cycling;
+        else
+            found.insert(w.signature);
+    }
+    return found;
+}
+
+}  // namespace
+
+class TestFirstSearches : public QObject {
+    Q_OBJECT
+  private slots:
+    void everyClassListedBeforeSamplingEnds() {
+        // Seeds whose fourth class (disk 3 passing both others on the far
+        // side, a route 1.7 times the shortest until the roadmap nears
+        // saturation) came only at the last search at 26a1c50.
+        for (unsigned seed : {2u, 3u, 4u}) {
+            const BundleLevel b = exploreBundleLevel(seed);
+            int cycling = 0;
+            const auto classes = signatures(b, &cycling);
+            QVERIFY2(classes.size() == 4 && b.minima.size() == 4 && cycling == 0,
+                     qPrintable(QString("seed %1: %2 minima, %3 classes, %4 cycling")
+                                    .arg(seed)
+                                    .arg(b.minima.size())
+                                    .arg(classes.size())
+                                    .arg(cycling)));
+            for (int id : b.minima) {
+                const long at = b.ex->tree().node(id).samplesWhenFound;
+                QVERIFY2(at < b.samples, qPrintable(QString("seed %1: minimum %2 at %3 of %4")
+                                                        .arg(seed)
+                                                        .arg(id)
+                                                        .arg(at)
+                                                        .arg(b.samples)));
+            }
+        }
+    }
+
+    void aLongRoutesPoorMinimumIsNotListed() {
+        // Seeds whose first searches optimized a long route into a 2.8
+        // minimum (the cheapest listed about 1.6): listed, it stood beside
+        // the 1.85 member of its windings that the last search found.
+        for (unsigned seed : {11u, 14u}) {
+            const BundleLevel b = exploreBundleLevel(seed);
+            int cycling = 0;
+            const auto classes = signatures(b, &cycling);
+            QVERIFY2(classes.size() == 4 && b.minima.size() == 4,
+                     qPrintable(QString("seed %1: %2 minima, %3 classes")
+                                    .arg(seed)
+                                    .arg(b.minima.size())
+                                    .arg(classes.size())));
+            for (int id : b.minima)
+                QVERIFY2(b.ex->tree().node(id).cost < 2.2,
+                         qPrintable(QString("seed %1: minimum of cost %2")
+                                        .arg(seed)
+                                        .arg(b.ex->tree().node(id).cost)));
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(TestFirstSearches)
+#include "test_first_searches.moc"
