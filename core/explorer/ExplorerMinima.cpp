@@ -222,7 +222,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
         // Two candidates at a time, one per core; results are used in order,
         // so the tree does not depend on which thread finished first.
         std::vector<Path> raws;
-        std::vector<bool> long_;            // raws[i] is a signature's route beyond the slack
+        std::vector<bool> longRoute;        // raws[i] is a signature's route beyond the slack
         std::vector<Windings> rawWindings;  // a first search's pair: two windings
         while (raws.size() < 2 && !cancel) {
             std::optional<Path> raw = nextRoute();
@@ -244,7 +244,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
                 continue;
             }
             raws.push_back(std::move(*raw));
-            long_.push_back(first && beyondSlack);
+            longRoute.push_back(first && beyondSlack);
         }
         if (raws.empty())
             break;
@@ -329,7 +329,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
             // Listed now only if its cost is within the slack of the
             // cheapest minimum listed; else left to the later searches,
             // unscreened.
-            if (long_[i] && cost > kRoundRouteSlack * cheapestListed())
+            if (longRoute[i] && cost > kRoundRouteSlack * cheapestListed())
                 continue;
             const double t =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
