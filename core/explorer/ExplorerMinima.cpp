@@ -166,11 +166,12 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     // Routes come about cheapest first (via-edge routes, then Yen's), so the
     // first is the shortest; longer ones than kRoundRouteSlack times it wait
     // for the last round, where they come after the shorter ones, then those
-    // earlier rounds left. Not in a first search the shortest route of each
-    // winding signature: certainly another class than those listed, it is
-    // listed as soon as the roadmap holds it (the Bhattacharya square's
-    // fourth class, whose routes stay 1.7 times the shortest until the
-    // roadmap nears saturation, came at its last search).
+    // earlier rounds left. In a first search the shortest route of each
+    // winding signature is optimized however long it is: certainly of a
+    // class not listed, its minimum is listed as soon as the roadmap holds
+    // it, unless it costs far more than those listed (below). Waiting, the
+    // Bhattacharya square's fourth class, whose routes stay 1.7 times the
+    // shortest until the roadmap nears saturation, came at the last search.
     double shortest = -1.0;
     bool beyondSlack = false;  // of the route nextRoute returned last
     std::vector<Path> longer;
