@@ -9,7 +9,7 @@
 
 #include <set>
 
-#include "TestUtil.h"
+#include "ExplorerFor.h"
 #include "bench/Fidelity.h"
 #include "explorer/Explorer.h"
 
@@ -27,16 +27,8 @@ struct BundleLevel {
 };
 
 BundleLevel exploreBundleLevel(unsigned seed) {
-    Diagnostics d;
-    auto scene =
-        std::make_shared<Scene>(loadScene(test::sourcePath("scenes/bhattacharya_square.yaml"), d));
-    auto bundle = FiberBundle::build(*scene, *scene->bundle("disks12"), d);
-    if (!bundle)
-        qFatal("%s", d.format().c_str());
-    ExplorerParams p = scene->params;
-    p.seed = seed;
     BundleLevel b;
-    b.ex = std::make_unique<Explorer>(scene, bundle, p);
+    b.ex = test::explorerFor("scenes/bhattacharya_square.yaml", "disks12", seed);
     b.ex->expand(0);
     b.parent = b.ex->tree().cheapestChild(0);
     if (b.parent < 0)

@@ -18,7 +18,7 @@
 
 #include <set>
 
-#include "TestUtil.h"
+#include "ExplorerFor.h"
 #include "explorer/Explorer.h"
 
 using namespace mex;
@@ -128,22 +128,18 @@ class TestSegmentClasses : public QObject {
         // Seeds that list 3 and 4 minima under the expanded base minimum
         // (the windings name 2 classes among them; measured at f9f8216).
         for (unsigned seed : {3u, 4u, 6u}) {
-            Diagnostics d;
-            auto scene = std::make_shared<Scene>(
-                loadScene(test::sourcePath("scenes/three_spheres.yaml"), d));
-            auto bundle = FiberBundle::build(*scene, *scene->bundle("remove-sphere3"), d);
-            QVERIFY2(bundle != nullptr, d.format().c_str());
-            ExplorerParams p = scene->params;
-            p.seed = seed;
-            Explorer ex(scene, bundle, p);
+            const auto explorer =
+                test::explorerFor("scenes/three_spheres.yaml", "remove-sphere3", seed);
+            Explorer& ex = *explorer;
+            const Scene& scene = ex.scene();
             ex.expand(0);
             const int parent = ex.tree().cheapestChild(0);
             QVERIFY(parent > 0);
             ex.expand(parent);
-            const Level& level = bundle->levels().back();
+            const Level& level = ex.bundle().levels().back();
             std::set<std::string> words;
             for (int id : ex.tree().node(parent).children)
-                words.insert(canonical(walk(*scene, level, ex.tree().node(id).path)));
+                words.insert(canonical(walk(scene, level, ex.tree().node(id).path)));
             const size_t listed = ex.tree().node(parent).children.size();
             QVERIFY2(listed >= 2 && words.size() == listed,
                      qPrintable(QString("seed %1: %2 minima, %3 classes")

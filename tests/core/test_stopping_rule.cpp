@@ -4,7 +4,7 @@
 // it. Every check is on samples and outcomes, none on machine speed.
 #include <QtTest>
 
-#include "TestUtil.h"
+#include "ExplorerFor.h"
 #include "bench/Fidelity.h"
 #include "explorer/Explorer.h"
 
@@ -12,18 +12,10 @@ using namespace mex;
 
 namespace {
 
+/// The scene's default bundle (test::explorerFor).
 std::unique_ptr<Explorer> explorerFor(const std::string& rel, unsigned seed,
                                       const std::function<void(ExplorerParams&)>& adjust = {}) {
-    Diagnostics d;
-    auto scene = std::make_shared<Scene>(loadScene(test::sourcePath(rel), d));
-    auto bundle = FiberBundle::build(*scene, *scene->bundle(""), d);
-    if (!bundle)
-        qFatal("%s", d.format().c_str());
-    ExplorerParams p = scene->params;
-    p.seed = seed;
-    if (adjust)
-        adjust(p);
-    return std::make_unique<Explorer>(scene, bundle, p);
+    return test::explorerFor(rel, "", seed, adjust);
 }
 
 bool endedByTheRule(ExpansionResult::Stop s) {
