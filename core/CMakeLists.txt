@@ -62,6 +62,11 @@ add_library(mex_core
   bench/ReferenceTimes.cpp
 )
 target_include_directories(mex_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The checker's and optimizer's inner loops (forward kinematics, shape pair
+# tests) run about 10 % faster at -O3 than at RelWithDebInfo's -O2 (`bench
+# --collision scenes/drone_manipulators.yaml`); no fast-math, so the results
+# are the same.
+target_compile_options(mex_core PRIVATE $<$<CONFIG:RelWithDebInfo,Release>:-O3>)
 target_link_libraries(mex_core
   PUBLIC Eigen3::Eigen mex_ompl Threads::Threads
   PRIVATE fcl yaml-cpp urdfdom::urdfdom_model assimp::assimp nlohmann_json::nlohmann_json)

@@ -1,6 +1,7 @@
 #include "collision/CollisionChecker.h"
 
 #include "collision/CollisionGeometry.h"
+#include "geometry/RigidTransform.h"
 
 namespace mex {
 
@@ -36,14 +37,17 @@ struct CollisionChecker::Body {
         const Eigen::Isometry3d r = component->linkPoses(*scene, x, links);
         out.resize(shapes.size());
         for (size_t i = 0; i < shapes.size(); ++i)
-            out[i] = links[shapes[i].link] * shapes[i].geometry->shape.origin;
+            composeRigid(links[shapes[i].link], shapes[i].geometry->shape.origin, out[i]);
         return r;
     }
     /// The world pose of every shape of a rigid body at root pose \p b.
     void placeRigid(const Eigen::Isometry3d& b, std::vector<Eigen::Isometry3d>& out) const {
         out.resize(shapes.size());
         for (size_t i = 0; i < shapes.size(); ++i)
-            out[i] = shapes[i].atLinkOrigin ? b : b * shapes[i].geometry->shape.origin;
+            if (shapes[i].atLinkOrigin)
+                out[i] = b;
+            else
+                composeRigid(b, shapes[i].geometry->shape.origin, out[i]);
     }
     /// World pose of every shape for level configuration x.
     void place(const double* x, std::vector<Eigen::Isometry3d>& links,

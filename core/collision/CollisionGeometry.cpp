@@ -47,6 +47,10 @@ bool planarOverlapZ(double az, double ah, double bz, double bh) {
     return std::abs(az - bz) <= 0.5 * (ah + bh);
 }
 
+bool round(ShapeType t) {
+    return t == ShapeType::Cylinder || t == ShapeType::Disk || t == ShapeType::Capsule;
+}
+
 /// Analytic test; returns -1 when the pair has no closed form here.
 int analytic(const CollisionGeometry& a, const Eigen::Isometry3d& ta, const CollisionGeometry& b,
              const Eigen::Isometry3d& tb) {
@@ -80,6 +84,12 @@ int analytic(const CollisionGeometry& a, const Eigen::Isometry3d& ta, const Coll
         return (q - c).squaredNorm() < a.shape.radius * a.shape.radius;
     }
     if (A == ShapeType::Box && B == ShapeType::Disk)
+        return analytic(b, tb, a, ta);
+    // A sphere against a round shape: sphereMayTouch() measures the centre's
+    // distance to it exactly (the drone's sphere against arm links).
+    if (A == ShapeType::Sphere && round(B))
+        return sphereMayTouch(ta.translation(), a.shape.radius, b, tb) ? 1 : 0;
+    if (B == ShapeType::Sphere && round(A))
         return analytic(b, tb, a, ta);
     return -1;
 }

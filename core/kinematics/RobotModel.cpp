@@ -1,5 +1,7 @@
 #include "kinematics/RobotModel.h"
 
+#include "geometry/RigidTransform.h"
+
 #include <cmath>
 #include <functional>
 #include <stdexcept>
@@ -122,15 +124,15 @@ void RobotModel::linkPoses(const Eigen::Isometry3d& base, const double* q,
     out.resize(links_.size());
     out[0] = base;
     for (const Joint& J : joints_) {
-        Eigen::Isometry3d T = out[J.parentLink] * J.origin;
+        Eigen::Isometry3d& T = out[J.childLink];
+        composeRigid(out[J.parentLink], J.origin, T);
         if (J.dofIndex >= 0) {
             const double v = q[J.dofIndex];
             if (J.type == JointType::Prismatic)
-                T.translate(v * J.axis);
+                translateLocal(T, v * J.axis);
             else
-                T.rotate(Eigen::AngleAxisd(v, J.axis));
+                rotateLocal(T, J.axis, v);
         }
-        out[J.childLink] = T;
     }
 }
 

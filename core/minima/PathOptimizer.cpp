@@ -225,15 +225,10 @@ void PathOptimizer::tighten(Path& path, const ob::SpaceInformationPtr& si,
             for (int attempt = fixedFail ? 3 : 0; attempt < 6; ++attempt) {
                 if (attempt == 3)
                     stuck[i] = moves;
-                std::vector<double> cand;
-                if (attempt == 0)
-                    cand = mid;
-                else if (attempt == 1)
-                    cand = half;
-                else if (attempt == 2)
-                    cand = context_.interpolate(fine[i], mid, 0.25);
-                else {
-                    cand = half;
+                std::vector<double> cand = attempt == 0   ? mid
+                                           : attempt == 2 ? context_.interpolate(fine[i], mid, 0.25)
+                                                          : half;
+                if (attempt >= 3) {
                     for (double& v : cand)
                         v += spread * gauss(rng);
                     context_.sampler().normalize(cand.data());

@@ -174,10 +174,10 @@ void TestCollision::chainSelfCollision() {
 }
 
 void TestCollision::separatingAxesAgreeWithFcl() {
-    // Random pairs of boxes, cylinders and capsules at random poses: the
-    // separating-axis pre-test and exact box-box answer must give FCL's
-    // answer every time, near contact included (poses drawn so that about
-    // half the pairs touch).
+    // Random pairs of boxes, cylinders, capsules and spheres at random poses:
+    // the separating-axis pre-test, the exact box-box answer and the sphere's
+    // distance to a round shape must give FCL's answer every time, near
+    // contact included (poses drawn so that about half the pairs touch).
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> u(-1.0, 1.0), len(0.05, 0.8);
     auto pose = [&] {
@@ -190,7 +190,9 @@ void TestCollision::separatingAxesAgreeWithFcl() {
     };
     auto shape = [&](int kind) {
         Shape s;
-        s.type = kind == 0 ? ShapeType::Box : kind == 1 ? ShapeType::Cylinder : ShapeType::Capsule;
+        const ShapeType kinds[4] = {ShapeType::Box, ShapeType::Cylinder, ShapeType::Capsule,
+                                    ShapeType::Sphere};
+        s.type = kinds[kind];
         s.size = Eigen::Vector3d(len(rng), len(rng), len(rng));
         s.radius = 0.3 * len(rng);
         s.length = len(rng);
@@ -198,7 +200,7 @@ void TestCollision::separatingAxesAgreeWithFcl() {
     };
     int hits = 0, misses = 0;
     for (int i = 0; i < 20000; ++i) {
-        const auto a = shape(i % 3), b = shape((i / 3) % 3);
+        const auto a = shape(i % 4), b = shape((i / 4) % 4);
         const Eigen::Isometry3d ta = pose(), tb = pose();
         fcl::CollisionRequestd request;
         fcl::CollisionResultd result;

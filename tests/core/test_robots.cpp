@@ -5,8 +5,10 @@
 #include <QXmlStreamReader>
 #include <QtTest>
 #include <map>
+#include <random>
 
 #include "TestUtil.h"
+#include "geometry/RigidTransform.h"
 #include "scene/UrdfLoader.h"
 
 using namespace mex;
@@ -90,6 +92,7 @@ class TestRobots : public QObject {
     void kukaMeshesLoaded();
     void baxterReportsMissingVisuals();
     void firstJointsSubModel();
+    void rigidTransformsMatchEigen();
 };
 
 void TestRobots::kukaForwardKinematics_data() {
@@ -193,6 +196,41 @@ void TestRobots::firstJointsSubModel() {
     // Tip of l2 at (0.5 cos q1 + ...) : planar two-link arithmetic.
     QVERIFY(std::abs(a[2].translation().x() - 0.5 * std::cos(0.4)) < 1e-12);
     QVERIFY(std::abs(a[2].translation().y() - 0.5 * std::sin(0.4)) < 1e-12);
+}
+
+void TestRobots::rigidTransformsMatchEigen() {
+    // The written-out products of forward kinematics against Eigen's, for
+    // random transforms, coordinate axes of either sign and general axes.
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    auto transform = [&] {
+        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+        t.linear() =
+            Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized())
+                .toRotationMatrix();
+        t.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng));
+        return t;
+    };
+    const Eigen::Vector3d axes[] = {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitY(),
+                                    Eigen::Vector3d::UnitZ(), Eigen::Vector3d(1, 2, -2) / 3.0};
+    for (int i = 0; i < 200; ++i) {
+        const Eigen::Isometry3d a = transform(), b = transform();
+        Eigen::Isometry3d c;
+        composeRigid(a, b, c);
+        QVERIFY(c.isApprox(a * b, 1e-12));
+        Eigen::Isometry3d alias = a;
+        composeRigid(alias, b, alias);
+        QVERIFY(alias.isApprox(a * b, 1e-12));
+        const Eigen::Vector3d& axis = axes[i % 4];
+        const double angle = 3.0 * u(rng);
+        Eigen::Isometry3d r = a;
+        rotateLocal(r, axis, angle);
+        QVERIFY(r.isApprox(a * Eigen::AngleAxisd(angle, axis), 1e-12));
+        Eigen::Isometry3d m = a;
+        translateLocal(m, angle * axis);
+        QVERIFY(m.isApprox(a * Eigen::Translation3d(angle * axis), 1e-12));
+        QCOMPARE(c.matrix().row(3), Eigen::RowVector4d(0, 0, 0, 1));
+    }
 }
 
 QTEST_APPLESS_MAIN(TestRobots)
