@@ -141,9 +141,11 @@ bool CollisionChecker::collide(const double* x, std::string* who) const {
     thread_local std::vector<Eigen::Isometry3d> links;
     thread_local std::vector<Eigen::Isometry3d> roots;
     thread_local std::vector<char> near, placed;
+    thread_local std::vector<Eigen::AlignedBox3d> boxes;
     if (poses.size() < bodies_.size())
         poses.resize(bodies_.size());
     roots.resize(bodies_.size());
+    boxes.resize(bodies_.size());
     placed.assign(bodies_.size(), 0);
     near.resize(obstacles_.size());
     auto linkName = [&](const Body& b, int shape) {
@@ -165,6 +167,19 @@ bool CollisionChecker::collide(const double* x, std::string* who) const {
         const Body& b = *bodies_[bi];
         roots[bi] = b.root(x, links, poses[bi]);
         placed[bi] = b.rigid() ? 0 : 1;
+        // A chain's box about its shapes' bounding spheres: a shape of
+        // another body outside it needs none of its pairs with the chain
+        // tested (two arms side by side, most of their 81 link pairs).
+        if (!b.rigid()) {
+            Eigen::AlignedBox3d& box = boxes[bi];
+            box.setEmpty();
+            for (size_t s = 0; s < b.shapes.size(); ++s) {
+                const Eigen::Vector3d r =
+                    Eigen::Vector3d::Constant(b.shapes[s].geometry->boundingRadius);
+                box.extend(poses[bi][s].translation() - r);
+                box.extend(poses[bi][s].translation() + r);
+            }
+        }
         const Eigen::Vector3d centre = roots[bi].translation();
         // Broad phase for rigid bodies: obstacles out of the body's sphere
         // need none of its shape pairs tested.
@@ -175,9 +190,13 @@ bool CollisionChecker::collide(const double* x, std::string* who) const {
             // Two spheres first: most obstacles are far from the body, and
             // that spares the exact test's change of frame.
             const double reach = b.radius + g.boundingRadius;
-            near[o] = !sphered ||
-                      ((centre - g.shape.origin.translation()).squaredNorm() <= reach * reach &&
-                       sphereMayTouch(centre, b.radius, g, g.shape.origin));
+            if (!b.rigid())
+                near[o] =
+                    boxes[bi].exteriorDistance(g.shape.origin.translation()) <= g.boundingRadius;
+            else
+                near[o] = !sphered ||
+                          ((centre - g.shape.origin.translation()).squaredNorm() <= reach * reach &&
+                           sphereMayTouch(centre, b.radius, g, g.shape.origin));
             anyNear = anyNear || near[o];
         }
         const auto& P = anyNear || !b.selfPairs.empty() ? shapesOf(bi) : poses[bi];
@@ -203,7 +222,13 @@ bool CollisionChecker::collide(const double* x, std::string* who) const {
                 continue;
             shapesOf(bi);
             const auto& Q = shapesOf(ci);
-            for (size_t s = 0; s < b.shapes.size(); ++s)
+            const bool chains = !b.rigid() && !c.rigid();
+            if (chains && !boxes[bi].intersects(boxes[ci]))
+                continue;
+            for (size_t s = 0; s < b.shapes.size(); ++s) {
+                if (!c.rigid() && boxes[ci].exteriorDistance(P[s].translation()) >
+                                      b.shapes[s].geometry->boundingRadius)
+                    continue;
                 for (size_t t = 0; t < c.shapes.size(); ++t)
                     if (shapesCollide(*b.shapes[s].geometry, P[s], *c.shapes[t].geometry, Q[t])) {
                         if (who)
@@ -211,6 +236,7 @@ bool CollisionChecker::collide(const double* x, std::string* who) const {
                                    linkName(c, static_cast<int>(t));
                         return true;
                     }
+            }
         }
     }
     return false;

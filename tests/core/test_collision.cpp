@@ -49,6 +49,7 @@ class TestCollision : public QObject {
     void absentRobotNeverChecked();
     void chainSelfCollision();
     void separatingAxesAgreeWithFcl();
+    void chainBoxesKeepEveryVerdict();
     void motionBetweenLeavesTheEndToTheCaller();
 };
 
@@ -256,6 +257,65 @@ void TestCollision::motionBetweenLeavesTheEndToTheCaller() {
     QVERIFY(endOnly > 10);
     QVERIFY(free > 100);
     QVERIFY(blocked > 100);
+}
+
+void TestCollision::chainBoxesKeepEveryVerdict() {
+    // Two 7-dof arms 0.5 m apart (the shipped arm): the checker skips link
+    // pairs outside each chain's box, so its verdict on both arms must be
+    // that of each arm alone (itself and the floor) and of every link pair
+    // between them tested one by one.
+    const std::string arm = MEX_SOURCE_DIR "/assets/robots/arm7.urdf";
+    const std::string yaml =
+        "workspace: {min: [-1.5, -1.5, 0], max: [1.5, 1.5, 1.6]}\n"
+        "robots:\n"
+        "  - {name: a, urdf: " +
+        arm +
+        ", space: R7, base: {xyz: [0, -0.25, 0]},\n"
+        "     start: [0, 0, 0, 0, 0, 0, 0], goal: [0, 0, 0, 0, 0, 0, 0]}\n"
+        "  - {name: b, urdf: " +
+        arm +
+        ", space: R7, base: {xyz: [0, 0.25, 0]},\n"
+        "     start: [0, 0, 0, 0, 0, 0, 0], goal: [0, 0, 0, 0, 0, 0, 0]}\n"
+        "obstacles:\n"
+        "  - {name: floor, shape: {type: box, size: [3, 3, 0.1]}, pose: {xyz: [0, 0, -0.051]}}\n"
+        "bundles:\n"
+        "  - {name: a-first, levels: [[a]]}\n"
+        "  - {name: b-first, levels: [[b]]}\n";
+    const Scene s = test::sceneFromText(yaml);
+    Diagnostics d;
+    auto fa = FiberBundle::build(s, *s.bundle("a-first"), d);
+    auto fb = FiberBundle::build(s, *s.bundle("b-first"), d);
+    QVERIFY2(fa && fb, d.format().c_str());
+    const Level& both = fa->levels()[1];
+    CollisionChecker checkBoth(s, both), checkA(s, fa->levels()[0]), checkB(s, fb->levels()[0]);
+    auto shapes = [&](int robot, const double* q) {
+        const LevelComponent& c = *both.component(robot);
+        std::vector<Eigen::Isometry3d> links;
+        c.model->linkPoses(s.robots[robot].base, q, links);
+        std::vector<std::pair<std::shared_ptr<const CollisionGeometry>, Eigen::Isometry3d>> out;
+        for (size_t l = 0; l < links.size(); ++l)
+            for (const Shape& sh : c.model->links()[l].collisions)
+                out.emplace_back(CollisionGeometry::make(sh), links[l] * sh.origin);
+        return out;
+    };
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-2.5, 2.5);
+    int between = 0, free = 0;
+    for (int i = 0; i < 4000; ++i) {
+        double x[14];
+        for (double& v : x)
+            v = u(rng);
+        bool touch = false;
+        for (const auto& [ga, ta] : shapes(0, x))
+            for (const auto& [gb, tb] : shapes(1, x + 7))
+                touch = touch || shapesCollide(*ga, ta, *gb, tb);
+        const bool expected = checkA.isValid(x) && checkB.isValid(x + 7) && !touch;
+        QVERIFY2(checkBoth.isValid(x) == expected, qPrintable(QString("configuration %1").arg(i)));
+        between += touch ? 1 : 0;
+        free += expected ? 1 : 0;
+    }
+    QVERIFY(between > 200);  // the arms reach each other often
+    QVERIFY(free > 200);
 }
 
 QTEST_APPLESS_MAIN(TestCollision)
