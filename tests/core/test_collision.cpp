@@ -260,12 +260,13 @@ void TestCollision::motionBetweenLeavesTheEndToTheCaller() {
 }
 
 void TestCollision::chainBoxesKeepEveryVerdict() {
-    // Two 7-dof arms 0.5 m apart (the shipped arm): the checker skips link
-    // pairs outside each chain's box, so its verdict on both arms must be
-    // that of each arm alone (itself and the floor) and of every link pair
-    // between them tested one by one.
+    // Two 7-dof arms 0.5 m apart (the shipped arm), a tilted post beside
+    // them, and a sphere robot among them: the checker skips the pairs of
+    // shapes and obstacles outside each chain's box, so its verdict must be
+    // that of each arm alone without obstacles (its self-collisions) and of
+    // every other pair of shapes, and of shape and obstacle, tested one by one.
     const std::string arm = MEX_SOURCE_DIR "/assets/robots/arm7.urdf";
-    const std::string yaml =
+    const std::string robots =
         "workspace: {min: [-1.5, -1.5, 0], max: [1.5, 1.5, 1.6]}\n"
         "robots:\n"
         "  - {name: a, urdf: " +
@@ -276,46 +277,68 @@ void TestCollision::chainBoxesKeepEveryVerdict() {
         arm +
         ", space: R7, base: {xyz: [0, 0.25, 0]},\n"
         "     start: [0, 0, 0, 0, 0, 0, 0], goal: [0, 0, 0, 0, 0, 0, 0]}\n"
-        "obstacles:\n"
-        "  - {name: floor, shape: {type: box, size: [3, 3, 0.1]}, pose: {xyz: [0, 0, -0.051]}}\n"
+        "  - {name: c, shape: {type: sphere, radius: 0.12}, space: R3,\n"
+        "     start: [1, 1, 1], goal: [1, 1, 1]}\n"
         "bundles:\n"
         "  - {name: a-first, levels: [[a]]}\n"
         "  - {name: b-first, levels: [[b]]}\n";
-    const Scene s = test::sceneFromText(yaml);
+    const std::string obstacles =
+        "obstacles:\n"
+        "  - {name: floor, shape: {type: box, size: [3, 3, 0.1]}, pose: {xyz: [0, 0, -0.051]}}\n"
+        "  - {name: post, shape: {type: box, size: [0.1, 0.3, 0.6]},\n"
+        "     pose: {xyz: [0.45, 0.05, 0.5], rpy: [0.3, 0.2, 0.7]}}\n";
+    const Scene s = test::sceneFromText(robots + obstacles), bare = test::sceneFromText(robots);
     Diagnostics d;
-    auto fa = FiberBundle::build(s, *s.bundle("a-first"), d);
-    auto fb = FiberBundle::build(s, *s.bundle("b-first"), d);
-    QVERIFY2(fa && fb, d.format().c_str());
-    const Level& both = fa->levels()[1];
-    CollisionChecker checkBoth(s, both), checkA(s, fa->levels()[0]), checkB(s, fb->levels()[0]);
-    auto shapes = [&](int robot, const double* q) {
-        const LevelComponent& c = *both.component(robot);
+    auto full = FiberBundle::build(s, *s.bundle("a-first"), d);
+    auto fa = FiberBundle::build(bare, *bare.bundle("a-first"), d);
+    auto fb = FiberBundle::build(bare, *bare.bundle("b-first"), d);
+    QVERIFY2(full && fa && fb, d.format().c_str());
+    const Level& all = full->levels()[1];
+    QCOMPARE(all.reals(), 17);
+    CollisionChecker checker(s, all), selfA(bare, fa->levels()[0]), selfB(bare, fb->levels()[0]);
+    using Placed = std::pair<std::shared_ptr<const CollisionGeometry>, Eigen::Isometry3d>;
+    auto shapes = [&](int robot, const double* x) {
+        const LevelComponent& c = *all.component(robot);
         std::vector<Eigen::Isometry3d> links;
-        c.model->linkPoses(s.robots[robot].base, q, links);
-        std::vector<std::pair<std::shared_ptr<const CollisionGeometry>, Eigen::Isometry3d>> out;
+        c.linkPoses(s, x, links);
+        std::vector<Placed> out;
         for (size_t l = 0; l < links.size(); ++l)
             for (const Shape& sh : c.model->links()[l].collisions)
                 out.emplace_back(CollisionGeometry::make(sh), links[l] * sh.origin);
         return out;
     };
+    auto touch = [](const std::vector<Placed>& p, const std::vector<Placed>& q) {
+        for (const auto& [ga, ta] : p)
+            for (const auto& [gb, tb] : q)
+                if (shapesCollide(*ga, ta, *gb, tb))
+                    return true;
+        return false;
+    };
+    std::vector<Placed> world;
+    for (const Obstacle& o : s.obstacles)
+        world.emplace_back(CollisionGeometry::make(o.shape), o.shape.origin);
     std::mt19937_64 rng(11);
-    std::uniform_real_distribution<double> u(-2.5, 2.5);
-    int between = 0, free = 0;
+    std::uniform_real_distribution<double> u(-2.5, 2.5), v(-0.8, 0.8), h(0.0, 1.2);
+    int between = 0, post = 0, sphere = 0, free = 0;
     for (int i = 0; i < 4000; ++i) {
-        double x[14];
-        for (double& v : x)
-            v = u(rng);
-        bool touch = false;
-        for (const auto& [ga, ta] : shapes(0, x))
-            for (const auto& [gb, tb] : shapes(1, x + 7))
-                touch = touch || shapesCollide(*ga, ta, *gb, tb);
-        const bool expected = checkA.isValid(x) && checkB.isValid(x + 7) && !touch;
-        QVERIFY2(checkBoth.isValid(x) == expected, qPrintable(QString("configuration %1").arg(i)));
-        between += touch ? 1 : 0;
+        double x[17];
+        for (int k = 0; k < 14; ++k)
+            x[k] = u(rng);
+        x[14] = v(rng), x[15] = v(rng), x[16] = h(rng);
+        const auto A = shapes(0, x), B = shapes(1, x), C = shapes(2, x);
+        const bool ab = touch(A, B), obstacle = touch(A, world) || touch(B, world);
+        const bool c = touch(C, A) || touch(C, B) || touch(C, world);
+        const bool expected = selfA.isValid(x) && selfB.isValid(x + 7) && !ab && !obstacle && !c;
+        QVERIFY2(checker.isValid(x) == expected, qPrintable(QString("configuration %1").arg(i)));
+        between += ab ? 1 : 0;
+        post += touch(A, {world[1]}) || touch(B, {world[1]}) ? 1 : 0;
+        sphere += touch(C, A) || touch(C, B) ? 1 : 0;
         free += expected ? 1 : 0;
     }
-    QVERIFY(between > 200);  // the arms reach each other often
-    QVERIFY(free > 200);
+    QVERIFY(between > 200);  // the arms reach each other often,
+    QVERIFY(post > 100);     // the post,
+    QVERIFY(sphere > 100);   // and the sphere
+    QVERIFY(free > 100);
 }
 
 QTEST_APPLESS_MAIN(TestCollision)
