@@ -51,6 +51,45 @@ bool round(ShapeType t) {
     return t == ShapeType::Cylinder || t == ShapeType::Disk || t == ShapeType::Capsule;
 }
 
+/// Squared distance between the segments \p p + s \p u and \p q + t \p v,
+/// s, t in [-1, 1] (closest points clamped in turn, Ericson 2005, 5.1.9).
+double segmentDistanceSquared(const Eigen::Vector3d& p, const Eigen::Vector3d& u,
+                              const Eigen::Vector3d& q, const Eigen::Vector3d& v) {
+    const Eigen::Vector3d r = p - q;
+    const double a = u.squaredNorm(), e = v.squaredNorm(), f = v.dot(r);
+    double s = 0.0, t = 0.0;
+    if (a <= 1e-18 && e <= 1e-18)
+        return r.squaredNorm();
+    if (a <= 1e-18) {
+        t = std::clamp(f / e, -1.0, 1.0);
+    } else {
+        const double c = u.dot(r);
+        if (e <= 1e-18) {
+            s = std::clamp(-c / a, -1.0, 1.0);
+        } else {
+            const double b = u.dot(v), den = a * e - b * b;
+            s = den > 1e-12 * a * e ? std::clamp((b * f - c * e) / den, -1.0, 1.0) : 0.0;
+            t = (b * s + f) / e;
+            if (t < -1.0 || t > 1.0) {
+                t = std::clamp(t, -1.0, 1.0);
+                s = std::clamp((t * b - c) / a, -1.0, 1.0);
+            }
+        }
+    }
+    return (r + s * u - t * v).squaredNorm();
+}
+
+/// Whether two round shapes (cylinder, disk, capsule) are surely apart: each
+/// lies in the capsule of its radius about its axis, so axes farther apart
+/// than the two radii keep them apart.
+bool capsulesApart(const CollisionGeometry& a, const Eigen::Isometry3d& ta,
+                   const CollisionGeometry& b, const Eigen::Isometry3d& tb) {
+    const double r = a.shape.radius + b.shape.radius;
+    return segmentDistanceSquared(ta.translation(), 0.5 * a.shape.length * ta.linear().col(2),
+                                  tb.translation(),
+                                  0.5 * b.shape.length * tb.linear().col(2)) > r * r;
+}
+
 /// Analytic test; returns -1 when the pair has no closed form here.
 int analytic(const CollisionGeometry& a, const Eigen::Isometry3d& ta, const CollisionGeometry& b,
              const Eigen::Isometry3d& tb) {
@@ -91,6 +130,11 @@ int analytic(const CollisionGeometry& a, const Eigen::Isometry3d& ta, const Coll
         return sphereMayTouch(ta.translation(), a.shape.radius, b, tb) ? 1 : 0;
     if (B == ShapeType::Sphere && round(A))
         return analytic(b, tb, a, ta);
+    // Two links of arms that pass each other, or of one arm: on a valid path
+    // most such pairs are apart, and their axes' distance says so before two
+    // sphere tests and the separating axes.
+    if (round(A) && round(B) && capsulesApart(a, ta, b, tb))
+        return 0;
     return -1;
 }
 

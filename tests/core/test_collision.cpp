@@ -222,6 +222,25 @@ void TestCollision::separatingAxesAgreeWithFcl() {
     QVERIFY(!shapesCollide(*box, Eigen::Isometry3d::Identity(), *box, near));
     near.translation().x() = 1.0 - 1e-6;
     QVERIFY(shapesCollide(*box, Eigen::Isometry3d::Identity(), *box, near));
+    // Parallel and coaxial round shapes (the axes' distance test has no
+    // unique closest points there), just apart and just overlapping.
+    for (ShapeType type : {ShapeType::Cylinder, ShapeType::Capsule}) {
+        Shape rod;
+        rod.type = type;
+        rod.radius = 0.1;
+        rod.length = 0.6;
+        const auto g = CollisionGeometry::make(rod);
+        const double ends = type == ShapeType::Capsule ? 0.8 : 0.6;  // coaxial, touching
+        for (const auto& [offset, hit] :
+             std::vector<std::pair<Eigen::Vector3d, bool>>{{{0.2 + 1e-6, 0, 0.3}, false},
+                                                           {{0.2 - 1e-6, 0, 0.3}, true},
+                                                           {{0, 0, ends + 1e-6}, false},
+                                                           {{0, 0, ends - 1e-6}, true}}) {
+            Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+            t.translation() = offset;
+            QCOMPARE(shapesCollide(*g, Eigen::Isometry3d::Identity(), *g, t), hit);
+        }
+    }
 }
 
 void TestCollision::motionBetweenLeavesTheEndToTheCaller() {
