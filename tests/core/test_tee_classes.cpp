@@ -212,43 +212,51 @@ class TestTeeClasses : public QObject {
 
     void everyListedMinimumIsItsOwnClass() {
         // Seeds 1-3 list 5, 4 and 4 full-level minima under the expanded
-        // second-level minimum, 2 classes by the windings (db2d4f6).
-        for (unsigned seed : {1u, 2u, 3u}) {
-            const auto explorer = test::explorerFor("scenes/solovey_tee.yaml", "123", seed);
-            Explorer& ex = *explorer;
-            const Scene& scene = ex.scene();
-            int node = 0;
-            for (int level = 0; level < 2; ++level) {
-                ex.expand(node);
-                node = ex.tree().cheapestChild(node);
-                QVERIFY(node > 0);
-            }
+        // second-level minimum with bundle 123, 2 classes by the windings;
+        // 4, 5 and 5 with bundle 321 (c9dc4e8).
+        for (const char* bundle : {"123", "321"})
+            for (unsigned seed : {1u, 2u, 3u})
+                ownClasses(bundle, seed);
+    }
+
+  private:
+    /// Checks that the full-level minima of \p bundle with \p seed differ.
+    void ownClasses(const char* bundle, unsigned seed) {
+        const auto explorer = test::explorerFor("scenes/solovey_tee.yaml", bundle, seed);
+        Explorer& ex = *explorer;
+        const Scene& scene = ex.scene();
+        int node = 0;
+        for (int level = 0; level < 2; ++level) {
             ex.expand(node);
-            const Level& level = ex.bundle().levels().back();
-            std::set<std::string> words;
-            for (int id : ex.tree().node(node).children) {
-                std::vector<std::array<Eigen::Vector2d, 3>> centres;
-                for (const auto& x : ex.tree().node(id).path) {
-                    std::array<Eigen::Vector2d, 3> c;
-                    for (const LevelComponent& comp : level.components)
-                        c[comp.robot] = comp.rootPose(scene, x.data()).translation().head<2>();
-                    centres.push_back(c);
-                }
-                // Three directions off x: the reduced word must not depend on which.
-                bool clean = true;
-                const std::string word = text(reduce(swaps(centres, 0.0123, clean)));
-                QCOMPARE(text(reduce(swaps(centres, -0.0071, clean))), word);
-                QCOMPARE(text(reduce(swaps(centres, 0.0031, clean))), word);
-                QVERIFY2(clean, qPrintable(QString("seed %1, minimum %2").arg(seed).arg(id)));
-                words.insert(word);
-            }
-            const size_t listed = ex.tree().node(node).children.size();
-            QVERIFY2(listed >= 4 && words.size() == listed,
-                     qPrintable(QString("seed %1: %2 minima, %3 classes")
-                                    .arg(seed)
-                                    .arg(listed)
-                                    .arg(words.size())));
+            node = ex.tree().cheapestChild(node);
+            QVERIFY(node > 0);
         }
+        ex.expand(node);
+        const Level& level = ex.bundle().levels().back();
+        std::set<std::string> words;
+        for (int id : ex.tree().node(node).children) {
+            std::vector<std::array<Eigen::Vector2d, 3>> centres;
+            for (const auto& x : ex.tree().node(id).path) {
+                std::array<Eigen::Vector2d, 3> c;
+                for (const LevelComponent& comp : level.components)
+                    c[comp.robot] = comp.rootPose(scene, x.data()).translation().head<2>();
+                centres.push_back(c);
+            }
+            // Three directions off x: the reduced word must not depend on which.
+            bool clean = true;
+            const std::string word = text(reduce(swaps(centres, 0.0123, clean)));
+            QCOMPARE(text(reduce(swaps(centres, -0.0071, clean))), word);
+            QCOMPARE(text(reduce(swaps(centres, 0.0031, clean))), word);
+            QVERIFY2(clean, qPrintable(QString("seed %1, minimum %2").arg(seed).arg(id)));
+            words.insert(word);
+        }
+        const size_t listed = ex.tree().node(node).children.size();
+        QVERIFY2(listed >= 4 && words.size() == listed,
+                 qPrintable(QString("bundle %1, seed %2: %3 minima, %4 classes")
+                                .arg(bundle)
+                                .arg(seed)
+                                .arg(listed)
+                                .arg(words.size())));
     }
 };
 
