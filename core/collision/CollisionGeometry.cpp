@@ -47,7 +47,8 @@ bool planarOverlapZ(double az, double ah, double bz, double bh) {
     return std::abs(az - bz) <= 0.5 * (ah + bh);
 }
 
-bool round(ShapeType t) {
+/// Whether \p t is a cylinder, disk or capsule: round about its z axis.
+bool roundShape(ShapeType t) {
     return t == ShapeType::Cylinder || t == ShapeType::Disk || t == ShapeType::Capsule;
 }
 
@@ -126,14 +127,14 @@ int analytic(const CollisionGeometry& a, const Eigen::Isometry3d& ta, const Coll
         return analytic(b, tb, a, ta);
     // A sphere against a round shape: sphereMayTouch() measures the centre's
     // distance to it exactly (the drone's sphere against arm links).
-    if (A == ShapeType::Sphere && round(B))
+    if (A == ShapeType::Sphere && roundShape(B))
         return sphereMayTouch(ta.translation(), a.shape.radius, b, tb) ? 1 : 0;
-    if (B == ShapeType::Sphere && round(A))
+    if (B == ShapeType::Sphere && roundShape(A))
         return analytic(b, tb, a, ta);
     // Two links of arms that pass each other, or of one arm: on a valid path
     // most such pairs are apart, and their axes' distance says so before two
     // sphere tests and the separating axes.
-    if (round(A) && round(B) && capsulesApart(a, ta, b, tb))
+    if (roundShape(A) && roundShape(B) && capsulesApart(a, ta, b, tb))
         return 0;
     return -1;
 }

@@ -1,11 +1,11 @@
 #pragma once
 /// \file RigidTransform.h
-/// Products of rigid transforms written out for the collision checker's
-/// inner loop. Eigen's Isometry3d product goes through its generic product
-/// of 4x4 blocks, which GCC does not inline at -O2: it and AngleAxis's
-/// rotation matrix were half of every arm check's time (`perf record` of
-/// `explore scenes/drone_manipulators.yaml --auto --minima 1`). These give
-/// the same transforms up to rounding.
+/// Products of rigid transforms written out for forward kinematics and the
+/// collision checker's inner loop. Eigen's Isometry3d product goes through
+/// its generic product of 4x4 blocks, which GCC does not inline at -O2: it
+/// and AngleAxis's rotation matrix were half of every arm check's time
+/// (`perf record` of `explore scenes/drone_manipulators.yaml --auto
+/// --minima 1`). These give the same transforms up to rounding.
 
 #include <Eigen/Geometry>
 #include <cmath>
