@@ -58,6 +58,8 @@ add_library(mex_core
   bench/BenchReport.cpp
   bench/Benchmark.cpp
   bench/BundleRanking.cpp
+  bench/SegmentClasses.cpp
+  bench/TeeClasses.cpp
   bench/Fidelity.cpp
   bench/ReferenceTimes.cpp
 )

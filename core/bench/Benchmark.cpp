@@ -10,6 +10,8 @@
 #include <set>
 
 #include "bench/Fidelity.h"
+#include "bench/SegmentClasses.h"
+#include "bench/TeeClasses.h"
 #include "collision/CollisionChecker.h"
 #include "collision/CollisionGeometry.h"
 #include "explorer/Explorer.h"
@@ -41,7 +43,9 @@ std::shared_ptr<const FiberBundle> buildOrThrow(const Scene& scene, const Bundle
 
 /// What the time to a level's expected count counts: distinct non-cycling
 /// oracle classes where the fidelity oracle applies (a variant of a found
-/// class is no new way to solve the problem), minima elsewhere.
+/// class is no new way to solve the problem), minima elsewhere. The classes
+/// are the windings', split further by the tee's and the three spheres'
+/// own oracles on their full levels.
 class ClassCount {
   public:
     ClassCount(const Scene& scene, const Level& level)
@@ -52,14 +56,28 @@ class ClassCount {
             return minima;
         const WindingClass w = windingClass(scene_, level_, path);
         if (!w.cycling)
-            seen_.insert(w.signature);
+            seen_.insert(w.signature + finer(path));
         return static_cast<int>(seen_.size());
     }
 
   private:
+    /// The word of a scene's own oracle where one reads this level (the
+    /// tee's and the three spheres' tell classes apart that the windings
+    /// put together), else nothing: appended to the windings, it can only
+    /// split their classes.
+    std::string finer(const Path& path) const {
+        if (tee_)
+            return " | " + tee::classWord(scene_, level_, path);
+        if (segments_)
+            return " | " + segments::classWord(scene_, level_, path);
+        return {};
+    }
+
     const Scene& scene_;
     const Level& level_;
     bool oracle_;
+    bool tee_ = tee::applies(scene_, level_);
+    bool segments_ = segments::applies(scene_, level_);
     std::set<std::string> seen_;
 };
 

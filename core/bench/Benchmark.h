@@ -20,7 +20,9 @@ struct LevelStats {
     int dof = 0;     ///< Its degrees of freedom.
     int minima = 0;  ///< Minima found under the expanded node.
     /// Distinct non-cycling classes among them as the fidelity oracle names
-    /// them (windingClass()); -1 where the level is not planar.
+    /// them (windingClass(), split further by tee::classWord() and
+    /// segments::classWord() where those apply); -1 where the level is not
+    /// planar.
     int classes = -1;
     int expected = -1;                ///< Count the scene declares; -1 if none.
     double timeToFirst = -1.0;        ///< Seconds from the expansion's start; -1 if none found.
@@ -76,7 +78,10 @@ BaselineRun runSingleLevel(std::shared_ptr<const Scene> scene, ExplorerParams pa
 /// moves in one horizontal plane (R2, SE2, or a segment at one height).
 bool oracleApplies(const Scene& scene, const Level& level);
 
-/// Distinct non-cycling oracle classes among \p paths on \p level.
+/// Distinct non-cycling oracle classes among \p paths on \p level: the
+/// windings' classes, split by the tee's or the three spheres' own oracle
+/// (TeeClasses.h, SegmentClasses.h) on the levels those read; -1 where
+/// oracleApplies() does not hold.
 int oracleClasses(const Scene& scene, const Level& level, const std::vector<Path>& paths);
 
 /// Validity checks per second through our checker, against the same
