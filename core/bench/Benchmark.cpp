@@ -7,6 +7,7 @@
 #include <chrono>
 #include <ctime>
 
+#include <optional>
 #include <set>
 
 #include "bench/Fidelity.h"
@@ -55,22 +56,25 @@ class ClassCount {
         if (!oracle_)
             return minima;
         const WindingClass w = windingClass(scene_, level_, path);
-        if (!w.cycling)
-            seen_.insert(w.signature + finer(path));
+        const std::optional<std::string> word = finer(path);
+        if (!w.cycling && word)
+            seen_.insert(w.signature + *word);
         return static_cast<int>(seen_.size());
     }
 
   private:
     /// The word of a scene's own oracle where one reads this level (the
     /// tee's and the three spheres' tell classes apart that the windings
-    /// put together), else nothing: appended to the windings, it can only
-    /// split their classes.
-    std::string finer(const Path& path) const {
-        if (tee_)
-            return " | " + tee::classWord(scene_, level_, path);
-        if (segments_)
-            return " | " + segments::classWord(scene_, level_, path);
-        return {};
+    /// put together), else "": appended to the windings, it can only split
+    /// their classes. None when that oracle cannot read \p path: its class
+    /// is then unknown, and it counts for none rather than for a new one.
+    std::optional<std::string> finer(const Path& path) const {
+        const std::string word = tee_        ? tee::classWord(scene_, level_, path)
+                                 : segments_ ? segments::classWord(scene_, level_, path)
+                                             : std::string("-");
+        if (word.empty())
+            return std::nullopt;
+        return tee_ || segments_ ? " | " + word : std::string();
     }
 
     const Scene& scene_;

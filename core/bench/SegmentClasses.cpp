@@ -1,5 +1,6 @@
 #include "bench/SegmentClasses.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -87,11 +88,16 @@ std::vector<std::string> walk(const Scene& scene, const Level& level, const Path
     };
     std::vector<std::string> w{g.state(at(path.front(), 0).x())};
     std::vector<double> x = path.front();
-    for (size_t i = 1; i < path.size(); ++i)
-        for (int k = 1; k <= 20; ++k) {
+    // Readings close enough that sphere 1 cannot step over a state (AB is
+    // a tenth wide in the shipped scene), and at least 20 a motion.
+    const double stride = 0.2 * std::min(g.reachA + g.reachB - (g.b - g.a), g.b - g.a);
+    for (size_t i = 1; i < path.size(); ++i) {
+        const double dx = std::abs(at(path[i], 0).x() - at(path[i - 1], 0).x());
+        const int n = std::max(20, static_cast<int>(std::ceil(dx / stride)));
+        for (int k = 1; k <= n; ++k) {
             std::vector<double> y(x.size());
             for (size_t r = 0; r < y.size(); ++r)
-                y[r] = path[i - 1][r] + (path[i][r] - path[i - 1][r]) * k / 20.0;
+                y[r] = path[i - 1][r] + (path[i][r] - path[i - 1][r]) * k / double(n);
             const std::string s = g.state(at(y, 0).x());
             if (s != w.back() && !(w.back() == "L" && s == "R") && !(w.back() == "R" && s == "L"))
                 w.push_back(s);
@@ -104,6 +110,7 @@ std::vector<std::string> walk(const Scene& scene, const Level& level, const Path
             }
             x = std::move(y);
         }
+    }
     return w;
 }
 

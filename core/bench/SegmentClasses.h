@@ -45,7 +45,8 @@ bool applies(const Scene& scene, const Level& level, Blocks* blocks = nullptr);
 
 /// The walk of \p path (applies() must hold): sphere 1's states and the
 /// crossings of spheres 2 and 3, "2+" toward +y, "3-" toward -y, each
-/// motion read at 20 points.
+/// motion read at 20 points or more, so that sphere 1 cannot step over a
+/// state between two readings.
 std::vector<std::string> walk(const Scene& scene, const Level& level, const Path& path);
 
 /// The canonical word of walk \p w (see the file's comment), one string.

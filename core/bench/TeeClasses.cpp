@@ -159,9 +159,25 @@ bool applies(const Scene& scene, const Level& level) {
     if (std::filesystem::path(scene.path).stem() != "solovey_tee" || level.components.size() != 3)
         return false;
     for (const LevelComponent& c : level.components)
-        if (c.robot < 0 || c.robot > 2 || std::abs(diskRadius(c) - kRadius) > 1e-9)
+        if (c.robot < 0 || c.robot > 2 || c.space.kind != SpaceKind::R2 ||
+            std::abs(diskRadius(c) - kRadius) > 1e-9)
             return false;
-    return true;
+    // The stem must be narrower than two disks side by side: the reading's
+    // "waits higher" label and its band assume that.
+    const Obstacle *left = nullptr, *right = nullptr;
+    for (const Obstacle& o : scene.obstacles) {
+        if (o.shape.type != ShapeType::Box)
+            continue;
+        if (o.name == "stem_left")
+            left = &o;
+        if (o.name == "stem_right")
+            right = &o;
+    }
+    if (!left || !right)
+        return false;
+    const double inner = (right->shape.origin.translation().x() - right->shape.size.x() / 2) -
+                         (left->shape.origin.translation().x() + left->shape.size.x() / 2);
+    return inner > 2 * kRadius && inner < 4 * kRadius;
 }
 
 std::string classWord(const Scene& scene, const Level& level, const Path& path) {

@@ -1,7 +1,8 @@
 #pragma once
 /// \file TeeClasses.h
 /// An oracle of its own for the Solovey tee's full level, finer than the
-/// pairwise windings (which put its minima in 2 classes where they are 5).
+/// pairwise windings (with bundle 123 and seed 1 those put its 5 minima in
+/// 2 classes; by this oracle each is a class of its own).
 /// Read along a direction a hair off x, the three disks' centres have one of
 /// 6 left-to-right orders; a path changes order by swaps of two neighbours,
 /// and at a swap one of the two passes above the other, the upper one in the
@@ -72,8 +73,9 @@ Word swaps(const std::vector<Centres>& path, double angle, bool& clean);
 std::string text(const Word& w);
 
 /// Whether this oracle reads \p level of \p scene: the shipped tee
-/// (solovey_tee) and a level with its three disks of radius 0.1, the
-/// geometry its "waits higher" threshold is set for.
+/// (solovey_tee), a level with its three planar disks of radius 0.1 (the
+/// size its "waits higher" threshold and band are set for), and a stem
+/// (boxes stem_left, stem_right) wider than one disk and narrower than two.
 bool applies(const Scene& scene, const Level& level);
 
 /// The reduced word of \p path on \p level (applies() must hold), read at

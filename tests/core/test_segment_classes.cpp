@@ -49,7 +49,7 @@ class TestSegmentClasses : public QObject {
             // Another geometry is not what the walk is for: sphere 3's
             // segment moved out of the overlap, or another file.
             Scene moved = scene;
-            moved.robots[2].lineFrom.x() = moved.robots[2].lineTo.x() = 0.95;
+            moved.robots[2].lineFrom.x() = moved.robots[2].lineTo.x() = 0.65;
             QVERIFY(!applies(moved, level));
             Scene other = scene;
             other.path = "scenes/other.yaml";
@@ -61,13 +61,13 @@ class TestSegmentClasses : public QObject {
                 minima.push_back(ex.tree().node(id).path);
             }
             const size_t listed = ex.tree().node(parent).children.size();
-            // The bench's oracle column counts by these walks too.
-            QCOMPARE(oracleClasses(scene, level, minima), static_cast<int>(words.size()));
             QVERIFY2(listed >= 2 && words.size() == listed,
                      qPrintable(QString("seed %1: %2 minima, %3 classes")
                                     .arg(seed)
                                     .arg(listed)
                                     .arg(words.size())));
+            // The bench's oracle column counts by these walks too.
+            QCOMPARE(oracleClasses(scene, level, minima), static_cast<int>(words.size()));
         }
     }
 };

@@ -73,6 +73,15 @@ class TestTeeClasses : public QObject {
         const Level& level = ex.bundle().levels().back();
         QVERIFY(applies(scene, level));
         QVERIFY(!applies(scene, ex.bundle().levels().front()));
+        // Not for another file, nor for a stem wide enough for two disks.
+        Scene other = scene;
+        other.path = "scenes/other.yaml";
+        QVERIFY(!applies(other, level));
+        Scene wide = scene;
+        for (Obstacle& o : wide.obstacles)
+            if (o.name == "stem_right")
+                o.shape.origin.translation().x() += 0.1;
+        QVERIFY(!applies(wide, level));
         std::set<std::string> words;
         std::vector<Path> minima;
         for (int id : ex.tree().node(node).children) {
@@ -83,14 +92,14 @@ class TestTeeClasses : public QObject {
             minima.push_back(ex.tree().node(id).path);
         }
         const size_t listed = ex.tree().node(node).children.size();
-        // The bench's oracle column counts by these words too.
-        QCOMPARE(oracleClasses(scene, level, minima), static_cast<int>(words.size()));
         QVERIFY2(listed >= 4 && words.size() == listed,
                  qPrintable(QString("bundle %1, seed %2: %3 minima, %4 classes")
                                 .arg(bundle)
                                 .arg(seed)
                                 .arg(listed)
                                 .arg(words.size())));
+        // The bench's oracle column counts by these words too.
+        QCOMPARE(oracleClasses(scene, level, minima), static_cast<int>(words.size()));
     }
 };
 
