@@ -56,8 +56,9 @@ class ClassCount {
         if (!oracle_)
             return minima;
         const WindingClass w = windingClass(scene_, level_, path);
-        const std::optional<std::string> word = finer(path);
-        if (!w.cycling && word)
+        if (w.cycling)
+            return static_cast<int>(seen_.size());
+        if (const std::optional<std::string> word = finer(path))
             seen_.insert(w.signature + *word);
         return static_cast<int>(seen_.size());
     }
@@ -69,12 +70,13 @@ class ClassCount {
     /// their classes. None when that oracle cannot read \p path: its class
     /// is then unknown, and it counts for none rather than for a new one.
     std::optional<std::string> finer(const Path& path) const {
-        const std::string word = tee_        ? tee::classWord(scene_, level_, path)
-                                 : segments_ ? segments::classWord(scene_, level_, path)
-                                             : std::string("-");
+        if (!tee_ && !segments_)
+            return std::string();
+        const std::string word =
+            tee_ ? tee::classWord(scene_, level_, path) : segments::classWord(scene_, level_, path);
         if (word.empty())
             return std::nullopt;
-        return tee_ || segments_ ? " | " + word : std::string();
+        return " | " + word;
     }
 
     const Scene& scene_;
