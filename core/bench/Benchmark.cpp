@@ -228,17 +228,22 @@ BaselineRun runSingleLevel(std::shared_ptr<const Scene> scene, ExplorerParams pa
                            double seconds, int expected) {
     params.seed = seed;
     Explorer ex(scene, buildOrThrow(*scene, scene->fullBundle()), params);
+    const Level& level = ex.bundle().levels().front();
     BaselineRun run;
     run.seed = seed;
+    // Its expected count in oracle classes where the oracle applies, as ours
+    // and baseline A's.
+    ClassCount classes(*scene, level);
     const auto t0 = Clock::now();
     do {
         const auto r =
             ex.expand(0, ob::timedPlannerTerminationCondition(std::max(0.0, seconds - since(t0))),
-                      {}, [&](int) {
+                      {}, [&](int id) {
                           const int n = static_cast<int>(ex.tree().node(0).children.size());
                           const double t = since(t0);
                           run.minimaOverTime.emplace_back(t, n);
-                          if (expected > 0 && n >= expected && run.timeToExpected < 0)
+                          const int count = classes.count(n, ex.tree().node(id).path);
+                          if (expected > 0 && count >= expected && run.timeToExpected < 0)
                               run.timeToExpected = t;
                       });
         run.solutions += static_cast<int>(r.added.size());
@@ -247,6 +252,10 @@ BaselineRun runSingleLevel(std::shared_ptr<const Scene> scene, ExplorerParams pa
             break;
     } while (since(t0) < seconds);
     run.distinctMinima = static_cast<int>(ex.tree().node(0).children.size());
+    std::vector<Path> found;
+    for (int child : ex.tree().node(0).children)
+        found.push_back(ex.tree().node(child).path);
+    run.classes = oracleClasses(*scene, level, found);
     run.seconds = since(t0);
     return run;
 }

@@ -70,7 +70,8 @@ BaselineRun runRrtRestarts(std::shared_ptr<const Scene> scene, const ExplorerPar
                            unsigned seed, double seconds, int expected);
 
 /// Baseline B: the explorer on the trivial bundle (the full problem only),
-/// the root expanded again and again for \p seconds.
+/// the root expanded again and again for \p seconds; \p expected counted
+/// in oracle classes where the oracle applies, as runExplorer() does.
 BaselineRun runSingleLevel(std::shared_ptr<const Scene> scene, ExplorerParams params, unsigned seed,
                            double seconds, int expected);
 

@@ -237,6 +237,12 @@ void TestCli::benchBookkeeping() {
         QVERIFY(t.toDouble() > 0);
     QCOMPARE(scene["baseline_a"].toArray().size(), 2);
     QCOMPARE(scene["baseline_b"].toArray().size(), 2);
+    // Baseline B's classes are counted too (it runs for a time as well).
+    for (const auto& b : scene["baseline_b"].toArray()) {
+        const QJsonObject run = b.toObject();
+        QVERIFY(run["classes"].toInt() >= 0);
+        QVERIFY(run["classes"].toInt() <= run["minima"].toInt());
+    }
     QFile m(md);
     QVERIFY(m.open(QIODevice::ReadOnly));
     QVERIFY(m.readAll().contains("| Crossing disks | full | 1 (2) | 2.0 | 2 |"));
