@@ -10,10 +10,8 @@ namespace {
 
 /// The radius of \p c when it is a single sphere, else 0.
 double sphereRadius(const LevelComponent& c) {
-    if (!c.model || c.model->links().size() != 1 || c.model->links()[0].collisions.size() != 1)
-        return 0.0;
-    const Shape& s = c.model->links()[0].collisions[0];
-    return s.type == ShapeType::Sphere ? s.radius : 0.0;
+    const Shape* s = c.model ? c.model->singleShape() : nullptr;
+    return s && s->type == ShapeType::Sphere ? s->radius : 0.0;
 }
 
 bool allowed(const std::string& crossing, const std::string& state) {

@@ -51,10 +51,8 @@ std::map<Swap, Word> substitutions() {
 
 /// The radius of \p c when it is a single disk, else 0.
 double diskRadius(const LevelComponent& c) {
-    if (!c.model || c.model->links().size() != 1 || c.model->links()[0].collisions.size() != 1)
-        return 0.0;
-    const Shape& s = c.model->links()[0].collisions[0];
-    return s.type == ShapeType::Disk ? s.radius : 0.0;
+    const Shape* s = c.model ? c.model->singleShape() : nullptr;
+    return s && s->type == ShapeType::Disk ? s->radius : 0.0;
 }
 
 }  // namespace

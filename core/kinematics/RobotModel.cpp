@@ -103,6 +103,12 @@ int RobotModel::linkIndex(const std::string& name) const {
     return -1;
 }
 
+const Shape* RobotModel::singleShape() const {
+    if (links_.size() != 1 || links_[0].collisions.size() != 1)
+        return nullptr;
+    return &links_[0].collisions[0];
+}
+
 int RobotModel::tipLink() const {
     // Links are in depth-first order: follow the first child until a leaf.
     int link = 0;

@@ -60,6 +60,9 @@ class RobotModel {
     int linkIndex(const std::string& name) const;
     /// The last link of the first chain (the end effector for an arm).
     int tipLink() const;
+    /// The collision shape of a one-link robot with exactly one (a disk, a
+    /// sphere); null for any other robot.
+    const Shape* singleShape() const;
 
     /// World pose of every link for root pose \p base and joint values \p q
     /// (dof() of them). \p out is resized to links().size().
