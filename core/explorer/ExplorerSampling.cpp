@@ -207,11 +207,18 @@ bool Explorer::connectByTrees(Expansion& e, int id, const ob::PlannerTermination
                             static_cast<unsigned long>(id)};
         e.treesRng.seed(seeds);
     }
-    // Targets drawn as the roadmap's samples are (about the selected
-    // minimum), so that the path found projects onto it as theirs do; as
-    // many in all as the roadmap has drawn samples.
+    // Targets uniform on the whole level, as many in all as the roadmap has
+    // drawn samples. RRT-Connect explores by its Voronoi bias, which needs
+    // targets spread over the space: drawn about the selected minimum, where
+    // the trees already are, they mostly pulled the trees along it (the
+    // tee's full level, `--minima 1`, seeds 1-20: a median 0.068 s to its
+    // minimum, 0.037 s with uniform targets). A path that does not project
+    // onto the minimum joins the roadmap all the same; the searches screen
+    // its routes as they screen any.
     const TargetSampler draw = [&](std::vector<double>& x) {
-        return sampleBundle(e, id, e.treesRng, x);
+        x.resize(c.level().reals());
+        c.sampler().sample(e.treesRng, x.data());
+        return true;
     };
     const Path path = e.trees->grow(draw, e.samples - e.trees->targets(), stop);
     if (path.empty())

@@ -1,6 +1,7 @@
 #include "roadmap/ConnectTrees.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "roadmap/Roadmap.h"
 
@@ -88,9 +89,35 @@ Path ConnectTrees::grow(const TargetSampler& sample, long targets,
         const Path toGoal = fromGoal_->branch(startGrows ? met : added);
         // Both branches hold the meeting configuration.
         path.insert(path.end(), toGoal.begin() + 1, toGoal.end());
-        return path;
+        return straightened(path);
     }
     return {};
+}
+
+Path ConnectTrees::straightened(const Path& path) const {
+    // Greedy, from each waypoint to the farthest of the next 2, 4, 8, ...
+    // (up to the first that is not joined by a valid straight motion): a
+    // few long checks per waypoint kept. Each long motion is cut into steps
+    // of at most the range, points of a motion that passed its check.
+    const LevelContext& c = context_;
+    const size_t n = path.size();
+    Path out{path.front()};
+    for (size_t i = 0; i + 1 < n;) {
+        size_t to = i + 1;
+        for (size_t step = 2;; step *= 2) {
+            const size_t j = std::min(i + step, n - 1);
+            if (j <= to || !c.checkBetween(path[i], path[j], c.si()))
+                break;
+            to = j;
+        }
+        const int pieces =
+            std::max(1, static_cast<int>(std::ceil(c.distance(path[i], path[to]) / range_)));
+        for (int k = 1; k < pieces; ++k)
+            out.push_back(c.interpolate(path[i], path[to], double(k) / pieces));
+        out.push_back(path[to]);
+        i = to;
+    }
+    return out;
 }
 
 }  // namespace mex

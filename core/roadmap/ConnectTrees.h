@@ -37,10 +37,11 @@ class ConnectTrees {
 
     /// Grows the trees toward \p targets more targets drawn by \p sample
     /// (fewer when \p ptc stops it, between targets). Returns the path from
-    /// start to goal once the trees meet: valid waypoints, each motion at
-    /// most the range long and passed by context.checkMotion(); empty until
-    /// then. Depends on the sampler's draws only: the same draws give the
-    /// same path, in one call or in many.
+    /// start to goal once the trees meet, straightened: valid waypoints,
+    /// each motion at most the range long and passed by
+    /// context.checkMotion(); empty until then. Depends on the sampler's
+    /// draws only: the same draws give the same path, in one call or in
+    /// many.
     Path grow(const TargetSampler& sample, long targets,
               const ompl::base::PlannerTerminationCondition& ptc);
     /// Targets drawn so far, over all calls.
@@ -54,6 +55,11 @@ class ConnectTrees {
     /// One step of at most the range from \p tree's vertex nearest to
     /// \p target toward it; \p at gets the vertex that the step ends on.
     Grown extend(Tree& tree, const std::vector<double>& target, int& at);
+    /// \p path with stretches replaced by straight valid motions, each cut
+    /// into steps of at most the range. The trees' branches wander wherever
+    /// their uniform targets pulled them, and joined to the roadmap as they
+    /// are, their detours became its routes.
+    Path straightened(const Path& path) const;
 
     const LevelContext& context_;
     double range_;

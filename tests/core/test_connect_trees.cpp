@@ -1,6 +1,7 @@
 // The tree search that joins a roadmap's start and goal across a narrow
 // passage (roadmap/ConnectTrees), and the explorer's use of it: a path of
-// valid short motions from start to goal through a slit, the same path
+// valid short motions from start to goal through a slit, straightened
+// (the straight motion where it is free), the same path
 // whether the trees grow at once or in slices, none to an enclosed goal or
 // after a stop request, probes taken before a chain still good; and the
 // Solovey tee's full level, which without the trees listed its first
@@ -9,6 +10,7 @@
 #include <QtTest>
 
 #include <array>
+#include <cmath>
 
 #include "TestUtil.h"
 #include "exploration/Exploration.h"
@@ -28,6 +30,14 @@ robots:
 obstacles:
   - {name: upper, shape: {type: box, size: [0.1, 0.9, 0.2]}, pose: {xyz: [0, 0.55, 0]}}
   - {name: lower, shape: {type: box, size: [0.1, 0.9, 0.2]}, pose: {xyz: [0, -0.55, 0]}}
+)";
+
+/// The same disk in an open square.
+const char* kOpen = R"(
+workspace: {min: [-1, -1, -0.1], max: [1, 1, 0.1]}
+robots:
+  - {name: disk, shape: {type: disk, radius: 0.08, height: 0.1}, space: R2, start: [-0.8, 0.6], goal: [0.8, -0.6]}
+obstacles: []
 )";
 
 /// The same disk with its goal inside a closed box.
@@ -98,6 +108,33 @@ class TestConnectTrees : public QObject {
                 QVERIFY(c.distance(path[i - 1], path[i]) <= kRange * (1 + 1e-9));
                 QVERIFY(c.checkMotion(path[i - 1], path[i]));
             }
+        }
+    }
+
+    void pathIsStraightened() {
+        // In an open square the trees meet at once, start -> a step toward
+        // the first target -> goal, a kink; straightened, the path is the
+        // straight motion from start to goal, cut into steps of the range.
+        auto l = level(kOpen);
+        const LevelContext& c = *l->context;
+        const auto& start = c.level().start;
+        const auto& goal = c.level().goal;
+        for (unsigned long seed : {1ul, 2ul, 3ul}) {
+            ConnectTrees trees(c, start, goal, kRange);
+            Rng rng(seed);
+            long drawn = 0;
+            const Path path = trees.grow(uniform(c, rng, drawn), 100,
+                                         ompl::base::plannerNonTerminatingCondition());
+            QVERIFY(!path.empty());
+            QCOMPARE(path.front(), start);
+            QCOMPARE(path.back(), goal);
+            QVERIFY2(std::abs(c.length(path) - c.distance(start, goal)) < 1e-9,
+                     qPrintable(QString("seed %1: length %2, straight %3")
+                                    .arg(seed)
+                                    .arg(c.length(path))
+                                    .arg(c.distance(start, goal))));
+            for (size_t i = 1; i < path.size(); ++i)
+                QVERIFY(c.distance(path[i - 1], path[i]) <= kRange * (1 + 1e-9));
         }
     }
 

@@ -49,9 +49,12 @@ class TestTeeClasses : public QObject {
     }
 
     void everyListedMinimumIsItsOwnClass() {
-        // Seeds 1-3 list 5, 4 and 4 full-level minima under the expanded
-        // second-level minimum with bundle 123, 2 classes by the windings;
-        // 4, 5 and 5 with bundle 321 (c9dc4e8).
+        // Seeds 1-3 list 5, 3 and 5 full-level minima under the expanded
+        // second-level minimum with bundle 123, and 4, 3 and 5 with bundle
+        // 321 (uniform, straightened tree targets; 5, 4, 4 and 4, 5, 5
+        // before). The count per seed scatters from 1 to 5 either way:
+        // seeds 1-60 of 123 list a mean 4.22 (4.25 before), seeds 1-30 of
+        // 321 4.03 (4.13). At least 3, so that several are compared.
         for (const char* bundle : {"123", "321"})
             for (unsigned seed : {1u, 2u, 3u})
                 ownClasses(bundle, seed);
@@ -92,7 +95,7 @@ class TestTeeClasses : public QObject {
             minima.push_back(ex.tree().node(id).path);
         }
         const size_t listed = ex.tree().node(node).children.size();
-        QVERIFY2(listed >= 4 && words.size() == listed,
+        QVERIFY2(listed >= 3 && words.size() == listed,
                  qPrintable(QString("bundle %1, seed %2: %3 minima, %4 classes")
                                 .arg(bundle)
                                 .arg(seed)
