@@ -106,7 +106,8 @@ class Explorer {
     /// of the radius itself ended in collision in 97 of 100 extensions in
     /// the Solovey tee's corridors, one disk wide; at a third of it the
     /// trees met by 4000 samples with seeds 1, 2, 3 and 5 (seed 4's
-    /// roadmap joined start and goal on its own).
+    /// roadmap joined start and goal on its own), with targets about the
+    /// selected minimum (before 8bc050b; not measured again since).
     static constexpr double kTreeStep = 1.0 / 3.0;
     /// Draws the next batch of node \p id's expansion into
     /// Expansion::drawn (kBatch samples, kBusyBatch while the roadmap takes

@@ -94,27 +94,42 @@ Path ConnectTrees::grow(const TargetSampler& sample, long targets,
     return {};
 }
 
-Path ConnectTrees::straightened(const Path& path) const {
-    // Greedy, from each waypoint to the farthest of the next 2, 4, 8, ...
-    // (up to the first that is not joined by a valid straight motion): a
-    // few long checks per waypoint kept. Each long motion is cut into steps
-    // of at most the range, points of a motion that passed its check.
+bool ConnectTrees::steps(const std::vector<double>& a, const std::vector<double>& b,
+                         Path& out) const {
     const LevelContext& c = context_;
+    // The tolerance keeps a step of the range itself in one piece.
+    const int pieces = std::max(1, static_cast<int>(std::ceil(c.distance(a, b) / range_ - 1e-9)));
+    out.clear();
+    std::vector<double> from = a;
+    for (int k = 1; k <= pieces; ++k) {
+        std::vector<double> to = k == pieces ? b : c.interpolate(a, b, double(k) / pieces);
+        // Each cut point and step checked as a tree's step is: the points
+        // of the whole motion's check are not those of its steps'.
+        if ((k < pieces && !c.isValid(to)) || !c.checkBetween(from, to, c.si()))
+            return false;
+        out.push_back(to);
+        from = std::move(to);
+    }
+    return true;
+}
+
+Path ConnectTrees::straightened(const Path& path) const {
+    // Greedy: from each waypoint kept, to the farthest of the next 2, 4, 8,
+    // ... waypoints, stopping at the first whose straight motion fails;
+    // a few long checks per waypoint kept.
     const size_t n = path.size();
-    Path out{path.front()};
+    Path out{path.front()}, kept, tried;
     for (size_t i = 0; i + 1 < n;) {
         size_t to = i + 1;
+        kept.assign(1, path[to]);  // the tree's own step
         for (size_t step = 2;; step *= 2) {
             const size_t j = std::min(i + step, n - 1);
-            if (j <= to || !c.checkBetween(path[i], path[j], c.si()))
+            if (j <= to || !steps(path[i], path[j], tried))
                 break;
             to = j;
+            std::swap(kept, tried);
         }
-        const int pieces =
-            std::max(1, static_cast<int>(std::ceil(c.distance(path[i], path[to]) / range_)));
-        for (int k = 1; k < pieces; ++k)
-            out.push_back(c.interpolate(path[i], path[to], double(k) / pieces));
-        out.push_back(path[to]);
+        out.insert(out.end(), kept.begin(), kept.end());
         i = to;
     }
     return out;

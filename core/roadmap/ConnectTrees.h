@@ -55,10 +55,14 @@ class ConnectTrees {
     /// One step of at most the range from \p tree's vertex nearest to
     /// \p target toward it; \p at gets the vertex that the step ends on.
     Grown extend(Tree& tree, const std::vector<double>& target, int& at);
-    /// \p path with stretches replaced by straight valid motions, each cut
-    /// into steps of at most the range. The trees' branches wander wherever
-    /// their uniform targets pulled them, and joined to the roadmap as they
-    /// are, their detours became its routes.
+    /// Whether the straight motion \p a -> \p b, cut into the fewest steps
+    /// of at most the range, has valid cut points and steps; \p out gets
+    /// the steps' ends (b last), \p a valid.
+    bool steps(const std::vector<double>& a, const std::vector<double>& b, Path& out) const;
+    /// \p path with stretches replaced by straight motions in valid steps
+    /// (steps()). The trees' branches wander wherever their uniform targets
+    /// pulled them, and joined to the roadmap as they are, their detours
+    /// became its routes.
     Path straightened(const Path& path) const;
 
     const LevelContext& context_;

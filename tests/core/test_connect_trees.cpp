@@ -112,9 +112,10 @@ class TestConnectTrees : public QObject {
     }
 
     void pathIsStraightened() {
-        // In an open square the trees meet at once, start -> a step toward
-        // the first target -> goal, a kink; straightened, the path is the
-        // straight motion from start to goal, cut into steps of the range.
+        // In an open square the trees meet with the first target: a step
+        // from start toward it, the goal tree's steps to that vertex, a
+        // kink; straightened, the path is the straight motion from start to
+        // goal, cut into steps of the range.
         auto l = level(kOpen);
         const LevelContext& c = *l->context;
         const auto& start = c.level().start;
@@ -259,11 +260,13 @@ class TestConnectTrees : public QObject {
     void teeFullLevelConnectsSooner() {
         // Samples to the full level's first minimum over seeds 1 to 10
         // (`bench scenes/solovey_tee.yaml --seeds 10`): a median 13082
-        // without the trees (7c9f7e0), 7194 with them. Seeds 1, 3 and 6 took
-        // 12651, 7540 and 20176 without, 4004 to 4005 with. (Not every seed
-        // gains: where the trees' path gives no minimum, the next search
-        // waits for the samples to double, and seed 10 went from 4360 to
-        // 8002.)
+        // without the trees (7c9f7e0), 7194 with them (targets about the
+        // selected minimum), 1506 with uniform targets and a straightened
+        // path (8bc050b). Seeds 1, 3 and 6 took 12651, 7540 and 20176
+        // without the trees, 4004, 2002 and 1006 with the old targets (at
+        // 4f72e87), 1003, 1009 and 2001 now (`explore --auto --minima 1`).
+        // (Not every seed gains: where the trees' path gives no minimum, the
+        // next search waits for the samples to double.)
         for (unsigned seed : {1u, 3u, 6u}) {
             Diagnostics d;
             auto scene =
@@ -289,7 +292,7 @@ class TestConnectTrees : public QObject {
             for (int child : children)
                 if (first < 0 || ex.tree().node(child).samplesWhenFound < first)
                     first = ex.tree().node(child).samplesWhenFound;
-            QVERIFY2(first <= 6000,
+            QVERIFY2(first <= 3000,
                      qPrintable(
                          QString("seed %1: first minimum after %2 samples").arg(seed).arg(first)));
         }

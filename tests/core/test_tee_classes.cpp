@@ -51,10 +51,11 @@ class TestTeeClasses : public QObject {
     void everyListedMinimumIsItsOwnClass() {
         // Seeds 1-3 list 5, 3 and 5 full-level minima under the expanded
         // second-level minimum with bundle 123, and 4, 3 and 5 with bundle
-        // 321 (uniform, straightened tree targets; 5, 4, 4 and 4, 5, 5
-        // before). The count per seed scatters from 1 to 5 either way:
+        // 321 (uniform tree targets and a straightened path since 8bc050b;
+        // 5, 4, 4 and 4, 5, 5 before). The count per seed scatters from 1
+        // to 5 either way, so that any floor per seed is a seed's luck:
         // seeds 1-60 of 123 list a mean 4.22 (4.25 before), seeds 1-30 of
-        // 321 4.03 (4.13). At least 3, so that several are compared.
+        // 321 4.00 (4.13). At least 3, so that several are compared.
         for (const char* bundle : {"123", "321"})
             for (unsigned seed : {1u, 2u, 3u})
                 ownClasses(bundle, seed);
