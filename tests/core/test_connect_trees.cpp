@@ -80,6 +80,31 @@ TargetSampler uniform(const LevelContext& c, Rng& rng, long& drawn) {
 
 constexpr double kRange = 0.1;
 
+/// The path of trees grown on \p c from its start to its goal toward
+/// \p targets uniform targets of seed \p seed; empty if they did not meet.
+Path joined(const LevelContext& c, unsigned long seed, long targets) {
+    ConnectTrees trees(c, c.level().start, c.level().goal, kRange);
+    Rng rng(seed);
+    long drawn = 0;
+    return trees.grow(uniform(c, rng, drawn), targets,
+                      ompl::base::plannerNonTerminatingCondition());
+}
+
+/// Checks that \p path runs from start to goal in valid steps of at most
+/// the range, each passed by the motion check.
+void verifySteps(const LevelContext& c, const Path& path) {
+    QVERIFY(!path.empty());
+    QCOMPARE(path.front(), c.level().start);
+    QCOMPARE(path.back(), c.level().goal);
+    for (size_t i = 0; i < path.size(); ++i) {
+        QVERIFY(c.isValid(path[i]));
+        if (i == 0)
+            continue;
+        QVERIFY(c.distance(path[i - 1], path[i]) <= kRange * (1 + 1e-9));
+        QVERIFY(c.checkMotion(path[i - 1], path[i]));
+    }
+}
+
 }  // namespace
 
 class TestConnectTrees : public QObject {
@@ -93,21 +118,11 @@ class TestConnectTrees : public QObject {
         const auto& goal = c.level().goal;
         QVERIFY(!c.checkMotion(start, goal));  // the wall is between them
         for (unsigned long seed : {1ul, 2ul, 3ul}) {
-            ConnectTrees trees(c, start, goal, kRange);
-            Rng rng(seed);
-            long drawn = 0;
-            const Path path = trees.grow(uniform(c, rng, drawn), 20000,
-                                         ompl::base::plannerNonTerminatingCondition());
+            const Path path = joined(c, seed, 20000);
             QVERIFY2(!path.empty(), qPrintable(QString("seed %1: not joined").arg(seed)));
-            QCOMPARE(path.front(), start);
-            QCOMPARE(path.back(), goal);
-            for (size_t i = 0; i < path.size(); ++i) {
-                QVERIFY(c.isValid(path[i]));
-                if (i == 0)
-                    continue;
-                QVERIFY(c.distance(path[i - 1], path[i]) <= kRange * (1 + 1e-9));
-                QVERIFY(c.checkMotion(path[i - 1], path[i]));
-            }
+            verifySteps(c, path);
+            if (QTest::currentTestFailed())
+                return;
         }
     }
 
@@ -121,21 +136,15 @@ class TestConnectTrees : public QObject {
         const auto& start = c.level().start;
         const auto& goal = c.level().goal;
         for (unsigned long seed : {1ul, 2ul, 3ul}) {
-            ConnectTrees trees(c, start, goal, kRange);
-            Rng rng(seed);
-            long drawn = 0;
-            const Path path = trees.grow(uniform(c, rng, drawn), 100,
-                                         ompl::base::plannerNonTerminatingCondition());
-            QVERIFY(!path.empty());
-            QCOMPARE(path.front(), start);
-            QCOMPARE(path.back(), goal);
+            const Path path = joined(c, seed, 100);
+            verifySteps(c, path);
+            if (QTest::currentTestFailed())
+                return;
             QVERIFY2(std::abs(c.length(path) - c.distance(start, goal)) < 1e-9,
                      qPrintable(QString("seed %1: length %2, straight %3")
                                     .arg(seed)
                                     .arg(c.length(path))
                                     .arg(c.distance(start, goal))));
-            for (size_t i = 1; i < path.size(); ++i)
-                QVERIFY(c.distance(path[i - 1], path[i]) <= kRange * (1 + 1e-9));
         }
     }
 
@@ -200,11 +209,7 @@ class TestConnectTrees : public QObject {
         SparseRoadmap sparse(c, 0.3);
         sparse.setStartGoal(c.level().start, c.level().goal);
         QVERIFY(!sparse.solved());
-        ConnectTrees trees(c, c.level().start, c.level().goal, kRange);
-        Rng rng(2);
-        long drawn = 0;
-        const Path path =
-            trees.grow(uniform(c, rng, drawn), 20000, ompl::base::plannerNonTerminatingCondition());
+        const Path path = joined(c, 2, 20000);
         QVERIFY(!path.empty());
         sparse.addChain(path);
         QVERIFY(sparse.solved());
