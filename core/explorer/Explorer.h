@@ -96,9 +96,9 @@ class Explorer {
     bool sampleBundle(Expansion& e, int id, Rng& rng, std::vector<double>& out);
     /// Grows node \p id's tree search between start and goal (ConnectTrees)
     /// toward targets drawn uniformly on the level, until it has drawn as
-    /// many as the expansion has samples, or \p stop. grow runs it while the sparse
-    /// roadmap has not joined start and goal, from kFirstRound samples on
-    /// and each time they double. A path found joins the sparse roadmap as
+    /// many as the expansion has samples, or \p stop. grow runs it while
+    /// the sparse roadmap has not joined start and goal, from kFirstRound
+    /// samples on and each time they double. A path found joins the sparse roadmap as
     /// a chain and the dense one vertex by vertex. False when \p stop cut
     /// it short: the targets owed are drawn the next time.
     bool connectByTrees(Expansion& e, int id, const ompl::base::PlannerTerminationCondition& stop);

@@ -212,7 +212,8 @@ bool Explorer::connectByTrees(Expansion& e, int id, const ob::PlannerTermination
     // targets spread over the space: drawn about the selected minimum, where
     // the trees already are, they mostly pulled the trees along it (the
     // tee's full level, `--minima 1`, seeds 1-20: a median 0.068 s to its
-    // minimum, 0.037 s with uniform targets). A path that does not project
+    // minimum, 0.037 s with uniform targets, 0.028 s with the path
+    // straightened too, ConnectTrees::grow). A path that does not project
     // onto the minimum joins the roadmap all the same; the searches screen
     // its routes as they screen any.
     const TargetSampler draw = [&](std::vector<double>& x) {
