@@ -17,6 +17,7 @@ add_library(mex_core
   kinematics/RobotModel.cpp
   scene/SpaceSpec.cpp
   spaces/LevelSpace.cpp
+  spaces/RobotProductSpace.cpp
   bundle/Level.cpp
   bundle/FiberBundle.cpp
   bundle/BundleCandidates.cpp

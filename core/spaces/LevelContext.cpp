@@ -5,6 +5,7 @@
 
 #include "spaces/LevelSpace.h"
 #include "spaces/MotionValidator.h"
+#include "spaces/RobotProductSpace.h"
 #include "spaces/ThreadScratch.h"
 
 namespace ob = ompl::base;
@@ -86,6 +87,14 @@ Scratch& holding(std::uint64_t id, const ob::StateSpacePtr& space, const std::ve
     return s;
 }
 
+/// \p si's checker if it checks flat reals (every level space's does,
+/// LevelSpace.h), else null. makeSi() gives every space information a
+/// LevelValidityChecker.
+const LevelValidityChecker* flatChecker(const ob::SpaceInformation& si) {
+    const auto& checker = static_cast<const LevelValidityChecker&>(*si.getStateValidityChecker());
+    return checker.flat() ? &checker : nullptr;
+}
+
 }  // namespace
 
 void releaseThreadScratch() {
@@ -128,6 +137,8 @@ const std::vector<double>& LevelContext::inscribedRadii() const {
 }
 
 bool LevelContext::isValid(const std::vector<double>& x) const {
+    if (const LevelValidityChecker* flat = flatChecker(*si_))  // no copies into a state
+        return flat->isValidReals(x.data());
     const ob::StateSpacePtr& space = si_->getStateSpace();
     Scratch& s = scratch(id_, space);
     fromReals(*space, x, s.a);
@@ -166,6 +177,13 @@ bool LevelContext::checkBetween(const std::vector<double>& a, const std::vector<
 
 std::vector<double> LevelContext::interpolate(const std::vector<double>& a,
                                               const std::vector<double>& b, double t) const {
+    if (const LevelValidityChecker* flat = flatChecker(*si_)) {
+        thread_local RobotProductSpace::Motion motion;
+        motion.reset(*flat->flat(), a.data(), b.data());
+        std::vector<double> x(a.size());
+        motion.at(t, x.data());
+        return x;
+    }
     const ob::StateSpacePtr& space = si_->getStateSpace();
     Scratch& s = holding(id_, space, a, b);
     space->interpolate(s.a, s.b, t, s.a);

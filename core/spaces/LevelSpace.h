@@ -21,12 +21,20 @@ ompl::base::StateSpacePtr makeComponentSpace(const Scene& scene, const LevelComp
 /// The compound OMPL space of \p level (components in robot order).
 ompl::base::StateSpacePtr makeLevelSpace(const Scene& scene, const Level& level);
 
+class RobotProductSpace;
+
 /// OMPL state validity through our CollisionChecker (thread-safe).
 class LevelValidityChecker : public ompl::base::StateValidityChecker {
   public:
+    /// Checks states of \p si's space with \p checker.
     LevelValidityChecker(const ompl::base::SpaceInformationPtr& si,
                          std::shared_ptr<const CollisionChecker> checker);
     bool isValid(const ompl::base::State* state) const override;
+    /// isValid() of the state whose flat reals are \p x, for spaces that
+    /// flatSpace() accepts (flat() here): no state is needed.
+    bool isValidReals(const double* x) const;
+    /// The space's flat operations (flatSpace()), or null where it has none.
+    const RobotProductSpace* flat() const;
 
   private:
     std::shared_ptr<const CollisionChecker> checker_;
@@ -45,9 +53,11 @@ void toReals(const ompl::base::StateSpace& space, const ompl::base::State* s,
 void fromReals(const ompl::base::StateSpace& space, const std::vector<double>& in,
                ompl::base::State* s);
 
+/// \p space as a level space with flat operations (RobotProductSpace.h),
+/// or null: every level's space (makeLevelSpace()) has them.
+const RobotProductSpace* flatSpace(const ompl::base::StateSpace& space);
 /// Whether \p space, a level's (makeLevelSpace()), measures distances on
-/// flat reals alone: every robot's space is a real vector space (disks,
-/// spheres, lines, joint vectors).
+/// flat reals alone: flatSpace() accepts it.
 bool distanceOnReals(const ompl::base::StateSpace& space);
 /// The distance of \p space between flat configurations \p a and \p b,
 /// for spaces distanceOnReals() accepts: OMPL's distance operation for

@@ -1,4 +1,6 @@
 #include "spaces/MotionValidator.h"
+#include "spaces/LevelSpace.h"
+#include "spaces/RobotProductSpace.h"
 #include "spaces/ThreadScratch.h"
 
 #include <ompl/base/SpaceInformation.h>
@@ -68,6 +70,14 @@ bool MotionValidator::checkInterior(const ob::State* s1, const ob::State* s2) co
     const unsigned n = si_->getStateSpace()->validSegmentCount(s1, s2);
     if (n < 2)
         return true;
+    // Level spaces interpolate and check their points on flat reals
+    // (RobotProductSpace.h): OMPL's SO(3) interpolation computes a motion's
+    // arc again for every point, and with the copies into states that was
+    // a sixth of the drones' full level.
+    if (const auto* level =
+            dynamic_cast<const LevelValidityChecker*>(si_->getStateValidityChecker().get());
+        level && level->flat())
+        return checkFlat(*level, s1, s2, n);
     ob::State* s = probeState(id_, si_->getStateSpace());
     // Bisection order over the n-1 interior points: ranges [lo, hi] of
     // indices, first in first out (a vector kept by the thread: no
@@ -81,6 +91,33 @@ bool MotionValidator::checkInterior(const ob::State* s1, const ob::State* s2) co
         const unsigned mid = (lo + hi) / 2;
         si_->getStateSpace()->interpolate(s1, s2, double(mid) / n, s);
         ok = si_->isValid(s);
+        if (lo < mid)
+            ranges.emplace_back(lo, mid - 1);
+        if (mid < hi)
+            ranges.emplace_back(mid + 1, hi);
+    }
+    return ok;
+}
+
+bool MotionValidator::checkFlat(const LevelValidityChecker& level, const ob::State* s1,
+                                const ob::State* s2, unsigned n) const {
+    const RobotProductSpace& space = *level.flat();
+    thread_local std::vector<double> a, b, x;
+    thread_local RobotProductSpace::Motion motion;
+    space.toReals(s1, a);
+    space.toReals(s2, b);
+    x.resize(a.size());
+    motion.reset(space, a.data(), b.data());
+    // The same points in the same order as checkInterior()'s states.
+    thread_local std::vector<std::pair<unsigned, unsigned>> ranges;
+    ranges.clear();
+    ranges.emplace_back(1, n - 1);
+    bool ok = true;
+    for (size_t head = 0; ok && head < ranges.size(); ++head) {
+        const auto [lo, hi] = ranges[head];
+        const unsigned mid = (lo + hi) / 2;
+        motion.at(double(mid) / n, x.data());
+        ok = level.isValidReals(x.data());
         if (lo < mid)
             ranges.emplace_back(lo, mid - 1);
         if (mid < hi)

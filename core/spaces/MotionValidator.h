@@ -11,6 +11,8 @@
 
 namespace mex {
 
+class LevelValidityChecker;
+
 /// Checks segments at the space's longest valid segment length.
 class MotionValidator : public ompl::base::MotionValidator {
   public:
@@ -25,6 +27,11 @@ class MotionValidator : public ompl::base::MotionValidator {
     bool checkInterior(const ompl::base::State* s1, const ompl::base::State* s2) const;
 
   private:
+    /// checkInterior() of a level space's motion, its \p n - 1 points
+    /// interpolated and checked on flat reals by \p level.
+    bool checkFlat(const LevelValidityChecker& level, const ompl::base::State* s1,
+                   const ompl::base::State* s2, unsigned n) const;
+
     std::uint64_t id_;  ///< Unique over the process: keys the per-thread scratch state.
 };
 

@@ -5,9 +5,13 @@
 #include <random>
 #include <set>
 
+#include <ompl/base/ScopedState.h>
 #include "TestUtil.h"
 #include "bundle/FiberBundle.h"
 #include "spaces/LevelSpace.h"
+
+#include "spaces/ConfigurationSampler.h"
+#include "spaces/RobotProductSpace.h"
 
 using namespace mex;
 
@@ -48,6 +52,24 @@ bundles:
         - {robot: flyer, geometry: sphere, space: R3}
 )";
 
+/// Two uniform configurations of \p level, or one and another a hair from
+/// it (\p near): the sampler's quaternions are unit, its angles wrapped.
+std::pair<std::vector<double>, std::vector<double>> statePair(const Scene& scene,
+                                                              const Level& level, Rng& rng,
+                                                              bool near) {
+    const ConfigurationSampler sampler(scene, level);
+    std::vector<double> a(static_cast<size_t>(level.reals())), b(a.size());
+    sampler.sample(rng, a.data());
+    sampler.sample(rng, b.data());
+    if (near) {
+        std::normal_distribution<double> gauss(0.0, 1e-7);
+        for (size_t i = 0; i < a.size(); ++i)
+            b[i] = a[i] + gauss(rng);
+        sampler.normalize(b.data());
+    }
+    return {a, b};
+}
+
 }  // namespace
 
 class TestBundle : public QObject {
@@ -60,6 +82,8 @@ class TestBundle : public QObject {
     void aLevelMustSimplify();
     void levelSpacesCopyRealsAsOmplDoes();
     void realsDistanceIsOmplsToTheLastBit();
+    void flatMotionIsOmplsInterpolationToTheLastBit();
+    void realsBoundsAreOmpls();
 };
 
 void TestBundle::everyProjectionType() {
@@ -216,31 +240,95 @@ void TestBundle::realsDistanceIsOmplsToTheLastBit() {
     auto third = FiberBundle::build(s, *s.bundle("third"), d);
     auto first = FiberBundle::build(s, *s.bundle("first"), d);
     QVERIFY2(third && first, d.format().c_str());
-    const auto full = makeSpaceInformation(s, first->levels().back(), nullptr, 0.01);
-    QVERIFY(!distanceOnReals(*full->getStateSpace()));  // SE2, SE3, SO2 among them
-    const Level& level = third->levels()[0];            // a disk in R2, a sphere in R3
-    const auto si = makeSpaceInformation(s, level, nullptr, 0.01);
-    const auto& space = *si->getStateSpace();
-    QVERIFY(distanceOnReals(space));
-    std::mt19937_64 rng(9);
-    std::uniform_real_distribution<double> u(-3.0, 3.0);
-    ompl::base::State* sa = space.allocState();
-    ompl::base::State* sb = space.allocState();
-    for (int trial = 0; trial < 1000; ++trial) {
-        std::vector<double> a(static_cast<size_t>(level.reals())), b(a.size());
-        for (size_t i = 0; i < a.size(); ++i) {
-            a[i] = u(rng);
-            b[i] = trial % 2 ? a[i] + 1e-7 * u(rng) : u(rng);  // near and far
+    // A disk in R2 and a sphere in R3; then SE2, SE3, SO2^n and SE3xRn.
+    for (const Level* level : {&third->levels()[0], &first->levels().back()}) {
+        const auto si = makeSpaceInformation(s, *level, nullptr, 0.01);
+        const auto& space = *si->getStateSpace();
+        QVERIFY(distanceOnReals(space));
+        Rng rng(9);
+        for (int trial = 0; trial < 1000; ++trial) {
+            const auto [a, b] = statePair(s, *level, rng, trial % 2 == 1);  // near and far
+            ompl::base::ScopedState<> sa(si), sb(si);
+            fromReals(space, a, sa.get());
+            fromReals(space, b, sb.get());
+            const double ours = realsDistance(space, a.data(), b.data());
+            const double ompl = space.distance(sa.get(), sb.get());
+            QVERIFY2(ours == ompl,
+                     qPrintable(QString("%1 vs %2").arg(ours, 0, 'g', 17).arg(ompl, 0, 'g', 17)));
         }
-        fromReals(space, a, sa);
-        fromReals(space, b, sb);
-        const double ours = realsDistance(space, a.data(), b.data());
-        const double ompl = space.distance(sa, sb);
-        QVERIFY2(ours == ompl,
-                 qPrintable(QString("%1 vs %2").arg(ours, 0, 'g', 17).arg(ompl, 0, 'g', 17)));
     }
-    space.freeState(sa);
-    space.freeState(sb);
+}
+
+void TestBundle::flatMotionIsOmplsInterpolationToTheLastBit() {
+    // Motions are checked at points interpolated on flat reals, each
+    // rotation's arc computed once per motion: every point must be OMPL's
+    // own interpolation's, or a seed's tree would change with the path.
+    const Scene s = test::sceneFromText(kAllSpaces);
+    Diagnostics d;
+    auto first = FiberBundle::build(s, *s.bundle("first"), d);
+    auto second = FiberBundle::build(s, *s.bundle("second"), d);
+    QVERIFY2(first && second, d.format().c_str());
+    for (const Level* level : {&first->levels().back(), &second->levels().back()}) {
+        const auto si = makeSpaceInformation(s, *level, nullptr, 0.01);
+        const auto& space = *si->getStateSpace();
+        const RobotProductSpace* flat = flatSpace(space);
+        QVERIFY(flat);
+        Rng rng(11);
+        RobotProductSpace::Motion motion;
+        ompl::base::ScopedState<> sa(si), sb(si), sx(si);
+        std::vector<double> ours(static_cast<size_t>(level->reals())), theirs;
+        for (int trial = 0; trial < 300; ++trial) {
+            // Far, near, and from a configuration to itself (no arc at all).
+            auto [a, b] = statePair(s, *level, rng, trial % 3 == 1);
+            if (trial % 3 == 2)
+                b = a;
+            fromReals(space, a, sa.get());
+            fromReals(space, b, sb.get());
+            motion.reset(*flat, a.data(), b.data());
+            for (double t : {0.0, 1e-3, 0.25, 0.5, 0.7, 1.0}) {
+                motion.at(t, ours.data());
+                space.interpolate(sa.get(), sb.get(), t, sx.get());
+                space.copyToReals(theirs, sx.get());
+                QVERIFY2(ours == theirs, qPrintable(QString("trial %1, t %2").arg(trial).arg(t)));
+            }
+        }
+    }
+}
+
+void TestBundle::realsBoundsAreOmpls() {
+    // The flat bounds check must refuse what OMPL's satisfiesBounds()
+    // refuses and pass what it passes, at the bounds' very edges too.
+    const Scene s = test::sceneFromText(kAllSpaces);
+    Diagnostics d;
+    auto first = FiberBundle::build(s, *s.bundle("first"), d);
+    QVERIFY2(first, d.format().c_str());
+    const auto si = makeSpaceInformation(s, first->levels().back(), nullptr, 0.01);
+    const auto& space = *si->getStateSpace();
+    const RobotProductSpace* flat = flatSpace(space);
+    QVERIFY(flat);
+    Rng rng(13);
+    ompl::base::ScopedState<> sx(si);
+    int refused = 0;
+    const double edges[] = {M_PI, -M_PI, 5.0, -5.0, 1.0, 0.0};
+    for (int trial = 0; trial < 2000; ++trial) {
+        std::vector<double> x = statePair(s, first->levels().back(), rng, false).first;
+        // Move a few values onto or just past an edge: a bound, pi, or a
+        // quaternion's unit norm scaled a hair.
+        const int moves = std::uniform_int_distribution<int>(0, 3)(rng);
+        for (int m = 0; m < moves; ++m) {
+            double& v = x[std::uniform_int_distribution<size_t>(0, x.size() - 1)(rng)];
+            const double edge = edges[std::uniform_int_distribution<int>(0, 5)(rng)];
+            const int ulps = std::uniform_int_distribution<int>(-3, 3)(rng);
+            v = edge == 1.0 || edge == 0.0 ? v * (1.0 + ulps * 4e-10) : edge;
+            for (int k = 0; k < std::abs(ulps); ++k)
+                v = std::nextafter(v, ulps > 0 ? 1e9 : -1e9);
+        }
+        fromReals(space, x, sx.get());
+        const bool ompl = space.satisfiesBounds(sx.get());
+        refused += ompl ? 0 : 1;
+        QVERIFY2(flat->realsInBounds(x.data()) == ompl, qPrintable(QString("trial %1").arg(trial)));
+    }
+    QVERIFY(refused > 100 && refused < 1900);  // both verdicts were tested
 }
 
 QTEST_APPLESS_MAIN(TestBundle)
