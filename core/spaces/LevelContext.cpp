@@ -87,9 +87,9 @@ Scratch& holding(std::uint64_t id, const ob::StateSpacePtr& space, const std::ve
     return s;
 }
 
-/// \p si's checker if it checks flat reals (every level space's does,
-/// LevelSpace.h), else null. makeSi() gives every space information a
-/// LevelValidityChecker.
+/// \p si's checker if it checks flat reals (every level space's does once
+/// set up, LevelSpace.h), else null. makeSi() gives every space information
+/// a LevelValidityChecker, and nothing here replaces it.
 const LevelValidityChecker* flatChecker(const ob::SpaceInformation& si) {
     const auto& checker = static_cast<const LevelValidityChecker&>(*si.getStateValidityChecker());
     return checker.flat() ? &checker : nullptr;
@@ -147,7 +147,7 @@ bool LevelContext::isValid(const std::vector<double>& x) const {
 
 double LevelContext::distance(const std::vector<double>& a, const std::vector<double>& b) const {
     const ob::StateSpacePtr& space = si_->getStateSpace();
-    if (distanceOnReals_)  // disks, spheres, joints: no copies into states
+    if (distanceOnReals_)  // every level, once set up: no copies into states
         return realsDistance(*space, a.data(), b.data());
     Scratch& s = holding(id_, space, a, b);
     return space->distance(s.a, s.b);

@@ -8,6 +8,7 @@
 #include <ompl/base/spaces/SO2StateSpace.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <typeinfo>
 
@@ -123,7 +124,9 @@ bool LevelValidityChecker::isValid(const ob::State* state) const {
 }
 
 bool LevelValidityChecker::isValidReals(const double* x) const {
-    return flatSpace(*si_->getStateSpace())->realsInBounds(x) && checker_->isValid(x);
+    const RobotProductSpace* space = flat();
+    assert(space && "isValidReals() needs a flat space");
+    return space->realsInBounds(x) && checker_->isValid(x);
 }
 
 ob::SpaceInformationPtr makeSpaceInformation(const Scene& scene, const Level& level,

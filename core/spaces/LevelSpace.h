@@ -54,7 +54,8 @@ void fromReals(const ompl::base::StateSpace& space, const std::vector<double>& i
                ompl::base::State* s);
 
 /// \p space as a level space with flat operations (RobotProductSpace.h),
-/// or null: every level's space (makeLevelSpace()) has them.
+/// or null: every level's space (makeLevelSpace()) has them once it is set
+/// up (its space information's setup() does that), none before.
 const RobotProductSpace* flatSpace(const ompl::base::StateSpace& space);
 /// Whether \p space, a level's (makeLevelSpace()), measures distances on
 /// flat reals alone: flatSpace() accepts it.

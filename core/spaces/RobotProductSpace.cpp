@@ -1,11 +1,14 @@
 #include "spaces/RobotProductSpace.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/base/spaces/SO3StateSpace.h>
 
 #include <cmath>
 #include <limits>
+#include <typeinfo>
 
 namespace ob = ompl::base;
 
@@ -81,7 +84,8 @@ void RobotProductSpace::setup() {
     flat_ = flat_ && offset == reals_;
     for (const Node& n : nodes_)
         if (flat_ && n.kind != Leaf::Other)
-            flat_ = locations[n.offset].stateLocation.space == n.space &&
+            flat_ = n.offset < locations.size() &&
+                    locations[n.offset].stateLocation.space == n.space &&
                     locations[n.offset].index == 0;
 }
 
@@ -89,18 +93,20 @@ long RobotProductSpace::addNode(const ob::StateSpace& space, std::size_t& offset
     Node node;
     node.space = &space;
     node.offset = offset;
-    const int type = space.getType();
-    if (type == ob::STATE_SPACE_REAL_VECTOR &&
-        dynamic_cast<const ob::RealVectorStateSpace*>(&space)) {
+    // Exact types, not subclasses: a subclass may measure or interpolate
+    // otherwise (OMPL's Dubins space is an SE(2) compound by its type).
+    const std::type_info& type = typeid(space);
+    if (type == typeid(ob::RealVectorStateSpace)) {
         node.kind = Leaf::RealVector;
         node.dimension = space.getDimension();
-    } else if (type == ob::STATE_SPACE_SO2 && dynamic_cast<const ob::SO2StateSpace*>(&space)) {
+    } else if (type == typeid(ob::SO2StateSpace)) {
         node.kind = Leaf::SO2;
         node.dimension = 1;
-    } else if (type == ob::STATE_SPACE_SO3 && dynamic_cast<const ob::SO3StateSpace*>(&space)) {
+    } else if (type == typeid(ob::SO3StateSpace)) {
         node.kind = Leaf::SO3;
         node.dimension = 4;  // the quaternion's values, x, y, z, w
-    } else if (space.isCompound()) {
+    } else if (type == typeid(ob::CompoundStateSpace) || type == typeid(ob::SE2StateSpace) ||
+               type == typeid(ob::SE3StateSpace)) {
         const auto& compound = *space.as<ob::CompoundStateSpace>();
         for (unsigned i = 0; i < compound.getSubspaceCount(); ++i) {
             const long child = addNode(*compound.getSubspace(i), offset);

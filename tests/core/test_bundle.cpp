@@ -5,12 +5,14 @@
 #include <random>
 #include <set>
 
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/ScopedState.h>
 #include "TestUtil.h"
 #include "bundle/FiberBundle.h"
 #include "spaces/LevelSpace.h"
 
 #include "spaces/ConfigurationSampler.h"
+#include "spaces/LevelContext.h"
 #include "spaces/RobotProductSpace.h"
 
 using namespace mex;
@@ -84,6 +86,7 @@ class TestBundle : public QObject {
     void realsDistanceIsOmplsToTheLastBit();
     void flatMotionIsOmplsInterpolationToTheLastBit();
     void realsBoundsAreOmpls();
+    void flatMotionChecksAreOmpls();
 };
 
 void TestBundle::everyProjectionType() {
@@ -232,9 +235,9 @@ void TestBundle::levelSpacesCopyRealsAsOmplDoes() {
 }
 
 void TestBundle::realsDistanceIsOmplsToTheLastBit() {
-    // Levels of real vector spaces only measure distances on the reals;
-    // the result must be OMPL's own, bit for bit, or a seed's tree would
-    // change with the path taken to a distance.
+    // Every level measures distances on the reals; the result must be
+    // OMPL's own, bit for bit, or a seed's tree would change with the path
+    // taken to a distance.
     const Scene s = test::sceneFromText(kAllSpaces);
     Diagnostics d;
     auto third = FiberBundle::build(s, *s.bundle("third"), d);
@@ -309,17 +312,23 @@ void TestBundle::realsBoundsAreOmpls() {
     Rng rng(13);
     ompl::base::ScopedState<> sx(si);
     int refused = 0;
+    // The workspace's and the line's bounds (OMPL allows them an epsilon),
+    // and pi (SO(2) allows none).
     const double edges[] = {M_PI, -M_PI, 5.0, -5.0, 1.0, 0.0};
     for (int trial = 0; trial < 2000; ++trial) {
         std::vector<double> x = statePair(s, first->levels().back(), rng, false).first;
-        // Move a few values onto or just past an edge: a bound, pi, or a
-        // quaternion's unit norm scaled a hair.
+        // Move a few values onto or a few ulps past an edge, or scale one a
+        // hair (a quaternion's unit norm).
         const int moves = std::uniform_int_distribution<int>(0, 3)(rng);
         for (int m = 0; m < moves; ++m) {
             double& v = x[std::uniform_int_distribution<size_t>(0, x.size() - 1)(rng)];
-            const double edge = edges[std::uniform_int_distribution<int>(0, 5)(rng)];
+            const int pick = std::uniform_int_distribution<int>(0, 6)(rng);
             const int ulps = std::uniform_int_distribution<int>(-3, 3)(rng);
-            v = edge == 1.0 || edge == 0.0 ? v * (1.0 + ulps * 4e-10) : edge;
+            if (pick == 6) {
+                v *= 1.0 + ulps * 4e-10;
+                continue;
+            }
+            v = edges[pick];
             for (int k = 0; k < std::abs(ulps); ++k)
                 v = std::nextafter(v, ulps > 0 ? 1e9 : -1e9);
         }
@@ -329,6 +338,52 @@ void TestBundle::realsBoundsAreOmpls() {
         QVERIFY2(flat->realsInBounds(x.data()) == ompl, qPrintable(QString("trial %1").arg(trial)));
     }
     QVERIFY(refused > 100 && refused < 1900);  // both verdicts were tested
+}
+
+void TestBundle::flatMotionChecksAreOmpls() {
+    // The level's motion validator checks a motion's points on flat reals;
+    // OMPL's own validator, interpolating states, must reach the same
+    // verdict on every motion (the same points, the same checker), among
+    // obstacles that refuse some of them, on levels with SE(2), SE(3) and
+    // SO(2) robots. A wrong checker, layout or bound fails it; that the
+    // points are OMPL's is flatMotionIsOmplsInterpolationToTheLastBit's
+    // (a point set shifted by a step's fraction passes here).
+    const Scene s = test::sceneFromText(std::string(kAllSpaces) + R"(
+obstacles:
+  - {name: post, shape: {type: box, size: [0.6, 0.6, 3.0]}, pose: {xyz: [-3, -1.5, 0], rpy: [0, 0, 0.4]}}
+  - {name: globe, shape: {type: sphere, radius: 0.5}, pose: {xyz: [-2.3, -3, 0]}}
+  - {name: slab, shape: {type: box, size: [1.5, 0.2, 3.0]}, pose: {xyz: [-3.5, 0.6, 0]}}
+  - {name: disc, shape: {type: cylinder, radius: 0.4, length: 3.0}, pose: {xyz: [3.4, 1.0, 0]}}
+  - {name: wall, shape: {type: box, size: [0.02, 10, 10]}, pose: {xyz: [1.5, 0, 0], rpy: [0, 0, 0.3]}}
+  - {name: floor, shape: {type: box, size: [10, 10, 0.02]}, pose: {xyz: [0, 0, -1]}}
+)");
+    Diagnostics d;
+    auto first = FiberBundle::build(s, *s.bundle("first"), d);
+    QVERIFY2(first, d.format().c_str());
+    for (const Level* level : {&first->levels().front(), &first->levels().back()}) {
+        const LevelContext c(s, *level, 0.01);
+        QVERIFY(flatSpace(*c.si()->getStateSpace()));
+        ompl::base::DiscreteMotionValidator omplValidator(c.si());
+        Rng rng(17);
+        std::normal_distribution<double> gauss(0.0, 0.8);
+        int passed = 0, refused = 0;
+        std::vector<double> a(static_cast<size_t>(level->reals())), b(a.size());
+        while (passed + refused < 400) {
+            c.sampler().sample(rng, a.data());
+            for (size_t i = 0; i < a.size(); ++i)
+                b[i] = a[i] + gauss(rng);
+            c.sampler().normalize(b.data());
+            if (!c.isValid(a) || !c.isValid(b))
+                continue;
+            const bool ours = c.checkMotion(a, b);
+            const auto sa = c.state(a), sb = c.state(b);
+            QCOMPARE(ours, omplValidator.checkMotion(sa.get(), sb.get()));
+            QCOMPARE(c.checkBetween(a, b, c.si()), ours);  // b is valid
+            (ours ? passed : refused)++;
+        }
+        QVERIFY2(passed > 40 && refused > 40,
+                 qPrintable(QString("%1 passed, %2 refused").arg(passed).arg(refused)));
+    }
 }
 
 QTEST_APPLESS_MAIN(TestBundle)
