@@ -47,6 +47,29 @@ ob::State* probeState(std::uint64_t id, const ob::StateSpacePtr& space) {
     p.state = space->allocState();
     return p.state;
 }
+/// Whether \p valid(t) holds at every interior point t = i / n of a motion
+/// (0 < i < n), visited in bisection order, midpoint first, so that a
+/// collision is found after a few checks; stops at the first that fails.
+template <typename Valid>
+bool inBisectionOrder(unsigned n, Valid&& valid) {
+    // Ranges [lo, hi] of indices, first in first out (a vector kept by the
+    // thread: no allocation per motion).
+    thread_local std::vector<std::pair<unsigned, unsigned>> ranges;
+    ranges.clear();
+    ranges.emplace_back(1, n - 1);
+    for (size_t head = 0; head < ranges.size(); ++head) {
+        const auto [lo, hi] = ranges[head];
+        const unsigned mid = (lo + hi) / 2;
+        if (!valid(double(mid) / n))
+            return false;
+        if (lo < mid)
+            ranges.emplace_back(lo, mid - 1);
+        if (mid < hi)
+            ranges.emplace_back(mid + 1, hi);
+    }
+    return true;
+}
+
 }  // namespace
 
 void releaseValidatorScratch() {
@@ -79,24 +102,10 @@ bool MotionValidator::checkInterior(const ob::State* s1, const ob::State* s2) co
         level && level->flat())
         return checkFlat(*level, s1, s2, n);
     ob::State* s = probeState(id_, si_->getStateSpace());
-    // Bisection order over the n-1 interior points: ranges [lo, hi] of
-    // indices, first in first out (a vector kept by the thread: no
-    // allocation per motion).
-    thread_local std::vector<std::pair<unsigned, unsigned>> ranges;
-    ranges.clear();
-    ranges.emplace_back(1, n - 1);
-    bool ok = true;
-    for (size_t head = 0; ok && head < ranges.size(); ++head) {
-        const auto [lo, hi] = ranges[head];
-        const unsigned mid = (lo + hi) / 2;
-        si_->getStateSpace()->interpolate(s1, s2, double(mid) / n, s);
-        ok = si_->isValid(s);
-        if (lo < mid)
-            ranges.emplace_back(lo, mid - 1);
-        if (mid < hi)
-            ranges.emplace_back(mid + 1, hi);
-    }
-    return ok;
+    return inBisectionOrder(n, [&](double t) {
+        si_->getStateSpace()->interpolate(s1, s2, t, s);
+        return si_->isValid(s);
+    });
 }
 
 bool MotionValidator::checkFlat(const LevelValidityChecker& level, const ob::State* s1,
@@ -108,22 +117,10 @@ bool MotionValidator::checkFlat(const LevelValidityChecker& level, const ob::Sta
     space.toReals(s2, b);
     x.resize(a.size());
     motion.reset(space, a.data(), b.data());
-    // The same points in the same order as checkInterior()'s states.
-    thread_local std::vector<std::pair<unsigned, unsigned>> ranges;
-    ranges.clear();
-    ranges.emplace_back(1, n - 1);
-    bool ok = true;
-    for (size_t head = 0; ok && head < ranges.size(); ++head) {
-        const auto [lo, hi] = ranges[head];
-        const unsigned mid = (lo + hi) / 2;
-        motion.at(double(mid) / n, x.data());
-        ok = level.isValidReals(x.data());
-        if (lo < mid)
-            ranges.emplace_back(lo, mid - 1);
-        if (mid < hi)
-            ranges.emplace_back(mid + 1, hi);
-    }
-    return ok;
+    return inBisectionOrder(n, [&](double t) {
+        motion.at(t, x.data());
+        return level.isValidReals(x.data());
+    });
 }
 
 bool MotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
