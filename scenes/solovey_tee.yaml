@@ -11,17 +11,14 @@
 # it. Bundle '321' (base = disk 1, then disks 1 + 2, then all): disk 2 waits in
 # the stem for disk 1, then disk 3 waits in the stem while 1 and 2 pass; the
 # paper reports two similar minima on the full problem.
-# Sample budgets per expansion are given per level: one disk needs few, the
-# full level about 20000 to connect start and goal and 40000 for '321' to
-# reach both of its minima (disk 2 or disk 3 deepest in the stem, or disks 1
-# and 3 under the other second-level minimum). Under the stopping rule
-# instead (`explore --bundle 321 --auto --samples 0 --budget 60`, seeds 1 to
-# 6, measured with the pulling of 2026-12-21) the full level saturates after
-# 88000 to 186000 samples, 19 to 35 s a run, and lists 3 to 5 minima of 2 to
-# 4 classes by the pairwise windings: 8 minima over the 6 seeds repeat a
-# class, where one waits for the other in another order, which no
-# deformation test joins yet; with these budgets seeds 1 to 6 show two, in
-# about 12 s.
+# No sample budget: the stopping rule ends every expansion. Measured with
+# it (`bench scenes/solovey_tee.yaml --bundle B --seeds 10`, 24 Dec 2026):
+# the full level saturates after a median 146000 (321) and 129000 (123)
+# samples, 2.5 to 5.4 s a run, and lists 3 to 5 minima of as many classes
+# (core/bench/TeeClasses.h); '321' reaches the paper's two with every seed.
+# It shipped with per-level budgets until then (5000, 20000, 40000
+# samples, chosen on seed 1; about 1.2 s a run); `samples` in a bundle still
+# sets such budgets, as an override of the rule.
 name: Solovey tee
 workspace: {min: [-0.8, -0.18, -0.1], max: [0.8, 0.93, 0.1]}
 robots:
@@ -76,16 +73,12 @@ bundles:
       - [disk3]
       - [disk2, disk3]
     expected: [1, 1, 1]   # paper: one minimum per level
-    samples: [5000, 20000, 40000]
   - name: '321'
     levels:
       - [disk1]
       - [disk1, disk2]
     expected: [1, 1, 2]   # paper: two on the full problem
-    samples: [5000, 20000, 40000]
 explorer:
   minima: 5
-  budget: 0.2
-  samples: 20000
   seed: 1
   resolution: 0.01

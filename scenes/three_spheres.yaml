@@ -28,12 +28,11 @@ bundles:
     levels:
       - [sphere1, sphere2]
     expected: [2, 2]   # Fig. 3: p2, p3 project onto one base minimum
-# A sample budget overrides the stopping rule here: run to saturation
-# (about 13000 samples) the full level lists 4 minima, two of them variants
-# in which sphere 1 backs up, which the deformation test does not merge yet
-# (issue #14 item 4).
+# No sample budget: the stopping rule ends every expansion. The full level
+# then lists a median 4 minima (2 to 4 over seeds 1-10, 0.5 to 2.9 s a run),
+# each its own class by core/bench/SegmentClasses.h: the figure's two and
+# costlier classes in which sphere 1 waits or backs up between the crossings.
 explorer:
   minima: 5
-  samples: 1000
   seed: 1
   resolution: 0.005

@@ -20,16 +20,22 @@ inline std::string dataPath(const std::string& rel) {
     return std::string(MEX_TEST_DATA) + "/" + rel;
 }
 
-/// A writable copy of the shipped scene \p shipped (relative to scenes/) as
-/// \p name in \p dir, replacing an older one; empty if it cannot be made.
-/// Tests that edit or save a scene work on such a copy.
-inline QString sceneCopy(const QTemporaryDir& dir, const QString& shipped, const QString& name) {
+/// A writable copy of the file \p from as \p name in \p dir, replacing an
+/// older one; empty if it cannot be made.
+inline QString fileCopy(const QTemporaryDir& dir, const QString& from, const QString& name) {
     const QString to = dir.filePath(name);
     QFile::remove(to);
-    if (!QFile::copy(QStringLiteral(MEX_SOURCE_DIR "/scenes/") + shipped, to))
+    if (!QFile::copy(from, to))
         return {};
     QFile::setPermissions(to, QFile::permissions(to) | QFileDevice::WriteOwner);
     return to;
+}
+
+/// A writable copy of the shipped scene \p shipped (relative to scenes/) as
+/// \p name in \p dir (fileCopy). Tests that edit or save a scene work on
+/// such a copy.
+inline QString sceneCopy(const QTemporaryDir& dir, const QString& shipped, const QString& name) {
+    return fileCopy(dir, QStringLiteral(MEX_SOURCE_DIR "/scenes/") + shipped, name);
 }
 
 /// Whether ../shared (third-party test robots) is present.

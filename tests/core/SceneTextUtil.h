@@ -87,6 +87,15 @@ inline std::vector<std::string> shippedScenes() {
     return out;
 }
 
+/// The scene files the text edits are tried on: every shipped one, and the
+/// tee as it shipped with per-level sample budgets (tests/data), so that
+/// 'samples' lists are edited too (no shipped scene has them).
+inline std::vector<std::string> editedScenes() {
+    std::vector<std::string> out = shippedScenes();
+    out.push_back(std::string(MEX_TEST_DATA) + "/solovey_tee_level_budgets.yaml");
+    return out;
+}
+
 /// Two disk robots, for scenes written by the tests.
 inline const char* const kRobots = R"(robots:
   - {name: a, shape: {type: disk, radius: 0.1}, space: R2, start: [0, 0], goal: [1, 0]}

@@ -19,7 +19,7 @@ class TestSceneFileEdit : public QObject {
     // --- one writer ---
 
     void sceneToYamlWritesBundlesAsTheFileEditDoes() {
-        for (const std::string& path : shippedScenes()) {
+        for (const std::string& path : editedScenes()) {
             Diagnostics d;
             const Scene s = loadScene(path, d);
             const std::string text = sceneToYaml(s);
@@ -148,7 +148,7 @@ class TestSceneFileEdit : public QObject {
     // --- replaceBundle: one entry ---
 
     void everyShippedBundleReplacedByItselfKeepsTheFile() {
-        for (const std::string& path : shippedScenes()) {
+        for (const std::string& path : editedScenes()) {
             const std::string text = readFile(path);
             const Scene scene = loadAs(text, path);
             std::string error;
@@ -162,7 +162,7 @@ class TestSceneFileEdit : public QObject {
 
     void removingALevelChangesOnlyThatBundlesLines() {
         int checked = 0;
-        for (const std::string& path : shippedScenes()) {
+        for (const std::string& path : editedScenes()) {
             const std::string text = readFile(path);
             const std::vector<std::string> before = linesOf(text);
             const Scene scene = loadAs(text, path);
@@ -206,7 +206,8 @@ class TestSceneFileEdit : public QObject {
     }
 
     void soloveyTeeRemoveLevel2Of321AsReported() {
-        const std::string path = test::sourcePath("scenes/solovey_tee.yaml");
+        // The tee as it shipped with its per-level budgets, which the report was about.
+        const std::string path = test::dataPath("solovey_tee_level_budgets.yaml");
         const std::string text = readFile(path);
         const Scene scene = loadAs(text, path);
         BundleSpec b = *scene.bundle("321");
@@ -248,7 +249,8 @@ class TestSceneFileEdit : public QObject {
     // before[origins[i]]; the entries no origin names go, the rest stay
     // byte for byte, renamed ones in place; bad origins are refused.
     void deletedSequenceLeavesOnlyItsEntry() {
-        const std::string path = test::sourcePath("scenes/solovey_tee.yaml");
+        // The tee as it shipped with its per-level budgets, which the report was about.
+        const std::string path = test::dataPath("solovey_tee_level_budgets.yaml");
         const std::string text = readFile(path);
         const Scene scene = loadAs(text, path);
         const std::vector<BundleSpec> before = scene.bundles;

@@ -49,13 +49,14 @@ class TestTeeClasses : public QObject {
     }
 
     void everyListedMinimumIsItsOwnClass() {
-        // Seeds 1-3 list 5, 3 and 5 full-level minima under the expanded
-        // second-level minimum with bundle 123, and 4, 3 and 5 with bundle
-        // 321 (uniform tree targets and a straightened path since 8bc050b;
-        // 5, 4, 4 and 4, 5, 5 before). The count per seed scatters from 1
-        // to 5 either way, so that any floor per seed is a seed's luck:
-        // seeds 1-60 of 123 list a mean 4.22 (4.25 before), seeds 1-30 of
-        // 321 4.00 (4.13). At least 3, so that several are compared.
+        // Under the stopping rule (the tee has no sample budget since 24 Dec
+        // 2026) seeds 1-3 list 5, 3 and 5 full-level minima under the
+        // expanded second-level minimum with either bundle. With the
+        // budgets it had (5000, 20000, 40000 samples) they listed 5, 3, 5
+        // (123) and 4, 3, 5 (321), and the count per seed scattered from 1
+        // to 5, so that any floor per seed is a seed's luck: seeds 1-60 of
+        // 123 listed a mean 4.22, seeds 1-30 of 321 4.00. At least 3, so
+        // that several are compared.
         for (const char* bundle : {"123", "321"})
             for (unsigned seed : {1u, 2u, 3u})
                 ownClasses(bundle, seed);

@@ -28,6 +28,13 @@ class TestBundleEditor : public QObject {
     /// A copy of scenes/\p name in the temporary folder.
     QString sceneCopy(const QString& name) { return test::sceneCopy(dir_, name, name); }
     QString threeSpheresCopy() { return sceneCopy(QStringLiteral("three_spheres.yaml")); }
+    /// The tee with sample budgets per level, as it shipped until 24 Dec 2026
+    /// (tests/data): the per-level lists of a real scene.
+    QString teeWithBudgetsCopy() {
+        return test::fileCopy(
+            dir_, QString::fromStdString(test::dataPath("solovey_tee_level_budgets.yaml")),
+            QStringLiteral("solovey_tee.yaml"));
+    }
 
   private slots:
     void initTestCase() {
@@ -312,7 +319,7 @@ class TestBundleEditor : public QObject {
 
     void soloveyTeeSavesOnlyTheEditedSequence() {
         // As a user reported it: on a copy of the tee, sequence '321', remove level 2, Save.
-        const QString path = sceneCopy(QStringLiteral("solovey_tee.yaml"));
+        const QString path = teeWithBudgetsCopy();
         const std::string before = readText(path);
         const Scene scene = loadFile(path);
         FiberBundleEditor e;
@@ -354,7 +361,7 @@ class TestBundleEditor : public QObject {
     // (undoable); Save removes its entry and nothing else; undo and save
     // bring it back.
     void deletesASequenceAndItsEntry() {
-        const QString path = sceneCopy(QStringLiteral("solovey_tee.yaml"));
+        const QString path = teeWithBudgetsCopy();
         const std::string before = readText(path);
         const Scene scene = loadFile(path);
         FiberBundleEditor e;

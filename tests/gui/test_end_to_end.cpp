@@ -168,7 +168,8 @@ class TestEndToEnd : public QObject {
     void bundleBudgetPerLevelAndItsSwitch() {
         MainWindow w;
         w.setErrorDialogsEnabled(false);
-        QVERIFY(w.openScene(MEX_SOURCE_DIR "/scenes/solovey_tee.yaml"));
+        // The tee as it shipped until 24 Dec 2026, with budgets per level.
+        QVERIFY(w.openScene(MEX_TEST_DATA "/solovey_tee_level_budgets.yaml"));
         auto* perLevel = w.findChild<QCheckBox*>("levelSamplesBox");
         auto* samples = w.findChild<QDoubleSpinBox*>("budgetSamplesBox");
         QVERIFY(perLevel && samples);
