@@ -48,10 +48,16 @@ struct Explorer::Expansion {
     struct Drawn {
         std::vector<double> x;
         bool valid = false;
+        /// Its checks are done: valid is known and, if it is free, probe
+        /// holds the sparse roadmap's checks. Until then it waits in drawn,
+        /// its validity alone checked (the batch after the one offered).
+        bool ready = false;
         SparseRoadmap::Probe probe;
     };
     /// Samples drawn and not offered yet, in the order drawn: the roadmaps
-    /// take them one by one in that order, as if drawn one at a time.
+    /// take them one by one in that order, as if drawn one at a time. The
+    /// ready ones come first, then at most one batch checked for validity
+    /// only.
     std::deque<Drawn> drawn;
     /// Free samples and samples taken when the last batch was drawn: their
     /// rate sets the next batch's size (Explorer::kBusyBatch).

@@ -109,10 +109,14 @@ class Explorer {
     /// roadmap joined start and goal on its own), with targets about the
     /// selected minimum (before 8bc050b; not measured again since).
     static constexpr double kTreeStep = 1.0 / 3.0;
-    /// Draws the next batch of node \p id's expansion into
-    /// Expansion::drawn (kBatch samples, kBusyBatch while the roadmap takes
-    /// many), then checks them and probes the sparse roadmap for them on
-    /// every core (probing stops at \p cancel).
+    /// Makes the next batch of node \p id's expansion ready in
+    /// Expansion::drawn: probes the sparse roadmap for the free samples of
+    /// the batch drawn last time, whose validity is checked, while the next
+    /// batch (kBatch samples, kBusyBatch while the roadmap takes many) is
+    /// drawn and its validity checked, all in one pass on every core
+    /// (probing stops at \p cancel). One pass rather than two: on a level
+    /// whose checks cost a microsecond, waking the other core for the
+    /// validity checks alone cost more than the checks.
     void drawBatch(Expansion& e, int id, const ompl::base::PlannerTerminationCondition& cancel);
     /// Samples drawn, and probed in parallel, at a time.
     static constexpr int kBatch = 64;

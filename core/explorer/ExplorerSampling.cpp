@@ -125,7 +125,7 @@ std::optional<ExpansionResult::Stop> Explorer::grow(Expansion& e, int id, long s
             if (connectByTrees(e, id, stop))
                 e.connectAt = 2 * e.samples;
         }
-        if (e.drawn.empty())
+        while (e.drawn.empty() || !e.drawn.front().ready)
             drawBatch(e, id, cancel);
         const Expansion::Drawn d = std::move(e.drawn.front());
         e.drawn.pop_front();
@@ -163,7 +163,16 @@ void Explorer::drawBatch(Expansion& e, int id, const ob::PlannerTerminationCondi
     // collided: with it on, each lift is checked as it is drawn.
     const LevelContext& top = *contexts_[tree_.node(id).level + 1];
     const bool bridging = params_.bridgeFactor > 0.0;
-    std::vector<Expansion::Drawn*> lifted;  // deque elements stay where they are
+    // The batch drawn last time, its validity checked: probed now, against
+    // the roadmap that every sample before it has joined, as when batches
+    // were checked and probed at once. Empty on the first call (and after
+    // new sampling parameters dropped the drawn samples): that call only
+    // draws and checks.
+    std::vector<Expansion::Drawn*> pending;  // deque elements stay where they are
+    for (auto& d : e.drawn)
+        if (!d.ready)
+            pending.push_back(&d);
+    std::vector<Expansion::Drawn*> lifted;
     const long valid = e.valid - e.validAtBatch, taken = e.taken - e.takenAtBatch;
     const int batch = valid > 0 && 4 * taken > valid ? kBusyBatch : kBatch;
     e.validAtBatch = e.valid;
@@ -177,22 +186,26 @@ void Explorer::drawBatch(Expansion& e, int id, const ob::PlannerTerminationCondi
         else
             lifted.push_back(&d);
     }
-    if (!cores_)
-        cores_ = std::make_unique<CorePool>();
-    cores_->forEach(lifted.size(), [&](size_t k) { lifted[k]->valid = top.isValid(lifted[k]->x); });
-    const size_t first = e.drawn.size() - batch;
     std::vector<Expansion::Drawn*> probed;
     std::vector<std::vector<int>> near;
-    for (size_t k = first; k < e.drawn.size(); ++k)
-        if (e.drawn[k].valid) {
-            probed.push_back(&e.drawn[k]);
-            near.push_back(e.sparse.near(e.drawn[k].x));  // the index is not thread-safe
+    for (Expansion::Drawn* d : pending)
+        if (d->valid) {
+            probed.push_back(d);
+            near.push_back(e.sparse.near(d->x));  // the index is not thread-safe
         }
-    // A probe left out on cancel only means that add() checks it all.
-    cores_->forEach(probed.size(), [&](size_t k) {
-        if (!cancel)
+    if (!cores_)
+        cores_ = std::make_unique<CorePool>();
+    // The probes first: they cost most, and the cheap checks after them
+    // fill the cores' ends. A probe left out on cancel only means that add()
+    // checks it all.
+    cores_->forEach(probed.size() + lifted.size(), [&](size_t k) {
+        if (k >= probed.size())
+            lifted[k - probed.size()]->valid = top.isValid(lifted[k - probed.size()]->x);
+        else if (!cancel)
             probed[k]->probe = e.sparse.probe(probed[k]->x, std::move(near[k]));
     });
+    for (Expansion::Drawn* d : pending)
+        d->ready = true;
 }
 
 bool Explorer::connectByTrees(Expansion& e, int id, const ob::PlannerTerminationCondition& stop) {
