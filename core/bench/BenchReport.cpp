@@ -50,12 +50,31 @@ std::string fmt(const Summary& s, int prec = 2, const char* unit = "") {
     return o.str();
 }
 
+/// Minima joined by the explorer's own test over a level's runs: their sum,
+/// and in how many runs (a median would hide a duplicate in a few runs).
+std::string joinedText(const std::vector<double>& joined) {
+    if (joined.empty())
+        return "";
+    double sum = 0.0;
+    int runs = 0;
+    for (double j : joined) {
+        sum += j;
+        runs += j > 0 ? 1 : 0;
+    }
+    std::ostringstream o;
+    o << sum;
+    if (runs > 0)
+        o << " (" << runs << " of " << joined.size() << " runs)";
+    return o.str();
+}
+
 json levelJson(const LevelStats& s) {
     return {{"level", s.level},
             {"dof", s.dof},
             {"expected", s.expected},
             {"minima", s.minima},
             {"classes", s.classes},
+            {"own_joined", s.ownJoined},
             {"time_to_first", s.timeToFirst},
             {"time_to_expected", s.timeToExpected},
             {"seconds", s.seconds},
@@ -144,12 +163,13 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
     md << "<!-- " << header << " -->\n"
        << "| scene | bundle | level (dof) | minima found | expected | time to first | time to "
           "expected | samples | samples to first | CPU/wall | sampling CPU/wall | oracle classes | "
+          "joined by own test | "
           "baseline A minima | "
           "A: oracle classes "
           "| "
           "baseline B minima | A: time to expected | ratio minima (ours/A) | paper: time | "
           "first: paper/ours |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     t.summary["header"] = header;
     t.summary["scenes"] = json::array();
     for (const auto& runs : groups) {
@@ -203,6 +223,14 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
                     classes.push_back(ls[l].value("classes", -1.0));
             }
             const Summary sc = summarize(classes), sac = summarize(aClasses);
+            // Absent from records made before the field existed.
+            std::vector<double> joined;
+            for (const json* r : runs) {
+                const json& ls = (*r)["explorer"]["levels"];
+                if (l < ls.size() && ls[l].contains("own_joined"))
+                    joined.push_back(ls[l]["own_joined"].get<double>());
+            }
+            const Summary sj = summarize(joined);
             // Ours over A: minima found on the full level, and A's time to
             // the expected count over ours (> 1: we are sooner).
             json ratioMinima = nullptr, ratioTime = nullptr;
@@ -218,9 +246,9 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
                << " | " << fmt(first_, 3, " s") << " | " << fmt(toExp, 3, " s") << " | "
                << fmt(samples, 0) << " | " << fmt(samplesFirst, 0) << " | " << fmt(load, 2) << " | "
                << fmt(loadSampling, 2) << " | " << (sc.n ? fmt(sc, 1) : "") << " | "
-               << (top ? fmt(sa, 1) : "") << " | " << (top && sac.n ? fmt(sac, 1) : "") << " | "
-               << (top ? fmt(summarize(bMin), 1) : "") << " | " << (top ? fmt(sExp, 3, " s") : "")
-               << " | ";
+               << joinedText(joined) << " | " << (top ? fmt(sa, 1) : "") << " | "
+               << (top && sac.n ? fmt(sac, 1) : "") << " | " << (top ? fmt(summarize(bMin), 1) : "")
+               << " | " << (top ? fmt(sExp, 3, " s") : "") << " | ";
             if (!ratioMinima.is_null())
                 md << std::fixed << std::setprecision(2) << ratioMinima.get<double>();
             else if (top)
@@ -241,6 +269,7 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
                        {"expected", l0["expected"]},
                        {"minima", minima},
                        {"classes", classes},
+                       {"own_joined", joined},
                        {"time_to_first", column(runs, l, "time_to_first")},
                        {"time_to_expected", column(runs, l, "time_to_expected")},
                        {"samples", column(runs, l, "samples")},
@@ -252,6 +281,7 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
                        {"median",
                         {{"minima", toJson(sm)},
                          {"classes", toJson(sc)},
+                         {"own_joined", toJson(sj)},
                          {"time_to_first", toJson(first_)},
                          {"time_to_expected", toJson(toExp)},
                          {"samples", toJson(samples)},

@@ -17,6 +17,7 @@
 #include "collision/CollisionGeometry.h"
 #include "explorer/Explorer.h"
 #include "minima/Deformation.h"
+#include "minima/KnownClasses.h"
 #include "minima/PathOptimizer.h"
 #include "roadmap/DenseRoadmap.h"
 #include "roadmap/SparseRoadmap.h"
@@ -112,6 +113,19 @@ int oracleClasses(const Scene& scene, const Level& level, const std::vector<Path
     return n;
 }
 
+int joinedByOwnTest(const Scene& scene, const LevelContext& context,
+                    const std::vector<Path>& paths) {
+    KnownClasses known(scene, context, kSameMinimumTube * context.measure());
+    int joined = 0;
+    for (const Path& p : paths) {
+        if (known.find(p) >= 0)
+            ++joined;
+        else
+            known.add(p);
+    }
+    return joined;
+}
+
 ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& spec,
                         ExplorerParams params, unsigned seed) {
     params.seed = seed;
@@ -158,6 +172,7 @@ ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& sp
         for (int child : ex.tree().node(node).children)
             found.push_back(ex.tree().node(child).path);
         st.classes = oracleClasses(*scene, ex.bundle().levels()[st.level], found);
+        st.ownJoined = joinedByOwnTest(*scene, ex.level(st.level), found);
         st.bestCost = best;
         if (const auto* s = ex.sparseRoadmap(node)) {
             st.sparseVertices = s->graph().vertexCount();

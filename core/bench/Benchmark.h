@@ -10,6 +10,7 @@
 #include "bundle/FiberBundle.h"
 #include "explorer/CpuClock.h"
 #include "scene/Scene.h"
+#include "spaces/LevelContext.h"
 #include "spaces/Path.h"
 
 namespace mex {
@@ -24,6 +25,12 @@ struct LevelStats {
     /// segments::classWord() where those apply); -1 where the level is not
     /// planar.
     int classes = -1;
+    /// Listed minima that the explorer's own class test (KnownClasses),
+    /// applied to the paths as the expansion left them, joins to one listed
+    /// before them: minima that came apart and then converged, which
+    /// nothing merges once both are listed. 0 where the tree is free of
+    /// duplicates by its own measure; unlike `classes`, on every level.
+    int ownJoined = 0;
     int expected = -1;                ///< Count the scene declares; -1 if none.
     double timeToFirst = -1.0;        ///< Seconds from the expansion's start; -1 if none found.
     double timeToExpected = -1.0;     ///< Seconds until `expected` minima; -1 if not reached.
@@ -84,6 +91,12 @@ bool oracleApplies(const Scene& scene, const Level& level);
 /// (TeeClasses.h, SegmentClasses.h) on the levels those read; -1 where
 /// oracleApplies() does not hold.
 int oracleClasses(const Scene& scene, const Level& level, const std::vector<Path>& paths);
+
+/// How many of \p paths (minima of one parent on \p context's level, in the
+/// order listed) the explorer's own class test joins to one before them
+/// (LevelStats::ownJoined).
+int joinedByOwnTest(const Scene& scene, const LevelContext& context,
+                    const std::vector<Path>& paths);
 
 /// Validity checks per second through our checker, against the same
 /// configurations checked as raw FCL calls, for the full level of \p scene.

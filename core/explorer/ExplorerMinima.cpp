@@ -23,11 +23,6 @@ namespace ob = ompl::base;
 
 namespace mex {
 
-namespace {
-/// Frechet distance (fraction of mu) under which two minima are one.
-constexpr double kSameMinimumTube = 0.015;
-}  // namespace
-
 void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCondition& cancel,
                           ExpansionResult& result, const MinimumCallback& onMinimum,
                           Search search) {

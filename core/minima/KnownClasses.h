@@ -24,6 +24,10 @@
 
 namespace mex {
 
+/// The tube (discrete Frechet distance, as a fraction of the level's
+/// measure mu) under which the explorer takes two minima for one class.
+constexpr double kSameMinimumTube = 0.015;
+
 /// Representatives of the classes found on one level under one parent.
 class KnownClasses {
   public:

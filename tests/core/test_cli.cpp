@@ -227,6 +227,8 @@ void TestCli::benchBookkeeping() {
     QCOMPARE(level["minima"].toArray(), QJsonArray({2, 2}));
     // The fidelity oracle names both classes: the disks are planar.
     QCOMPARE(level["classes"].toArray(), QJsonArray({2, 2}));
+    // Nor does the explorer's own test join its two minima afterwards.
+    QCOMPARE(level["own_joined"].toArray(), QJsonArray({0, 0}));
     // Baseline A runs for the explorer's time, so how much it finds depends
     // on the machine: only that its classes are counted is checked.
     QVERIFY(level.contains("baseline_a_classes"));
@@ -245,7 +247,9 @@ void TestCli::benchBookkeeping() {
     }
     QFile m(md);
     QVERIFY(m.open(QIODevice::ReadOnly));
-    QVERIFY(m.readAll().contains("| Crossing disks | full | 1 (2) | 2.0 | 2 |"));
+    const QByteArray table = m.readAll();
+    QVERIFY(table.contains("| Crossing disks | full | 1 (2) | 2.0 | 2 |"));
+    QVERIFY(table.contains("| oracle classes | joined by own test |"));
     QVERIFY(QFileInfo::exists(dir.filePath("csv/crossing_disks.csv")));
 #ifdef MEX_HAVE_PLOT
     // The convergence chart: the explorer's level in the first colour, the

@@ -12,12 +12,15 @@
 #include <nlohmann/json.hpp>
 
 #include "TestUtil.h"
+#include "bench/Benchmark.h"
+#include "bundle/FiberBundle.h"
 #include "exploration/Exploration.h"
 #include "geometry/Shape.h"
 #include "minima/Deformation.h"
 #include "minima/KnownClasses.h"
 #include "minima/PathOptimizer.h"
 #include "minima/Winding.h"
+#include "scene/SceneLoader.h"
 
 using namespace mex;
 
@@ -318,6 +321,34 @@ obstacles:
         QVERIFY(known.representative(0) == shorter);
         QCOMPARE(known.find(longer), 0);
         QCOMPARE(known.size(), 1);
+    }
+
+    void minimaThatConvergedAfterListingAreCounted() {
+        // Two full-level minima of the drones on a tree, seed 2, both listed:
+        // the first one listed was replaced by shorter members and polished
+        // after the second came, and the two converged, which nothing merges
+        // once both are listed (issue #14). The bench counts such minima
+        // (joinedByOwnTest, "joined by own test"); this pair is one class by
+        // the explorer's own test, the third minimum is apart from both.
+        Diagnostics d;
+        auto scene =
+            std::make_shared<Scene>(loadScene(test::sourcePath("scenes/drones_tree.yaml"), d));
+        auto fb = FiberBundle::build(*scene, *scene->bundle("spheres"), d);
+        QVERIFY2(fb, d.format().c_str());
+        nlohmann::json j;
+        std::ifstream(test::dataPath("drones_joined_minima.json")) >> j;
+        const int level = j["level"].get<int>();
+        const LevelContext context(*scene, fb->levels()[level], scene->params.resolution);
+        const auto minima = j["minima"].get<std::vector<Path>>();
+        QCOMPARE(minima.size(), size_t(3));
+        QVERIFY(!allRigidPlanar(context.level()));  // no windings: straight rungs decide
+        KnownClasses known(*scene, context, kSameMinimumTube * context.measure());
+        known.add(minima[0]);
+        QCOMPARE(known.find(minima[1]), 0);
+        QCOMPARE(known.find(minima[2]), -1);
+        QCOMPARE(joinedByOwnTest(*scene, context, minima), 1);
+        QCOMPARE(joinedByOwnTest(*scene, context, {minima[0], minima[2]}), 0);
+        QCOMPARE(joinedByOwnTest(*scene, context, {minima[1], minima[2]}), 0);
     }
 
     void aFirstMinimumDoesNotScreenRoutes() {
