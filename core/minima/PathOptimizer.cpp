@@ -342,6 +342,22 @@ Path PathOptimizer::optimize(const Path& input, unsigned long seed,
         lastFine = input;
     if (lastFine.empty())
         lastFine = backOff(input, path);
+    // The input's own motions refused by the fine check too (a roadmap edge
+    // grazing an obstacle between the points the coarse check looks at),
+    // and no round nor blend passing it: on planar levels the input with
+    // detours around its contacts, the windings certifying its class. The
+    // fine descent from the coarse result below left such candidates
+    // unrepaired (the tee's 321 full level: 8 of 55 candidates over seeds 1
+    // and 2; detoured, 7 of them passed).
+    if (lastFine.empty() && detours_) {
+        Path detoured = input;
+        const Scene& scene = context_.scene();
+        if (detourFineContacts(context_, detoured, rng, ptc) &&
+            !windingsDiffer(windings(scene, context_, input),
+                            windings(scene, context_, detoured)) &&
+            context_.pathValid(detoured, fine))
+            lastFine = std::move(detoured);
+    }
     if (lastFine.empty()) {
         // Fine checks from here on: moves that replace the motions the fine
         // check refuses can still repair the path.

@@ -1,16 +1,22 @@
 // The optimizer's repair of grazed contacts (minima/FineDetour): a motion
 // that the coarse check passes and the fine one refuses gets a short detour
 // that the fine check passes, on the same side of the obstacle; a motion
-// through the obstacle gets none, and a stop request ends it.
+// through the obstacle gets none, and a stop request ends it; a roadmap
+// route that grazes is repaired, not dropped.
 #include <QtTest>
 
 #include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "TestUtil.h"
+#include "bundle/FiberBundle.h"
 #include "exploration/Exploration.h"
 #include "minima/FineDetour.h"
 #include "minima/PathOptimizer.h"
+#include "minima/Winding.h"
+#include "scene/SceneLoader.h"
 
 using namespace mex;
 
@@ -111,6 +117,29 @@ class TestFineDetour : public QObject {
         std::mt19937_64 rng(1);
         QVERIFY(!detourFineContacts(c, path, rng,
                                     ompl::base::PlannerTerminationCondition([] { return true; })));
+    }
+
+    void aRouteThatGrazesIsRepairedNotDropped() {
+        // A roadmap route of the tee whose own motions the fine check
+        // refuses, where no descent round and no blend toward it passes
+        // either: the optimizer detours the route's contacts and descends
+        // from there, in the route's class, where it returned no path.
+        Diagnostics d;
+        auto scene =
+            std::make_shared<Scene>(loadScene(test::sourcePath("scenes/solovey_tee.yaml"), d));
+        auto fb = FiberBundle::build(*scene, *scene->bundle("321"), d);
+        QVERIFY2(fb, d.format().c_str());
+        nlohmann::json j;
+        std::ifstream(test::dataPath("tee_grazing_route.json")) >> j;
+        const LevelContext c(*scene, fb->levels()[j["level"].get<int>()], scene->params.resolution);
+        const Path route = j["route"].get<Path>();
+        QVERIFY(c.pathValid(route, c.si()));
+        QVERIFY(!c.pathValid(route, c.fineSi()));
+        const Path opt = PathOptimizer(c).optimize(route, j["seed"].get<unsigned long>());
+        QVERIFY(!opt.empty());
+        QVERIFY(c.pathValid(opt, c.fineSi()));
+        QVERIFY(c.length(opt) < c.length(route));
+        QVERIFY(!windingsDiffer(windings(*scene, c, route), windings(*scene, c, opt)));
     }
 
     void optimizedPathsPassTheFineCheck() {
