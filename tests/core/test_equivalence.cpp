@@ -11,16 +11,15 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "ExplorerFor.h"
 #include "TestUtil.h"
 #include "bench/Benchmark.h"
-#include "bundle/FiberBundle.h"
 #include "exploration/Exploration.h"
 #include "geometry/Shape.h"
 #include "minima/Deformation.h"
 #include "minima/KnownClasses.h"
 #include "minima/PathOptimizer.h"
 #include "minima/Winding.h"
-#include "scene/SceneLoader.h"
 
 using namespace mex;
 
@@ -330,25 +329,21 @@ obstacles:
         // once both are listed (issue #14). The bench counts such minima
         // (joinedByOwnTest, "joined by own test"); this pair is one class by
         // the explorer's own test, the third minimum is apart from both.
-        Diagnostics d;
-        auto scene =
-            std::make_shared<Scene>(loadScene(test::sourcePath("scenes/drones_tree.yaml"), d));
-        auto fb = FiberBundle::build(*scene, *scene->bundle("spheres"), d);
-        QVERIFY2(fb, d.format().c_str());
+        const auto ex = test::explorerFor("scenes/drones_tree.yaml", "spheres", 1);
+        const Scene& scene = ex->scene();
         nlohmann::json j;
         std::ifstream(test::dataPath("drones_joined_minima.json")) >> j;
-        const int level = j["level"].get<int>();
-        const LevelContext context(*scene, fb->levels()[level], scene->params.resolution);
+        const LevelContext& context = ex->level(j["level"].get<int>());
         const auto minima = j["minima"].get<std::vector<Path>>();
         QCOMPARE(minima.size(), size_t(3));
         QVERIFY(!allRigidPlanar(context.level()));  // no windings: straight rungs decide
-        KnownClasses known(*scene, context, kSameMinimumTube * context.measure());
+        KnownClasses known(scene, context, kSameMinimumTube * context.measure());
         known.add(minima[0]);
         QCOMPARE(known.find(minima[1]), 0);
         QCOMPARE(known.find(minima[2]), -1);
-        QCOMPARE(joinedByOwnTest(*scene, context, minima), 1);
-        QCOMPARE(joinedByOwnTest(*scene, context, {minima[0], minima[2]}), 0);
-        QCOMPARE(joinedByOwnTest(*scene, context, {minima[1], minima[2]}), 0);
+        QCOMPARE(joinedByOwnTest(scene, context, minima), 1);
+        QCOMPARE(joinedByOwnTest(scene, context, {minima[0], minima[2]}), 0);
+        QCOMPARE(joinedByOwnTest(scene, context, {minima[1], minima[2]}), 0);
     }
 
     void aFirstMinimumDoesNotScreenRoutes() {

@@ -10,13 +10,12 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "ExplorerFor.h"
 #include "TestUtil.h"
-#include "bundle/FiberBundle.h"
 #include "exploration/Exploration.h"
 #include "minima/FineDetour.h"
 #include "minima/PathOptimizer.h"
 #include "minima/Winding.h"
-#include "scene/SceneLoader.h"
 
 using namespace mex;
 
@@ -124,14 +123,10 @@ class TestFineDetour : public QObject {
         // refuses, where no descent round and no blend toward it passes
         // either: the optimizer detours the route's contacts and descends
         // from there, in the route's class, where it returned no path.
-        Diagnostics d;
-        auto scene =
-            std::make_shared<Scene>(loadScene(test::sourcePath("scenes/solovey_tee.yaml"), d));
-        auto fb = FiberBundle::build(*scene, *scene->bundle("321"), d);
-        QVERIFY2(fb, d.format().c_str());
+        const auto ex = test::explorerFor("scenes/solovey_tee.yaml", "321", 1);
         nlohmann::json j;
         std::ifstream(test::dataPath("tee_grazing_route.json")) >> j;
-        const LevelContext c(*scene, fb->levels()[j["level"].get<int>()], scene->params.resolution);
+        const LevelContext& c = ex->level(j["level"].get<int>());
         const Path route = j["route"].get<Path>();
         QVERIFY(c.pathValid(route, c.si()));
         QVERIFY(!c.pathValid(route, c.fineSi()));
@@ -139,7 +134,7 @@ class TestFineDetour : public QObject {
         QVERIFY(!opt.empty());
         QVERIFY(c.pathValid(opt, c.fineSi()));
         QVERIFY(c.length(opt) < c.length(route));
-        QVERIFY(!windingsDiffer(windings(*scene, c, route), windings(*scene, c, opt)));
+        QVERIFY(!windingsDiffer(windings(ex->scene(), c, route), windings(ex->scene(), c, opt)));
     }
 
     void optimizedPathsPassTheFineCheck() {
