@@ -130,8 +130,8 @@ int explore(const std::vector<std::string>& args) {
         // Saved after every new minimum: a crash loses at most the expansion in flight.
         const auto r = explorer.expand(node, params, ompl::base::plannerNonTerminatingCondition(),
                                        {}, [&](int) { save(); });
-        if (!r.improved.empty())
-            save();  // shorter minima replaced listed ones after the last new one
+        if (!r.improved.empty() || !r.joined.empty())
+            save();  // shorter minima replaced or joined listed ones after the last new one
         report(node, r);
         return r;
     };

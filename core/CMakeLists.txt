@@ -30,6 +30,7 @@ add_library(mex_core
   explorer/CorePool.cpp
   explorer/ExpansionResult.cpp
   explorer/Explorer.cpp
+  explorer/ExplorerListed.cpp
   explorer/ExplorerMinima.cpp
   explorer/ExplorerSampling.cpp
   explorer/Snapshots.cpp

@@ -66,7 +66,7 @@ void MainWindow::confirmRebuild(const BundleSpec& spec, const QString& why) {
         const auto answer = QMessageBox::question(
             this, tr("Clear the Tree?"),
             why + "\n" +
-                tr("The %1 minima found so far will be cleared.").arg(model_->nodeCount() - 1),
+                tr("The %1 minima found so far will be cleared.").arg(model_->minimaCount()),
             QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Yes);
         if (answer != QMessageBox::Yes) {
             // Show what is still explored.
@@ -230,6 +230,20 @@ void MainWindow::onRoadmap(const RoadmapSnapshot& roadmap) {
 
 void MainWindow::onFinished(int id, const ExpansionResult& result) {
     model_->setExpanding(-1);
+    // Minima reported as found whose paths then met a sibling's class.
+    for (const ExpansionResult::Joined& j : result.joined) {
+        const QString name = model_->name(j.id);
+        const bool wasSelected = selected_ == j.id;
+        if (!model_->takeOut(j.id, j.into))
+            continue;
+        setTreeSaved(false);
+        appendLog(tr("  took out %1: shortened, it met the class of %2 (cost %3)")
+                      .arg(name, model_->name(j.into))
+                      .arg(model_->record(j.into).cost, 0, 'f', 4));
+        if (wasSelected || (selected_ > 0 && model_->hasNode(selected_) &&
+                            model_->record(selected_).parent == model_->record(j.into).parent))
+            selectMinimum(wasSelected ? j.into : selected_);
+    }
     const QString line =
         tr("%1: %2 — %3 new, %4 samples, %5 candidates, %6 s%7")
             .arg(model_->name(id), QString::fromLatin1(statusName(result.status)))

@@ -25,7 +25,7 @@ bool MainWindow::exportMinima(const QString& path, QString* error) {
             *error = json.empty() ? why : QString::fromStdString(writeError);
         return false;
     }
-    appendLog(tr("Exported %1 minima to %2").arg(model_->nodeCount() - 1).arg(path));
+    appendLog(tr("Exported %1 minima to %2").arg(model_->minimaCount()).arg(path));
     return true;
 }
 

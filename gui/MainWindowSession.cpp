@@ -112,7 +112,7 @@ void MainWindow::onSessionOpened(const Exploration& exploration, const QString& 
                   .arg(QFile::decodeName(exploration.sessionPath.c_str()),
                        QString::fromStdString(scene().name),
                        QString::fromStdString(bundle()->name()))
-                  .arg(model_->nodeCount() - 1));
+                  .arg(model_->minimaCount()));
     if (invalid > 0)
         appendLog(tr("%1 of the minima collide in the scene as it is now; they are marked invalid.")
                       .arg(invalid));
@@ -182,7 +182,7 @@ void MainWindow::setTreeSaved(bool saved) {
 }
 
 bool MainWindow::mayDiscardWork(const QString& action) {
-    const int minima = model_->nodeCount() - 1;
+    const int minima = model_->minimaCount();
     const bool tree = treeUnsaved_ && minima > 0;
     const bool edits = !editor_->undoStack()->isClean();
     if (!tree && !edits)

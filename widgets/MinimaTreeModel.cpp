@@ -31,6 +31,12 @@ void MinimaTreeModel::clear() {
 bool MinimaTreeModel::addMinimum(const MinimumRecord& record) {
     if (record.id != nodeCount() || !hasNode(record.parent))
         return false;
+    if (record.joined >= 0) {  // its slot only: ids stay indices
+        Node node;
+        node.record = record;
+        nodes_.push_back(std::move(node));
+        return true;
+    }
     Node& parent = nodes_[record.parent];
     const int row = static_cast<int>(parent.children.size());
     Node node;
@@ -46,6 +52,37 @@ bool MinimaTreeModel::addMinimum(const MinimumRecord& record) {
     return true;
 }
 
+bool MinimaTreeModel::takeOut(int id, int into) {
+    if (id <= 0 || !hasNode(id) || !hasNode(into) || id == into ||
+        nodes_[into].record.parent != nodes_[id].record.parent || !nodes_[id].children.empty())
+        return false;
+    const int parent = nodes_[id].record.parent;
+    const int row = nodes_[id].row;
+    beginRemoveRows(indexOf(parent), row, row);
+    std::vector<int>& siblings = nodes_[parent].children;
+    siblings.erase(siblings.begin() + row);
+    // Rows first: views ask for the parents of the rows left as the
+    // removal ends.
+    for (size_t r = row; r < siblings.size(); ++r)
+        nodes_[siblings[r]].row = static_cast<int>(r);
+    nodes_[id].record.joined = into;
+    marks_.erase(id);
+    endRemoveRows();
+    for (size_t r = row; r < siblings.size(); ++r)
+        rename(siblings[r]);
+    return true;
+}
+
+void MinimaTreeModel::rename(int id) {
+    Node& n = nodes_[id];
+    n.name = n.record.parent == 0
+                 ? QStringLiteral("p%1").arg(n.row)
+                 : QStringLiteral("%1.%2").arg(nodes_[n.record.parent].name).arg(n.row);
+    emit dataChanged(indexOf(id, 0), indexOf(id, ColumnCount - 1));
+    for (int child : n.children)
+        rename(child);
+}
+
 bool MinimaTreeModel::updateRecord(const MinimumRecord& record) {
     if (!hasNode(record.id) || nodes_[record.id].record.parent != record.parent)
         return false;
@@ -58,10 +95,17 @@ QString MinimaTreeModel::name(int id) const {
     return hasNode(id) ? nodes_[id].name : QString();
 }
 
+int MinimaTreeModel::minimaCount() const {
+    int n = 0;
+    for (const Node& node : nodes_)
+        n += node.record.parent >= 0 && node.record.joined < 0 ? 1 : 0;
+    return n;
+}
+
 int MinimaTreeModel::invalidCount() const {
     int n = 0;
     for (const Node& node : nodes_)
-        n += node.record.invalid ? 1 : 0;
+        n += node.record.invalid && node.record.joined < 0 ? 1 : 0;
     return n;
 }
 

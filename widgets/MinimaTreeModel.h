@@ -42,17 +42,28 @@ class MinimaTreeModel : public QAbstractItemModel {
     /// Drops every row, root included.
     void clear();
     /// Inserts \p record under its parent. Ignored (false) if its parent is
-    /// unknown or its id is not the next one.
+    /// unknown or its id is not the next one. A record taken out of the tree
+    /// (MinimumRecord::joined, from a session) takes its id and no row.
     bool addMinimum(const MinimumRecord& record);
+    /// Removes the row of minimum \p id, found after it was listed to be of
+    /// the class of its sibling \p into (ExpansionResult::joined); the
+    /// siblings after it move up a row and are renamed, as the explorer
+    /// names them. False if either is not a listed sibling of the other or
+    /// \p id has children.
+    bool takeOut(int id, int into);
     /// Replaces the record of a known node (same id and parent), e.g. its
     /// expansion count; false if there is no such node.
     bool updateRecord(const MinimumRecord& record);
 
-    /// Number of nodes, root included.
+    /// Number of nodes, root and minima taken out included: ids run below it.
     int nodeCount() const { return static_cast<int>(nodes_.size()); }
-    /// Whether node \p id exists.
-    bool hasNode(int id) const { return id >= 0 && id < nodeCount(); }
-    /// The record of node \p id (requires hasNode()).
+    /// Number of minima listed (no root, none taken out).
+    int minimaCount() const;
+    /// Whether node \p id exists and is listed (not taken out).
+    bool hasNode(int id) const {
+        return id >= 0 && id < nodeCount() && nodes_[id].record.joined < 0;
+    }
+    /// The record of node \p id, one taken out too (0 <= id < nodeCount()).
     const MinimumRecord& record(int id) const { return nodes_[id].record; }
     /// Child ids of node \p id in the order found.
     const std::vector<int>& children(int id) const { return nodes_[id].children; }
@@ -93,6 +104,9 @@ class MinimaTreeModel : public QAbstractItemModel {
                         int role = Qt::DisplayRole) const override;
 
   private:
+    /// Names node \p id and its subtree after their rows.
+    void rename(int id);
+
     struct Node {
         MinimumRecord record;
         int row = 0;  ///< Row under its parent.

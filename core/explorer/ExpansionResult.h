@@ -52,11 +52,20 @@ struct ExpansionResult {
     };
     Status status = Status::NoneNew;
     Stop stop = Stop::Budget;  ///< Why sampling ended.
-    std::vector<int> added;    ///< Ids of the new minima.
+    std::vector<int> added;    ///< Ids of the new minima (still listed as it ends).
     /// Ids of listed minima given a shorter path of their class: a shorter
     /// member found later, polished as the expansion ends (minima it added
     /// among them).
     std::vector<int> improved;
+    /// A minimum listed, then found to be of a sibling's class.
+    struct Joined {
+        int id = 0;    ///< The minimum taken out (MinimumNode::joined).
+        int into = 0;  ///< The sibling kept for their class.
+    };
+    /// Minima that front ends were told of as found, then taken out of the
+    /// tree: shortened after they were listed, their paths met a sibling's
+    /// class (not in `added` nor `improved`).
+    std::vector<Joined> joined;
     long samples = 0;                   ///< Samples drawn.
     int candidates = 0;                 ///< Paths optimized.
     int cyclingHidden = 0;              ///< Cycling minima found and not listed.

@@ -51,7 +51,7 @@ bool Explorer::restoreTree(std::vector<MinimumNode> nodes, std::string* error, i
             return false;
         }
         n.invalid = !c.pathValid(n.path, c.si());
-        bad += n.invalid ? 1 : 0;
+        bad += n.invalid && n.joined < 0 ? 1 : 0;
     }
     tree_ = LocalMinimaTree(std::move(nodes));
     expansions_.clear();
@@ -303,6 +303,8 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
     }
     report("polishing");
     polishListed(id, cancel, result);
+    if (!cancel)
+        joinConverged(id, result);
     result.seconds = elapsed();
     if (cancel) {
         result.status = ExpansionResult::Status::Cancelled;
@@ -315,6 +317,9 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
         if (result.cyclingHidden > 0)  // say so: hidden is not the same as absent
             result.message += " (" + std::to_string(result.cyclingHidden) +
                               " cycling hidden; show_cycling lists them)";
+        if (!result.joined.empty())  // the front ends were told of them
+            result.message += "; " + std::to_string(result.joined.size()) +
+                              " taken out, shortened into a sibling's class";
     }
     report("done");
     return result;

@@ -195,6 +195,13 @@ class Explorer {
     /// as it is found, and a variant that later takes its place is not.
     void polishListed(int id, const ompl::base::PlannerTerminationCondition& cancel,
                       ExpansionResult& result);
+    /// Takes out of the tree each minimum under \p id that, shortened after
+    /// it was listed, the equivalence test (KnownClasses) now finds of a
+    /// sibling's class, and keeps the shorter of the two (the one with
+    /// children or expansions, if either has them): a pair that a first
+    /// search listed apart can converge as later members and the polish
+    /// shorten one (the drones). Recorded in \p result's `joined`.
+    void joinConverged(int id, ExpansionResult& result);
 
     std::shared_ptr<const Scene> scene_;
     std::shared_ptr<const FiberBundle> bundle_;

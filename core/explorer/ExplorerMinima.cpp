@@ -343,37 +343,4 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     }
 }
 
-void Explorer::polishListed(int id, const ob::PlannerTerminationCondition& cancel,
-                            ExpansionResult& result) {
-    const LevelContext& c = *contexts_[tree_.node(id).level + 1];
-    const PathOptimizer optimizer(c);
-    // Minima are polished as they are listed; those a shorter variant
-    // replaced since are not, and their new paths are polished here.
-    const std::vector<int> nodes = result.improved;
-    // Two at a time, one per core, each with its own seed: the tree does not
-    // depend on which finished first.
-    for (size_t i = 0; i < nodes.size() && !cancel; i += 2) {
-        std::vector<std::future<Path>> jobs;
-        for (size_t j = i; j < std::min(i + 2, nodes.size()); ++j)
-            jobs.push_back(std::async(j == i ? std::launch::deferred : std::launch::async, [&, j] {
-                const MinimumNode& n = tree_.node(nodes[j]);
-                return optimizer.polish(n.path, 7919ul * static_cast<unsigned long>(n.id + 1),
-                                        cancel);
-            }));
-        for (size_t j = i; j < std::min(i + 2, nodes.size()); ++j) {
-            const Path polished = jobs[j - i].get();
-            MinimumNode& n = tree_.node(nodes[j]);
-            const double cost = c.length(polished);
-            if (cancel || cost >= n.cost)
-                continue;
-            n.path = polished;
-            n.cost = cost;
-            // Front ends were told of the node as found: they update it.
-            if (std::find(result.improved.begin(), result.improved.end(), n.id) ==
-                result.improved.end())
-                result.improved.push_back(n.id);
-        }
-    }
-}
-
 }  // namespace mex

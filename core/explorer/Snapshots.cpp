@@ -21,6 +21,7 @@ MinimumRecord recordOf(const Explorer& explorer, int id) {
     r.path = n.path;
     r.invalid = n.invalid;
     r.cycling = n.cycling;
+    r.joined = n.joined;
     return r;
 }
 
@@ -36,6 +37,7 @@ MinimumNode nodeOf(const MinimumRecord& r) {
     n.path = r.path;
     n.invalid = r.invalid;
     n.cycling = r.cycling;
+    n.joined = r.joined;
     return n;
 }
 

@@ -28,6 +28,7 @@ struct MinimumRecord {
     Path path;                  ///< The minimum, start to goal.
     bool invalid = false;       ///< Collides in the current scene (restored after a scene change).
     bool cycling = false;       ///< Robots loop in it (minima/Cycling.h).
+    int joined = -1;            ///< MinimumNode::joined: -1 while listed.
 };
 
 /// A copy of a sparse roadmap for drawing.

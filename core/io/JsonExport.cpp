@@ -25,10 +25,19 @@ std::string treeToJson(const Explorer& explorer) {
                           {"components", l.describe(scene)}});
     j["bundle"] = {{"name", explorer.bundle().name()}, {"levels", levels}};
     j["parameters"] = parametersToJson(p);
+    // The tree as listed: a minimum taken out as of a sibling's class
+    // (MinimumNode::joined) is no way to solve the problem. Ids are the
+    // explorer's, so they skip it.
     json nodes = json::array();
+    json joined = json::array();
     for (const MinimumNode& n : explorer.tree().nodes())
-        nodes.push_back(nodeToJson(n));
+        if (n.joined < 0)
+            nodes.push_back(nodeToJson(n));
+        else
+            joined.push_back({{"id", n.id}, {"into", n.joined}, {"cost", n.cost}});
     j["nodes"] = nodes;
+    if (!joined.empty())
+        j["joined"] = joined;
     return j.dump(1);
 }
 

@@ -125,6 +125,7 @@ Session sessionFromJson(const std::string& text, const std::string& name) {
             n.samplesWhenFound = jn.value("samples_when_found", 0L);
             n.expansions = jn.value("expansions", 0);
             n.cycling = jn.value("cycling", false);
+            n.joined = jn.value("joined", -1);
             n.path = jn.at("waypoints").get<Path>();
             const std::string where = "node " + std::to_string(i) + ": ";
             if (n.id != static_cast<int>(i))
@@ -144,10 +145,18 @@ Session sessionFromJson(const std::string& text, const std::string& name) {
                              where + "field 'waypoints' mixes configurations of different sizes");
                 if (!(n.cost >= 0))
                     fail(file, where + "field 'cost' must not be negative");
-                s.nodes[n.parent].children.push_back(n.id);
+                // Taken out of the tree: kept so that ids stay positions.
+                if (n.joined < 0)
+                    s.nodes[n.parent].children.push_back(n.id);
             }
             s.nodes.push_back(std::move(n));
         }
+        for (const MinimumNode& n : s.nodes)
+            if (n.joined >= 0 &&
+                (n.joined >= static_cast<int>(s.nodes.size()) || n.joined == n.id ||
+                 s.nodes[n.joined].parent != n.parent || s.nodes[n.joined].joined >= 0))
+                fail(file, "node " + std::to_string(n.id) +
+                               ": field 'joined' must name a listed sibling");
         s.selected = j.value("selected", -1);
         if (s.selected < -1 || s.selected >= static_cast<int>(s.nodes.size()))
             fail(file, "field 'selected' names no node");

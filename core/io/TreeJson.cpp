@@ -58,6 +58,8 @@ json nodeToJson(const MinimumNode& n) {
               {"waypoints", n.path}};
     if (n.cycling)
         j["cycling"] = true;
+    if (n.joined >= 0)
+        j["joined"] = n.joined;
     return j;
 }
 

@@ -1,7 +1,9 @@
 #include "minima/LocalMinimaTree.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <functional>
+#include <stdexcept>
 
 namespace mex {
 
@@ -29,10 +31,21 @@ int LocalMinimaTree::add(int parent, int level, Path path, double cost, double t
     return nodes_.back().id;
 }
 
+void LocalMinimaTree::takeOut(int id, int into) {
+    MinimumNode& n = nodes_.at(id);
+    if (n.parent < 0 || !n.children.empty() || n.expansions > 0 || n.joined >= 0 ||
+        nodes_.at(into).parent != n.parent || into == id)
+        throw std::logic_error("LocalMinimaTree::takeOut: node " + std::to_string(id) +
+                               " cannot join node " + std::to_string(into));
+    std::vector<int>& siblings = nodes_[n.parent].children;
+    siblings.erase(std::find(siblings.begin(), siblings.end(), id));
+    n.joined = into;
+}
+
 std::vector<int> LocalMinimaTree::onLevel(int level) const {
     std::vector<int> ids;
     for (const auto& n : nodes_)
-        if (n.level == level)
+        if (n.level == level && n.joined < 0)
             ids.push_back(n.id);
     return ids;
 }

@@ -24,9 +24,15 @@ struct MinimumNode {
     int expansions = 0;         ///< How often this node was expanded.
     bool invalid = false;       ///< Collides in the current scene (restored after a scene change).
     bool cycling = false;       ///< Robots loop in it (listed only when asked for).
+    /// -1 while listed. Else the id of the minimum this one was found to
+    /// be of the class of after it was listed (their paths met as they
+    /// shortened): it is out of its parent's children, kept only so that
+    /// ids stay indices and front ends that were told of it can drop it.
+    int joined = -1;
 };
 
-/// The tree; node ids are indices and never change.
+/// The tree; node ids are indices and never change (a minimum taken out
+/// keeps its slot).
 class LocalMinimaTree {
   public:
     LocalMinimaTree();
@@ -34,6 +40,10 @@ class LocalMinimaTree {
     explicit LocalMinimaTree(std::vector<MinimumNode> nodes);
     /// Adds a minimum under \p parent; returns its id.
     int add(int parent, int level, Path path, double cost, double timeFound, long samples);
+    /// Takes minimum \p id out of its parent's children as one of the class
+    /// of its sibling \p into (MinimumNode::joined). It must be a leaf that
+    /// was never expanded: no minimum projects onto it.
+    void takeOut(int id, int into);
     /// The node with id \p id.
     const MinimumNode& node(int id) const { return nodes_.at(id); }
     /// Mutable access for bookkeeping (expansion counts).
@@ -42,7 +52,7 @@ class LocalMinimaTree {
     const std::vector<MinimumNode>& nodes() const { return nodes_; }
     /// Number of nodes including the root.
     int size() const { return static_cast<int>(nodes_.size()); }
-    /// Ids of the minima on \p level.
+    /// Ids of the minima listed on \p level (none taken out).
     std::vector<int> onLevel(int level) const;
     /// Follows child indices from the root ("0/1" = second child of the first child); -1 if
     /// invalid.

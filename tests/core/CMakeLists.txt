@@ -8,6 +8,8 @@ mex_add_test(test_robots SOURCES test_robots.cpp LIBS mex_core Qt5::Gui)
 mex_add_test(test_collision SOURCES test_collision.cpp LIBS mex_core)
 mex_add_test(test_bundle SOURCES test_bundle.cpp LIBS mex_core)
 mex_add_test(test_explorer SOURCES test_explorer.cpp LIBS mex_core)
+# Minima that converge after they were listed are taken out of the tree.
+mex_add_test(test_joined_minima SOURCES test_joined_minima.cpp LIBS mex_core)
 # The optimizer's detours around contacts that only the fine check sees.
 mex_add_test(test_fine_detour SOURCES test_fine_detour.cpp LIBS mex_core)
 # The tree search that joins start and goal across narrow passages.

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "TestUtil.h"
+#include "bench/Benchmark.h"
 #include "explorer/Explorer.h"
 
 using namespace mex;
@@ -53,15 +54,21 @@ Auto explore(const std::string& file, const std::string& bundle, unsigned seed =
 /// The seeds every demonstration is explored with.
 const unsigned kSeeds[] = {1u, 2u, 3u};
 
-/// Every minimum of level k runs from start to goal and is valid at ten times the resolution.
+/// Every minimum of level k runs from start to goal and is valid at ten
+/// times the resolution, and no two are one class by the explorer's own
+/// test (minima that converged after they were listed are taken out).
 void verifyLevel(const Auto& a, int k) {
     const LevelContext& c = a.ex->level(k);
+    std::vector<Path> paths;
     for (int id : a.minima(k)) {
         const Path& p = a.path(id);
         QVERIFY(c.distance(p.front(), c.level().start) < 1e-9);
         QVERIFY(c.distance(p.back(), c.level().goal) < 1e-9);
         QVERIFY2(c.pathValid(p, c.fineSi()), qPrintable(QString("minimum %1 not valid").arg(id)));
+        paths.push_back(p);
     }
+    QVERIFY2(joinedByOwnTest(a.ex->scene(), c, paths) == 0,
+             qPrintable(QString("level %1: minima of one class listed apart").arg(k + 1)));
 }
 
 /// Total signed angle swept by the vector from robot A's position (reals

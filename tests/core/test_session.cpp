@@ -134,6 +134,9 @@ void TestSession::brokenFiles_data() {
         << QString(good).replace("\"parameters\"", "\"parametres\"") << "parameters";
     QTest::newRow("bad parent") << QString(good).replace("\"parent\": 0", "\"parent\": 9")
                                 << "must name an earlier node";
+    QTest::newRow("bad joined") << QString(good).replace("\"level\": 0,",
+                                                         "\"joined\": 7, \"level\": 0,")
+                                << "'joined' must name a listed sibling";
     QTest::newRow("bad selection")
         << QString(good).replace("\"selected\": -1", "\"selected\": 99") << "'selected'";
     QTest::newRow("bad camera") << QString(good).replace("\"camera\": []", "\"camera\": [1, 2]")

@@ -24,6 +24,7 @@
 #include "PixelProbe.h"
 #include "PlaybackBar.h"
 #include "SceneView.h"
+#include "io/Session.h"
 
 using namespace mex;
 
@@ -186,6 +187,47 @@ class TestEndToEnd : public QObject {
         QVERIFY(w.expandNode(0));
         QVERIFY(finished.wait(60000));
         QCOMPARE(finished.last().at(1).value<ExpansionResult>().samples, 700L);
+    }
+
+    void aMinimumTakenOutLeavesTheWindowsTree() {
+        // The drones on a tree, seed 2: the full level lists two minima that
+        // then converge into one class, and the expansion takes one out
+        // (ExpansionResult::joined; over seeds, test_joined_minima). The
+        // window drops its row, says so, and its tree stays the explorer's.
+        MainWindow w;
+        w.setErrorDialogsEnabled(false);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openScene(MEX_SOURCE_DIR "/scenes/drones_tree.yaml"));
+        auto* seed = w.findChild<QDoubleSpinBox*>("seedBox");
+        QVERIFY(seed);
+        seed->setValue(2);
+        QSignalSpy finished(w.worker(), &ExplorerWorker::finished);
+        QVERIFY(w.expandToFull(0));
+        QTRY_VERIFY_WITH_TIMEOUT(!w.isExpandingToFull() && !w.worker()->isBusy(), 120000);
+        std::vector<ExpansionResult::Joined> joined;
+        for (const QList<QVariant>& args : finished) {
+            const auto r = args.at(1).value<ExpansionResult>();
+            joined.insert(joined.end(), r.joined.begin(), r.joined.end());
+        }
+        QVERIFY2(!joined.empty(), "seed 2 takes no minimum out now: choose a seed that does");
+        const MinimaTreeModel& model = *w.minimaModel();
+        for (const ExpansionResult::Joined& j : joined) {
+            QVERIFY(!model.hasNode(j.id));
+            QVERIFY(model.hasNode(j.into));
+            QCOMPARE(model.record(j.id).joined, j.into);
+            QVERIFY(!w.minimaView()->viewIndexOf(j.id).isValid());
+        }
+        QVERIFY(w.logView()->toPlainText().contains("took out"));
+        Session s;
+        QVERIFY(w.worker()->session(&s));
+        QCOMPARE(int(s.nodes.size()), model.nodeCount());
+        for (const MinimumNode& n : s.nodes) {
+            QCOMPARE(model.hasNode(n.id), n.joined < 0);
+            if (n.joined < 0)
+                QCOMPARE(model.children(n.id), n.children);
+        }
+        QCOMPARE(model.minimaCount(), int(s.nodes.size() - joined.size()) - 1);
     }
 
     void escapeCancelsAndClosingDuringAnExpansionIsClean() {

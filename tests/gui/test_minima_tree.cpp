@@ -36,6 +36,40 @@ MinimumRecord record(int id, int parent, int level, double cost) {
 class TestMinimaTree : public QObject {
     Q_OBJECT
   private slots:
+    void aMinimumTakenOutLeavesItsRowAndItsSiblingsMoveUp() {
+        // A minimum reported as found whose path then met a sibling's class
+        // (ExpansionResult::joined): its row goes, its id stays taken.
+        MinimaTreeModel model;
+        QAbstractItemModelTester tester(&model,
+                                        QAbstractItemModelTester::FailureReportingMode::QtTest);
+        model.reset("root");
+        for (int id = 1; id <= 3; ++id)
+            QVERIFY(model.addMinimum(record(id, 0, 0, 2.0 + id)));
+        QVERIFY(model.addMinimum(record(4, 3, 1, 5.0)));
+        QVERIFY(!model.takeOut(3, 1));  // it has a child
+        QVERIFY(!model.takeOut(4, 1));  // not a sibling
+        QVERIFY(model.takeOut(1, 2));
+        QVERIFY(!model.hasNode(1));
+        QVERIFY(!model.takeOut(1, 2));  // taken out already
+        const QModelIndex root = model.index(0, 0);
+        QCOMPARE(model.rowCount(root), 2);
+        QCOMPARE(model.idOf(model.index(0, 0, root)), 2);
+        // Named by row, as the explorer's tree prints them.
+        QCOMPARE(model.name(2), QString("p0"));
+        QCOMPARE(model.name(3), QString("p1"));
+        QCOMPARE(model.name(4), QString("p1.0"));
+        QCOMPARE(model.minimaCount(), 3);
+        QCOMPARE(model.nodeCount(), 5);
+        QCOMPARE(model.record(1).joined, 2);
+        // Ids run on; a session's record taken out fills its slot, no row.
+        MinimumRecord gone = record(5, 0, 0, 9.0);
+        gone.joined = 2;
+        QVERIFY(model.addMinimum(gone));
+        QCOMPARE(model.rowCount(root), 2);
+        QVERIFY(model.addMinimum(record(6, 0, 0, 7.0)));
+        QCOMPARE(model.name(6), QString("p2"));
+    }
+
     void namesRowsAndColumns() {
         MinimaTreeModel model;
         QAbstractItemModelTester tester(&model,
