@@ -13,7 +13,13 @@ constexpr int kPoints = 48;
 }  // namespace
 
 KnownClasses::KnownClasses(const Scene& scene, const LevelContext& context, double tube)
-    : scene_(scene), context_(context), tube_(tube), planar_(allRigidPlanar(context.level())) {}
+    : scene_(scene), context_(context), tube_(tube), planar_(allRigidPlanar(context.level())) {
+    for (const LevelComponent& c : context.level().components)
+        rigidBodies_ =
+            rigidBodies_ && (c.space.kind == SpaceKind::Line || c.space.kind == SpaceKind::R2 ||
+                             c.space.kind == SpaceKind::R3 || c.space.kind == SpaceKind::SE2 ||
+                             c.space.kind == SpaceKind::SE3);
+}
 
 int KnownClasses::add(const Path& path, bool screens) {
     representative_.push_back(static_cast<int>(paths_.size()));
@@ -59,6 +65,16 @@ int KnownClasses::find(const Path& path) const {
     if (!planar_) {
         for (size_t i = 0; i < paths_.size(); ++i)
             if (deformable(context_, path, paths_[i], kPoints, tube_))
+                return classOf_[i];
+        // Through a mix of the two paths' robots, checked for the full
+        // robots: two drones' minima that differ in when each one passes the
+        // trunk. Rigid bodies only: between two rungs an arm's far links
+        // sweep more than the rungs see, and mixes of arm motions merged
+        // the manipulators' ways of passing each other.
+        if (!rigidBodies_)
+            return -1;
+        for (size_t i = 0; i < paths_.size(); ++i)
+            if (deformableThroughMixes(context_, path, paths_[i], kPoints, context_.si()))
                 return classOf_[i];
         return -1;
     }

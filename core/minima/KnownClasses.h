@@ -17,7 +17,9 @@
 /// shortest member. Elsewhere nothing
 /// certifies a difference, and rungs for eroded arms slipped between links
 /// and merged an arm passing in front of the other with one passing behind
-/// it, so the rungs are straight and checked for the full robots.
+/// it, so the rungs are straight and checked for the full robots; where
+/// every robot is a rigid body (drones), a path mixing the two paths'
+/// robots may stand between them too, checked for the full robots.
 
 #include "minima/Winding.h"
 #include "spaces/LevelContext.h"
@@ -80,7 +82,8 @@ class KnownClasses {
     const Scene& scene_;
     const LevelContext& context_;
     double tube_;
-    bool planar_ = false;  ///< Whether the windings guard a looser deformation.
+    bool planar_ = false;      ///< Whether the windings guard a looser deformation.
+    bool rigidBodies_ = true;  ///< Whether no robot on the level is a chain.
     int classes_ = 0;
     std::vector<Path> paths_;          ///< Members of all classes.
     std::vector<Windings> windings_;   ///< Of each member.

@@ -323,12 +323,16 @@ obstacles:
     }
 
     void minimaThatConvergedAfterListingAreCounted() {
-        // Two full-level minima of the drones on a tree, seed 2, both listed:
-        // the first one listed was replaced by shorter members and polished
-        // after the second came, and the two converged, which nothing merges
-        // once both are listed (issue #14). The bench counts such minima
-        // (joinedByOwnTest, "joined by own test"); this pair is one class by
-        // the explorer's own test, the third minimum is apart from both.
+        // Three full-level minima of the drones on a tree, seed 2, all
+        // listed at e3dc815: the first was replaced by shorter members and
+        // polished after the second came, and the two converged (issue #14;
+        // since 5f98f49 an expansion takes such a minimum out). The third
+        // differs from the first in when each drone passes the trunk: all
+        // three pass it left, neither drone turning (by their paths'
+        // crossings of the trunk's plane and the parity of their rotations,
+        // test_demonstrations' reading), so they are one class, which a path
+        // mixing the two drones' motions shows. The bench counts minima the
+        // explorer's own test joins (joinedByOwnTest, "joined by own test").
         const auto ex = test::explorerFor("scenes/drones_tree.yaml", "spheres", 1);
         const Scene& scene = ex->scene();
         nlohmann::json j;
@@ -336,14 +340,20 @@ obstacles:
         const LevelContext& context = ex->level(j["level"].get<int>());
         const auto minima = j["minima"].get<std::vector<Path>>();
         QCOMPARE(minima.size(), size_t(3));
-        QVERIFY(!allRigidPlanar(context.level()));  // no windings: straight rungs decide
-        KnownClasses known(scene, context, kSameMinimumTube * context.measure());
+        QVERIFY(!allRigidPlanar(context.level()));  // no windings
+        const double tube = kSameMinimumTube * context.measure();
+        QVERIFY(deformable(context, minima[0], minima[1], 48, tube));
+        // Straight rungs do not join the third; the mix does, checked for
+        // the full drones.
+        QVERIFY(!deformable(context, minima[0], minima[2], 48, tube));
+        QVERIFY(!deformable(context, minima[1], minima[2], 48, tube));
+        QVERIFY(deformableThroughMixes(context, minima[0], minima[2], 48, context.si()));
+        KnownClasses known(scene, context, tube);
         known.add(minima[0]);
         QCOMPARE(known.find(minima[1]), 0);
-        QCOMPARE(known.find(minima[2]), -1);
-        QCOMPARE(joinedByOwnTest(scene, context, minima), 1);
-        QCOMPARE(joinedByOwnTest(scene, context, {minima[0], minima[2]}), 0);
-        QCOMPARE(joinedByOwnTest(scene, context, {minima[1], minima[2]}), 0);
+        QCOMPARE(known.find(minima[2]), 0);
+        QCOMPARE(joinedByOwnTest(scene, context, minima), 2);
+        QCOMPARE(joinedByOwnTest(scene, context, {minima[0], minima[2]}), 1);
     }
 
     void aFirstMinimumDoesNotScreenRoutes() {
