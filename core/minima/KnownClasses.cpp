@@ -2,6 +2,7 @@
 
 #include "minima/Deformation.h"
 #include "minima/Pulling.h"
+#include "minima/Retiming.h"
 
 #include <algorithm>
 
@@ -75,6 +76,11 @@ int KnownClasses::find(const Path& path) const {
             return -1;
         for (size_t i = 0; i < paths_.size(); ++i)
             if (deformableThroughMixes(context_, path, paths_[i], kPoints, context_.si()))
+                return classOf_[i];
+        // Or the two differ mostly in when each robot moves: one drone a
+        // tenth of the path ahead of where it is in the other (Retiming.h).
+        for (size_t i = 0; i < paths_.size(); ++i)
+            if (deformableByRetiming(context_, path, paths_[i], kPoints, tube_, context_.si()))
                 return classOf_[i];
         return -1;
     }

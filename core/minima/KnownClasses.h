@@ -19,7 +19,9 @@
 /// and merged an arm passing in front of the other with one passing behind
 /// it, so the rungs are straight and checked for the full robots; where
 /// every robot is a rigid body (drones), a path mixing the two paths'
-/// robots may stand between them too, checked for the full robots.
+/// robots may stand between them too, checked for the full robots, or
+/// both may be re-timed to move each robot at a constant rate along its
+/// own track (Retiming.h) and then lie within the tube.
 
 #include "minima/Winding.h"
 #include "spaces/LevelContext.h"

@@ -19,6 +19,7 @@
 #include "minima/Deformation.h"
 #include "minima/KnownClasses.h"
 #include "minima/PathOptimizer.h"
+#include "minima/Retiming.h"
 #include "minima/Winding.h"
 
 using namespace mex;
@@ -354,6 +355,44 @@ obstacles:
         QCOMPARE(known.find(minima[2]), 0);
         QCOMPARE(joinedByOwnTest(scene, context, minima), 2);
         QCOMPARE(joinedByOwnTest(scene, context, {minima[0], minima[2]}), 1);
+    }
+
+    void minimaThatDifferInTimingAreOneClass() {
+        // Two drones' minima that pass the trunk alike and differ mostly in
+        // when each drone moves (drone 1 ahead in the second): neither
+        // straight rungs nor mixes join them, re-timed they lie within the
+        // tube. A minimum in which one drone turns a full turn is apart
+        // (tests/data).
+        const auto ex = test::explorerFor("scenes/drones_tree.yaml", "spheres", 1);
+        nlohmann::json j;
+        std::ifstream(test::dataPath("drones_timing_pairs.json")) >> j;
+        const LevelContext& c = ex->level(j["level"].get<int>());
+        const auto same = j["same"].get<std::vector<Path>>();
+        const auto apart = j["apart"].get<std::vector<Path>>();
+        const double tube = kSameMinimumTube * c.measure();
+        QVERIFY(!deformable(c, same[0], same[1], 48, tube));
+        QVERIFY(!deformableThroughMixes(c, same[0], same[1], 48, c.si()));
+        QVERIFY(deformableByRetiming(c, same[0], same[1], 48, tube, c.si()));
+        QVERIFY(deformableByRetiming(c, same[1], same[0], 48, tube, c.si()));
+        QVERIFY(!deformableByRetiming(c, apart[0], apart[1], 48, tube, c.si()));
+        KnownClasses known(ex->scene(), c, tube);
+        known.add(same[0]);
+        QCOMPARE(known.find(same[1]), 0);
+        QCOMPARE(known.find(apart[1]), -1);
+        // Re-timing keeps each robot on its track: at 0 it is the resampling,
+        // at 1 each drone covers equal lengths of its track per step.
+        const Path r0 = retimed(c, same[1], 41, 0.0), r1 = retimed(c, same[1], 41, 1.0);
+        QVERIFY(frechetDistance(c, r0, resample(c, same[1], 41)) < 1e-12);
+        for (const LevelComponent& part : c.level().components) {
+            std::vector<double> steps;
+            for (size_t i = 1; i < r1.size(); ++i)
+                steps.push_back(
+                    std::sqrt(std::pow(r1[i][part.offset] - r1[i - 1][part.offset], 2) +
+                              std::pow(r1[i][part.offset + 1] - r1[i - 1][part.offset + 1], 2) +
+                              std::pow(r1[i][part.offset + 2] - r1[i - 1][part.offset + 2], 2)));
+            const auto [lo, hi] = std::minmax_element(steps.begin(), steps.end());
+            QVERIFY2(*hi < 1.5 * *lo + 1e-3, qPrintable(QString("%1 .. %2").arg(*lo).arg(*hi)));
+        }
     }
 
     void aFirstMinimumDoesNotScreenRoutes() {

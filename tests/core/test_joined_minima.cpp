@@ -3,7 +3,8 @@
 // then; later members and the end-of-expansion polish shorten one until the
 // test joins them. The expansion takes the one out (Explorer::joinConverged),
 // and the tree, its exports and sessions agree on it. Real explorations of
-// the drones on a tree, whose full level does this with some seeds.
+// the crossing manipulators, whose full level does this with some seeds
+// (the drones' did too, before KnownClasses re-timed rigid bodies).
 #include <QtTest>
 
 #include <algorithm>
@@ -20,10 +21,13 @@ using namespace mex;
 
 namespace {
 
-/// Explores the drones as `explore --auto` does, cheapest minimum first;
-/// the results of every expansion in \p results.
-std::unique_ptr<Explorer> exploreDrones(unsigned seed, std::vector<ExpansionResult>* results) {
-    auto ex = test::explorerFor("scenes/drones_tree.yaml", "spheres", seed);
+const char* const kScene = "scenes/manipulators_crossing.yaml";
+const char* const kBundle = "bases";
+
+/// Explores the manipulators as `explore --auto` does, cheapest minimum
+/// first; the results of every expansion in \p results.
+std::unique_ptr<Explorer> explore(unsigned seed, std::vector<ExpansionResult>* results) {
+    auto ex = test::explorerFor(kScene, kBundle, seed);
     for (int node = 0;;) {
         results->push_back(ex->expand(node));
         const int next = ex->tree().cheapestChild(node);
@@ -48,9 +52,9 @@ class TestJoinedMinima : public QObject {
 
 void TestJoinedMinima::convergedMinimaAreTakenOut() {
     int joined = 0;
-    for (unsigned seed : {1u, 2u, 3u, 4u}) {
+    for (unsigned seed : {1u, 2u, 3u}) {
         std::vector<ExpansionResult> results;
-        const auto ex = exploreDrones(seed, &results);
+        const auto ex = explore(seed, &results);
         const LocalMinimaTree& tree = ex->tree();
         const QString s = QString("seed %1: ").arg(seed);
         // No two listed siblings are one class by the explorer's own test.
@@ -96,7 +100,7 @@ void TestJoinedMinima::convergedMinimaAreTakenOut() {
                 const Session back = sessionFromJson(sessionToJson(sessionOf(*ex)), "s.json");
                 QCOMPARE(back.nodes[j.id].joined, j.into);
                 QCOMPARE(back.nodes[out.parent].children, tree.node(out.parent).children);
-                auto fresh = test::explorerFor("scenes/drones_tree.yaml", "spheres", seed);
+                auto fresh = test::explorerFor(kScene, kBundle, seed);
                 std::string error;
                 QVERIFY2(fresh->restoreTree(back.nodes, &error), error.c_str());
                 QCOMPARE(fresh->tree().format(), tree.format());
@@ -110,8 +114,8 @@ void TestJoinedMinima::convergedMinimaAreTakenOut() {
             listed += n.joined < 0 ? 1 : 0;
         QCOMPARE(printed, listed);
     }
-    // Seeds 2 and 3 each took one out when this test was written.
-    QVERIFY2(joined >= 1, "no minimum was taken out over seeds 1-4: the test tests nothing");
+    // Seeds 1 and 2 each took one out when this test was written.
+    QVERIFY2(joined >= 1, "no minimum was taken out over seeds 1-3: the test tests nothing");
 }
 
 void TestJoinedMinima::aNodeWithChildrenCannotBeTakenOut() {
