@@ -81,10 +81,11 @@ bundles:
       - [{robot: drone1, geometry: sphere, space: R3}]
       - [{robot: drone1, geometry: sphere, space: R3}, {robot: drone2, geometry: sphere, space: R3}]
     expected: [5, 3, 1]   # paper: 5 around the tree, 3 for drone 2, 1 full
-# A sample budget overrides the stopping rule: on the 18-dof full level
-# every round of samples still brings a new minimum and the sparse roadmap
-# takes almost every sample, so the rule runs into its 60 s cap (measured:
-# 3725 samples, 67 s, 4 minima).
+# A sample budget overrides the stopping rule. Under the rule the full
+# level lists more minima that pass the tree alike and turn the drones alike
+# (seeds 1-10 at 85edd9b: 31 minima, 10 such repeats, most of them a drone
+# turning out and back, runs of 8 to 63 s; with 1000 samples: 15 minima,
+# 1 repeat, 1.6 to 6.5 s; README, Demonstrations).
 explorer:
   minima: 5
   samples: 1000
