@@ -152,11 +152,12 @@ Session sessionFromJson(const std::string& text, const std::string& name) {
             s.nodes.push_back(std::move(n));
         }
         for (const MinimumNode& n : s.nodes)
-            if (n.joined >= 0 &&
-                (n.joined >= static_cast<int>(s.nodes.size()) || n.joined == n.id ||
-                 s.nodes[n.joined].parent != n.parent || s.nodes[n.joined].joined >= 0))
+            if (n.joined >= 0 && (n.joined >= static_cast<int>(s.nodes.size()) ||
+                                  n.joined == n.id || s.nodes[n.joined].parent != n.parent ||
+                                  s.nodes[n.joined].joined >= 0 || !n.children.empty()))
                 fail(file, "node " + std::to_string(n.id) +
-                               ": field 'joined' must name a listed sibling");
+                               ": field 'joined' must name a listed sibling, and a minimum "
+                               "taken out has no children");
         s.selected = j.value("selected", -1);
         if (s.selected < -1 || s.selected >= static_cast<int>(s.nodes.size()))
             fail(file, "field 'selected' names no node");

@@ -137,6 +137,18 @@ void TestSession::brokenFiles_data() {
     QTest::newRow("bad joined") << QString(good).replace("\"level\": 0,",
                                                          "\"joined\": 7, \"level\": 0,")
                                 << "'joined' must name a listed sibling";
+    {
+        // A minimum taken out with a child below it: the tree would hold a
+        // subtree no row shows.
+        auto deep = makeExplorer(test::sourcePath("scenes/three_spheres.yaml"));
+        deep->expand(0);
+        deep->expand(deep->tree().node(0).children.front());
+        Session s = sessionOf(*deep);
+        const int parent = s.nodes[0].children.front(), sibling = s.nodes[0].children.back();
+        s.nodes[parent].joined = sibling;
+        QTest::newRow("joined with children")
+            << QString::fromStdString(sessionToJson(s)) << "taken out has no children";
+    }
     QTest::newRow("bad selection")
         << QString(good).replace("\"selected\": -1", "\"selected\": 99") << "'selected'";
     QTest::newRow("bad camera") << QString(good).replace("\"camera\": []", "\"camera\": [1, 2]")
