@@ -67,10 +67,12 @@ bundles:
 # The full level samples the arms uniformly in a 14-dimensional fiber; the
 # paper's visibility radius (0.15 of the extent) leaves the sparse roadmap
 # disconnected there, so this scene widens it to 0.25. A sample budget
-# overrides the stopping rule here: on the 18-dof full level the sparse
-# roadmap takes almost every sample and each round of samples still brings a
-# new minimum, so the rule runs into its 60 s cap (measured: 4922 samples,
-# 71 s, 3 minima); 1500 samples give the paper's 3 in a few seconds.
+# overrides the stopping rule here. Under the rule the 18-dof full level
+# ends by itself since minima that meet after they are listed are taken
+# out (it ran into the 60 s cap before), but with nothing to judge its
+# minima by off the plane it is no better: seeds 1-6 at 85edd9b list 4, 4,
+# 4, 3, 1, 2 full-level minima in 6 to 15 s a run, and with 1500 samples
+# 4, 2, 2, 3, 3, 5 in 3 to 9 s.
 explorer:
   minima: 5
   samples: 1500
