@@ -32,6 +32,8 @@ struct Explorer::Expansion {
     std::unique_ptr<ConnectTrees> trees;
     Rng treesRng;
     int candidatesTried = 0;
+    /// Fresh tree searches run for first searches (Explorer::treeRoute).
+    unsigned long treeRoutes = 0;
     int firstTried = 0;        ///< Candidates of first searches (Explorer::Search::First).
     std::vector<Path> hidden;  ///< Cycling minima found and not listed.
     /// Minima listed by a first search (Explorer::Search::First) and not

@@ -102,6 +102,15 @@ class Explorer {
     /// a chain and the dense one vertex by vertex. False when \p stop cut
     /// it short: the targets owed are drawn the next time.
     bool connectByTrees(Expansion& e, int id, const ompl::base::PlannerTerminationCondition& stop);
+    /// A route from a fresh tree search between start and goal on node
+    /// \p id's level (ConnectTrees, at most kFirstRound targets drawn
+    /// uniformly, its generator seeded by the node and the expansion's count
+    /// of such searches), for a first search whose roadmap offers fewer
+    /// routes of no known class than it has cores: RRT-Connect's paths fall
+    /// into classes as its random targets pull them, where a young roadmap
+    /// often holds one class's routes only. Empty when the trees did not
+    /// meet (or \p cancel). The roadmaps are left as they are.
+    Path treeRoute(Expansion& e, int id, const ompl::base::PlannerTerminationCondition& cancel);
     /// The tree search's step, a fraction of the visibility radius: steps
     /// of the radius itself ended in collision in 97 of 100 extensions in
     /// the Solovey tee's corridors, one disk wide; at a third of it the
@@ -173,7 +182,9 @@ class Explorer {
         /// roadmap holds, long before its sampling ends (the paper's
         /// explorer lists each as soon as it has it). Longer routes than
         /// kRoundRouteSlack times the shortest are not kept, except the
-        /// shortest route of each winding signature.
+        /// shortest route of each winding signature. On planar levels one
+        /// of them, mostly the first, fills spare candidates with fresh
+        /// tree searches' routes (treeRoute).
         First,
         Round,  ///< At the end of a round of sampling that is not the last.
         Last    ///< Once sampling has ended: the routes left for later too.
@@ -184,6 +195,10 @@ class Explorer {
     /// it runs at every doubling and must cost little beside the sampling
     /// it interrupts.
     static constexpr int kFirstRoutes = 16;
+    /// Fresh tree searches' routes (treeRoute) that a first search on a
+    /// planar level tries once its roadmap's routes are screened, while it
+    /// has a candidate to spare, until one search of the expansion has.
+    static constexpr int kFirstTreeRoutes = 2;
     /// Finds the minima of node \p id's roadmap (see ExplorerMinima.cpp).
     /// Routes longer than kRoundRouteSlack times the shortest are left for
     /// a later round unless this is the last \p search, where they come after

@@ -179,6 +179,16 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
         *scene_, e.sparse.graph(), e.sparse.start(), e.sparse.goal(),
         params_.showCycling ? std::numeric_limits<double>::infinity() : kCyclingWinding);
     size_t nextWinding = windingRoutes.routes().size() > 1 ? 0 : windingRoutes.routes().size();
+    // Then, in first searches on a planar level until one has tried them
+    // (mostly the one at the join), routes of fresh tree searches
+    // (treeRoute): at the join the roadmap often holds one class's routes
+    // only, and the next class waited for the samples to double (the
+    // crossing disks' second class, seeds 1-8: at the join with 2 of them,
+    // with all 8 so). At every first search, the Solovey tee's (321) full
+    // level listed other cheap classes early, and with seed 5 they filled
+    // the N places where the way with disk 3 deepest in the stem had been
+    // listed (both ways with 18 of seeds 1-20 instead of 19; 19 so).
+    int treeRoutesLeft = first && planar && e.treeRoutes == 0 ? kFirstTreeRoutes : 0;
     auto nextRoute = [&]() -> std::optional<Path> {
         while (routes < maxRoutes) {
             const bool ofSignature = nextWinding < windingRoutes.routes().size();
@@ -197,6 +207,14 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
                 longer.push_back(std::move(raw));
             else if (search == Search::Round && e.deferred.size() < static_cast<size_t>(maxRoutes))
                 e.deferred.push_back(std::move(raw));
+        }
+        while (treeRoutesLeft > 0 && !cancel) {
+            --treeRoutesLeft;
+            Path raw = treeRoute(e, id, cancel);
+            if (raw.empty())
+                continue;
+            beyondSlack = true;  // a detour, maybe: listed only within the slack
+            return raw;
         }
         if (nextLonger < longer.size())
             return std::move(longer[nextLonger++]);
@@ -229,7 +247,12 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
             if (offParent(*raw))
                 continue;
             if (first && planar) {
-                // One windings per route: the screen, then the pair's.
+                // One windings per route: the screen, then the pair's. A
+                // tree's route too: screened by the class test where it
+                // winds as a known minimum does, and at every first search,
+                // tree routes listed the tee's (321) full-level second class
+                // sooner (bench medians of 10 seeds: 0.058 s against
+                // 0.288 s), but lost seed 5's way as above.
                 Windings w = windings(*scene_, c, *raw);
                 if (known.sharesWindings(w) ||
                     std::any_of(rawWindings.begin(), rawWindings.end(),

@@ -244,6 +244,22 @@ bool Explorer::connectByTrees(Expansion& e, int id, const ob::PlannerTermination
     return true;
 }
 
+Path Explorer::treeRoute(Expansion& e, int id, const ob::PlannerTerminationCondition& cancel) {
+    const LevelContext& c = *contexts_[tree_.node(id).level + 1];
+    // Apart from the expansion's generator and from the first tree search's,
+    // so that the roadmaps' samples stay those drawn without these routes.
+    std::seed_seq seeds{static_cast<unsigned long>(params_.seed), static_cast<unsigned long>(id),
+                        77ul, e.treeRoutes++};
+    Rng rng(seeds);
+    ConnectTrees trees(c, c.level().start, c.level().goal, kTreeStep * e.sparse.delta());
+    const TargetSampler draw = [&](std::vector<double>& x) {
+        x.resize(c.level().reals());
+        c.sampler().sample(rng, x.data());
+        return true;
+    };
+    return trees.grow(draw, kFirstRound, cancel);
+}
+
 bool Explorer::bridge(Expansion& e, const LevelContext& c, std::vector<double>& x) {
     // Bridge test (Hsu et al. 2003): two colliding ends a short step apart
     // with a free midpoint mark a narrow passage, where uniform samples are rare.

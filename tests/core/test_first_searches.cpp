@@ -3,7 +3,9 @@
 // is, so a first search lists it as soon as the roadmap holds it, unless its
 // minimum costs more than the slack over the cheapest listed one (then a
 // poor member of a class that shorter routes hold too waits for the later
-// searches). Judged by the fidelity oracle's windings, not by the explorer's
+// searches). A first search with a candidate to spare optimizes a fresh
+// tree search's route too, which often lies in a class the young roadmap
+// lacks. Judged by the fidelity oracle's windings, not by the explorer's
 // own class test; nothing here depends on machine speed.
 #include <QtTest>
 
@@ -103,6 +105,36 @@ class TestFirstSearches : public QObject {
                                         .arg(seed)
                                         .arg(b.ex->tree().node(id).cost)));
         }
+    }
+
+    void aTreeRouteListsAClassTheYoungRoadmapLacks() {
+        // Two disks crossing: at the roadmap's first join it holds routes
+        // of one passing order only with most seeds, and the other order
+        // waited for the samples to double (with 2 of seeds 1-8 both were
+        // listed at the join before tree routes, with all 8 after).
+        int atJoin = 0;
+        for (unsigned seed = 1; seed <= 8; ++seed) {
+            auto ex = test::explorerFor("scenes/crossing_disks.yaml", "", seed);
+            ex->expand(0);
+            const std::vector<int>& minima = ex->tree().node(0).children;
+            std::set<std::string> classes;
+            for (int id : minima)
+                classes.insert(windingClass(ex->scene(), ex->bundle().levels().back(),
+                                            ex->tree().node(id).path)
+                                   .signature);
+            QVERIFY2(classes.size() == 2 && minima.size() == 2,
+                     qPrintable(QString("seed %1: %2 minima, %3 classes")
+                                    .arg(seed)
+                                    .arg(minima.size())
+                                    .arg(classes.size())));
+            atJoin += ex->tree().node(minima[0]).samplesWhenFound ==
+                              ex->tree().node(minima[1]).samplesWhenFound
+                          ? 1
+                          : 0;
+        }
+        QVERIFY2(atJoin >= 6, qPrintable(QString("both classes at the first join with %1 of 8 "
+                                                 "seeds")
+                                             .arg(atJoin)));
     }
 };
 
