@@ -18,6 +18,19 @@ namespace ob = ompl::base;
 
 namespace mex {
 
+namespace {
+
+/// Tree-search targets drawn uniformly on \p c's level from \p rng.
+TargetSampler uniformTargets(const LevelContext& c, Rng& rng) {
+    return [&c, &rng](std::vector<double>& x) {
+        x.resize(c.level().reals());
+        c.sampler().sample(rng, x.data());
+        return true;
+    };
+}
+
+}  // namespace
+
 bool Explorer::sampleBundle(Expansion& e, int id, Rng& rng, std::vector<double>& x) {
     const MinimumNode& node = tree_.node(id);
     const int k = node.level + 1;
@@ -229,12 +242,8 @@ bool Explorer::connectByTrees(Expansion& e, int id, const ob::PlannerTermination
     // straightened too, ConnectTrees::grow). A path that does not project
     // onto the minimum joins the roadmap all the same; the searches screen
     // its routes as they screen any.
-    const TargetSampler draw = [&](std::vector<double>& x) {
-        x.resize(c.level().reals());
-        c.sampler().sample(e.treesRng, x.data());
-        return true;
-    };
-    const Path path = e.trees->grow(draw, e.samples - e.trees->targets(), stop);
+    const Path path =
+        e.trees->grow(uniformTargets(c, e.treesRng), e.samples - e.trees->targets(), stop);
     if (path.empty())
         return e.trees->targets() >= e.samples;
     e.sparse.addChain(path);
@@ -252,12 +261,7 @@ Path Explorer::treeRoute(Expansion& e, int id, const ob::PlannerTerminationCondi
                         77ul, e.treeRoutes++};
     Rng rng(seeds);
     ConnectTrees trees(c, c.level().start, c.level().goal, kTreeStep * e.sparse.delta());
-    const TargetSampler draw = [&](std::vector<double>& x) {
-        x.resize(c.level().reals());
-        c.sampler().sample(rng, x.data());
-        return true;
-    };
-    return trees.grow(draw, kFirstRound, cancel);
+    return trees.grow(uniformTargets(c, rng), kFirstRound, cancel);
 }
 
 bool Explorer::bridge(Expansion& e, const LevelContext& c, std::vector<double>& x) {
