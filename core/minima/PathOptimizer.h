@@ -62,7 +62,8 @@ class PathOptimizer {
     /// shorter, valid, and swept onto freely; returns whether it did.
     bool shortcut(Path& path, std::mt19937_64& rng,
                   const ompl::base::SpaceInformationPtr& si) const;
-    /// Shortcuts one robot's motion between two waypoints, the others keeping
+    /// Shortcuts one robot's motion (or one part of it: its position, its
+    /// rotation or its joints) between two waypoints, the others keeping
     /// their timing; returns whether the path got shorter.
     bool partialShortcut(Path& path, std::mt19937_64& rng,
                          const ompl::base::SpaceInformationPtr& si) const;

@@ -104,6 +104,23 @@ int SpaceSpec::baseReals() const {
     return 0;
 }
 
+std::vector<std::pair<int, int>> SpaceSpec::parts() const {
+    const bool rotates = kind == SpaceKind::SE2 || kind == SpaceKind::SE2Rn ||
+                         kind == SpaceKind::SE3 || kind == SpaceKind::SE3Rn;
+    const int base = baseReals();
+    const int position = kind == SpaceKind::SE2 || kind == SpaceKind::SE2Rn   ? 2
+                         : kind == SpaceKind::SE3 || kind == SpaceKind::SE3Rn ? 3
+                                                                              : base;
+    std::vector<std::pair<int, int>> out;
+    if (position > 0)
+        out.emplace_back(0, position);
+    if (rotates)
+        out.emplace_back(position, base);
+    if (joints > 0)
+        out.emplace_back(base, base + joints);
+    return out;
+}
+
 int SpaceSpec::reals() const {
     return baseReals() + (joints > 0 ? joints : 0);
 }

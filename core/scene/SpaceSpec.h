@@ -11,6 +11,8 @@
 #include <Eigen/Geometry>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace mex {
 
@@ -43,6 +45,10 @@ struct SpaceSpec {
     int reals() const;
     /// Reals of the base part (position or pose) before the joints.
     int baseReals() const;
+    /// Offsets [begin, end) of the position, the rotation and the joints in
+    /// the flat layout, those that the space has, in that order: the parts
+    /// of a robot's motion that can be straightened one alone.
+    std::vector<std::pair<int, int>> parts() const;
     /// Whether the space has a moving base (not a fixed chain).
     bool hasMovingBase() const;
     /// Whether the robot's joints are part of this space.

@@ -8,6 +8,8 @@
 // relative to that minimum.
 #include <QtTest>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "TestUtil.h"
@@ -288,6 +290,22 @@ void TestDemonstrations::dronesTree() {
         QVERIFY2(drone2.count("left") && drone2.count("right"), qPrintable(s + "drone 2"));
         QVERIFY2(drone2.size() >= 3,
                  qPrintable(s + QString("%1 ways for drone 2").arg(drone2.size())));
+        // The full level's cheapest minimum flies both drones unturned, as
+        // they start and end: a turn there would be a stall of the
+        // optimizer, whose whole-drone moves and tightening left turns of
+        // 0.014 to 0.041 rad (seeds 1-4 at f48eb8b, before a drone's
+        // rotation was straightened alone).
+        int cheapest = a.minima(2).front();
+        for (int id : a.minima(2))
+            if (a.ex->tree().node(id).cost < a.ex->tree().node(cheapest).cost)
+                cheapest = id;
+        for (int drone = 0; drone < 2; ++drone) {
+            double turn = 0.0;
+            for (const auto& x : a.path(cheapest))  // SE3: x, y, z, qx, qy, qz, qw
+                turn = std::max(turn, 2.0 * std::acos(std::min(1.0, std::abs(x[7 * drone + 6]))));
+            QVERIFY2(turn < 5e-3,
+                     qPrintable(s + QString("drone %1 turns %2 rad").arg(drone + 1).arg(turn)));
+        }
         for (int k = 0; k < 3; ++k)
             verifyLevel(a, k);
     }
