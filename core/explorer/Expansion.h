@@ -32,6 +32,9 @@ struct Explorer::Expansion {
     std::unique_ptr<ConnectTrees> trees;
     Rng treesRng;
     int candidatesTried = 0;
+    /// Samples at which an early search (Explorer::Search::Early) is due
+    /// while start and goal are not joined; -1 when none is.
+    long earlyAt = -1;
     /// Fresh tree searches run for first searches (Explorer::treeRoute).
     unsigned long treeRoutes = 0;
     int firstTried = 0;        ///< Candidates of first searches (Explorer::Search::First).

@@ -208,6 +208,18 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
     // The rounds and the budget go on as before, and a round that seeks
     // minima makes the next first search wait for the next round's end.
     const bool planar = allRigidPlanar(c.level());
+    // Off the plane, below a minimum, if the roadmap has not joined start
+    // and goal after kEarlyAt samples, an early search: tree searches'
+    // routes about the minimum (Search::Early). The drones' full level joins
+    // them after a median 338 samples; roadmaps that join within a few dozen
+    // give shorter routes than the trees (the drone scene's 17-dof level: its
+    // first minimum after 0.260 s with an early search before the first
+    // sample, 0.206 s without; bench medians of 5 seeds, same hour). Not at
+    // the root: there the trees' uniform routes follow no minimum (the drone
+    // scene's arm level, searched so, led its seed 3 to a second level whose
+    // drone passes the arms one way where the paper has two).
+    if (!planar && k > 0 && e.samples == 0 && tree_.node(id).children.empty())
+        e.earlyAt = kEarlyAt;
     long firstAt = tree_.node(id).children.empty() ? 0 : planar ? std::max(e.samples, 1l) : -1;
     size_t addedAtRound = 0;
     for (;;) {
@@ -236,6 +248,22 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
             roundEnd = 2 * result.samples;
             roundValid0 = e.valid;
             roundTaken0 = e.taken;
+        }
+        if (!roundSearch && e.earlyAt >= 0 && e.samples >= e.earlyAt) {
+            e.earlyAt = -1;
+            if (!e.sparse.solved() && tree_.node(id).children.empty()) {
+                report("minima");
+                findMinima(e, id, cancel, result, onMinimum, Search::Early);
+                // Off the plane the first searches end once one is listed.
+                if (!result.added.empty())
+                    firstAt = -1;
+                if (static_cast<int>(result.added.size()) >= params_.minimaPerExpansion) {
+                    result.stop = ExpansionResult::Stop::Enough;
+                    minimaDone = true;
+                    break;
+                }
+                continue;
+            }
         }
         if (!roundSearch) {
             if (firstAt < 0 || result.samples < firstAt || !e.sparse.solved())

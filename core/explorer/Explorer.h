@@ -104,13 +104,16 @@ class Explorer {
     bool connectByTrees(Expansion& e, int id, const ompl::base::PlannerTerminationCondition& stop);
     /// A route from a fresh tree search between start and goal on node
     /// \p id's level (ConnectTrees, at most kFirstRound targets drawn
-    /// uniformly, its generator seeded by the node and the expansion's count
-    /// of such searches), for a first search whose roadmap offers fewer
-    /// routes of no known class than it has cores: RRT-Connect's paths fall
-    /// into classes as its random targets pull them, where a young roadmap
-    /// often holds one class's routes only. Empty when the trees did not
-    /// meet (or \p cancel). The roadmaps are left as they are.
-    Path treeRoute(Expansion& e, int id, const ompl::base::PlannerTerminationCondition& cancel);
+    /// uniformly, or as the roadmap's samples are if \p restricted, its
+    /// generator seeded by the node and the expansion's count of such
+    /// searches), for a first search whose roadmap offers fewer routes of
+    /// no known class than it has cores (RRT-Connect's paths fall into
+    /// classes as its random targets pull them, where a young roadmap often
+    /// holds one class's routes only), or for an early search. Empty when
+    /// the trees did not meet (or \p cancel). The roadmaps are left as
+    /// they are.
+    Path treeRoute(Expansion& e, int id, bool restricted,
+                   const ompl::base::PlannerTerminationCondition& cancel);
     /// The tree search's step, a fraction of the visibility radius: steps
     /// of the radius itself ended in collision in 97 of 100 extensions in
     /// the Solovey tee's corridors, one disk wide; at a third of it the
@@ -186,9 +189,22 @@ class Explorer {
         /// of them, mostly the first, fills spare candidates with fresh
         /// tree searches' routes (treeRoute).
         First,
+        /// Off the plane, once a level's first expansion has drawn kEarlyAt
+        /// samples and its roadmap has not joined start and goal:
+        /// kFirstCandidates routes of fresh tree searches (treeRoute)
+        /// toward targets drawn as the roadmap's samples are, about the
+        /// selected minimum, so that their minima project onto it. A
+        /// roadmap in many dimensions joins start and goal late (the
+        /// drones' full level: a median 338 samples), where RRT-Connect
+        /// meets within a few hundred targets. Otherwise a first search.
+        Early,
         Round,  ///< At the end of a round of sampling that is not the last.
         Last    ///< Once sampling has ended: the routes left for later too.
     };
+    /// Samples after which an off-plane level's first expansion whose
+    /// roadmap has not joined start and goal runs an early search: one
+    /// batch.
+    static constexpr long kEarlyAt = kBatch;
     /// Candidates a first search optimizes: one per core.
     static constexpr int kFirstCandidates = 2;
     /// Routes a first search on a planar level screens for them, at most:

@@ -39,8 +39,11 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     // routes bring new classes in bursts (the tee's full level: candidates
     // 4, 6 and 20), and a fixed cap cut the late ones off.
     const int idleCandidates = kIdleCandidates * params_.minimaPerExpansion;
+    // An early search is a first search whose routes are the tree searches'.
+    const bool early = search == Search::Early;
+    const bool first = search == Search::First || early;
     const int maxCandidates =
-        search == Search::First ? kFirstCandidates : kMostCandidates * params_.minimaPerExpansion;
+        first ? kFirstCandidates : kMostCandidates * params_.minimaPerExpansion;
     int optimized = 0, sinceNew = 0;
     // Known minima of this parent, and the cycling ones hidden: new ones
     // must not deform into them.
@@ -69,7 +72,6 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     auto firstListed = [&](int node) {
         return std::find(e.firstListed.begin(), e.firstListed.end(), node) != e.firstListed.end();
     };
-    const bool first = search == Search::First;
     const bool planar = allRigidPlanar(c.level());
     auto addClass = [&](const Path& loose, const Path& polished, int node) {
         known.add(loose, first || !firstListed(node));
@@ -156,7 +158,9 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     // optimizing: they are cheap to test and would only come back as that
     // minimum. Only optimized candidates count against the cap, so a roadmap
     // with many variants of one route still reaches its other routes.
-    const int maxRoutes = first && planar ? kFirstRoutes : 50 * params_.minimaPerExpansion;
+    const int maxRoutes = early             ? 0
+                          : first && planar ? kFirstRoutes
+                                            : 50 * params_.minimaPerExpansion;
     int routes = 0;
     // Routes come about cheapest first (via-edge routes, then Yen's), so the
     // first is the shortest; longer ones than kRoundRouteSlack times it wait
@@ -188,7 +192,11 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     // level listed other cheap classes early, and with seed 5 they filled
     // the N places where the way with disk 3 deepest in the stem had been
     // listed (both ways with 18 of seeds 1-20 instead of 19; 19 so).
-    int treeRoutesLeft = first && planar && e.treeRoutes == 0 ? kFirstTreeRoutes : 0;
+    // An early search's routes are all the tree searches' (two, as it
+    // optimizes two candidates), toward targets about the selected minimum.
+    int treeRoutesLeft = early                                  ? kFirstCandidates
+                         : first && planar && e.treeRoutes == 0 ? kFirstTreeRoutes
+                                                                : 0;
     auto nextRoute = [&]() -> std::optional<Path> {
         while (routes < maxRoutes) {
             const bool ofSignature = nextWinding < windingRoutes.routes().size();
@@ -210,7 +218,7 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
         }
         while (treeRoutesLeft > 0 && !cancel) {
             --treeRoutesLeft;
-            Path raw = treeRoute(e, id, cancel);
+            Path raw = treeRoute(e, id, early, cancel);
             if (raw.empty())
                 continue;
             beyondSlack = true;  // a detour, maybe: listed only within the slack
@@ -271,10 +279,9 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
         // candidates get the seeds they would get without them.
         std::vector<unsigned long> seeds;
         for (size_t i = 0; i < raws.size(); ++i) {
-            int& tried = search == Search::First ? e.firstTried : e.candidatesTried;
-            seeds.push_back((search == Search::First ? 2000003ul : 1000003ul) *
-                                static_cast<unsigned long>(tried + 1) +
-                            id);
+            int& tried = first ? e.firstTried : e.candidatesTried;
+            seeds.push_back(
+                (first ? 2000003ul : 1000003ul) * static_cast<unsigned long>(tried + 1) + id);
             ++tried;
             ++result.candidates;
             ++optimized;

@@ -124,6 +124,8 @@ std::optional<ExpansionResult::Stop> Explorer::grow(Expansion& e, int id, long s
         } else if (result.samples >= roundEnd) {
             return std::nullopt;  // the round is over
         }
+        if (e.earlyAt >= 0 && e.samples >= e.earlyAt && !e.sparse.solved())
+            return std::nullopt;  // an early search is due
         if (!e.sparse.solved() && e.samples >= e.connectAt) {
             // Under a time cap the search stops at it too: a late search has
             // as many targets as half the samples drawn.
@@ -253,7 +255,8 @@ bool Explorer::connectByTrees(Expansion& e, int id, const ob::PlannerTermination
     return true;
 }
 
-Path Explorer::treeRoute(Expansion& e, int id, const ob::PlannerTerminationCondition& cancel) {
+Path Explorer::treeRoute(Expansion& e, int id, bool restricted,
+                         const ob::PlannerTerminationCondition& cancel) {
     const LevelContext& c = *contexts_[tree_.node(id).level + 1];
     // Apart from the expansion's generator and from the first tree search's,
     // so that the roadmaps' samples stay those drawn without these routes.
@@ -261,7 +264,12 @@ Path Explorer::treeRoute(Expansion& e, int id, const ob::PlannerTerminationCondi
                         77ul, e.treeRoutes++};
     Rng rng(seeds);
     ConnectTrees trees(c, c.level().start, c.level().goal, kTreeStep * e.sparse.delta());
-    return trees.grow(uniformTargets(c, rng), kFirstRound, cancel);
+    if (!restricted)
+        return trees.grow(uniformTargets(c, rng), kFirstRound, cancel);
+    // Targets drawn as the roadmap's samples are, about the selected
+    // minimum: a route that follows it projects onto it.
+    return trees.grow([&](std::vector<double>& x) { return sampleBundle(e, id, rng, x); },
+                      kFirstRound, cancel);
 }
 
 bool Explorer::bridge(Expansion& e, const LevelContext& c, std::vector<double>& x) {

@@ -6,7 +6,9 @@
 // searches). A first search with a candidate to spare optimizes a fresh
 // tree search's route too, which often lies in a class the young roadmap
 // lacks. Judged by the fidelity oracle's windings, not by the explorer's
-// own class test; nothing here depends on machine speed.
+// own class test; nothing here depends on machine speed. Off the plane, an
+// early search lists a level's first minimum from tree routes where its
+// roadmap has not joined start and goal after one batch of samples.
 #include <QtTest>
 
 #include <set>
@@ -135,6 +137,41 @@ class TestFirstSearches : public QObject {
         QVERIFY2(atJoin >= 6, qPrintable(QString("both classes at the first join with %1 of 8 "
                                                  "seeds")
                                              .arg(atJoin)));
+    }
+
+    void offThePlaneAnEarlySearchListsAfterOneBatch() {
+        // The drones' full level (12 dof): its roadmap joins start and goal
+        // after a median 338 samples (bench, 10 seeds, at f48eb8b), where an
+        // early search's tree routes, toward targets about the expanded
+        // minimum, give a minimum that projects onto it after the first
+        // batch of samples. One minimum per expansion, so that each level
+        // ends at its first.
+        for (unsigned seed : {1u, 2u, 3u}) {
+            auto ex = test::explorerFor("scenes/drones_tree.yaml", "spheres", seed,
+                                        [](ExplorerParams& p) { p.minimaPerExpansion = 1; });
+            int node = 0;
+            for (int level = 0; level < 2 && node >= 0; ++level) {
+                ex->expand(node);
+                node = ex->tree().cheapestChild(node);
+            }
+            QVERIFY2(node >= 0, qPrintable(QString("seed %1: no second-level minimum").arg(seed)));
+            const ExpansionResult r = ex->expand(node);
+            const std::vector<int>& minima = ex->tree().node(node).children;
+            QVERIFY2(minima.size() == 1, qPrintable(QString("seed %1: %2 full-level minima (%3)")
+                                                        .arg(seed)
+                                                        .arg(minima.size())
+                                                        .arg(QString::fromStdString(r.message))));
+            const MinimumNode& m = ex->tree().node(minima.front());
+            QCOMPARE(m.level, 2);
+            // Listed at the early search, one batch of samples in (and the
+            // expansion then ended: one minimum was wanted).
+            QCOMPARE(r.samples, m.samplesWhenFound);
+            QVERIFY2(
+                m.samplesWhenFound <= 64,
+                qPrintable(QString("seed %1: after %2 samples").arg(seed).arg(m.samplesWhenFound)));
+            const LevelContext& c = ex->level(2);
+            QVERIFY(c.pathValid(m.path, c.fineSi()));
+        }
     }
 };
 
