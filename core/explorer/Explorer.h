@@ -189,8 +189,9 @@ class Explorer {
         /// of them, mostly the first, fills spare candidates with fresh
         /// tree searches' routes (treeRoute).
         First,
-        /// Off the plane, once a level's first expansion has drawn kEarlyAt
-        /// samples and its roadmap has not joined start and goal:
+        /// Off the plane, below a minimum, once a node without minima has
+        /// drawn kEarlyAt samples in its expansions (due from its first
+        /// expansion on) and its roadmap has not joined start and goal:
         /// kFirstCandidates routes of fresh tree searches (treeRoute)
         /// toward targets drawn as the roadmap's samples are, about the
         /// selected minimum, so that their minima project onto it. A
@@ -201,9 +202,8 @@ class Explorer {
         Round,  ///< At the end of a round of sampling that is not the last.
         Last    ///< Once sampling has ended: the routes left for later too.
     };
-    /// Samples after which an off-plane level's first expansion whose
-    /// roadmap has not joined start and goal runs an early search: one
-    /// batch.
+    /// Samples after which an off-plane node without minima whose roadmap
+    /// has not joined start and goal runs an early search: one batch.
     static constexpr long kEarlyAt = kBatch;
     /// Candidates a first search optimizes: one per core.
     static constexpr int kFirstCandidates = 2;

@@ -75,7 +75,7 @@ bool PathOptimizer::shortcut(Path& path, std::mt19937_64& rng,
 bool PathOptimizer::partialShortcut(Path& path, std::mt19937_64& rng,
                                     const ob::SpaceInformationPtr& si) const {
     const auto& comps = context_.level().components;
-    if (path.size() < 3 || (comps.size() < 2 && comps.front().space.parts().size() < 2))
+    if (path.size() < 3 || comps.empty() || (comps.size() < 2 && comps[0].space.parts().size() < 2))
         return false;
     std::uniform_int_distribution<size_t> pick(0, path.size() - 1);
     size_t i = pick(rng), j = pick(rng);
@@ -86,11 +86,11 @@ bool PathOptimizer::partialShortcut(Path& path, std::mt19937_64& rng,
     const LevelComponent& c =
         comps[std::uniform_int_distribution<size_t>(0, comps.size() - 1)(rng)];
     int lo = c.offset, hi = c.offset + c.space.reals();
-    // Every other time one part alone (a drone's rotation, a base's arm): the
-    // drones kept turns of 0.014-0.041 rad where their flight hugs the trunk.
+    // Every other time (a lone robot always) one part alone, as a drone's
+    // rotation: the drones kept turns of 0.014-0.041 rad by the trunk.
     const auto parts = c.space.parts();
-    const int n = static_cast<int>(parts.size());
-    if (const int part = n > 1 ? std::uniform_int_distribution<int>(-n, n - 1)(rng) : -1;
+    const int n = static_cast<int>(parts.size()), whole = comps.size() > 1 ? -n : 0;
+    if (const int part = n > 1 ? std::uniform_int_distribution<int>(whole, n - 1)(rng) : -1;
         part >= 0) {
         lo = c.offset + parts[part].first;
         hi = c.offset + parts[part].second;

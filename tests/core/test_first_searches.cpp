@@ -163,12 +163,12 @@ class TestFirstSearches : public QObject {
                                                         .arg(QString::fromStdString(r.message))));
             const MinimumNode& m = ex->tree().node(minima.front());
             QCOMPARE(m.level, 2);
-            // Listed at the early search, one batch of samples in (and the
-            // expansion then ended: one minimum was wanted).
-            QCOMPARE(r.samples, m.samplesWhenFound);
-            QVERIFY2(
-                m.samplesWhenFound <= 64,
-                qPrintable(QString("seed %1: after %2 samples").arg(seed).arg(m.samplesWhenFound)));
+            // Listed by the early search, after exactly one batch of samples
+            // (Explorer::kEarlyAt; a first search at a join would list it at
+            // the join's count), and the expansion then ended: one minimum
+            // was wanted.
+            QCOMPARE(m.samplesWhenFound, 64l);
+            QCOMPARE(r.samples, 64l);
             const LevelContext& c = ex->level(2);
             QVERIFY(c.pathValid(m.path, c.fineSi()));
         }
