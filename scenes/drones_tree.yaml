@@ -8,7 +8,9 @@
 # (radius 0.065) in R3: left or right around the trunk, and longer ones over
 # or through the crown (the paper found five). Then drone 2's sphere is added
 # (R3 x R3, both left, one each side, ...) below the chosen minimum, and last
-# the full SE3 x SE3 problem, whose minima differ in how the drones turn.
+# the full SE3 x SE3 problem: the paper found one there. Minima in which a
+# drone flips a full turn about itself are hidden as cycling
+# (minima/Cycling.h; seeds 1-3 list the one unturned way).
 # Lifting the small spheres to the full drones needs more clearance than the
 # optimized sphere paths keep; the visibility radius is widened from the
 # paper's 0.15 to 0.25 of the extent so that the full level connects with

@@ -306,6 +306,23 @@ void TestDemonstrations::dronesTree() {
             QVERIFY2(turn < 5e-3,
                      qPrintable(s + QString("drone %1 turns %2 rad").arg(drone + 1).arg(turn)));
         }
+        // Paper: one minimum on the full problem. No listed one flips a drone
+        // once about itself: such a loop of its rotation passes half a turn
+        // from where it started (a quaternion going to its negative passes w
+        // = 0), and it is hidden as cycling (Cycling.h). Before, seed 1
+        // listed four such flips beside the unturned way.
+        for (int id : a.minima(2))
+            for (int drone = 0; drone < 2; ++drone) {
+                double widest = 0.0;
+                for (const auto& x : a.path(id))
+                    widest = std::max(widest,
+                                      2.0 * std::acos(std::min(1.0, std::abs(x[7 * drone + 6]))));
+                QVERIFY2(widest < 0.9 * M_PI, qPrintable(s + QString("minimum %1: drone %2 turns "
+                                                                     "%3 rad from its start")
+                                                                 .arg(id)
+                                                                 .arg(drone + 1)
+                                                                 .arg(widest)));
+            }
         for (int k = 0; k < 3; ++k)
             verifyLevel(a, k);
     }

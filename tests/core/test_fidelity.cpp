@@ -217,6 +217,71 @@ class TestFidelity : public QObject {
         QVERIFY(!cycles(*q.e.scene, pillars->level(0), {{-0.8, 0.0}, {0.8, 0.0}}));
     }
 
+    void aFullTurnAboutItselfCycles() {
+        // A drone (SE3: x, y, z, qx, qy, qz, qw) flying along x while it
+        // turns by the angles given, about the axis given, in steps of at
+        // most 0.2 rad.
+        auto flight = [](const std::vector<double>& angles, const Eigen::Vector3d& axis) {
+            Path p;
+            for (size_t i = 0; i + 1 < angles.size(); ++i) {
+                const int steps = 1 + static_cast<int>(std::abs(angles[i + 1] - angles[i]) / 0.2);
+                for (int k = 0; k < steps || (i + 2 == angles.size() && k == steps); ++k) {
+                    const double a = angles[i] + (angles[i + 1] - angles[i]) * k / steps;
+                    const Eigen::Quaterniond q(Eigen::AngleAxisd(a, axis.normalized()));
+                    p.push_back(
+                        {0.1 * static_cast<double>(p.size()), 0, 0.5, q.x(), q.y(), q.z(), q.w()});
+                }
+            }
+            return p;
+        };
+        LevelComponent drone;
+        drone.space = SpaceSpec{SpaceKind::SE3, 0};
+        const std::vector<Eigen::Vector3d> axes = {
+            Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(), Eigen::Vector3d(1, 2, -1)};
+        for (const Eigen::Vector3d& axis : axes) {
+            // Once round, either way: a loop of the rotations.
+            QVERIFY(turnsAboutItself(drone, flight({0.0, 2.0 * M_PI}, axis)));
+            QVERIFY(turnsAboutItself(drone, flight({0.0, -2.0 * M_PI}, axis)));
+            // Twice round deforms into not turning: SO(3) loops have two classes.
+            QVERIFY(!turnsAboutItself(drone, flight({0.0, 4.0 * M_PI}, axis)));
+            // Far out and back, or the long way to a goal turned from the start.
+            QVERIFY(!turnsAboutItself(drone, flight({0.0, 0.95 * M_PI, 0.0}, axis)));
+            QVERIFY(!turnsAboutItself(drone, flight({0.0, -1.1 * M_PI}, axis)));
+            QVERIFY(!turnsAboutItself(drone, flight({0.0, 0.0}, axis)));
+        }
+        // Stored with either sign (interpolation may flip a quaternion's
+        // sign), a turn reads the same: it is followed continuously.
+        Path flipped = flight({0.0, 2.0 * M_PI}, Eigen::Vector3d::UnitY());
+        for (size_t i = 1; i < flipped.size(); i += 2)
+            for (int j = 3; j < 7; ++j)
+                flipped[i][j] = -flipped[i][j];
+        QVERIFY(turnsAboutItself(drone, flipped));
+        for (auto& x : flipped)  // every waypoint flipped: the same rotations
+            for (int j = 3; j < 7; ++j)
+                x[j] = -x[j];
+        QVERIFY(turnsAboutItself(drone, flipped));
+        // In the plane (SE2: x, y, yaw, yaw wrapping at pi): the net turn.
+        LevelComponent car;
+        car.space = SpaceSpec{SpaceKind::SE2, 0};
+        car.offset = 3;  // after another robot's three reals
+        auto drive = [](double turn, double back) {
+            Path p;
+            for (int k = 0; k <= 40; ++k) {
+                const double a = k <= 20 ? turn * k / 20 : turn + (back - turn) * (k - 20) / 20;
+                p.push_back({0, 0, 0, 0.05 * k, 0, std::remainder(a, 2.0 * M_PI)});
+            }
+            return p;
+        };
+        QVERIFY(turnsAboutItself(car, drive(M_PI, 2.0 * M_PI)));
+        QVERIFY(turnsAboutItself(car, drive(-M_PI, -2.0 * M_PI)));
+        QVERIFY(!turnsAboutItself(car, drive(0.9 * M_PI, 0.0)));
+        QVERIFY(!turnsAboutItself(car, drive(1.2 * M_PI, 1.2 * M_PI)));
+        // A robot that only moves (R2) never turns about itself.
+        LevelComponent disk;
+        disk.space = SpaceSpec{SpaceKind::R2, 0};
+        QVERIFY(!turnsAboutItself(disk, {{0, 0}, {1, 0}}));
+    }
+
     void cyclingMinimaShownOnlyWhenAsked() {
         // Two disks in the open also have minima that wind 3 pi: hidden by
         // default, listed and marked with show_cycling, and the oracle
