@@ -214,7 +214,8 @@ QVariant MinimaTreeModel::data(const QModelIndex& index, int role) const {
                 .arg(nodes_[id].name);
         if (r.cycling)
             return tr("%1 is a cycling minimum: robots loop about each other or about an "
-                      "obstacle in it (shown because 'Show cycling minima' is on)")
+                      "obstacle in it, or a robot turns a full turn about itself (shown "
+                      "because 'Show cycling minima' is on)")
                 .arg(nodes_[id].name);
         return tr("%1: level %2 (%3 dof), cost %4, found after %5 s, %6 waypoints, %7 children")
             .arg(nodes_[id].name)

@@ -6,6 +6,7 @@
 #include "explorer/CorePool.h"
 #include "explorer/CpuClock.h"
 #include "explorer/Expansion.h"
+#include "minima/Cycling.h"
 #include "minima/Winding.h"
 #include "roadmap/DenseRoadmap.h"
 #include "roadmap/SparseRoadmap.h"
@@ -51,6 +52,10 @@ bool Explorer::restoreTree(std::vector<MinimumNode> nodes, std::string* error, i
             return false;
         }
         n.invalid = !c.pathValid(n.path, c.si());
+        // The rule may have grown since the session was saved (a robot's
+        // turn about itself, 117b5b4): a shortened variant of the node is
+        // compared with the flag, so the flag must be today's.
+        n.cycling = cycles(*scene_, c, n.path);
         bad += n.invalid && n.joined < 0 ? 1 : 0;
     }
     tree_ = LocalMinimaTree(std::move(nodes));

@@ -53,8 +53,9 @@ class Explorer {
                            const MinimumCallback& onMinimum = {});
 
     /// Replaces the tree by \p nodes (a saved session), checking every node
-    /// against the bundle (levels, path sizes, start and goal) and marking
-    /// minima that collide in the current scene as invalid. Roadmaps are
+    /// against the bundle (levels, path sizes, start and goal), marking
+    /// minima that collide in the current scene as invalid and those that
+    /// loop as cycling by this build's rule (Cycling.h). Roadmaps are
     /// grown afresh on the next expansion; known minima stay known. Returns
     /// false with \p error (naming the node) if the nodes do not fit.
     bool restoreTree(std::vector<MinimumNode> nodes, std::string* error, int* invalid = nullptr);

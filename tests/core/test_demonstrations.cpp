@@ -307,10 +307,11 @@ void TestDemonstrations::dronesTree() {
                      qPrintable(s + QString("drone %1 turns %2 rad").arg(drone + 1).arg(turn)));
         }
         // Paper: one minimum on the full problem. No listed one flips a drone
-        // once about itself: such a loop of its rotation passes half a turn
-        // from where it started (a quaternion going to its negative passes w
-        // = 0), and it is hidden as cycling (Cycling.h). Before, seed 1
-        // listed four such flips beside the unturned way.
+        // once about itself: the drones start and end unturned (the
+        // identity), and such a loop of a rotation passes half a turn from
+        // it (a quaternion going to its negative passes w = 0); it is hidden
+        // as cycling (Cycling.h). Before, seed 1 listed four such flips
+        // beside the unturned way.
         for (int id : a.minima(2))
             for (int drone = 0; drone < 2; ++drone) {
                 double widest = 0.0;
@@ -318,7 +319,7 @@ void TestDemonstrations::dronesTree() {
                     widest = std::max(widest,
                                       2.0 * std::acos(std::min(1.0, std::abs(x[7 * drone + 6]))));
                 QVERIFY2(widest < 0.9 * M_PI, qPrintable(s + QString("minimum %1: drone %2 turns "
-                                                                     "%3 rad from its start")
+                                                                     "%3 rad from the identity")
                                                                  .arg(id)
                                                                  .arg(drone + 1)
                                                                  .arg(widest)));

@@ -208,6 +208,22 @@ class TestFidelity : public QObject {
                              {0.6, 0, -0.6, 0}};
         QVERIFY(!cycles(*p.e.scene, c, above));
         QVERIFY(cycles(*p.e.scene, c, around));
+        // A saved session's flags are taken by the rule as it is now.
+        std::vector<MinimumNode> nodes(3);
+        nodes[0].id = 0;
+        for (int i = 1; i < 3; ++i) {
+            nodes[i].id = i;
+            nodes[i].parent = 0;
+            nodes[i].level = 0;
+            nodes[0].children.push_back(i);
+        }
+        nodes[1].path = above;
+        nodes[1].cycling = true;
+        nodes[2].path = around;
+        std::string error;
+        QVERIFY2(explorer->restoreTree(nodes, &error), error.c_str());
+        QVERIFY(!explorer->tree().node(1).cycling);
+        QVERIFY(explorer->tree().node(2).cycling);
         // Once around a pillar is a loop too.
         Problem q = open("fidelity/pillars_gap.yaml");
         auto pillars = q.e.makeExplorer(nullptr);
@@ -260,6 +276,26 @@ class TestFidelity : public QObject {
             for (int j = 3; j < 7; ++j)
                 x[j] = -x[j];
         QVERIFY(turnsAboutItself(drone, flipped));
+        // The goal stored with the start's sign: the ends' own quaternions
+        // agree, and only following the turn tells once round from twice.
+        Path once = flight({0.0, 2.0 * M_PI}, Eigen::Vector3d::UnitZ());
+        Path twice = flight({0.0, 4.0 * M_PI}, Eigen::Vector3d::UnitZ());
+        for (int j = 3; j < 7; ++j) {
+            once.back()[j] = -once.back()[j];
+            twice.back()[j] = -twice.back()[j];
+        }
+        QVERIFY(turnsAboutItself(drone, once));
+        QVERIFY(!turnsAboutItself(drone, twice));
+        // A second drone, after the first's seven reals.
+        LevelComponent second = drone;
+        second.offset = 7;
+        Path pair;
+        for (const auto& x : flight({0.0, 2.0 * M_PI}, Eigen::Vector3d::UnitX())) {
+            pair.push_back({0, 0, 0.5, 0, 0, 0, 1});
+            pair.back().insert(pair.back().end(), x.begin(), x.end());
+        }
+        QVERIFY(turnsAboutItself(second, pair));
+        QVERIFY(!turnsAboutItself(drone, pair));
         // In the plane (SE2: x, y, yaw, yaw wrapping at pi): the net turn.
         LevelComponent car;
         car.space = SpaceSpec{SpaceKind::SE2, 0};
@@ -276,6 +312,16 @@ class TestFidelity : public QObject {
         QVERIFY(turnsAboutItself(car, drive(-M_PI, -2.0 * M_PI)));
         QVERIFY(!turnsAboutItself(car, drive(0.9 * M_PI, 0.0)));
         QVERIFY(!turnsAboutItself(car, drive(1.2 * M_PI, 1.2 * M_PI)));
+        // A chain of continuous joints (SO2^2): each joint's net turn.
+        LevelComponent chain;
+        chain.space = SpaceSpec{SpaceKind::SO2n, 2};
+        Path spin, wave;
+        for (int k = 0; k <= 40; ++k) {
+            spin.push_back({0.1, std::remainder(2.0 * M_PI * k / 40, 2.0 * M_PI)});
+            wave.push_back({std::remainder(0.9 * M_PI * std::sin(M_PI * k / 40), 2.0 * M_PI), 0.0});
+        }
+        QVERIFY(turnsAboutItself(chain, spin));
+        QVERIFY(!turnsAboutItself(chain, wave));
         // A robot that only moves (R2) never turns about itself.
         LevelComponent disk;
         disk.space = SpaceSpec{SpaceKind::R2, 0};
