@@ -47,8 +47,8 @@ const std::vector<ParameterSpec> kTable = {
      false, [](const ExplorerParams& p) { return p.levelSamples ? 1.0 : 0.0; },
      [](ExplorerParams& p, double v) { p.levelSamples = v != 0.0; }},
     {"cycling", "show_cycling", "--cycling", "Show cycling minima", Type::Flag, 0, 1, 1, "", "",
-     "List minima in which robots loop about each other or about an obstacle (marked as "
-     "cycling); by default they are hidden.",
+     "List minima in which robots loop about each other or about an obstacle, or a robot "
+     "turns a full turn about itself (marked as cycling); by default they are hidden.",
      false, [](const ExplorerParams& p) { return p.showCycling ? 1.0 : 0.0; },
      [](ExplorerParams& p, double v) { p.showCycling = v != 0.0; }},
     {"seed", "seed", "--seed", "Seed", Type::Integer, 0, 4294967295.0, 1, "", "",
