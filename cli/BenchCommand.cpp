@@ -237,6 +237,9 @@ int bench(const std::vector<std::string>& args) {
             const double t = runs.back().seconds;
             as.push_back(runRrtRestarts(scene, params, seed, t, topExpected));
             bs.push_back(runSingleLevel(scene, params, seed, t, topExpected));
+            const std::vector<std::string>& ours = runs.back().levels.back().expectedClasses;
+            as.back().timeToOurClasses = timeToClasses(as.back(), ours);
+            bs.back().timeToOurClasses = timeToClasses(bs.back(), ours);
             std::cout << "  " << scene->name << " seed " << seed << ": " << t
                       << " s, minima per level";
             for (const auto& l : runs.back().levels)

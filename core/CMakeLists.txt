@@ -59,6 +59,8 @@ add_library(mex_core
   io/BundleEntryText.cpp
   exploration/Exploration.cpp
   bench/BenchReport.cpp
+  bench/BenchSummary.cpp
+  bench/ClassCount.cpp
   bench/Benchmark.cpp
   bench/BundleRanking.cpp
   bench/SegmentClasses.cpp

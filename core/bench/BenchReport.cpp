@@ -1,12 +1,15 @@
 #include "bench/BenchReport.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
 
+#include "bench/BenchSummary.h"
 #include "bench/ReferenceTimes.h"
 
 namespace mex {
@@ -14,59 +17,7 @@ namespace mex {
 namespace {
 
 using nlohmann::json;
-
-/// Median and range of the defined values (>= 0) of a sample.
-struct Summary {
-    double median = 0, lo = 0, hi = 0;
-    int n = 0;  ///< Values that were defined.
-};
-
-Summary summarize(std::vector<double> v) {
-    v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return x < 0; }), v.end());
-    Summary s;
-    s.n = static_cast<int>(v.size());
-    if (v.empty())
-        return s;
-    std::sort(v.begin(), v.end());
-    s.lo = v.front();
-    s.hi = v.back();
-    s.median = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-    return s;
-}
-
-json toJson(const Summary& s) {
-    if (s.n == 0)
-        return nullptr;
-    return {{"median", s.median}, {"min", s.lo}, {"max", s.hi}, {"n", s.n}};
-}
-
-std::string fmt(const Summary& s, int prec = 2, const char* unit = "") {
-    if (s.n == 0)
-        return "-";
-    std::ostringstream o;
-    o << std::fixed << std::setprecision(prec) << s.median << unit;
-    if (s.hi > s.lo)
-        o << " (" << s.lo << "–" << s.hi << ")";
-    return o.str();
-}
-
-/// Minima joined by the explorer's own test over a level's runs: their sum,
-/// and in how many runs (a median would hide a duplicate in a few runs).
-std::string joinedText(const std::vector<double>& joined) {
-    if (joined.empty())
-        return "";
-    double sum = 0.0;
-    int runs = 0;
-    for (double j : joined) {
-        sum += j;
-        runs += j > 0 ? 1 : 0;
-    }
-    std::ostringstream o;
-    o << sum;
-    if (runs > 0)
-        o << " (" << runs << " of " << joined.size() << " runs)";
-    return o.str();
-}
+using namespace bench;
 
 json levelJson(const LevelStats& s) {
     return {{"level", s.level},
@@ -88,9 +39,24 @@ json levelJson(const LevelStats& s) {
 }
 
 json baselineJson(const BaselineRun& b) {
-    return {
-        {"seed", b.seed},           {"minima", b.distinctMinima},           {"classes", b.classes},
-        {"solutions", b.solutions}, {"time_to_expected", b.timeToExpected}, {"seconds", b.seconds}};
+    return {{"seed", b.seed},
+            {"minima", b.distinctMinima},
+            {"classes", b.classes},
+            {"solutions", b.solutions},
+            {"time_to_expected", b.timeToExpected},
+            {"time_to_our_classes", b.timeToOurClasses},
+            {"seconds", b.seconds}};
+}
+
+/// Whether record \p r's explorer reached its full level's expected count in
+/// oracle classes, so that baseline A's time to those classes is defined
+/// (and recorded: records made before that field have none).
+bool hasOurClasses(const json& r) {
+    const json& levels = r["explorer"]["levels"];
+    if (levels.empty() || !r["baseline_a"].contains("time_to_our_classes"))
+        return false;
+    const json& top = levels.back();
+    return top.value("classes", -1) >= 0 && top.value("time_to_expected", -1.0) >= 0;
 }
 
 /// Column of \p key over the records' level \p l (records without it skipped).
@@ -102,25 +68,6 @@ std::vector<double> column(const std::vector<const json*>& runs, size_t l, const
             v.push_back(levels[l].value(key, -1.0));
     }
     return v;
-}
-
-/// \p s seconds as the tables write them; "–" where there is no value.
-std::string secondsText(double s) {
-    if (s < 0)
-        return "–";
-    std::ostringstream o;
-    o << std::setprecision(3) << s << " s";
-    return o.str();
-}
-
-/// A ratio as the tables write it: "12.3×"; "–" where there is none.
-std::string timesText(const json& ratio) {
-    if (ratio.is_null())
-        return "–";
-    std::ostringstream o;
-    o << std::fixed << std::setprecision(ratio.get<double>() < 10 ? 2 : 1) << ratio.get<double>()
-      << "×";
-    return o.str();
 }
 
 }  // namespace
@@ -167,15 +114,15 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
           "baseline A minima | "
           "A: oracle classes "
           "| "
-          "baseline B minima | A: time to expected | ratio minima (ours/A) | paper: time | "
-          "first: paper/ours |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+          "baseline B minima | A: time to expected | A: time to our classes | ratio minima "
+          "(ours/A) | paper: time | first: paper/ours |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     t.summary["header"] = header;
     t.summary["scenes"] = json::array();
     for (const auto& runs : groups) {
         const json& first = *runs.front();
         json js = {{"scene", first["scene"]}, {"file", first["file"]}, {"bundle", first["bundle"]}};
-        std::vector<double> aMin, aClasses, aExp, bMin, bExp, total;
+        std::vector<double> aMin, aClasses, aExp, aOurs, bMin, bExp, total;
         for (const json* r : runs) {
             seeds.insert((*r)["seed"].get<unsigned>());
             js["seeds"].push_back((*r)["seed"]);
@@ -184,6 +131,8 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
             aMin.push_back((*r)["baseline_a"]["minima"].get<double>());
             aClasses.push_back((*r)["baseline_a"].value("classes", -1.0));
             aExp.push_back((*r)["baseline_a"]["time_to_expected"].get<double>());
+            // Absent from records made before the field existed.
+            aOurs.push_back((*r)["baseline_a"].value("time_to_our_classes", -1.0));
             bMin.push_back((*r)["baseline_b"]["minima"].get<double>());
             bExp.push_back((*r)["baseline_b"]["time_to_expected"].get<double>());
             total.push_back((*r)["explorer"]["seconds"].get<double>());
@@ -235,6 +184,15 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
             // the expected count over ours (> 1: we are sooner).
             json ratioMinima = nullptr, ratioTime = nullptr;
             const Summary sExp = summarize(aExp);
+            // A's times to our classes over the runs whose full level
+            // reached its classes (where A's time is defined), and ours.
+            std::vector<double> aToOurs, oursToThem;
+            for (size_t k = 0; k < runs.size(); ++k)
+                if (hasOurClasses(*runs[k])) {
+                    aToOurs.push_back(aOurs[k]);
+                    oursToThem.push_back(
+                        (*runs[k])["explorer"]["levels"].back()["time_to_expected"].get<double>());
+                }
             if (top && sa.median > 0)
                 ratioMinima = sm.median / sa.median;
             if (top && sExp.n > 0 && toExp.n > 0 && toExp.median > 0)
@@ -248,7 +206,8 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
                << fmt(loadSampling, 2) << " | " << (sc.n ? fmt(sc, 1) : "") << " | "
                << joinedText(joined) << " | " << (top ? fmt(sa, 1) : "") << " | "
                << (top && sac.n ? fmt(sac, 1) : "") << " | " << (top ? fmt(summarize(bMin), 1) : "")
-               << " | " << (top ? fmt(sExp, 3, " s") : "") << " | ";
+               << " | " << (top ? fmt(sExp, 3, " s") : "") << " | "
+               << (top ? reachedText(aToOurs) : "") << " | ";
             if (!ratioMinima.is_null())
                 md << std::fixed << std::setprecision(2) << ratioMinima.get<double>();
             else if (top)
@@ -298,6 +257,18 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
                 jl["baseline_a_classes"] = toJson(sac);
                 jl["baseline_b_minima"] = toJson(summarize(bMin));
                 jl["baseline_a_time_to_expected"] = toJson(sExp);
+                jl["baseline_a_time_to_our_classes"] = aOurs;
+                // A's median time to our classes (runs that never reached
+                // them last) over ours to them: > 1, we are sooner; null
+                // where A's median run never reached them.
+                const double aMedian = medianNeverLast(aToOurs);
+                const double oursMedian = medianNeverLast(oursToThem);
+                jl["ratio_time_to_our_classes_a_to_ours"] = std::isfinite(aMedian) && oursMedian > 0
+                                                                ? json(aMedian / oursMedian)
+                                                                : json(nullptr);
+                jl["baseline_a_reached_our_classes"] =
+                    std::count_if(aToOurs.begin(), aToOurs.end(), [](double t) { return t >= 0; });
+                jl["runs_with_our_classes"] = aToOurs.size();
                 jl["ratio_minima_ours_to_a"] = ratioMinima;
                 jl["ratio_time_to_expected_a_to_ours"] = ratioTime;
             }

@@ -4,12 +4,14 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 
 #include <optional>
 #include <set>
 
+#include "bench/ClassCount.h"
 #include "bench/Fidelity.h"
 #include "bench/SegmentClasses.h"
 #include "bench/TeeClasses.h"
@@ -43,75 +45,15 @@ std::shared_ptr<const FiberBundle> buildOrThrow(const Scene& scene, const Bundle
     return fb;
 }
 
-/// What the time to a level's expected count counts: distinct non-cycling
-/// oracle classes where the fidelity oracle applies (a variant of a found
-/// class is no new way to solve the problem), minima elsewhere. The classes
-/// are the windings', split further by the tee's and the three spheres'
-/// own oracles on their full levels.
-class ClassCount {
-  public:
-    ClassCount(const Scene& scene, const Level& level)
-        : scene_(scene), level_(level), oracle_(oracleApplies(scene, level)) {}
-    /// The count once \p path has been listed as the \p minima-th minimum.
-    int count(int minima, const Path& path) {
-        if (!oracle_)
-            return minima;
-        const WindingClass w = windingClass(scene_, level_, path);
-        if (w.cycling)
-            return static_cast<int>(seen_.size());
-        if (const std::optional<std::string> word = finer(path))
-            seen_.insert(w.signature + *word);
-        return static_cast<int>(seen_.size());
-    }
-
-  private:
-    /// The word of a scene's own oracle where one reads this level (the
-    /// tee's and the three spheres' tell classes apart that the windings
-    /// put together), else "": appended to the windings, it can only split
-    /// their classes. None when that oracle cannot read \p path: its class
-    /// is then unknown, and it counts for none rather than for a new one.
-    std::optional<std::string> finer(const Path& path) const {
-        if (!tee_ && !segments_)
-            return std::string();
-        const std::string word =
-            tee_ ? tee::classWord(scene_, level_, path) : segments::classWord(scene_, level_, path);
-        if (word.empty())
-            return std::nullopt;
-        return " | " + word;
-    }
-
-    const Scene& scene_;
-    const Level& level_;
-    bool oracle_;
-    bool tee_ = tee::applies(scene_, level_);
-    bool segments_ = segments::applies(scene_, level_);
-    std::set<std::string> seen_;
-};
+/// Appends to \p out, at time \p t, the classes \p classes counted since
+/// \p out was last brought up to date.
+void recordNew(const ClassCount& classes, double t,
+               std::vector<std::pair<double, std::string>>& out) {
+    while (out.size() < classes.seen().size())
+        out.emplace_back(t, classes.seen()[out.size()]);
+}
 
 }  // namespace
-
-bool oracleApplies(const Scene& scene, const Level& level) {
-    for (const LevelComponent& c : level.components) {
-        const SpaceKind k = c.space.kind;
-        if (k != SpaceKind::Line && k != SpaceKind::R2 && k != SpaceKind::SE2)
-            return false;
-        const double z0 = c.rootPose(scene, level.start.data()).translation().z();
-        const double z1 = c.rootPose(scene, level.goal.data()).translation().z();
-        if (std::abs(z0 - z1) > 1e-9)
-            return false;
-    }
-    return true;
-}
-
-int oracleClasses(const Scene& scene, const Level& level, const std::vector<Path>& paths) {
-    if (!oracleApplies(scene, level))
-        return -1;
-    ClassCount classes(scene, level);
-    int n = 0;
-    for (const Path& p : paths)
-        n = classes.count(0, p);
-    return n;
-}
 
 int joinedByOwnTest(const Scene& scene, const LevelContext& context,
                     const std::vector<Path>& paths) {
@@ -152,8 +94,10 @@ ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& sp
                 st.timeToFirst = t;
                 st.samplesToFirst = ex.tree().node(id).samplesWhenFound;
             }
-            if (st.expected > 0 && count >= st.expected && st.timeToExpected < 0)
+            if (st.expected > 0 && count >= st.expected && st.timeToExpected < 0) {
                 st.timeToExpected = t;
+                st.expectedClasses = classes.seen();
+            }
             const double c = ex.tree().node(id).cost;
             best = best == 0.0 ? c : std::min(best, c);
             st.minimaOverTime.emplace_back(t, count);
@@ -230,6 +174,7 @@ BaselineRun runRrtRestarts(std::shared_ptr<const Scene> scene, const ExplorerPar
         const double t = since(t0);
         run.minimaOverTime.emplace_back(t, static_cast<int>(kept.size()));
         const int count = classes.count(static_cast<int>(kept.size()), opt);
+        recordNew(classes, t, run.classesOverTime);
         if (expected > 0 && count >= expected && run.timeToExpected < 0)
             run.timeToExpected = t;
     }
@@ -258,6 +203,7 @@ BaselineRun runSingleLevel(std::shared_ptr<const Scene> scene, ExplorerParams pa
                           const double t = since(t0);
                           run.minimaOverTime.emplace_back(t, n);
                           const int count = classes.count(n, ex.tree().node(id).path);
+                          recordNew(classes, t, run.classesOverTime);
                           if (expected > 0 && count >= expected && run.timeToExpected < 0)
                               run.timeToExpected = t;
                       });
@@ -273,6 +219,21 @@ BaselineRun runSingleLevel(std::shared_ptr<const Scene> scene, ExplorerParams pa
     run.classes = oracleClasses(*scene, level, found);
     run.seconds = since(t0);
     return run;
+}
+
+double timeToClasses(const BaselineRun& run, const std::vector<std::string>& classes) {
+    if (classes.empty())
+        return -1.0;
+    double latest = 0.0;
+    for (const std::string& name : classes) {
+        const auto found =
+            std::find_if(run.classesOverTime.begin(), run.classesOverTime.end(),
+                         [&](const std::pair<double, std::string>& c) { return c.second == name; });
+        if (found == run.classesOverTime.end())
+            return -1.0;
+        latest = std::max(latest, found->first);
+    }
+    return latest;
 }
 
 CollisionThroughput measureCollision(const Scene& scene, long configs, unsigned seed) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/ClassCount.h"
 #include "bundle/FiberBundle.h"
 #include "explorer/CpuClock.h"
 #include "scene/Scene.h"
@@ -31,9 +32,14 @@ struct LevelStats {
     /// nothing merges once both are listed. 0 where the tree is free of
     /// duplicates by its own measure; unlike `classes`, on every level.
     int ownJoined = 0;
-    int expected = -1;                ///< Count the scene declares; -1 if none.
-    double timeToFirst = -1.0;        ///< Seconds from the expansion's start; -1 if none found.
-    double timeToExpected = -1.0;     ///< Seconds until `expected` minima; -1 if not reached.
+    int expected = -1;             ///< Count the scene declares; -1 if none.
+    double timeToFirst = -1.0;     ///< Seconds from the expansion's start; -1 if none found.
+    double timeToExpected = -1.0;  ///< Seconds until `expected` minima; -1 if not reached.
+    /// The oracle classes (ClassCount's names) listed when the expected
+    /// count was reached: what a baseline must find to reach the same
+    /// classes (BaselineRun::timeToOurClasses). Empty where the count was
+    /// not reached or no oracle applies.
+    std::vector<std::string> expectedClasses;
     double seconds = 0.0;             ///< Duration of the expansion.
     double cpuSeconds = 0.0;          ///< Process CPU time during it (all threads).
     double samplingSeconds = 0.0;     ///< Of its wall time, growing the roadmaps.
@@ -62,9 +68,23 @@ struct BaselineRun {
     int classes = -1;              ///< Their oracle classes, as LevelStats::classes.
     int solutions = 0;             ///< Solutions found before de-duplication.
     double timeToExpected = -1.0;  ///< Seconds until the expected count; -1 if not reached.
-    double seconds = 0.0;          ///< Time spent.
+    /// Seconds until its minima hold every class the explorer's full level
+    /// held at its expected count (LevelStats::expectedClasses), by the
+    /// fidelity oracle; -1 if not reached or not known (set by the caller
+    /// from timeToClasses()). The expected count alone can be reached with
+    /// other classes: the three spheres' full level expects the 2 classes
+    /// under one base minimum, and the full problem has 4 plain ones.
+    double timeToOurClasses = -1.0;
+    double seconds = 0.0;  ///< Time spent.
     std::vector<std::pair<double, int>> minimaOverTime;
+    /// (seconds, oracle class) of each class as it was first found.
+    std::vector<std::pair<double, std::string>> classesOverTime;
 };
+
+/// Seconds until \p run had found every class of \p classes (oracle names,
+/// as LevelStats::expectedClasses); -1 when \p classes is empty or the run
+/// did not find them all.
+double timeToClasses(const BaselineRun& run, const std::vector<std::string>& classes);
 
 /// Automatic exploration of \p bundle with \p params and \p seed.
 ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& bundle,
@@ -81,16 +101,6 @@ BaselineRun runRrtRestarts(std::shared_ptr<const Scene> scene, const ExplorerPar
 /// in oracle classes where the oracle applies, as runExplorer() does.
 BaselineRun runSingleLevel(std::shared_ptr<const Scene> scene, ExplorerParams params, unsigned seed,
                            double seconds, int expected);
-
-/// Whether the fidelity oracle can name the classes of \p level: every robot
-/// moves in one horizontal plane (R2, SE2, or a segment at one height).
-bool oracleApplies(const Scene& scene, const Level& level);
-
-/// Distinct non-cycling oracle classes among \p paths on \p level: the
-/// windings' classes, split by the tee's or the three spheres' own oracle
-/// (TeeClasses.h, SegmentClasses.h) on the levels those read; -1 where
-/// oracleApplies() does not hold.
-int oracleClasses(const Scene& scene, const Level& level, const std::vector<Path>& paths);
 
 /// How many of \p paths (minima of one parent on \p context's level, in the
 /// order listed) the explorer's own class test joins to one before them

@@ -239,6 +239,16 @@ void TestCli::benchBookkeeping() {
         QVERIFY(t.toDouble() > 0);
     QCOMPARE(scene["baseline_a"].toArray().size(), 2);
     QCOMPARE(scene["baseline_b"].toArray().size(), 2);
+    // A's time to the classes our level listed: never before it has as
+    // many classes as were expected (it needs those among its own).
+    for (const auto& b : scene["baseline_a"].toArray()) {
+        const QJsonObject run = b.toObject();
+        QVERIFY(run.contains("time_to_our_classes"));
+        const double ours = run["time_to_our_classes"].toDouble();
+        if (ours >= 0)
+            QVERIFY(run["time_to_expected"].toDouble() >= 0 &&
+                    run["time_to_expected"].toDouble() <= ours);
+    }
     // Baseline B's classes are counted too (it runs for a time as well).
     for (const auto& b : scene["baseline_b"].toArray()) {
         const QJsonObject run = b.toObject();
@@ -250,6 +260,7 @@ void TestCli::benchBookkeeping() {
     const QByteArray table = m.readAll();
     QVERIFY(table.contains("| Crossing disks | full | 1 (2) | 2.0 | 2 |"));
     QVERIFY(table.contains("| oracle classes | joined by own test |"));
+    QVERIFY(table.contains("| A: time to expected | A: time to our classes |"));
     QVERIFY(QFileInfo::exists(dir.filePath("csv/crossing_disks.csv")));
 #ifdef MEX_HAVE_PLOT
     // The convergence chart: the explorer's level in the first colour, the

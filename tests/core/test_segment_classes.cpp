@@ -70,6 +70,33 @@ class TestSegmentClasses : public QObject {
             QCOMPARE(oracleClasses(scene, level, minima), static_cast<int>(words.size()));
         }
     }
+
+    void baselineReachesOurClassesOnlyByFindingEach() {
+        // The bench times baseline A to the classes our full level listed
+        // by its expected count, not to as many classes of any kind: the
+        // full problem has 4 plain classes, the level under one base
+        // minimum 2 of them. A run that found 2 others has not reached ours.
+        for (unsigned seed : {1u, 2u, 3u}) {
+            Diagnostics d;
+            const auto scene = std::make_shared<const Scene>(
+                loadScene(test::sourcePath("scenes/three_spheres.yaml"), d));
+            const BundleSpec* spec = scene->bundle("remove-sphere3");
+            QVERIFY(spec);
+            const ExplorerRun run = runExplorer(scene, *spec, scene->params, seed);
+            const LevelStats& top = run.levels.back();
+            QCOMPARE(top.expected, 2);
+            QVERIFY2(top.timeToExpected >= 0, qPrintable(QString("seed %1").arg(seed)));
+            // Two names of the oracle's, distinct, both among the level's minima.
+            QCOMPARE(top.expectedClasses.size(), size_t(2));
+            QVERIFY(top.expectedClasses[0] != top.expectedClasses[1]);
+            BaselineRun a;
+            a.classesOverTime = {{0.1, "other"}, {0.2, top.expectedClasses[1]}, {0.3, "third"}};
+            QCOMPARE(timeToClasses(a, top.expectedClasses), -1.0);
+            a.classesOverTime.emplace_back(0.5, top.expectedClasses[0]);
+            QCOMPARE(timeToClasses(a, top.expectedClasses), 0.5);
+        }
+        QCOMPARE(timeToClasses(BaselineRun{}, {}), -1.0);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestSegmentClasses)
