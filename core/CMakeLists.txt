@@ -60,6 +60,7 @@ add_library(mex_core
   exploration/Exploration.cpp
   bench/BenchReport.cpp
   bench/BenchSummary.cpp
+  bench/BraidClasses.cpp
   bench/ClassCount.cpp
   bench/Benchmark.cpp
   bench/BundleRanking.cpp

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "bench/BraidClasses.h"
 #include "bench/Fidelity.h"
 #include "bench/SegmentClasses.h"
 #include "bench/TeeClasses.h"
@@ -13,7 +14,8 @@ ClassCount::ClassCount(const Scene& scene, const Level& level)
       level_(level),
       oracle_(oracleApplies(scene, level)),
       tee_(tee::applies(scene, level)),
-      segments_(segments::applies(scene, level)) {}
+      segments_(segments::applies(scene, level)),
+      braids_(braids::applies(scene, level)) {}
 
 int ClassCount::count(int minima, const Path& path) {
     if (!oracle_)
@@ -27,10 +29,11 @@ int ClassCount::count(int minima, const Path& path) {
 
 bool ClassCount::finer(const Path& path, std::string& word) const {
     word.clear();
-    if (!tee_ && !segments_)
+    if (!tee_ && !segments_ && !braids_)
         return true;
-    const std::string w =
-        tee_ ? tee::classWord(scene_, level_, path) : segments::classWord(scene_, level_, path);
+    const std::string w = tee_        ? tee::classWord(scene_, level_, path)
+                          : segments_ ? segments::classWord(scene_, level_, path)
+                                      : braids::classWord(scene_, level_, path);
     if (w.empty())
         return false;
     word = " | " + w;

@@ -1,9 +1,10 @@
 #pragma once
 /// \file ClassCount.h
 /// The fidelity oracle's classes of a level's minima as the bench counts
-/// them: the windings' classes (Fidelity.h), split further by the tee's and
-/// the three spheres' own oracles on their full levels (TeeClasses.h,
-/// SegmentClasses.h). Shares no code with the explorer's class test.
+/// them: the windings' classes (Fidelity.h), split further by the tee's,
+/// the three spheres' and the Bhattacharya square's own oracles on their
+/// full levels (TeeClasses.h, SegmentClasses.h, BraidClasses.h). Shares no
+/// code with the explorer's class test.
 
 #include <set>
 #include <string>
@@ -41,15 +42,15 @@ class ClassCount {
 
   private:
     /// The word of a scene's own oracle where one reads this level (the
-    /// tee's and the three spheres' tell classes apart that the windings
-    /// put together), else "": appended to the windings, it can only split
+    /// tee's, the three spheres' and the square's braids tell classes apart
+    /// that the windings put together), else "": appended to the windings, it can only split
     /// their classes. False when that oracle cannot read \p path: its class
     /// is then unknown, and it counts for none rather than for a new one.
     bool finer(const Path& path, std::string& word) const;
 
     const Scene& scene_;
     const Level& level_;
-    bool oracle_, tee_, segments_;
+    bool oracle_, tee_, segments_, braids_;
     std::set<std::string> seen_;
     std::vector<std::string> order_;
 };

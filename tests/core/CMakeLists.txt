@@ -63,3 +63,4 @@ mex_add_test(test_first_searches SOURCES test_first_searches.cpp LIBS mex_core)
 # The three spheres' minima against an oracle of segment robots' crossing walks: each its own class.
 mex_add_test(test_segment_classes SOURCES test_segment_classes.cpp LIBS mex_core)
 mex_add_test(test_tee_classes SOURCES test_tee_classes.cpp LIBS mex_core)
+mex_add_test(test_braid_classes SOURCES test_braid_classes.cpp LIBS mex_core)
