@@ -6,10 +6,7 @@
 // nothing depends on machine speed.
 #include <QtTest>
 
-#include <fstream>
-#include <nlohmann/json.hpp>
-
-#include "TestUtil.h"
+#include "RecordedPaths.h"
 #include "bench/BraidClasses.h"
 #include "bench/ClassCount.h"
 #include "bench/Fidelity.h"
@@ -18,20 +15,6 @@
 
 using namespace mex;
 using namespace mex::braids;
-
-namespace {
-
-/// Path \p key of the test data file \p file.
-Path recorded(const char* file, const char* key) {
-    std::ifstream in(test::sourcePath(file));
-    const nlohmann::json j = nlohmann::json::parse(in);
-    Path p;
-    for (const auto& w : j.at(key))
-        p.push_back(w.get<std::vector<double>>());
-    return p;
-}
-
-}  // namespace
 
 class TestBraidClasses : public QObject {
     Q_OBJECT
@@ -70,8 +53,10 @@ class TestBraidClasses : public QObject {
         // each pair in other words of one braid.
         const Level& level = full_->levels().back();
         const char* file = "tests/data/bhattacharya_braid.json";
-        const Path pinwheel = recorded(file, "pinwheel"), passing = recorded(file, "passing");
-        const Path shorter = recorded(file, "short"), longer = recorded(file, "long");
+        const Path pinwheel = test::recordedPath(file, "pinwheel"),
+                   passing = test::recordedPath(file, "passing");
+        const Path shorter = test::recordedPath(file, "short"),
+                   longer = test::recordedPath(file, "long");
         QVERIFY(braidWord(scene_, level, pinwheel) != braidWord(scene_, level, passing));
         QCOMPARE(classWord(scene_, level, pinwheel), classWord(scene_, level, passing));
         QCOMPARE(classWord(scene_, level, shorter), classWord(scene_, level, longer));
@@ -92,7 +77,8 @@ class TestBraidClasses : public QObject {
     void tellsApartMinimaThatWindAlike() {
         const Level& level = full_->levels().back();
         const char* file = "tests/data/bhattacharya_winding_alike.json";
-        const Path fourth = recorded(file, "fourth"), fifth = recorded(file, "fifth");
+        const Path fourth = test::recordedPath(file, "fourth"),
+                   fifth = test::recordedPath(file, "fifth");
         QCOMPARE(windingClass(scene_, level, fourth).signature,
                  windingClass(scene_, level, fifth).signature);
         QVERIFY(classWord(scene_, level, fourth) != classWord(scene_, level, fifth));

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ExplorerFor.h"
+#include "RecordedPaths.h"
 #include "TestUtil.h"
 #include "bench/Benchmark.h"
 #include "exploration/Exploration.h"
@@ -79,15 +80,7 @@ Path mirror(Path p) {
 
 /// Paths \p first and \p second of the test data file \p file (see its note).
 std::pair<Path, Path> listedPair(const char* file, const char* first, const char* second) {
-    std::ifstream in(test::sourcePath(file));
-    const nlohmann::json j = nlohmann::json::parse(in);
-    auto path = [&](const char* key) {
-        Path p;
-        for (const auto& w : j.at(key))
-            p.push_back(w.get<std::vector<double>>());
-        return p;
-    };
-    return {path(first), path(second)};
+    return {test::recordedPath(file, first), test::recordedPath(file, second)};
 }
 
 /// The two minima of tests/data/corridor_dance.json.

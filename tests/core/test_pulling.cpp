@@ -9,9 +9,7 @@
 // deformation test shares.
 #include <QtTest>
 
-#include <fstream>
-#include <nlohmann/json.hpp>
-
+#include "RecordedPaths.h"
 #include "TestUtil.h"
 #include "exploration/Exploration.h"
 #include "minima/Deformation.h"
@@ -45,14 +43,9 @@ std::unique_ptr<Problem> square() {
 }
 
 /// Path \p key of the test data file \p file (tests/data/bhattacharya_braid.json
-/// by default; each file's note says where its paths come from).
+/// by default).
 Path listed(const char* key, const char* file = "tests/data/bhattacharya_braid.json") {
-    std::ifstream in(test::sourcePath(file));
-    const nlohmann::json j = nlohmann::json::parse(in);
-    Path p;
-    for (const auto& w : j.at(key))
-        p.push_back(w.get<std::vector<double>>());
-    return p;
+    return test::recordedPath(file, key);
 }
 
 }  // namespace
