@@ -8,13 +8,8 @@
 #include <chrono>
 #include <ctime>
 
-#include <optional>
-#include <set>
-
 #include "bench/ClassCount.h"
 #include "bench/Fidelity.h"
-#include "bench/SegmentClasses.h"
-#include "bench/TeeClasses.h"
 #include "collision/CollisionChecker.h"
 #include "collision/CollisionGeometry.h"
 #include "explorer/Explorer.h"

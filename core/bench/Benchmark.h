@@ -22,9 +22,8 @@ struct LevelStats {
     int dof = 0;     ///< Its degrees of freedom.
     int minima = 0;  ///< Minima found under the expanded node.
     /// Distinct non-cycling classes among them as the fidelity oracle names
-    /// them (windingClass(), split further by tee::classWord() and
-    /// segments::classWord() where those apply); -1 where the level is not
-    /// planar.
+    /// them (ClassCount: windingClass(), split further by the scenes' own
+    /// oracles where those apply); -1 where the level is not planar.
     int classes = -1;
     /// Listed minima that the explorer's own class test (KnownClasses),
     /// applied to the paths as the expansion left them, joins to one listed
