@@ -244,10 +244,10 @@ void TestCli::benchBookkeeping() {
     for (const auto& b : scene["baseline_a"].toArray()) {
         const QJsonObject run = b.toObject();
         QVERIFY(run.contains("time_to_our_classes"));
-        const double ours = run["time_to_our_classes"].toDouble();
-        if (ours >= 0)
-            QVERIFY(run["time_to_expected"].toDouble() >= 0 &&
-                    run["time_to_expected"].toDouble() <= ours);
+        const double toOurs = run["time_to_our_classes"].toVariant().value<double>();
+        const double toExpected = run["time_to_expected"].toVariant().value<double>();
+        if (toOurs >= 0)
+            QVERIFY(toExpected >= 0 && toExpected <= toOurs);
     }
     // Baseline B's classes are counted too (it runs for a time as well).
     for (const auto& b : scene["baseline_b"].toArray()) {
