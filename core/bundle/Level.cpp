@@ -54,18 +54,23 @@ std::string Level::describe(const Scene& scene) const {
 
 namespace {
 
-/// Points of the sphere of radius r about the origin (a Fibonacci lattice on
-/// the surface plus the centre), used to test containment.
-std::vector<Eigen::Vector3d> spherePoints(double r) {
-    std::vector<Eigen::Vector3d> pts{Eigen::Vector3d::Zero()};
-    const int n = 256;
-    const double golden = M_PI * (3.0 - std::sqrt(5.0));
-    for (int i = 0; i < n; ++i) {
-        const double z = 1.0 - 2.0 * (i + 0.5) / n;
-        const double rho = std::sqrt(1.0 - z * z);
-        pts.emplace_back(r * rho * std::cos(golden * i), r * rho * std::sin(golden * i), r * z);
-    }
-    return pts;
+/// Unit directions of a Fibonacci lattice on the sphere (256 of them): a
+/// sphere of radius r about the origin is tested for containment at r times
+/// each of them and at the centre. Computed once: the binary search below
+/// scales them some thirty times per robot.
+const std::vector<Eigen::Vector3d>& sphereLattice() {
+    static const std::vector<Eigen::Vector3d> directions = [] {
+        std::vector<Eigen::Vector3d> d;
+        const int n = 256;
+        const double golden = M_PI * (3.0 - std::sqrt(5.0));
+        for (int i = 0; i < n; ++i) {
+            const double z = 1.0 - 2.0 * (i + 0.5) / n;
+            const double rho = std::sqrt(1.0 - z * z);
+            d.emplace_back(rho * std::cos(golden * i), rho * std::sin(golden * i), z);
+        }
+        return d;
+    }();
+    return directions;
 }
 
 /// Whether link \p l moves rigidly with the root (only fixed joints between).
@@ -77,33 +82,57 @@ bool weldedToRoot(const RobotModel& m, int l) {
     return true;
 }
 
-/// Whether every point lies inside some collision shape of the root body.
-bool rootBodyContains(const RobotModel& model, const std::vector<Eigen::Vector3d>& pts) {
-    std::vector<Eigen::Isometry3d> poses;
-    std::vector<double> zero(model.dof(), 0.0);
-    model.linkPoses(Eigen::Isometry3d::Identity(), zero.data(), poses);
-    for (const auto& p : pts) {
-        bool inside = false;
-        for (size_t l = 0; l < model.links().size() && !inside; ++l) {
-            if (!weldedToRoot(model, static_cast<int>(l)))
-                continue;
-            const Eigen::Vector3d local = poses[l].inverse() * p;
-            for (const auto& s : model.links()[l].collisions)
-                if (s.contains(local)) {
-                    inside = true;
-                    break;
-                }
-        }
-        if (!inside)
-            return false;
+/// The collision shapes of a robot's root body (its links welded to the
+/// root) at the zero configuration, each with the map from the root's frame
+/// into its link's, set up once for many containment tests.
+class RootBody {
+  public:
+    explicit RootBody(const RobotModel& model) {
+        std::vector<Eigen::Isometry3d> poses;
+        std::vector<double> zero(model.dof(), 0.0);
+        model.linkPoses(Eigen::Isometry3d::Identity(), zero.data(), poses);
+        for (size_t l = 0; l < model.links().size(); ++l)
+            if (weldedToRoot(model, static_cast<int>(l)))
+                links_.push_back({poses[l].inverse(), &model.links()[l].collisions});
     }
-    return true;
-}
+
+    /// Whether \p p (root frame) lies inside some shape of the body.
+    bool contains(const Eigen::Vector3d& p) const {
+        for (const auto& [toLink, shapes] : links_) {
+            const Eigen::Vector3d local = toLink * p;
+            for (const auto& s : *shapes)
+                if (s.contains(local))
+                    return true;
+        }
+        return false;
+    }
+
+    /// Whether the sphere of radius \p r about the origin lies inside the
+    /// body at its lattice points and centre. The lattice point that failed
+    /// last is tried first: a binary search's failing radii mostly fail at
+    /// the same point.
+    bool containsSphere(double r) const {
+        const std::vector<Eigen::Vector3d>& d = sphereLattice();
+        if (witness_ >= 0 && !contains(r * d[witness_]))
+            return false;
+        for (size_t i = 0; i < d.size(); ++i)
+            if (static_cast<int>(i) != witness_ && !contains(r * d[i])) {
+                witness_ = static_cast<int>(i);
+                return false;
+            }
+        return contains(Eigen::Vector3d::Zero());
+    }
+
+  private:
+    std::vector<std::pair<Eigen::Isometry3d, const std::vector<Shape>*>> links_;
+    mutable int witness_ = -1;
+};
 
 }  // namespace
 
 double inscribedSphereRadius(const RobotModel& model) {
-    if (!rootBodyContains(model, {Eigen::Vector3d::Zero()}))
+    const RootBody body(model);
+    if (!body.contains(Eigen::Vector3d::Zero()))
         return 0.0;
     double lo = 0.0, hi = 0.0;
     for (const auto& s : model.links()[0].collisions)
@@ -113,7 +142,7 @@ double inscribedSphereRadius(const RobotModel& model) {
             hi = std::max(hi, s.boundingRadius());
     for (int it = 0; it < 30; ++it) {
         const double mid = 0.5 * (lo + hi);
-        if (rootBodyContains(model, spherePoints(mid)))
+        if (body.containsSphere(mid))
             lo = mid;
         else
             hi = mid;
@@ -143,7 +172,7 @@ std::shared_ptr<const RobotModel> componentModel(const Robot& robot, const Geome
                     *error = "no sphere about the root link's origin fits inside the robot";
                 return nullptr;
             }
-            if (g.radius > 0.0 && !rootBodyContains(*robot.model, spherePoints(r))) {
+            if (g.radius > 0.0 && !RootBody(*robot.model).containsSphere(r)) {
                 if (error)
                     *error = "sphere of radius " + std::to_string(r) +
                              " is not contained in the robot (the largest that fits has radius " +

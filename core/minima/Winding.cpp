@@ -6,11 +6,6 @@ namespace mex {
 
 namespace {
 
-bool planar(SpaceKind k) {
-    return k == SpaceKind::Line || k == SpaceKind::R2 || k == SpaceKind::SE2 ||
-           k == SpaceKind::SE2Rn;
-}
-
 /// Signed angle turned from direction \p a to direction \p b (planar).
 double angleBetween(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
@@ -20,7 +15,7 @@ double angleBetween(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
 
 bool allRigidPlanar(const Level& level) {
     for (const LevelComponent& c : level.components)
-        if (!planar(c.space.kind) || c.space.kind == SpaceKind::SE2Rn)
+        if (!c.space.rootInPlane() || c.space.kind == SpaceKind::SE2Rn)
             return false;
     return !level.components.empty();
 }
@@ -29,7 +24,7 @@ Windings windings(const Scene& scene, const LevelContext& context, const Path& p
     const Level& level = context.level();
     std::vector<size_t> movers;
     for (size_t i = 0; i < level.components.size(); ++i)
-        if (planar(level.components[i].space.kind))
+        if (level.components[i].space.rootInPlane())
             movers.push_back(i);
     Windings w;
     if (movers.empty() || path.empty())

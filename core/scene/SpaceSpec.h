@@ -51,6 +51,12 @@ struct SpaceSpec {
     std::vector<std::pair<int, int>> parts() const;
     /// Whether the space has a moving base (not a fixed chain).
     bool hasMovingBase() const;
+    /// Whether the robot's root moves in the plane (R1-line, R2, SE2,
+    /// SE2xRn), where its windings are measured (minima/Winding.h).
+    bool rootInPlane() const {
+        return kind == SpaceKind::Line || kind == SpaceKind::R2 || kind == SpaceKind::SE2 ||
+               kind == SpaceKind::SE2Rn;
+    }
     /// Whether the robot's joints are part of this space.
     bool hasJoints() const { return joints > 0; }
     bool operator==(const SpaceSpec& o) const { return kind == o.kind && joints == o.joints; }

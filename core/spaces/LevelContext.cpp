@@ -117,6 +117,8 @@ LevelContext::LevelContext(const Scene& scene, const Level& level, double resolu
     measure_ = si_->getMaximumExtent();
     distanceOnReals_ = distanceOnReals(*si_->getStateSpace());
     id_ = nextContextId.fetch_add(1);
+    for (const LevelComponent& c : level_.components)
+        radii_.push_back(c.model && c.space.rootInPlane() ? inscribedSphereRadius(*c.model) : 0.0);
 }
 
 const ob::SpaceInformationPtr& LevelContext::erodedSi() const {
@@ -126,14 +128,6 @@ const ob::SpaceInformationPtr& LevelContext::erodedSi() const {
                    resolution_);
     });
     return erodedSi_;
-}
-
-const std::vector<double>& LevelContext::inscribedRadii() const {
-    std::call_once(radiiOnce_, [this] {
-        for (const LevelComponent& c : level_.components)
-            radii_.push_back(c.model ? inscribedSphereRadius(*c.model) : 0.0);
-    });
-    return radii_;
 }
 
 bool LevelContext::isValid(const std::vector<double>& x) const {

@@ -42,11 +42,13 @@ class LevelContext {
     /// no hole of the free space closes (each C-obstacle only thins), so
     /// paths of different classes still do not deform into each other.
     const ompl::base::SpaceInformationPtr& erodedSi() const;
-    /// inscribedSphereRadius() (Level.h) of each component's model, in the
-    /// level's component order, computed on first use: the windings need
-    /// them for every path they measure, and a bisection each time was a
-    /// thirteenth of the tee's full level.
-    const std::vector<double>& inscribedRadii() const;
+    /// inscribedSphereRadius() (Level.h) of each component's model whose
+    /// root moves in the plane (0 for the others), in the level's component
+    /// order, computed with the context: the windings
+    /// need them for every path they measure (a bisection each time was a
+    /// thirteenth of the tee's full level), and computed at their first use,
+    /// they were a twentieth of the crossing disks' time to both minima.
+    const std::vector<double>& inscribedRadii() const { return radii_; }
     /// The collision checker.
     const CollisionChecker& checker() const { return *checker_; }
     /// Uniform sampler.
@@ -99,8 +101,7 @@ class LevelContext {
     double resolution_ = 0.01;
     mutable std::once_flag erodedOnce_;
     mutable ompl::base::SpaceInformationPtr erodedSi_;
-    mutable std::once_flag radiiOnce_;
-    mutable std::vector<double> radii_;
+    std::vector<double> radii_;
     ConfigurationSampler sampler_;
     double measure_ = 1.0;
     bool distanceOnReals_ = false;  ///< distance() needs no states (LevelSpace.h).
