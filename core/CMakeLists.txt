@@ -48,6 +48,7 @@ add_library(mex_core
   minima/Pulling.cpp
   minima/KnownClasses.cpp
   minima/PathOptimizer.cpp
+  minima/PathOptimizerTightening.cpp
   minima/Retiming.cpp
   minima/FineDetour.cpp
   minima/LocalMinimaTree.cpp

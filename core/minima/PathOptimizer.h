@@ -82,9 +82,10 @@ class PathOptimizer {
     bool bend(Path& path, std::mt19937_64& rng, const ompl::base::SpaceInformationPtr& si) const;
     /// Puts \p sub in place of \p path's stretch from waypoint \p i on (as
     /// many waypoints, the same ends) when it is shorter, valid in \p si and
-    /// swept onto freely.
+    /// swept onto freely. \p before is that stretch's length when the
+    /// caller has it (negative: computed here).
     bool replaceStretch(Path& path, const Path& sub, size_t i,
-                        const ompl::base::SpaceInformationPtr& si) const;
+                        const ompl::base::SpaceInformationPtr& si, double before = -1.0) const;
     /// Removes waypoints whose neighbours are closer than two check steps.
     void dropRedundant(Path& path, const ompl::base::SpaceInformationPtr& si) const;
     /// \p path blended a little toward \p input until the fine check passes

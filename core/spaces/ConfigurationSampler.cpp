@@ -52,6 +52,10 @@ ConfigurationSampler::ConfigurationSampler(const Scene& scene, const Level& leve
                 add(J.lower, J.upper);
         }
     }
+    inQuaternion_.assign(lower_.size(), false);
+    for (int at : quaternionAt_)
+        for (int i = 0; i < 4; ++i)
+            inQuaternion_[at + i] = true;
 }
 
 void ConfigurationSampler::sample(Rng& rng, double* out) const {
@@ -74,19 +78,16 @@ void ConfigurationSampler::sample(Rng& rng, double* out) const {
 namespace mex {
 
 void ConfigurationSampler::normalize(double* x) const {
-    std::vector<bool> quaternion(lower_.size(), false);
     for (int at : quaternionAt_) {
         double n = 0.0;
-        for (int i = 0; i < 4; ++i) {
-            quaternion[at + i] = true;
+        for (int i = 0; i < 4; ++i)
             n += x[at + i] * x[at + i];
-        }
         n = std::sqrt(n);
         for (int i = 0; i < 4; ++i)
             x[at + i] = n > 1e-12 ? x[at + i] / n : (i == 3 ? 1.0 : 0.0);
     }
     for (size_t i = 0; i < lower_.size(); ++i) {
-        if (quaternion[i])
+        if (inQuaternion_[i])
             continue;
         if (angle_[i])
             x[i] = std::remainder(x[i], 2 * M_PI);

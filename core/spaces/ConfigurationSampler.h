@@ -34,6 +34,9 @@ class ConfigurationSampler {
     std::vector<double> lower_, upper_;
     std::vector<int> quaternionAt_;  ///< Offsets of SE3 rotations (sampled as a whole).
     std::vector<bool> angle_;        ///< Whether a real is an angle that wraps.
+    /// Whether a real is part of a quaternion (normalize() makes no mask
+    /// per call: it runs for every waypoint an optimizer moves).
+    std::vector<bool> inQuaternion_;
 };
 
 }  // namespace mex
