@@ -27,9 +27,10 @@ struct CollisionChecker::Body {
 
     /// Whether the body is one rigid link, whose shapes follow its root pose.
     bool rigid() const { return component->model->links().size() == 1; }
-    /// The root pose for level configuration x; for a chain, also the world
-    /// pose of every shape in \p out (a rigid body's come from placeRigid(),
-    /// when a test needs them).
+    /// The root pose for level configuration x; for a chain, also its link
+    /// poses in \p links and the world position of every shape in \p out,
+    /// whose rotation completeShape() adds when a test needs it (a rigid
+    /// body's shapes come from placeRigid(), when a test needs them).
     Eigen::Isometry3d root(const double* x, std::vector<Eigen::Isometry3d>& links,
                            std::vector<Eigen::Isometry3d>& out) const {
         if (rigid())
@@ -37,8 +38,13 @@ struct CollisionChecker::Body {
         const Eigen::Isometry3d r = component->linkPoses(*scene, x, links);
         out.resize(shapes.size());
         for (size_t i = 0; i < shapes.size(); ++i)
-            composeRigid(links[shapes[i].link], shapes[i].geometry->shape.origin, out[i]);
+            composeTranslation(links[shapes[i].link], shapes[i].geometry->shape.origin, out[i]);
         return r;
+    }
+    /// Adds chain shape \p i's rotation to its position from root().
+    void completeShape(const std::vector<Eigen::Isometry3d>& links, size_t i,
+                       Eigen::Isometry3d& out) const {
+        composeRotation(links[shapes[i].link], shapes[i].geometry->shape.origin, out);
     }
     /// The world pose of every shape of a rigid body at root pose \p b.
     void placeRigid(const Eigen::Isometry3d& b, std::vector<Eigen::Isometry3d>& out) const {
@@ -55,6 +61,9 @@ struct CollisionChecker::Body {
         const Eigen::Isometry3d b = root(x, links, out);
         if (rigid())
             placeRigid(b, out);
+        else
+            for (size_t i = 0; i < shapes.size(); ++i)
+                completeShape(links, i, out[i]);
     }
 };
 
@@ -137,13 +146,16 @@ std::string CollisionChecker::firstCollision(const double* x) const {
 
 bool CollisionChecker::collide(const double* x, std::string* who) const {
     // Per-thread scratch space: no allocation after the first call.
-    thread_local std::vector<std::vector<Eigen::Isometry3d>> poses;
-    thread_local std::vector<Eigen::Isometry3d> links;
+    thread_local std::vector<std::vector<Eigen::Isometry3d>> poses, links;
+    thread_local std::vector<std::vector<char>> rotated;  // per chain shape
     thread_local std::vector<Eigen::Isometry3d> roots;
     thread_local std::vector<char> near, placed;
     thread_local std::vector<Eigen::AlignedBox3d> boxes;
-    if (poses.size() < bodies_.size())
+    if (poses.size() < bodies_.size()) {
         poses.resize(bodies_.size());
+        links.resize(bodies_.size());
+        rotated.resize(bodies_.size());
+    }
     roots.resize(bodies_.size());
     boxes.resize(bodies_.size());
     placed.assign(bodies_.size(), 0);
@@ -163,10 +175,29 @@ bool CollisionChecker::collide(const double* x, std::string* who) const {
         }
         return poses[i];
     };
+    // A chain's shapes have their positions from the start, their rotations
+    // only once a test gets past the bounding spheres: most never do (the
+    // drone scene's 17-dof level), and composing them was a seventh of its
+    // checks' time.
+    auto poseOf = [&](size_t i, size_t s) -> const Eigen::Isometry3d& {
+        if (!rotated[i][s]) {
+            bodies_[i]->completeShape(links[i], s, poses[i][s]);
+            rotated[i][s] = 1;
+        }
+        return poses[i][s];
+    };
+    // shapesCollide()'s first test, on positions alone.
+    auto spheresApart = [](const CollisionGeometry& a, const Eigen::Isometry3d& ta,
+                           const CollisionGeometry& b, const Eigen::Isometry3d& tb) {
+        const double r = a.boundingRadius + b.boundingRadius;
+        return (ta.translation() - tb.translation()).squaredNorm() > r * r;
+    };
     for (size_t bi = 0; bi < bodies_.size(); ++bi) {
         const Body& b = *bodies_[bi];
-        roots[bi] = b.root(x, links, poses[bi]);
+        roots[bi] = b.root(x, links[bi], poses[bi]);
         placed[bi] = b.rigid() ? 0 : 1;
+        // A rigid body's shapes are placed whole (shapesOf).
+        rotated[bi].assign(b.shapes.size(), b.rigid() ? 1 : 0);
         // A chain's box about its shapes' bounding spheres: a shape of
         // another body outside it needs none of its pairs with the chain
         // tested (two arms side by side, most of their 81 link pairs).
@@ -202,14 +233,19 @@ bool CollisionChecker::collide(const double* x, std::string* who) const {
         const auto& P = anyNear || !b.selfPairs.empty() ? shapesOf(bi) : poses[bi];
         for (size_t s = 0; s < b.shapes.size(); ++s)
             for (size_t o = 0; o < obstacles_.size(); ++o)
-                if (near[o] && shapesCollide(*b.shapes[s].geometry, P[s], *obstacles_[o],
-                                             obstacles_[o]->shape.origin)) {
+                if (near[o] &&
+                    !spheresApart(*b.shapes[s].geometry, P[s], *obstacles_[o],
+                                  obstacles_[o]->shape.origin) &&
+                    shapesCollide(*b.shapes[s].geometry, poseOf(bi, s), *obstacles_[o],
+                                  obstacles_[o]->shape.origin)) {
                     if (who)
                         *who = linkName(b, static_cast<int>(s)) + " / " + scene_.obstacles[o].name;
                     return true;
                 }
         for (const auto& [i, j] : b.selfPairs)
-            if (shapesCollide(*b.shapes[i].geometry, P[i], *b.shapes[j].geometry, P[j])) {
+            if (!spheresApart(*b.shapes[i].geometry, P[i], *b.shapes[j].geometry, P[j]) &&
+                shapesCollide(*b.shapes[i].geometry, poseOf(bi, i), *b.shapes[j].geometry,
+                              poseOf(bi, j))) {
                 if (who)
                     *who = linkName(b, i) + " / " + linkName(b, j);
                 return true;
@@ -230,7 +266,9 @@ bool CollisionChecker::collide(const double* x, std::string* who) const {
                                       b.shapes[s].geometry->boundingRadius)
                     continue;
                 for (size_t t = 0; t < c.shapes.size(); ++t)
-                    if (shapesCollide(*b.shapes[s].geometry, P[s], *c.shapes[t].geometry, Q[t])) {
+                    if (!spheresApart(*b.shapes[s].geometry, P[s], *c.shapes[t].geometry, Q[t]) &&
+                        shapesCollide(*b.shapes[s].geometry, poseOf(bi, s), *c.shapes[t].geometry,
+                                      poseOf(ci, t))) {
                         if (who)
                             *who = linkName(b, static_cast<int>(s)) + " / " +
                                    linkName(c, static_cast<int>(t));

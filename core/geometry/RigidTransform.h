@@ -31,6 +31,36 @@ inline void composeRigid(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
     }
 }
 
+/// The translation of \p a * \p b, as composeRigid() computes it, into
+/// \p out, whose rotation is left as it is; \p out must not alias \p a.
+/// With composeRotation(), the two halves of composeRigid(): a shape's
+/// position decides most collision tests before its rotation is needed.
+inline void composeTranslation(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
+                               Eigen::Isometry3d& out) {
+    const double* A = a.data();
+    const double* B = b.data();
+    double* O = out.data();
+    const double b0 = B[12], b1 = B[13], b2 = B[14];
+    for (int r = 0; r < 3; ++r)
+        O[12 + r] = A[r] * b0 + A[4 + r] * b1 + A[8 + r] * b2 + A[12 + r];
+    O[15] = 1.0;
+}
+
+/// The rotation of \p a * \p b, as composeRigid() computes it, into \p out,
+/// whose translation is left as it is; \p out must not alias \p a or \p b.
+inline void composeRotation(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
+                            Eigen::Isometry3d& out) {
+    const double* A = a.data();
+    const double* B = b.data();
+    double* O = out.data();
+    for (int c = 0; c < 3; ++c) {
+        const double b0 = B[4 * c], b1 = B[4 * c + 1], b2 = B[4 * c + 2];
+        for (int r = 0; r < 3; ++r)
+            O[4 * c + r] = A[r] * b0 + A[4 + r] * b1 + A[8 + r] * b2 + 0.0;
+        O[4 * c + 3] = 0.0;
+    }
+}
+
 /// \p t = \p t * translation(\p v): a move along \p t's own axes.
 inline void translateLocal(Eigen::Isometry3d& t, const Eigen::Vector3d& v) {
     double* T = t.data();
