@@ -28,7 +28,7 @@ namespace {
 const char* kUsage =
     "usage: motion-explorer-cli bench [SCENE...] [--bundle NAME] [--seeds K] [--budget S]\n"
     "                                [--json FILE] [--markdown FILE] [--csv DIR] [--plot DIR]\n"
-    "                                [--shard I/N]\n"
+    "                                [--shard I/N] [--watchdog S]\n"
     "       motion-explorer-cli bench --merge FILE... [--json FILE] [--markdown FILE]\n"
     "       motion-explorer-cli bench --peer-table FILE... [--json FILE] [--markdown FILE]\n"
     "       motion-explorer-cli bench --collision SCENE [--configs N]\n"
@@ -43,7 +43,9 @@ const char* kUsage =
     "  their records with --json; --merge makes the tables from such files (or from\n"
     "  whole runs' --json), the same tables as one run over all of them. --peer-table\n"
     "  prints, from such files, each level's time to its first minimum against the paper's\n"
-    "  table and the paper's code on this machine, with the ratios and the 10x goal.\n";
+    "  table and the paper's code on this machine, with the ratios and the 10x goal.\n"
+    "  --watchdog S stops an exploration that has run S seconds in all (default 600) and\n"
+    "  counts it as a hang, in the tables and the JSON ('hung', 'hangs').\n";
 
 std::string cpuModel() {
     std::ifstream in("/proc/cpuinfo");
@@ -150,11 +152,11 @@ int bench(const std::vector<std::string>& args) {
         return mergeBench(args);
     Options opt(args, {},
                 {"--bundle", "--seeds", "--budget", "--json", "--markdown", "--csv", "--plot",
-                 "--collision", "--configs", "--shard"});
+                 "--collision", "--configs", "--shard", "--watchdog"});
     int seeds = 1, configs = 200000, shard = 1, shards = 1;
-    double budget = -1;
+    double budget = -1, watchdog = 600;
     if (!opt.ok() || !opt.integer("--seeds", seeds, 1) || !opt.number("--budget", budget, 0.0) ||
-        !opt.integer("--configs", configs, 1)) {
+        !opt.integer("--configs", configs, 1) || !opt.number("--watchdog", watchdog, 1e-6)) {
         std::cerr << opt.error() << kUsage;
         return 2;
     }
@@ -233,7 +235,7 @@ int bench(const std::vector<std::string>& args) {
                          shards))
                 continue;
             const unsigned seed = params.seed + static_cast<unsigned>(k);
-            runs.push_back(runExplorer(scene, *spec, params, seed));
+            runs.push_back(runExplorer(scene, *spec, params, seed, watchdog));
             const double t = runs.back().seconds;
             as.push_back(runRrtRestarts(scene, params, seed, t, topExpected));
             bs.push_back(runSingleLevel(scene, params, seed, t, topExpected));
@@ -245,7 +247,8 @@ int bench(const std::vector<std::string>& args) {
             for (const auto& l : runs.back().levels)
                 std::cout << " " << l.minima;
             std::cout << "; baseline A " << as.back().distinctMinima << ", B "
-                      << bs.back().distinctMinima << "\n";
+                      << bs.back().distinctMinima
+                      << (runs.back().hung ? "; STOPPED BY THE WATCHDOG (a hang)" : "") << "\n";
             records.push_back(
                 benchRecord(file, *scene, *spec, runs.back(), as.back(), bs.back(), header));
         }
@@ -282,6 +285,7 @@ int bench(const std::vector<std::string>& args) {
     BenchTables tables = benchTables(records, header);
     if (opt.has("--shard"))
         tables.summary["shard"] = opt.value("--shard");
+    tables.summary["watchdog_seconds"] = watchdog;
     tables.summary["records"] = records;
     return writeTables(tables, opt.value("--json"), opt.value("--markdown")) && !failures ? 0 : 1;
 }

@@ -83,7 +83,7 @@ json benchRecord(const std::string& file, const Scene& scene, const BundleSpec& 
             {"bundle", bundle.name},
             {"seed", run.seed},
             {"header", header},
-            {"explorer", {{"seconds", run.seconds}, {"levels", levels}}},
+            {"explorer", {{"seconds", run.seconds}, {"hung", run.hung}, {"levels", levels}}},
             {"baseline_a", baselineJson(a)},
             {"baseline_b", baselineJson(b)}};
 }
@@ -123,6 +123,7 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
         const json& first = *runs.front();
         json js = {{"scene", first["scene"]}, {"file", first["file"]}, {"bundle", first["bundle"]}};
         std::vector<double> aMin, aClasses, aExp, aOurs, bMin, bExp, total;
+        int hangs = 0;  // runs the watchdog stopped
         for (const json* r : runs) {
             seeds.insert((*r)["seed"].get<unsigned>());
             js["seeds"].push_back((*r)["seed"]);
@@ -136,8 +137,10 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
             bMin.push_back((*r)["baseline_b"]["minima"].get<double>());
             bExp.push_back((*r)["baseline_b"]["time_to_expected"].get<double>());
             total.push_back((*r)["explorer"]["seconds"].get<double>());
+            hangs += (*r)["explorer"].value("hung", false) ? 1 : 0;
         }
         js["explorer_seconds"] = total;
+        js["hangs"] = hangs;
         const size_t levels = first["explorer"]["levels"].size();
         for (size_t l = 0; l < levels; ++l) {
             const json& l0 = first["explorer"]["levels"][l];
@@ -277,6 +280,11 @@ BenchTables benchTables(std::vector<json> records, const std::string& header) {
         t.summary["scenes"].push_back(js);
     }
     t.summary["seeds"] = static_cast<int>(seeds.size());
+    int hangs = 0;
+    for (const json& r : records)
+        hangs += r["explorer"].value("hung", false) ? 1 : 0;
+    t.summary["hangs"] = hangs;
+    md << "\nRuns the watchdog stopped (hangs): " << hangs << " of " << records.size() << ".\n";
     t.markdown = md.str();
     return t;
 }

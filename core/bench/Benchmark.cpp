@@ -64,7 +64,7 @@ int joinedByOwnTest(const Scene& scene, const LevelContext& context,
 }
 
 ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& spec,
-                        ExplorerParams params, unsigned seed) {
+                        ExplorerParams params, unsigned seed, double watchdogSeconds) {
     params.seed = seed;
     Explorer ex(scene, buildOrThrow(*scene, spec), params);
     ExplorerRun run;
@@ -98,7 +98,13 @@ ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& sp
             st.minimaOverTime.emplace_back(t, count);
             st.costOverTime.emplace_back(t, best);
         };
-        const auto r = ex.expand(node, ob::plannerNonTerminatingCondition(), {}, onMinimum);
+        const auto r = ex.expand(
+            node,
+            watchdogSeconds > 0.0
+                ? ob::timedPlannerTerminationCondition(std::max(0.0, watchdogSeconds - since(t0)))
+                : ob::plannerNonTerminatingCondition(),
+            {}, onMinimum);
+        run.hung = r.status == ExpansionResult::Status::Cancelled;
         st.seconds = since(tl);
         st.cpuSeconds = processCpuSeconds() - cpu0;
         st.samplingSeconds = r.samplingSeconds;
@@ -120,6 +126,8 @@ ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& sp
         if (const auto* d = ex.denseRoadmap(node))
             st.denseVertices = d->graph().vertexCount();
         run.levels.push_back(st);
+        if (run.hung)
+            break;
         const int next = ex.tree().cheapestChild(node);
         if (next < 0 || ex.tree().node(next).level + 1 >= ex.bundle().size())
             break;

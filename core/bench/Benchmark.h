@@ -57,6 +57,8 @@ struct LevelStats {
 struct ExplorerRun {
     unsigned seed = 0;
     double seconds = 0.0;  ///< All levels together.
+    /// The watchdog stopped an expansion (a hang, whatever it had listed).
+    bool hung = false;
     std::vector<LevelStats> levels;
 };
 
@@ -85,9 +87,11 @@ struct BaselineRun {
 /// did not find them all.
 double timeToClasses(const BaselineRun& run, const std::vector<std::string>& classes);
 
-/// Automatic exploration of \p bundle with \p params and \p seed.
+/// Automatic exploration of \p bundle with \p params and \p seed. With
+/// \p watchdogSeconds > 0 the run is cancelled once it has taken that long
+/// in all, and marked hung.
 ExplorerRun runExplorer(std::shared_ptr<const Scene> scene, const BundleSpec& bundle,
-                        ExplorerParams params, unsigned seed);
+                        ExplorerParams params, unsigned seed, double watchdogSeconds = 0.0);
 
 /// Baseline A: OMPL's RRTConnect restarted for \p seconds on the full problem;
 /// each solution optimized by our optimizer and kept unless it deforms into

@@ -27,6 +27,7 @@ class TestCli : public QObject {
     void badOptions();
     void benchBookkeeping();
     void benchShardsMerge();
+    void benchWatchdog();
     void benchFidelityOneCase();
 
   private:
@@ -275,6 +276,41 @@ void TestCli::benchBookkeeping() {
              "--configs", "20000"});
     QVERIFY2(c.code == 0, qPrintable(c.out + c.err));
     QVERIFY(c.out.contains("ratio ours/FCL"));
+}
+
+void TestCli::benchWatchdog() {
+    QTemporaryDir dir;
+    const QString scene = QString(MEX_SOURCE_DIR) + "/scenes/crossing_disks.yaml";
+    auto hangsIn = [&](const QStringList& extra, int* runHung) {
+        const QString json = dir.filePath("w.json"), md = dir.filePath("w.md");
+        const Result r = run(
+            QStringList{"bench", scene, "--seeds", "1", "--json", json, "--markdown", md} + extra);
+        if (r.code != 0)
+            return QString("exit %1: %2").arg(r.code).arg(r.out + r.err);
+        QFile f(json), m(md);
+        if (!f.open(QIODevice::ReadOnly) || !m.open(QIODevice::ReadOnly))
+            return QString("no tables written");
+        const QJsonObject doc = QJsonDocument::fromJson(f.readAll()).object();
+        *runHung = doc["records"].toArray().at(0).toObject()["explorer"].toObject()["hung"].toBool()
+                       ? 1
+                       : 0;
+        const int hangs = doc["hangs"].toInt(-1);
+        if (doc["scenes"].toArray().at(0).toObject()["hangs"].toInt(-1) != hangs)
+            return QString("the scene's count differs from the run's");
+        if (!m.readAll().contains(
+                QString("Runs the watchdog stopped (hangs): %1 of 1.").arg(hangs).toUtf8()))
+            return QString("the table does not count %1 hangs").arg(hangs);
+        return QString::number(hangs);
+    };
+    // The default watchdog (600 s) lets the crossing disks end by the rule.
+    int hung = -1;
+    QCOMPARE(hangsIn({}, &hung), QString("0"));
+    QCOMPARE(hung, 0);
+    // A microsecond's watchdog stops the first expansion on any machine:
+    // its thousands of checks cannot end within it.
+    QCOMPARE(hangsIn({"--watchdog", "0.000001"}, &hung), QString("1"));
+    QCOMPARE(hung, 1);
+    QCOMPARE(run({"bench", scene, "--watchdog", "0"}).code, 2);
 }
 
 void TestCli::benchShardsMerge() {
