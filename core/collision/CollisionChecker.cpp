@@ -192,6 +192,17 @@ bool CollisionChecker::collide(const double* x, std::string* who) const {
         const double r = a.boundingRadius + b.boundingRadius;
         return (ta.translation() - tb.translation()).squaredNorm() > r * r;
     };
+    // Before a chain shape's rotation, its bounding sphere against the
+    // obstacle itself, as shapesCollide() tests it: an obstacle whose own
+    // sphere holds every shape (the floor under the arms) passes the first
+    // test with every link.
+    auto mayTouch = [&](const Body& b, const Eigen::Isometry3d& placed, size_t s,
+                        const CollisionGeometry& o) {
+        const CollisionGeometry& g = *b.shapes[s].geometry;
+        if (b.rigid())
+            return !spheresApart(g, placed, o, o.shape.origin);
+        return sphereMayTouch(placed.translation(), g.boundingRadius, o, o.shape.origin);
+    };
     for (size_t bi = 0; bi < bodies_.size(); ++bi) {
         const Body& b = *bodies_[bi];
         roots[bi] = b.root(x, links[bi], poses[bi]);
@@ -233,9 +244,7 @@ bool CollisionChecker::collide(const double* x, std::string* who) const {
         const auto& P = anyNear || !b.selfPairs.empty() ? shapesOf(bi) : poses[bi];
         for (size_t s = 0; s < b.shapes.size(); ++s)
             for (size_t o = 0; o < obstacles_.size(); ++o)
-                if (near[o] &&
-                    !spheresApart(*b.shapes[s].geometry, P[s], *obstacles_[o],
-                                  obstacles_[o]->shape.origin) &&
+                if (near[o] && mayTouch(b, P[s], s, *obstacles_[o]) &&
                     shapesCollide(*b.shapes[s].geometry, poseOf(bi, s), *obstacles_[o],
                                   obstacles_[o]->shape.origin)) {
                     if (who)
