@@ -45,7 +45,7 @@ std::array<int, 2> ConnectTrees::vertices() const {
 
 ConnectTrees::Grown ConnectTrees::extend(Tree& tree, const std::vector<double>& target, int& at) {
     const LevelContext& c = context_;
-    const int near = tree.graph.nearestK(c.state(target).get(), 1).front();
+    const int near = tree.graph.nearestK(target, 1).front();
     const std::vector<double>& from = tree.graph.config(near);
     const double d = c.distance(from, target);
     if (d <= 0.0) {

@@ -8,7 +8,7 @@ DenseRoadmap::DenseRoadmap(const LevelContext& context, int k) : graph_(context,
 int DenseRoadmap::add(const std::vector<double>& x) {
     std::vector<int> near;
     if (k_ > 0) {
-        near = graph_.nearestK(graph_.context().state(x).get(), static_cast<size_t>(k_));
+        near = graph_.nearestK(x, static_cast<size_t>(k_));
     }
     const int id = graph_.addVertex(x);
     // x is valid, as are the vertices: the motions' ends need no check.

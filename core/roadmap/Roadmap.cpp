@@ -12,44 +12,38 @@ Roadmap::Roadmap(const LevelContext& context, bool indexed) : context_(context) 
         return;
     index_ = std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<int>>();
     index_->setDistanceFunction([this](int a, int b) {
-        const ompl::base::State* sa = a < 0 ? query_ : states_[a];
-        const ompl::base::State* sb = b < 0 ? query_ : states_[b];
-        return context_.si()->distance(sa, sb);
+        return context_.distance(a < 0 ? *query_ : configs_[a], b < 0 ? *query_ : configs_[b]);
     });
 }
 
-std::vector<int> Roadmap::nearestK(const ompl::base::State* s, size_t k) const {
+std::vector<int> Roadmap::nearestK(const std::vector<double>& x, size_t k) const {
     if (!index_)
         throw std::logic_error("Roadmap::nearestK on a graph without an index");
     std::vector<int> out;
     if (vertices_ == 0)
         return out;
-    query_ = s;
+    query_ = &x;
     index_->nearestK(-1, k, out);
     query_ = nullptr;
     return out;
 }
 
-std::vector<int> Roadmap::nearestR(const ompl::base::State* s, double r) const {
+std::vector<int> Roadmap::nearestR(const std::vector<double>& x, double r) const {
     if (!index_)
         throw std::logic_error("Roadmap::nearestR on a graph without an index");
     std::vector<int> out;
     if (vertices_ == 0)
         return out;
-    query_ = s;
+    query_ = &x;
     index_->nearestR(-1, r, out);
     query_ = nullptr;
     return out;
 }
 
-Roadmap::~Roadmap() {
-    for (auto* s : states_)
-        context_.si()->freeState(s);
-}
+Roadmap::~Roadmap() = default;
 
 int Roadmap::addVertex(const std::vector<double>& x) {
     configs_.push_back(x);
-    states_.push_back(context_.state(x).release());  // owned by states_, freed in ~Roadmap
     adjacency_.emplace_back();
     alive_.push_back(true);
     ++vertices_;
@@ -101,11 +95,11 @@ void Roadmap::removeVertex(int v) {
 }
 
 double Roadmap::distance(int a, int b) const {
-    return context_.si()->distance(states_[a], states_[b]);
+    return context_.distance(configs_[a], configs_[b]);
 }
 
-double Roadmap::distance(int v, const ompl::base::State* s) const {
-    return context_.si()->distance(states_[v], s);
+double Roadmap::distance(int v, const std::vector<double>& x) const {
+    return context_.distance(configs_[v], x);
 }
 
 void Roadmap::search(int s, int t, const std::set<int>& bannedVertices,

@@ -6,7 +6,6 @@
 // OMPL 1.5's GNAT header uses std::cout without including <iostream>.
 #include <iostream>
 
-#include <ompl/base/State.h>
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 
 #include <memory>
@@ -45,8 +44,6 @@ class Roadmap {
     bool alive(int v) const { return v >= 0 && v < static_cast<int>(alive_.size()) && alive_[v]; }
     /// Configuration of \p v.
     const std::vector<double>& config(int v) const { return configs_[v]; }
-    /// OMPL state of \p v.
-    const ompl::base::State* state(int v) const { return states_[v]; }
     /// Neighbours of \p v with edge lengths.
     const std::vector<std::pair<int, double>>& neighbours(int v) const { return adjacency_[v]; }
     /// Ids ever handed out (alive or not).
@@ -57,14 +54,18 @@ class Roadmap {
     int edgeCount() const { return edges_; }
     /// Distance between vertices.
     double distance(int a, int b) const;
-    /// Distance from \p v to an outside state.
-    double distance(int v, const ompl::base::State* s) const;
+    /// Distance from \p v to configuration \p x.
+    double distance(int v, const std::vector<double>& x) const;
 
-    /// Alive vertices nearest to \p s, closest first (exact; the index is a
-    /// GNAT, whose internal randomness does not change the answer).
-    std::vector<int> nearestK(const ompl::base::State* s, size_t k) const;
-    /// Alive vertices within distance \p r of \p s, closest first.
-    std::vector<int> nearestR(const ompl::base::State* s, double r) const;
+    /// Alive vertices nearest to configuration \p x, closest first (exact;
+    /// the index is a GNAT, whose internal randomness does not change the
+    /// answer). Distances are the level's on flat reals
+    /// (LevelContext::distance), OMPL's to the last bit: through OMPL's
+    /// compound states they were a sixth of the drones' full level, in the
+    /// tree searches' queries.
+    std::vector<int> nearestK(const std::vector<double>& x, size_t k) const;
+    /// Alive vertices within distance \p r of configuration \p x, closest first.
+    std::vector<int> nearestR(const std::vector<double>& x, double r) const;
 
     /// Shortest path s -> t avoiding \p bannedVertices and \p bannedEdges
     /// (pairs with first < second); empty if none. Ties are broken by vertex
@@ -88,7 +89,6 @@ class Roadmap {
 
     const LevelContext& context_;
     std::vector<std::vector<double>> configs_;
-    std::vector<ompl::base::State*> states_;
     std::vector<std::vector<std::pair<int, double>>> adjacency_;
     std::vector<bool> alive_;
     int vertices_ = 0;
@@ -96,7 +96,7 @@ class Roadmap {
     /// Nearest-neighbour index over vertex ids (null when not indexed); id -1
     /// stands for query_.
     std::unique_ptr<ompl::NearestNeighborsGNATNoThreadSafety<int>> index_;
-    mutable const ompl::base::State* query_ = nullptr;
+    mutable const std::vector<double>* query_ = nullptr;
 };
 
 }  // namespace mex

@@ -77,7 +77,7 @@ void SparseRoadmap::forCyclePairs(const std::vector<int>& visible, F&& f) const 
 }
 
 std::vector<int> SparseRoadmap::near(const std::vector<double>& x) const {
-    return graph_.nearestR(graph_.context().state(x).get(), delta_);
+    return graph_.nearestR(x, delta_);
 }
 
 std::vector<int> SparseRoadmap::nearNow(const std::vector<double>& x, const Probe* probe) const {
@@ -86,14 +86,13 @@ std::vector<int> SparseRoadmap::nearNow(const std::vector<double>& x, const Prob
     // The probe's neighbours still are (vertices never move), and the few
     // vertices added since its batch are measured directly: a second index
     // query per sample was a tenth of the one thread's share of sampling.
-    const auto s = graph_.context().state(x);
     std::vector<std::pair<double, int>> found;
     for (int v : probe->near)
         if (graph_.alive(v))
-            found.emplace_back(graph_.distance(v, s.get()), v);
+            found.emplace_back(graph_.distance(v, x), v);
     for (int v = probe->capacity; v < graph_.capacity(); ++v)
         if (graph_.alive(v)) {
-            const double d = graph_.distance(v, s.get());
+            const double d = graph_.distance(v, x);
             if (d <= delta_)
                 found.emplace_back(d, v);
         }
