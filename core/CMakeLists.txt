@@ -37,6 +37,7 @@ add_library(mex_core
   roadmap/Roadmap.cpp
   roadmap/AlternativePaths.cpp
   roadmap/ConnectTrees.cpp
+  roadmap/LiftedRoute.cpp
   roadmap/WindingRoutes.cpp
   roadmap/KShortestPaths.cpp
   roadmap/SparseRoadmap.cpp

@@ -213,13 +213,10 @@ ExpansionResult Explorer::expand(int id, const ob::PlannerTerminationCondition& 
     // The rounds and the budget go on as before, and a round that seeks
     // minima makes the next first search wait for the next round's end.
     const bool planar = allRigidPlanar(c.level());
-    // Off the plane, below a minimum, if the roadmap has not joined start
-    // and goal after kEarlyAt samples, an early search: tree searches'
-    // routes about the minimum (Search::Early). The drones' full level joins
-    // them after a median 338 samples; roadmaps that join within a few dozen
-    // give shorter routes than the trees (the drone scene's 17-dof level: its
-    // first minimum after 0.260 s with an early search before the first
-    // sample, 0.206 s without; bench medians of 5 seeds, same hour). Not at
+    // Off the plane, below a minimum, before the first sample, an early
+    // search: the minimum lifted, repaired by tree searches where it
+    // collides (Search::Early). The drones' full level joins start and goal
+    // after a median 338 samples; the lift is a route there at once. Not at
     // the root: there the trees' uniform routes follow no minimum (the drone
     // scene's arm level, searched so, led its seed 3 to a second level whose
     // drone passes the arms one way where the paper has two).

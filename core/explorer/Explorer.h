@@ -105,9 +105,11 @@ class Explorer {
     bool connectByTrees(Expansion& e, int id, const ompl::base::PlannerTerminationCondition& stop);
     /// A route from a fresh tree search between start and goal on node
     /// \p id's level (ConnectTrees, at most kFirstRound targets drawn
-    /// uniformly, or as the roadmap's samples are if \p restricted, its
-    /// generator seeded by the node and the expansion's count of such
-    /// searches), for a first search whose roadmap offers fewer routes of
+    /// uniformly; if \p restricted, the node's minimum lifted, the trees
+    /// grown from its valid ends toward targets about the stretch between
+    /// them, or the lift itself where it is valid all along: LiftedRoute),
+    /// its generator seeded by the node and the expansion's count of such
+    /// searches, for a first search whose roadmap offers fewer routes of
     /// no known class than it has cores (RRT-Connect's paths fall into
     /// classes as its random targets pull them, where a young roadmap often
     /// holds one class's routes only), or for an early search. Empty when
@@ -193,19 +195,21 @@ class Explorer {
         /// Off the plane, below a minimum, once a node without minima has
         /// drawn kEarlyAt samples in its expansions (due from its first
         /// expansion on) and its roadmap has not joined start and goal:
-        /// kFirstCandidates routes of fresh tree searches (treeRoute)
-        /// toward targets drawn as the roadmap's samples are, about the
-        /// selected minimum, so that their minima project onto it. A
-        /// roadmap in many dimensions joins start and goal late (the
-        /// drones' full level: a median 338 samples), where RRT-Connect
-        /// meets within a few hundred targets. Otherwise a first search.
+        /// kFirstCandidates routes (treeRoute) that follow the selected
+        /// minimum lifted (LiftedRoute), tree searches repairing the
+        /// stretch where the lift collides, so that their minima project
+        /// onto it. It lists one minimum at most. A roadmap in many
+        /// dimensions joins start and goal late (the drones' full level: a
+        /// median 338 samples); the lift is a route at once. Otherwise a
+        /// first search.
         Early,
         Round,  ///< At the end of a round of sampling that is not the last.
         Last    ///< Once sampling has ended: the routes left for later too.
     };
     /// Samples after which an off-plane node without minima whose roadmap
-    /// has not joined start and goal runs an early search: one batch.
-    static constexpr long kEarlyAt = kBatch;
+    /// has not joined start and goal runs an early search: none, since its
+    /// routes need no roadmap.
+    static constexpr long kEarlyAt = 0;
     /// Candidates a first search optimizes: one per core.
     static constexpr int kFirstCandidates = 2;
     /// Routes a first search on a planar level screens for them, at most:

@@ -4,6 +4,7 @@
 /// that project onto the expanded one. Apart from Explorer.cpp, which grows
 /// the roadmaps, because it is the other half of an expansion.
 #include <algorithm>
+#include <atomic>
 #include <future>
 #include <limits>
 #include <optional>
@@ -33,7 +34,13 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
     AlternativePaths paths(e.sparse.graph(), e.sparse.start(), e.sparse.goal());
     // An expansion that runs in rounds calls this once per round: N holds
     // for the expansion as a whole, the candidate cap for each round.
-    const int wanted = params_.minimaPerExpansion - static_cast<int>(result.added.size());
+    // An early search lists one minimum at most: its routes are tree
+    // searches' about one minimum, and nothing off the plane certifies that
+    // a second is another class rather than a variant the first would
+    // deform into (the drones' full level: turns out and back by the
+    // trunk listed beside the flat way). The rounds after see more.
+    const int wanted = std::min(search == Search::Early ? 1 : params_.minimaPerExpansion,
+                                params_.minimaPerExpansion - static_cast<int>(result.added.size()));
     // The search ends once kIdleCandidates * N optimized candidates in a row
     // brought no new class, or after kMostCandidates * N in all: a roadmap's
     // routes bring new classes in bursts (the tee's full level: candidates
@@ -146,11 +153,12 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
                windingsDiffer(windings(*scene_, *contexts_[k - 1], projected(p)), parentWindings);
     };
     // Optimizes one candidate; empty when it is rejected.
-    auto process = [&](const Path& raw, unsigned long seed) -> Path {
-        Path opt = optimizer.optimize(raw, seed, cancel);
+    auto process = [&](const Path& raw, unsigned long seed,
+                       const ob::PlannerTerminationCondition& stop) -> Path {
+        Path opt = optimizer.optimize(raw, seed, stop);
         // Stopped part way (cancelled, or the time cap): not a fixed point of
         // the optimizer, so not a minimum, however valid the path is.
-        if (opt.empty() || cancel || !projectsOntoParent(opt))
+        if (opt.empty() || stop || !projectsOntoParent(opt))
             return {};
         return opt;
     };
@@ -252,7 +260,9 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
                 exhausted = true;
                 break;
             }
-            if (offParent(*raw))
+            // An early search's two routes are one when the lift they start
+            // from is valid all along (Explorer::treeRoute): optimized once.
+            if (offParent(*raw) || (early && !raws.empty() && *raw == raws.back()))
                 continue;
             if (first && planar) {
                 // One windings per route: the screen, then the pair's. A
@@ -298,21 +308,28 @@ void Explorer::findMinima(Expansion& e, int id, const ob::PlannerTerminationCond
         // and listed here: a search's first minimum does not wait for its
         // partner. Seeds and decisions are those of taking both in step, so
         // the tree does not depend on which thread finishes first.
+        // Once the first has made the search's last minimum, the partner's
+        // is not used: it stops then.
         std::future<std::pair<Path, Path>> partner;
+        std::atomic<bool> partnerUnused{false};
+        const ob::PlannerTerminationCondition partnerStop = ob::plannerOrTerminationCondition(
+            cancel, ob::PlannerTerminationCondition([&] { return partnerUnused.load(); }));
         if (raws.size() > 1)
             partner = std::async(std::launch::async,
                                  [&, then = known, seed = seeds[1], polishWith = polishSeed(1)] {
-                                     Path opt = process(raws[1], seed), taut;
+                                     Path opt = process(raws[1], seed, partnerStop), taut;
                                      if (!opt.empty() && then.find(opt) < 0)
-                                         taut = optimizer.polish(opt, polishWith, cancel);
+                                         taut = optimizer.polish(opt, polishWith, partnerStop);
                                      return std::pair<Path, Path>(std::move(opt), std::move(taut));
                                  });
         for (size_t i = 0; i < raws.size(); ++i) {
             Path opt, polished;
-            if (i == 0)
-                opt = process(raws[0], seeds[0]);
-            else
+            if (i == 0) {
+                opt = process(raws[0], seeds[0], cancel);
+            } else {
+                partnerUnused = added >= wanted;
                 std::tie(opt, polished) = partner.get();
+            }
             if (opt.empty() || added >= wanted)
                 continue;
             if (const int cls = known.find(opt); cls >= 0) {

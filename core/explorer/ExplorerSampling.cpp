@@ -12,6 +12,7 @@
 #include "explorer/Explorer.h"
 #include "minima/Deformation.h"
 #include "roadmap/DenseRoadmap.h"
+#include "roadmap/LiftedRoute.h"
 #include "roadmap/SparseRoadmap.h"
 
 namespace ob = ompl::base;
@@ -266,9 +267,17 @@ Path Explorer::treeRoute(Expansion& e, int id, bool restricted,
     ConnectTrees trees(c, c.level().start, c.level().goal, kTreeStep * e.sparse.delta());
     if (!restricted)
         return trees.grow(uniformTargets(c, rng), kFirstRound, cancel);
-    // Targets drawn as the roadmap's samples are, about the selected
-    // minimum: a route that follows it projects onto it.
-    return trees.grow([&](std::vector<double>& x) { return sampleBundle(e, id, rng, x); },
+    // The selected minimum lifted (LiftedRoute): its valid ends seed the
+    // trees, which repair the stretch between them toward targets about it.
+    const int k = tree_.node(id).level + 1;
+    const LevelContext& base = *contexts_[k - 1];
+    const LiftedRoute lift(*bundle_, k, base, c, tree_.node(id).path, kTreeStep * e.sparse.delta());
+    if (lift.valid())
+        return lift.path();
+    trees.addChain(true, lift.prefix());
+    trees.addChain(false, lift.suffix());
+    const double spread = params_.biasFactor * base.measure();
+    return trees.grow([&](std::vector<double>& x) { return lift.sampleGap(rng, spread, x); },
                       kFirstRound, cancel);
 }
 

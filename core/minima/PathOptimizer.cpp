@@ -39,6 +39,17 @@ std::vector<size_t> middleOut(size_t i, size_t j) {
     return order;
 }
 
+/// path[i..j] with the reals [lo, hi) (one robot, or one part of it) moved
+/// onto the straight motion from path[i] to path[j], the others as they are.
+Path withStraightPart(const LevelContext& c, const Path& path, size_t i, size_t j, int lo, int hi) {
+    Path sub = stretch(path, i, j);
+    for (size_t k = 1; k + 1 < sub.size(); ++k) {
+        const std::vector<double> line = c.interpolate(path[i], path[j], double(k) / double(j - i));
+        std::copy(line.begin() + lo, line.begin() + hi, sub[k].begin() + lo);
+    }
+    return sub;
+}
+
 }  // namespace
 
 PathOptimizer::PathOptimizer(const LevelContext& context)
@@ -95,16 +106,33 @@ bool PathOptimizer::partialShortcut(Path& path, std::mt19937_64& rng,
         lo = c.offset + parts[part].first;
         hi = c.offset + parts[part].second;
     }
-    Path sub = stretch(path, i, j);
-    for (size_t k = 1; k + 1 < sub.size(); ++k) {
-        const double t = double(k) / double(j - i);
-        const std::vector<double> line = context_.interpolate(path[i], path[j], t);
-        for (int r = lo; r < hi; ++r)
-            sub[k][r] = line[r];
-    }
     // The robot's straight motion may pass another robot on its other side:
     // the sweep test sees to that.
-    return replaceStretch(path, sub, i, si);
+    return replaceStretch(path, withStraightPart(context_, path, i, j, lo, hi), i, si);
+}
+
+void PathOptimizer::straightenParts(Path& path, const ob::SpaceInformationPtr& si) const {
+    for (const LevelComponent& c : context_.level().components) {
+        const auto parts = c.space.parts();
+        if (parts.size() < 2)
+            continue;
+        for (const auto& [first, end] : parts) {
+            // From each waypoint reached, the longest stretch (halving from
+            // the rest of the path) whose part goes straight.
+            for (size_t i = 0; i + 2 < path.size();) {
+                size_t reached = i + 1;
+                for (size_t w = path.size() - 1 - i; w >= 2; w /= 2)
+                    if (replaceStretch(path,
+                                       withStraightPart(context_, path, i, i + w, c.offset + first,
+                                                        c.offset + end),
+                                       i, si)) {
+                        reached = i + w;
+                        break;
+                    }
+                i = reached;
+            }
+        }
+    }
 }
 
 bool PathOptimizer::replaceStretch(Path& path, const Path& sub, size_t i,
@@ -227,6 +255,12 @@ Path PathOptimizer::backOff(const Path& input, const Path& path) const {
 
 Path PathOptimizer::optimize(const Path& input, unsigned long seed,
                              const ob::PlannerTerminationCondition& ptc) const {
+    return optimizeFrom(input, seed, ptc, true);
+}
+
+Path PathOptimizer::optimizeFrom(const Path& input, unsigned long seed,
+                                 const ob::PlannerTerminationCondition& ptc,
+                                 bool straighten) const {
     if (input.size() < 2)
         return input;
     const auto& fine = context_.fineSi();
@@ -236,6 +270,8 @@ Path PathOptimizer::optimize(const Path& input, unsigned long seed,
     // detours around its contacts (planar levels), else a descent with fine
     // checks from the last path that the fine check passed.
     Path path = input;
+    if (straighten)
+        straightenParts(path, context_.si());
     std::vector<Path> rounds;
     descend(path, context_.si(), rng, 30, ptc, &rounds);
     if (context_.pathValid(path, fine))
@@ -262,9 +298,15 @@ Path PathOptimizer::optimize(const Path& input, unsigned long seed,
     for (size_t r = rounds.size(); r >= 2 && lastFine.empty(); --r)
         if (context_.pathValid(rounds[r - 2], fine))
             lastFine = std::move(rounds[r - 2]);
+    // Off the plane the result backed off toward the input comes before the
+    // input itself: a fine descent from it has most of the coarse descent's
+    // gain already (the drones' full level, seed 1: from 3.58 to 3.543 in
+    // 5 ms, where from the input, 4.42, it took 22 ms to reach 3.564).
+    if (lastFine.empty() && !detours_)
+        lastFine = backOff(input, path);
     if (lastFine.empty() && context_.pathValid(input, fine))
         lastFine = input;
-    if (lastFine.empty())
+    if (lastFine.empty() && detours_)
         lastFine = backOff(input, path);
     // The input's own motions refused by the fine check too (a roadmap edge
     // grazing an obstacle between the points the coarse check looks at),
@@ -297,7 +339,8 @@ Path PathOptimizer::polish(const Path& path, unsigned long seed,
     Path best = path;
     double length = context_.length(best);
     for (int run = 1; run <= kPolishRuns && !ptc; ++run) {
-        Path again = optimize(best, seed + 7919ul * static_cast<unsigned long>(run), ptc);
+        Path again =
+            optimizeFrom(best, seed + 7919ul * static_cast<unsigned long>(run), ptc, false);
         if (again.empty() || ptc)
             break;
         const double now = context_.length(again);

@@ -24,7 +24,8 @@ class PathOptimizer {
     /// Optimizes \p path (valid, start to goal) and returns a path of the
     /// same class with the same end points that is valid at ten times the
     /// checker's resolution, or an empty path if neither the input nor any
-    /// of its optimization rounds is.
+    /// of its optimization rounds is. Each robot's parts are straightened
+    /// first (straightenParts()), then descents run.
     /// \p seed fixes the random choices; \p ptc stops early (the result is
     /// still valid).
     Path optimize(const Path& path, unsigned long seed,
@@ -51,6 +52,18 @@ class PathOptimizer {
     static constexpr int kPolishRuns = 4;
 
   private:
+    /// optimize() of \p input; \p straighten: whether straightenParts()
+    /// runs first (not for polish(), whose paths are taut already).
+    Path optimizeFrom(const Path& input, unsigned long seed,
+                      const ompl::base::PlannerTerminationCondition& ptc, bool straighten) const;
+    /// Straightens each part (position, rotation, joints) of each robot that
+    /// has two or more, stretch by stretch: from each waypoint reached, the
+    /// longest stretch that replaceStretch() takes, halving from the rest of
+    /// the path. A candidate's needless turns go while the route is loose;
+    /// tightened first, a drone that pressed against the trunk at a tilt
+    /// kept the tilt, and such out-and-back turns of 0.8-2.6 rad were
+    /// listed as minima beside the flat one (the drones' full level).
+    void straightenParts(Path& path, const ompl::base::SpaceInformationPtr& si) const;
     /// One descent: rounds of shortcuts, partial shortcuts and tightening,
     /// every motion checked in \p si, until a round gains less than
     /// kConverged. \p rounds, when given, gets each round's path (the last

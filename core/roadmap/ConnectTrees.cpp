@@ -43,6 +43,13 @@ std::array<int, 2> ConnectTrees::vertices() const {
     return {fromStart_->graph.vertexCount(), fromGoal_->graph.vertexCount()};
 }
 
+void ConnectTrees::addChain(bool fromStart, const Path& chain) {
+    Tree& t = fromStart ? *fromStart_ : *fromGoal_;
+    int at = 0;
+    for (const auto& x : chain)
+        at = t.add(x, at);
+}
+
 ConnectTrees::Grown ConnectTrees::extend(Tree& tree, const std::vector<double>& target, int& at) {
     const LevelContext& c = context_;
     const int near = tree.graph.nearestK(target, 1).front();

@@ -44,6 +44,9 @@ class ConnectTrees {
     /// many.
     Path grow(const TargetSampler& sample, long targets,
               const ompl::base::PlannerTerminationCondition& ptc);
+    /// Adds \p chain (valid waypoints joined by valid motions, its first
+    /// waypoint following the root) to the tree from start, or from goal.
+    void addChain(bool fromStart, const Path& chain);
     /// Targets drawn so far, over all calls.
     long targets() const { return targets_; }
     /// Vertices of the tree from start and of the tree from goal.

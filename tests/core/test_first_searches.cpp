@@ -7,15 +7,20 @@
 // tree search's route too, which often lies in a class the young roadmap
 // lacks. Judged by the fidelity oracle's windings, not by the explorer's
 // own class test; nothing here depends on machine speed. Off the plane, an
-// early search lists a level's first minimum from tree routes where its
-// roadmap has not joined start and goal after one batch of samples.
+// early search lists a level's first minimum before the level's first
+// sample, from the expanded minimum lifted (LiftedRoute) and repaired by
+// tree searches where it collides.
 #include <QtTest>
 
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "ExplorerFor.h"
 #include "bench/Fidelity.h"
 #include "explorer/Explorer.h"
+#include "roadmap/LiftedRoute.h"
 
 using namespace mex;
 
@@ -139,13 +144,12 @@ class TestFirstSearches : public QObject {
                                              .arg(atJoin)));
     }
 
-    void offThePlaneAnEarlySearchListsAfterOneBatch() {
+    void offThePlaneAnEarlySearchListsBeforeSampling() {
         // The drones' full level (12 dof): its roadmap joins start and goal
         // after a median 338 samples (bench, 10 seeds, at f48eb8b), where an
-        // early search's tree routes, toward targets about the expanded
-        // minimum, give a minimum that projects onto it after the first
-        // batch of samples. One minimum per expansion, so that each level
-        // ends at its first.
+        // early search's routes, the expanded minimum lifted and repaired,
+        // give a minimum that projects onto it before the first sample. One
+        // minimum per expansion, so that each level ends at its first.
         for (unsigned seed : {1u, 2u, 3u}) {
             auto ex = test::explorerFor("scenes/drones_tree.yaml", "spheres", seed,
                                         [](ExplorerParams& p) { p.minimaPerExpansion = 1; });
@@ -163,15 +167,82 @@ class TestFirstSearches : public QObject {
                                                         .arg(QString::fromStdString(r.message))));
             const MinimumNode& m = ex->tree().node(minima.front());
             QCOMPARE(m.level, 2);
-            // Listed by the early search, after exactly one batch of samples
-            // (Explorer::kEarlyAt; a first search at a join would list it at
-            // the join's count), and the expansion then ended: one minimum
-            // was wanted.
-            QCOMPARE(m.samplesWhenFound, 64l);
-            QCOMPARE(r.samples, 64l);
+            // Listed by the early search before any sample (Explorer::kEarlyAt;
+            // a first search at a join would list it at the join's count),
+            // and the expansion then ended: one minimum was wanted.
+            QCOMPARE(m.samplesWhenFound, 0l);
+            QCOMPARE(r.samples, 0l);
             const LevelContext& c = ex->level(2);
             QVERIFY(c.pathValid(m.path, c.fineSi()));
+            // Both drones fly it flat: the lift's fiber is the identity all
+            // along, and the optimizer straightened what the repair turned.
+            for (const auto& x : m.path)
+                for (int drone = 0; drone < 2; ++drone)
+                    QVERIFY2(std::abs(x[7 * drone + 6]) > std::cos(0.01),
+                             qPrintable(QString("seed %1: drone %2 turns").arg(seed).arg(drone)));
         }
+    }
+
+    void aLiftKeepsItsValidEnds() {
+        // Full-level minima of the drones (tests/data), projected onto the
+        // spheres' level and lifted back. The flat way, lifted with the
+        // drones unturned as they start and end, is itself again: valid all
+        // along. The way that turns drone 2 to pass closer to the trunk
+        // collides there, flat: the lift keeps the valid stretches before
+        // and after, and targets for its repair lie about the stretch
+        // between them, their fibers near the identity.
+        const auto ex = test::explorerFor("scenes/drones_tree.yaml", "spheres", 1);
+        nlohmann::json j;
+        std::ifstream(test::dataPath("drones_lifted_minima.json")) >> j;
+        const auto flatWay = j["flat"].get<Path>(), closerWay = j["closer"].get<Path>();
+        const LevelContext &base = ex->level(1), &top = ex->level(2);
+        auto projected = [&](const Path& p) {
+            Path out;
+            for (const auto& x : p) {
+                std::vector<double> y(base.level().reals());
+                ex->bundle().project(1, x.data(), y.data());
+                out.push_back(y);
+            }
+            return out;
+        };
+        const double step = 0.1;
+        const LiftedRoute flat(ex->bundle(), 2, base, top, projected(flatWay), step);
+        QVERIFY(flat.valid());
+        QVERIFY(flat.path().size() >= 2.0 * base.length(projected(flatWay)) / step);
+        QVERIFY(top.distance(flat.path().front(), top.level().start) < 1e-12);
+        QVERIFY(top.distance(flat.path().back(), top.level().goal) < 1e-12);
+        QVERIFY(top.pathValid(flat.path(), top.si()));
+
+        const Path turned = projected(closerWay);
+        const LiftedRoute lift(ex->bundle(), 2, base, top, turned, step);
+        QVERIFY(!lift.valid());
+        const Path prefix = lift.prefix(), suffix = lift.suffix();
+        QVERIFY(!prefix.empty() && !suffix.empty());
+        QVERIFY(prefix.size() + suffix.size() + 2 < lift.path().size());
+        QVERIFY(top.distance(prefix.front(), lift.path()[1]) < 1e-12);
+        QVERIFY(top.distance(suffix.front(), lift.path()[lift.path().size() - 2]) < 1e-12);
+        for (const Path* chain : {&prefix, &suffix})
+            for (const auto& x : *chain)
+                QVERIFY(top.isValid(x));
+        // The stretch between, on the base level: drone 2 passes the trunk
+        // there (|x| small), not near start or goal.
+        const std::vector<double>& gapStart = lift.path()[prefix.size()];
+        QVERIFY(std::abs(gapStart[7]) < 0.6);
+        Rng rng(5);
+        int drawn = 0;
+        for (int i = 0; i < 200; ++i) {
+            std::vector<double> x;
+            if (!lift.sampleGap(rng, 0.05, x))
+                continue;
+            ++drawn;
+            QCOMPARE(x.size(), size_t(top.level().reals()));
+            QVERIFY(std::abs(x[0]) < 0.8 && std::abs(x[7]) < 0.8);  // by the trunk, not at the ends
+            for (int drone = 0; drone < 2; ++drone) {
+                const double angle = 2.0 * std::acos(std::min(1.0, std::abs(x[7 * drone + 6])));
+                QVERIFY(angle <= LiftedRoute::kFiberSpread * M_PI + 1e-9);
+            }
+        }
+        QVERIFY(drawn > 100);
     }
 };
 

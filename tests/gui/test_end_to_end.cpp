@@ -190,9 +190,9 @@ class TestEndToEnd : public QObject {
     }
 
     void aMinimumTakenOutLeavesTheWindowsTree() {
-        // The crossing manipulators, seed 2 (seed 1 no longer does since the
-        // full level has early searches; 6 of seeds 2-8 do, by `explore
-        // --auto --json`): the full level lists two minima that then converge
+        // The crossing manipulators, seed 1 (10 of seeds 1-12 do, all but 2
+        // and 3, by `explore --auto --json`, since early searches follow the
+        // lifted minimum): the full level lists two minima that then converge
         // into one class, and the expansion takes one out
         // (ExpansionResult::joined; over seeds, test_joined_minima). The
         // window drops its row, says so, and its tree stays the explorer's.
@@ -203,7 +203,7 @@ class TestEndToEnd : public QObject {
         QVERIFY(w.openScene(MEX_SOURCE_DIR "/scenes/manipulators_crossing.yaml"));
         auto* seed = w.findChild<QDoubleSpinBox*>("seedBox");
         QVERIFY(seed);
-        seed->setValue(2);
+        seed->setValue(1);
         QSignalSpy finished(w.worker(), &ExplorerWorker::finished);
         QVERIFY(w.expandToFull(0));
         QTRY_VERIFY_WITH_TIMEOUT(!w.isExpandingToFull() && !w.worker()->isBusy(), 120000);
@@ -212,7 +212,7 @@ class TestEndToEnd : public QObject {
             const auto r = args.at(1).value<ExpansionResult>();
             joined.insert(joined.end(), r.joined.begin(), r.joined.end());
         }
-        QVERIFY2(!joined.empty(), "seed 2 takes no minimum out now: choose a seed that does");
+        QVERIFY2(!joined.empty(), "seed 1 takes no minimum out now: choose a seed that does");
         const MinimaTreeModel& model = *w.minimaModel();
         for (const ExpansionResult::Joined& j : joined) {
             QVERIFY(!model.hasNode(j.id));
